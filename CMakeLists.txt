@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.25)
+project(virial VERSION 0.1.0 LANGUAGES CXX)
+
+# Release with debug info unless told otherwise (INTERFACE.md).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# -O2 -g is CMake's RelWithDebInfo default; we want -O3 and the native ISA off
+# by default so results are reproducible across CI machines.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG")
+
+option(VIRIAL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(VIRIAL_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(VIRIAL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+
+add_library(virial_warnings INTERFACE)
+target_compile_options(virial_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unknown-pragmas)
+if(VIRIAL_SANITIZE)
+  target_compile_options(virial_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(virial_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# One static library per module (folder); each globs its own sources so that
+# adding a file needs no edit here. Dependencies follow DESIGN.md's layering.
+function(virial_module name dir)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(srcs)
+    add_library(virial_${name} STATIC ${srcs})
+  else()
+    add_library(virial_${name} INTERFACE)
+  endif()
+  get_target_property(kind virial_${name} TYPE)
+  if(kind STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(virial_${name} INTERFACE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+    target_link_libraries(virial_${name} INTERFACE ${ARGN})
+  else()
+    target_include_directories(virial_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+    target_link_libraries(virial_${name} PUBLIC ${ARGN} virial_warnings)
+  endif()
+endfunction()
+
+virial_module(core src/core Eigen3::Eigen OpenMP::OpenMP_CXX)
+virial_module(tree src/tree virial_core)
+virial_module(gravity src/gravity virial_tree)
+virial_module(sph src/sph virial_tree)
+virial_module(io src/io virial_core hdf5::hdf5 tomlplusplus::tomlplusplus)
+virial_module(ics ics virial_sph virial_gravity virial_io PkgConfig::FFTW3)
+virial_module(integrate src/integrate virial_gravity virial_sph virial_io)
+
+file(GLOB app_srcs CONFIGURE_DEPENDS src/app/*.cpp)
+add_executable(virial ${app_srcs})
+target_link_libraries(virial PRIVATE virial_integrate virial_ics CLI11::CLI11 virial_warnings)
+set_target_properties(virial PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+if(VIRIAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VIRIAL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,151 @@
+#pragma once
+//! The particle store: one contiguous array per field (struct of arrays),
+//! every field declared once, with its snapshot name and units, in
+//! `for_each_field`. Snapshot I/O, reordering and resizing are generated from
+//! that one list (DESIGN.md, convention 3).
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+#include "core/units.hpp"
+#include "core/vec.hpp"
+
+namespace virial {
+
+//! Which particles carry a field.
+enum class FieldScope : std::uint8_t {
+  All,      //!< every particle type
+  GasOnly,  //!< only gas (allocated only when the store holds gas)
+};
+
+//! Static description of one field of the store.
+struct FieldInfo {
+  std::string_view member;        //!< C++ member name (for messages)
+  std::string_view dataset;       //!< HDF5 dataset name; empty: not in snapshots
+  std::string_view description;   //!< one line for the snapshot attribute
+  Dimensions dims;                //!< physical dimensions in code units
+  FieldScope scope = FieldScope::All;
+  bool required_in_ic = false;    //!< an IC file must provide it (gas-only fields: for gas)
+};
+
+//! Struct of arrays of particle data in Dim dimensions. Holds fields only,
+//! never parameters. Gas-only fields have size() entries when the store holds
+//! any gas, and are empty otherwise (gravity-only runs stay lean).
+template <int Dim>
+class ParticleStore {
+ public:
+  using V = Vec<Dim>;
+
+  // --- fields for every particle type ---
+  std::vector<V> pos;                 //!< position [L]
+  std::vector<V> vel;                 //!< velocity [L/T]
+  std::vector<V> acc;                 //!< total acceleration [L/T^2]
+  std::vector<V> acc_grav;            //!< gravitational acceleration [L/T^2] (relative opening)
+  std::vector<double> mass;           //!< mass [M]
+  std::vector<double> potential;      //!< specific gravitational potential [L^2/T^2]
+  std::vector<std::uint64_t> id;      //!< unique particle ID
+  std::vector<ParticleType> type;     //!< gas or collisionless
+  // --- gas-only fields ---
+  std::vector<double> h;              //!< smoothing length = kernel support radius [L]
+  std::vector<double> rho;            //!< SPH density [M/L^Dim]
+  std::vector<double> entropy;        //!< A in P = A rho^gamma
+  std::vector<double> dentropy_dt;    //!< dA/dt from viscosity
+  std::vector<double> u;              //!< specific internal energy [L^2/T^2]
+  std::vector<double> pressure;       //!< pressure [M L^(2-Dim) T^-2]
+  std::vector<double> grad_h;         //!< grad-h factor f_i (PHYSICS.md)
+  std::vector<double> div_v;          //!< velocity divergence [1/T]
+  std::vector<double> curl_v;         //!< |curl v| [1/T]
+  std::vector<double> v_sig;          //!< max signal velocity over neighbours [L/T]
+
+  //! Calls f(info, field_vector) for every field, in declaration order. This is
+  //! the one list of fields; everything generic over fields goes through it.
+  template <class F>
+  void for_each_field(F&& f) {
+    for_each_field_impl(*this, f);
+  }
+  template <class F>
+  void for_each_field(F&& f) const {
+    for_each_field_impl(*this, f);
+  }
+
+  //! Number of particles of all types.
+  std::size_t size() const { return pos.size(); }
+  //! True when gas-only fields are allocated.
+  bool has_gas_fields() const { return gas_fields_; }
+  //! Number of particles of type t.
+  std::size_t count(ParticleType t) const {
+    std::size_t n = 0;
+    for (auto x : type) n += (x == t);
+    return n;
+  }
+
+  //! Resizes every field to n particles; gas-only fields to n when with_gas.
+  void resize(std::size_t n, bool with_gas) {
+    gas_fields_ = with_gas;
+    for_each_field([&](const FieldInfo& info, auto& v) {
+      v.resize(info.scope == FieldScope::GasOnly && !with_gas ? 0 : n);
+    });
+  }
+
+  //! Reorders every field so that new index k holds old index order[k].
+  void permute(std::span<const std::uint32_t> order) {
+    if (order.size() != size()) throw std::invalid_argument("ParticleStore::permute: wrong size");
+    for_each_field([&](const FieldInfo&, auto& v) {
+      if (v.empty()) return;
+      auto old = v;
+      for (std::size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
+    });
+  }
+
+  //! Number of bytes held by the fields (for memory reports).
+  std::size_t bytes() const {
+    std::size_t b = 0;
+    for_each_field([&](const FieldInfo&, const auto& v) {
+      b += v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type);
+    });
+    return b;
+  }
+
+ private:
+  bool gas_fields_ = false;
+
+  template <class Self, class F>
+  static void for_each_field_impl(Self& s, F& f) {
+    constexpr double D = Dim;
+    using FS = FieldScope;
+    f(FieldInfo{"pos", "Coordinates", "Particle positions", {1, 0, 0}, FS::All, true}, s.pos);
+    f(FieldInfo{"vel", "Velocities", "Particle velocities", {1, 0, -1}, FS::All, true}, s.vel);
+    f(FieldInfo{"acc", "Acceleration", "Total acceleration (gravity + hydro)", {1, 0, -2}, FS::All},
+      s.acc);
+    f(FieldInfo{"acc_grav", "", "Gravitational acceleration", {1, 0, -2}, FS::All}, s.acc_grav);
+    f(FieldInfo{"mass", "Masses", "Particle masses", {0, 1, 0}, FS::All, true}, s.mass);
+    f(FieldInfo{"potential", "Potential", "Specific gravitational potential", {2, 0, -2}, FS::All},
+      s.potential);
+    f(FieldInfo{"id", "ParticleIDs", "Unique particle identifiers", {0, 0, 0}, FS::All, true}, s.id);
+    f(FieldInfo{"type", "", "Particle type", {0, 0, 0}, FS::All}, s.type);
+    f(FieldInfo{"h", "SmoothingLength", "Kernel support radius (W = 0 for r > h)", {1, 0, 0},
+                FS::GasOnly},
+      s.h);
+    f(FieldInfo{"rho", "Density", "SPH density", {-D, 1, 0}, FS::GasOnly}, s.rho);
+    f(FieldInfo{"entropy", "Entropy", "Entropic function A in P = A rho^gamma (code units)",
+                {0, 0, 0}, FS::GasOnly},
+      s.entropy);
+    f(FieldInfo{"dentropy_dt", "", "Rate of change of A", {0, 0, -1}, FS::GasOnly}, s.dentropy_dt);
+    f(FieldInfo{"u", "InternalEnergy", "Specific internal energy", {2, 0, -2}, FS::GasOnly, true},
+      s.u);
+    f(FieldInfo{"pressure", "Pressure", "Pressure", {2 - D, 1, -2}, FS::GasOnly}, s.pressure);
+    f(FieldInfo{"grad_h", "", "Grad-h correction factor f", {0, 0, 0}, FS::GasOnly}, s.grad_h);
+    f(FieldInfo{"div_v", "", "Velocity divergence", {0, 0, -1}, FS::GasOnly}, s.div_v);
+    f(FieldInfo{"curl_v", "", "Magnitude of the velocity curl", {0, 0, -1}, FS::GasOnly}, s.curl_v);
+    f(FieldInfo{"v_sig", "", "Maximum signal velocity", {1, 0, -1}, FS::GasOnly}, s.v_sig);
+  }
+};
+
+extern template class ParticleStore<1>;
+extern template class ParticleStore<2>;
+extern template class ParticleStore<3>;
+
+}  // namespace virial

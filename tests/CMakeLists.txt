@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One unit-test executable per module folder under tests/unit, e.g.
+# tests/unit/tree/*.cpp -> test_tree, linked against virial_tree.
+file(GLOB unit_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(dir ${unit_dirs})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(mod ${dir} NAME)
+    file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(srcs)
+      add_executable(test_${mod} ${srcs})
+      target_link_libraries(test_${mod} PRIVATE virial_${mod} GTest::gtest_main virial_warnings)
+      target_compile_definitions(test_${mod} PRIVATE VIRIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                 VIRIAL_BINARY="$<TARGET_FILE:virial>")
+      gtest_discover_tests(test_${mod} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+    endif()
+  endif()
+endforeach()
+
+# Validation problems: one GoogleTest executable each (tests/validation/*.cpp),
+# labelled "validation"; they may drive the built `virial` binary.
+file(GLOB val_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
+foreach(src ${val_srcs})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(validate_${name} ${src})
+  target_link_libraries(validate_${name} PRIVATE virial_integrate virial_ics GTest::gtest_main virial_warnings)
+  target_compile_definitions(validate_${name} PRIVATE VIRIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             VIRIAL_BINARY="$<TARGET_FILE:virial>")
+  add_dependencies(validate_${name} virial)
+  add_test(NAME validation.${name} COMMAND validate_${name})
+  set_tests_properties(validation.${name} PROPERTIES LABELS validation TIMEOUT 1800)
+endforeach()
+
+# Script-level tests (Python checks with Debian's h5py, CLI behaviour).
+file(GLOB py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_*.py)
+foreach(py ${py_tests})
+  get_filename_component(name ${py} NAME_WE)
+  add_test(NAME script.${name} COMMAND /usr/bin/python3 ${py} $<TARGET_FILE:virial> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(script.${name} PROPERTIES LABELS script TIMEOUT 600)
+endforeach()
