@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(virial VERSION 0.1.0 LANGUAGES CXX)
+project(virial VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release with debug info unless told otherwise (INTERFACE.md).
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
