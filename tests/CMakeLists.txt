@@ -39,3 +39,9 @@ foreach(py ${py_tests})
   add_test(NAME script.${name} COMMAND /usr/bin/python3 ${py} $<TARGET_FILE:virial> ${PROJECT_SOURCE_DIR})
   set_tests_properties(script.${name} PROPERTIES LABELS script TIMEOUT 600)
 endforeach()
+
+# The gravity tests sample Plummer spheres; the generator lives in ics/ but
+# test_gravity must not depend on the whole ics library (which needs sph, io).
+if(TARGET test_gravity AND EXISTS ${PROJECT_SOURCE_DIR}/ics/plummer.cpp)
+  target_sources(test_gravity PRIVATE ${PROJECT_SOURCE_DIR}/ics/plummer.cpp)
+endif()

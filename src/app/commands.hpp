@@ -1,0 +1,21 @@
+#pragma once
+//! Subcommand registration. Each src/app/cmd_<name>.cpp defines one
+//! add_<name>_command that registers a CLI11 subcommand whose callback does
+//! the work and throws virial::InputError (exit 2) or virial::RuntimeFailure
+//! (exit 1) on failure; main() maps those to exit codes and messages.
+#include <CLI/CLI.hpp>
+
+namespace virial::app {
+
+//! `virial ic PROBLEM [options] -o FILE.h5`
+void add_ic_command(CLI::App& root);
+//! `virial run PARAMS.toml [--set KEY=VALUE]... [--out DIR] [--threads N]`
+void add_run_command(CLI::App& root);
+//! `virial restart DIR`
+void add_restart_command(CLI::App& root);
+//! `virial forces IN.h5 -o OUT.h5 [--direct] [--theta X] [--softening EPS] [--G G]`
+void add_forces_command(CLI::App& root);
+//! `virial info FILE.h5`
+void add_info_command(CLI::App& root);
+
+}  // namespace virial::app
