@@ -1,12 +1,27 @@
-//! Placeholder for `virial restart` until its owner lands it.
+//! `virial restart DIR`: continue a run from DIR/restart/.
+#include <omp.h>
+
+#include <string>
+
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+#include "integrate/run.hpp"
 
 namespace virial::app {
 
 void add_restart_command(CLI::App& root) {
-  auto* cmd = root.add_subcommand("restart", "(not implemented yet)");
-  cmd->callback([] { throw RuntimeFailure("'virial restart' is not implemented yet"); });
+  auto* cmd = root.add_subcommand(
+      "restart", "Continue a run from the checkpoint in DIR/restart/ (DIR: the run's output folder)");
+  auto dir = std::make_shared<std::string>();
+  auto threads = std::make_shared<int>(0);
+  cmd->add_option("dir", *dir, "Output directory of the run")->required();
+  cmd->add_option("--threads", *threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([dir, threads] {
+    if (*threads > 0) omp_set_num_threads(*threads);
+    const int status = integrate::run_restart(*dir);
+    if (status != 0) throw RuntimeFailure("run ended with status " + std::to_string(status));
+  });
 }
 
 }  // namespace virial::app

@@ -1,12 +1,40 @@
-//! Placeholder for `virial run` until its owner lands it.
+//! `virial run PARAMS.toml [--set KEY=VALUE]... [--out DIR] [--threads N]`
+#include <omp.h>
+
+#include <string>
+#include <vector>
+
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+#include "integrate/run.hpp"
+#include "io/params_toml.hpp"
 
 namespace virial::app {
 
 void add_run_command(CLI::App& root) {
-  auto* cmd = root.add_subcommand("run", "(not implemented yet)");
-  cmd->callback([] { throw RuntimeFailure("'virial run' is not implemented yet"); });
+  auto* cmd = root.add_subcommand(
+      "run", "Run a simulation described by a TOML parameter file (docs/parameters.md)");
+  struct Options {
+    std::string params;
+    std::vector<std::string> overrides;
+    std::string out;
+    int threads = 0;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("params", opt->params, "Parameter file (TOML)")->required();
+  cmd->add_option("--set", opt->overrides,
+                  "Override a parameter: section.key=value (repeatable), e.g. --set time.t_end=1");
+  cmd->add_option("--out", opt->out, "Output directory (overrides [output] dir)");
+  cmd->add_option("--threads", opt->threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([opt] {
+    if (opt->threads > 0) omp_set_num_threads(opt->threads);
+    RunParams params = io::parse_params(opt->params, opt->overrides);
+    const std::string out = opt->out.empty() ? params.output.dir : opt->out;
+    params.output.dir = out;
+    const int status = integrate::run_new(params, out);
+    if (status != 0) throw RuntimeFailure("run ended with status " + std::to_string(status));
+  });
 }
 
 }  // namespace virial::app

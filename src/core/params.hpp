@@ -3,6 +3,7 @@
 //! INTERFACE.md (DESIGN.md, convention 10). Parsed only in io/ (TOML);
 //! validate() throws InputError naming the key and the allowed range.
 #include <string>
+#include <vector>
 
 namespace virial {
 
@@ -25,6 +26,7 @@ struct OutputParams {
   std::string dir = "runs/evrard";  //!< relative to the working directory; --out overrides
   double interval = 0.1;            //!< simulated time between snapshots
   double restart_interval = 3600;   //!< wall-clock seconds between checkpoints
+  std::vector<double> extra_times;  //!< additional snapshot times (e.g. a reference profile's)
   void validate() const;
 };
 

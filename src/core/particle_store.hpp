@@ -48,6 +48,7 @@ class ParticleStore {
   std::vector<double> potential;      //!< specific gravitational potential [L^2/T^2]
   std::vector<std::uint64_t> id;      //!< unique particle ID
   std::vector<ParticleType> type;     //!< gas or collisionless
+  std::vector<V> pos_at_build;        //!< position when the tree was last built [L] (rebuild test, restarts)
   // --- gas-only fields ---
   std::vector<double> h;              //!< smoothing length = kernel support radius [L]
   std::vector<double> rho;            //!< SPH density [M/L^Dim]
@@ -126,6 +127,8 @@ class ParticleStore {
       s.potential);
     f(FieldInfo{"id", "ParticleIDs", "Unique particle identifiers", {0, 0, 0}, FS::All, true}, s.id);
     f(FieldInfo{"type", "", "Particle type", {0, 0, 0}, FS::All}, s.type);
+    f(FieldInfo{"pos_at_build", "", "Position at the last tree build", {1, 0, 0}, FS::All},
+      s.pos_at_build);
     f(FieldInfo{"h", "SmoothingLength", "Kernel support radius (W = 0 for r > h)", {1, 0, 0},
                 FS::GasOnly},
       s.h);

@@ -1,0 +1,52 @@
+#include "integrate/output_schedule.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace virial::integrate {
+namespace {
+bool same_time(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b)); }
+}  // namespace
+
+OutputSchedule::OutputSchedule(double t_begin, double t_end, double interval,
+                               std::vector<double> extra) {
+  if (interval > 0) {
+    for (long k = 1;; ++k) {
+      const double t = t_begin + k * interval;  // no accumulated round-off
+      if (t > t_end && !same_time(t, t_end)) break;
+      times_.push_back(same_time(t, t_end) ? t_end : t);
+    }
+  }
+  for (double t : extra) {
+    if (t > t_begin && !same_time(t, t_begin) && (t < t_end || same_time(t, t_end))) {
+      times_.push_back(t);
+    }
+  }
+  times_.push_back(t_end);
+  std::sort(times_.begin(), times_.end());
+  std::vector<double> merged;
+  for (double t : times_) {
+    if (merged.empty() || !same_time(merged.back(), t)) merged.push_back(t);
+  }
+  times_ = std::move(merged);
+}
+
+double OutputSchedule::next_after(double t) const {
+  for (double x : times_) {
+    if (x > t && !same_time(x, t)) return x;
+  }
+  return -1;
+}
+
+double step_towards(double dt, double time, double target, bool& lands) {
+  const double remaining = target - time;
+  lands = false;
+  if (dt >= remaining * (1 - 1e-12)) {
+    lands = true;
+    return remaining;
+  }
+  if (dt > 0.5 * remaining) return 0.5 * remaining;
+  return dt;
+}
+
+}  // namespace virial::integrate

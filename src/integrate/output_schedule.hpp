@@ -1,0 +1,27 @@
+#pragma once
+//! When snapshots are due: every `interval` of simulated time from t_begin,
+//! at each extra time, and at t_end. Steps are shortened to land on them.
+#include <vector>
+
+namespace virial::integrate {
+
+class OutputSchedule {
+ public:
+  //! All output times in (t_begin, t_end], sorted, duplicates (within 1e-12
+  //! relative) merged.
+  OutputSchedule(double t_begin, double t_end, double interval, std::vector<double> extra);
+  //! The first output time strictly after t, or a negative value when none.
+  double next_after(double t) const;
+  //! The time-ordered list.
+  const std::vector<double>& times() const { return times_; }
+
+ private:
+  std::vector<double> times_;
+};
+
+//! Shortens a step dt so that the run lands exactly on `target`: the whole
+//! remainder when dt reaches it, half of it when dt would leave less than a
+//! half step behind (no tiny last step).
+double step_towards(double dt, double time, double target, bool& lands);
+
+}  // namespace virial::integrate

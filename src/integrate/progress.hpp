@@ -1,0 +1,29 @@
+#pragma once
+//! The one-line progress display of a run: time, step, dt, energy error so
+//! far, particle updates per second and estimated time left. Redrawn in place
+//! on a terminal; silent when stderr is not a terminal (batch logs stay clean).
+#include <cstdint>
+#include <string>
+
+namespace virial::integrate {
+
+class ProgressLine {
+ public:
+  //! t_begin..t_end is the simulated interval of this run.
+  ProgressLine(double t_begin, double t_end, std::size_t n_particles);
+  ~ProgressLine();
+  //! Redraws the line (at most a few times per second).
+  void update(double time, std::uint64_t step, double dt, double rel_energy_error, double wall);
+  //! Prints a message on its own line (keeps the progress line intact).
+  void message(const std::string& text);
+
+ private:
+  bool tty_;
+  double t_begin_, t_end_;
+  std::size_t n_;
+  double last_draw_ = -1;
+  std::uint64_t steps_ = 0;
+  bool drawn_ = false;
+};
+
+}  // namespace virial::integrate

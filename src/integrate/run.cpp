@@ -1,0 +1,228 @@
+//! The run loop around Simulation::step: output schedule, statistics rows,
+//! snapshots, checkpoints and the progress line.
+#include "integrate/run.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/errors.hpp"
+#include "integrate/diagnostics.hpp"
+#include "integrate/output_schedule.hpp"
+#include "integrate/progress.hpp"
+#include "integrate/simulation.hpp"
+#include "integrate/stop_request.hpp"
+#include "io/checkpoint.hpp"
+#include "io/params_toml.hpp"
+#include "io/snapshot.hpp"
+
+namespace virial::integrate {
+namespace fs = std::filesystem;
+namespace {
+
+std::string snapshot_name(const std::string& dir, int index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "snapshot_%04d.h5", index);
+  return (fs::path(dir) / buf).string();
+}
+
+//! Writes text to path atomically (temporary file, then rename).
+void write_text_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw RuntimeFailure("cannot write '" + path + "' (is the disk full or the folder read-only?)");
+    }
+  }
+  fs::rename(tmp, path);
+}
+
+void make_output_dir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw InputError("output directory '" + dir + "' cannot be created: " + ec.message() +
+                     " (set [output] dir or --out to a writable folder)");
+  }
+  const std::string probe = (fs::path(dir) / ".virial-write-test").string();
+  std::FILE* f = std::fopen(probe.c_str(), "w");
+  if (!f) {
+    throw InputError("output directory '" + dir +
+                     "' is not writable (set [output] dir or --out to a writable folder)");
+  }
+  std::fclose(f);
+  fs::remove(probe, ec);
+}
+
+//! Everything the loop needs besides the Simulation itself.
+struct LoopState {
+  std::string out_dir;
+  std::uint64_t step = 0;
+  int next_snapshot = 0;
+  double E_tot0 = 0;
+  double t_begin = 0;
+};
+
+template <int Dim>
+int run_loop(Simulation<Dim>& sim, LoopState& st, bool appending) {
+  const RunParams& p = sim.params();
+  const OutputSchedule schedule(st.t_begin, p.time.t_end, p.output.interval, p.output.extra_times);
+  StatisticsLog stats((fs::path(st.out_dir) / "statistics.txt").string(), appending);
+  ProgressLine progress(sim.time(), p.time.t_end, sim.store().size());
+  const double wall0 = omp_get_wtime();
+  double last_checkpoint = wall0;
+  const io::SnapshotMeta meta{0, 0, p.gravity.enabled ? p.gravity.softening : 0, {}};
+
+  auto write_snapshot = [&] {
+    ScopedTimer t(sim.times().io);
+    io::SnapshotMeta m = meta;
+    m.time = sim.time();
+    const std::string path = snapshot_name(st.out_dir, st.next_snapshot);
+    io::write_snapshot(path, sim.store(), sim.box(), m, &p);
+    ++st.next_snapshot;
+    return path;
+  };
+  auto checkpoint = [&](double dt) {
+    ScopedTimer t(sim.times().io);
+    io::CheckpointState cs;
+    cs.time = sim.time();
+    cs.step = st.step;
+    cs.next_snapshot = st.next_snapshot;
+    cs.next_output_time = schedule.next_after(sim.time());
+    cs.dt = dt;
+    cs.E_tot0 = st.E_tot0;
+    cs.t_begin = st.t_begin;
+    cs.params_toml = io::to_toml(p);
+    io::write_checkpoint(st.out_dir, sim.store(), sim.box(), cs);
+    last_checkpoint = omp_get_wtime();
+  };
+  auto rel_error = [&](const Conserved& c) {
+    return st.E_tot0 != 0 ? std::abs(c.E_tot() - st.E_tot0) / std::abs(st.E_tot0) : 0.0;
+  };
+
+  if (!appending) {
+    const Conserved c0 = measure(sim.store());
+    st.E_tot0 = c0.E_tot();
+    stats.write(st.step, sim.time(), 0.0, c0, 0.0);
+    const std::string path = write_snapshot();
+    progress.message("virial: " + path + " at t = " + std::to_string(sim.time()) +
+                     ", E_tot = " + std::to_string(st.E_tot0));
+  }
+
+  double dt = 0;
+  for (double target = schedule.next_after(sim.time()); target >= 0;
+       target = schedule.next_after(sim.time())) {
+    bool lands = false;
+    dt = step_towards(sim.timestep(), sim.time(), target, lands);
+    if (!(dt >= p.time.dt_min)) {
+      checkpoint(dt);
+      throw RuntimeFailure("time step " + std::to_string(dt) + " at t = " +
+                           std::to_string(sim.time()) + " fell below [time] dt_min = " +
+                           std::to_string(p.time.dt_min) +
+                           " (a checkpoint was written; check the ICs, softening and courant)");
+    }
+    sim.step(dt);
+    if (lands) sim.set_time(target);
+    ++st.step;
+    const double wall = omp_get_wtime() - wall0;
+    const Conserved c = measure(sim.store());
+    stats.write(st.step, sim.time(), dt, c, wall);
+    if (lands) {
+      const std::string path = write_snapshot();
+      char line[256];
+      std::snprintf(line, sizeof line, "virial: %s at t = %.6g (step %llu, |dE/E| = %.3e)",
+                    path.c_str(), sim.time(), static_cast<unsigned long long>(st.step),
+                    rel_error(c));
+      progress.message(line);
+    }
+    progress.update(sim.time(), st.step, dt, rel_error(c), wall);
+    if (stop_requested()) {
+      checkpoint(dt);
+      progress.message("virial: stopped by signal " + std::to_string(stop_signal()) + " at t = " +
+                       std::to_string(sim.time()) + "; checkpoint written, continue with: virial restart " +
+                       st.out_dir);
+      return 0;
+    }
+    if (omp_get_wtime() - last_checkpoint > p.output.restart_interval) checkpoint(dt);
+  }
+  checkpoint(dt);
+  const PhaseTimes& tm = sim.times();
+  const double wall = omp_get_wtime() - wall0;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "virial: reached t = %g in %llu steps, %.1f s (tree %.1f, density %.1f, hydro %.1f, "
+                "gravity %.1f, integrate %.1f, I/O %.1f s); %.3g particle updates/s",
+                sim.time(), static_cast<unsigned long long>(st.step), wall, tm.tree, tm.density,
+                tm.hydro, tm.gravity, tm.integrate, tm.io,
+                wall > 0 ? static_cast<double>(st.step) * sim.store().size() / wall : 0.0);
+  progress.message(line);
+  return 0;
+}
+
+template <int Dim>
+int run_new_dim(const RunParams& params, const std::string& out_dir) {
+  io::Loaded<Dim> ic = io::read_particles<Dim>(params.ic.file);
+  Simulation<Dim> sim(params, std::move(ic.store), ic.box, ic.meta.time);
+  make_output_dir(out_dir);
+  write_text_atomically((fs::path(out_dir) / "params-used.toml").string(), io::to_toml(params));
+  LoopState st;
+  st.out_dir = out_dir;
+  st.t_begin = ic.meta.time;
+  if (params.time.t_end <= st.t_begin) {
+    throw InputError("[time] t_end = " + std::to_string(params.time.t_end) +
+                     " is not after the IC file's Time = " + std::to_string(st.t_begin));
+  }
+  sim.start();
+  return run_loop(sim, st, /*appending=*/false);
+}
+
+template <int Dim>
+int run_restart_dim(const std::string& dir) {
+  ParticleStore<Dim> store;
+  Box<Dim> box;
+  const io::CheckpointState cs = io::read_checkpoint(dir, store, box);
+  RunParams params = io::parse_params_text(cs.params_toml, dir + "/restart (checkpoint parameters)");
+  Simulation<Dim> sim(params, std::move(store), box, cs.time);
+  sim.resume();
+  LoopState st;
+  st.out_dir = dir;
+  st.step = cs.step;
+  st.next_snapshot = cs.next_snapshot;
+  st.E_tot0 = cs.E_tot0;
+  st.t_begin = cs.t_begin;
+  return run_loop(sim, st, /*appending=*/true);
+}
+
+}  // namespace
+
+int run_new(const RunParams& params, const std::string& out_dir) {
+  install_stop_handlers();
+  const int dim = io::inspect(params.ic.file).dimension;
+  switch (dim) {
+    case 1: return run_new_dim<1>(params, out_dir);
+    case 2: return run_new_dim<2>(params, out_dir);
+    case 3: return run_new_dim<3>(params, out_dir);
+    default: throw InputError("IC file '" + params.ic.file + "': Dimension must be 1, 2 or 3");
+  }
+}
+
+int run_restart(const std::string& dir) {
+  install_stop_handlers();
+  switch (io::checkpoint_dimension(dir)) {
+    case 1: return run_restart_dim<1>(dir);
+    case 2: return run_restart_dim<2>(dir);
+    case 3: return run_restart_dim<3>(dir);
+    default: throw InputError("checkpoint in '" + dir + "/restart': Dimension must be 1, 2 or 3");
+  }
+}
+
+}  // namespace virial::integrate

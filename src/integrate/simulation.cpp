@@ -1,0 +1,247 @@
+//! Kick-drift-kick leapfrog with a global adaptive step (Springel 2005,
+//! MNRAS 364, 1105, sec. 4 and eqs. 16-17; PHYSICS.md "Time integration").
+#include "integrate/simulation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/errors.hpp"
+#include "gravity/tree_gravity.hpp"
+#include "sph/density.hpp"
+#include "sph/eos.hpp"
+#include "sph/forces.hpp"
+#include "sph/timestep.hpp"
+
+namespace virial::integrate {
+
+template <int Dim>
+Simulation<Dim>::Simulation(RunParams params, ParticleStore<Dim> store, Box<Dim> box, double time)
+    : params_(std::move(params)), store_(std::move(store)), box_(box), time_(time) {
+  if (params_.gravity.enabled && Dim != 3) {
+    throw InputError("[gravity] enabled = true needs a 3D IC file (this one has Dimension = " +
+                     std::to_string(Dim) + "); set gravity.enabled = false for 1D/2D runs");
+  }
+  if (params_.gravity.enabled && box_.periodic) {
+    throw InputError(
+        "[gravity] enabled = true with a periodic box (BoxSize > 0) needs periodic gravity, "
+        "which virial does not have yet; use open boundaries (BoxSize = 0) or disable gravity");
+  }
+  if (params_.hydro.enabled && store_.count(ParticleType::Gas) > 0 && !store_.has_gas_fields()) {
+    throw InputError("the IC file has gas particles but no gas fields were read");
+  }
+  if (!params_.hydro.enabled && !params_.gravity.enabled) {
+    throw InputError("both [hydro] and [gravity] are disabled: nothing would move but drift");
+  }
+}
+
+template <int Dim>
+bool Simulation<Dim>::hydro_on() const {
+  return params_.hydro.enabled && store_.has_gas_fields() && store_.count(ParticleType::Gas) > 0;
+}
+
+template <int Dim>
+void Simulation<Dim>::start() {
+  rebuild_tree();
+  compute_forces(/*first=*/true);
+  update_internal_energy();
+  started_ = true;
+}
+
+template <int Dim>
+void Simulation<Dim>::resume() {
+  // Rebuild the tree from the positions of its last build: the store is in
+  // that build's curve order, so the permutation is the identity and the
+  // topology is the one the interrupted run had; then refit to the current
+  // positions, as that run had done.
+  std::swap(store_.pos, store_.pos_at_build);
+  tree_ = tree::build(store_, box_, tree::TreeParams{params_.tree.leaf_size, 0});
+  std::swap(store_.pos, store_.pos_at_build);
+  tree::refit(tree_, store_);
+  started_ = true;
+}
+
+template <int Dim>
+double Simulation<Dim>::timestep() const {
+  double dt = std::numeric_limits<double>::infinity();
+  if (hydro_on()) dt = std::min(dt, sph::courant_timestep(store_, params_.hydro));
+  if (gravity_on()) {
+    // dt_i = sqrt(2 eta eps / |a_i|) (GADGET-2 eq. 34), eps Plummer-equivalent.
+    double a_max = 0;
+    for (const auto& a : store_.acc) a_max = std::max(a_max, a.norm());
+    if (a_max > 0) {
+      dt = std::min(dt, std::sqrt(2 * params_.gravity.eta * params_.gravity.softening / a_max));
+    }
+  }
+  if (params_.time.dt_max > 0) dt = std::min(dt, params_.time.dt_max);
+  return dt;
+}
+
+template <int Dim>
+void Simulation<Dim>::step(double dt) {
+  if (!started_) throw RuntimeFailure("Simulation::step called before start() or resume()");
+  kick(0.5 * dt);
+  drift(dt);
+  time_ += dt;
+  update_tree();
+  predict(0.5 * dt);
+  compute_forces(/*first=*/false);
+  correct(0.5 * dt);
+  update_internal_energy();
+}
+
+template <int Dim>
+void Simulation<Dim>::kick(double dt_half) {
+  ScopedTimer t(times_.integrate);
+  const auto n = static_cast<std::int64_t>(store_.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) store_.vel[i] += store_.acc[i] * dt_half;
+  if (hydro_on()) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      if (store_.type[i] == ParticleType::Gas) store_.entropy[i] += store_.dentropy_dt[i] * dt_half;
+    }
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::drift(double dt) {
+  ScopedTimer t(times_.integrate);
+  const auto n = static_cast<std::int64_t>(store_.size());
+  bool wrapped = false;
+#pragma omp parallel for schedule(static) reduction(|| : wrapped)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec<Dim> x = store_.pos[i] + store_.vel[i] * dt;
+    store_.pos[i] = box_.wrap(x);
+    wrapped = wrapped || (store_.pos[i] != x);
+  }
+  wrapped_since_build_ = wrapped_since_build_ || wrapped;
+}
+
+template <int Dim>
+void Simulation<Dim>::predict(double dt_half) {
+  if (!hydro_on()) return;
+  // Hydro forces at the end of the drift use v and A predicted with the old
+  // accelerations (GADGET-2's "predicted velocities"); keep the half-step
+  // values for the closing kick.
+  ScopedTimer t(times_.integrate);
+  vel_half_ = store_.vel;
+  entropy_half_ = store_.entropy;
+  const auto n = static_cast<std::int64_t>(store_.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    store_.vel[i] += store_.acc[i] * dt_half;
+    if (store_.type[i] == ParticleType::Gas) store_.entropy[i] += store_.dentropy_dt[i] * dt_half;
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::correct(double dt_half) {
+  if (!hydro_on()) {
+    kick(dt_half);
+    return;
+  }
+  ScopedTimer t(times_.integrate);
+  const auto n = static_cast<std::int64_t>(store_.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    store_.vel[i] = vel_half_[i] + store_.acc[i] * dt_half;
+    if (store_.type[i] == ParticleType::Gas) {
+      store_.entropy[i] = entropy_half_[i] + store_.dentropy_dt[i] * dt_half;
+    }
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::rebuild_tree() {
+  ScopedTimer t(times_.tree);
+  tree_ = tree::build(store_, box_, tree::TreeParams{params_.tree.leaf_size, 0});
+  store_.pos_at_build = store_.pos;
+  wrapped_since_build_ = false;
+  ++rebuilds_;
+}
+
+template <int Dim>
+void Simulation<Dim>::update_tree() {
+  // Rebuild once any particle has drifted more than a fraction of its leaf
+  // cell since the last build (SWIFT's space_maxreldx), or wrapped around a
+  // periodic boundary; otherwise refit moments and bounding boxes.
+  bool rebuild = wrapped_since_build_ || tree_.size() == 0;
+  if (!rebuild) {
+    ScopedTimer t(times_.tree);
+    const double f = params_.tree.rebuild_fraction;
+    const auto nleaves = static_cast<std::int64_t>(tree_.leaves.size());
+#pragma omp parallel for schedule(static) reduction(|| : rebuild)
+    for (std::int64_t l = 0; l < nleaves; ++l) {
+      const auto node = tree_.leaves[l];
+      const double limit = f * 2 * tree_.half_size[node];
+      const double limit2 = limit * limit;
+      for (auto i = tree_.begin[node]; i < tree_.end[node]; ++i) {
+        if ((store_.pos[i] - store_.pos_at_build[i]).squaredNorm() > limit2) {
+          rebuild = true;
+          break;
+        }
+      }
+    }
+  }
+  if (rebuild) {
+    rebuild_tree();
+  } else {
+    ScopedTimer t(times_.tree);
+    tree::refit(tree_, store_);
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::compute_forces(bool first) {
+  const auto n = static_cast<std::int64_t>(store_.size());
+  for (std::int64_t i = 0; i < n; ++i) store_.acc[i].setZero();
+  if (hydro_on()) {
+    const auto& hp = params_.hydro;
+    {
+      ScopedTimer t(times_.density);
+      sph::compute_density(store_, tree_, box_, hp);
+    }
+    {
+      ScopedTimer t(times_.tree);
+      tree::refit(tree_, store_);  // h changed: neighbour search needs the new h_max
+    }
+    if (first) {
+      // ICs carry u; the entropy formulation evolves A = (gamma-1) u / rho^(gamma-1).
+      for (std::int64_t i = 0; i < n; ++i) {
+        if (store_.type[i] == ParticleType::Gas) {
+          store_.entropy[i] = sph::entropy_from_u(store_.u[i], store_.rho[i], hp.gamma);
+        }
+      }
+    }
+    {
+      ScopedTimer t(times_.hydro);
+      sph::update_eos(store_, hp);
+      sph::compute_hydro_forces(store_, tree_, box_, hp);
+    }
+  }
+  if (gravity_on()) {
+    if constexpr (Dim == 3) {
+      ScopedTimer t(times_.gravity);
+      const bool relative = params_.gravity.opening == "relative" && !first;
+      gravity::tree_gravity(store_, tree_, params_.gravity, relative);
+#pragma omp parallel for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) store_.acc[i] += store_.acc_grav[i];
+    }
+  } else {
+    for (std::int64_t i = 0; i < n; ++i) store_.potential[i] = 0;
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::update_internal_energy() {
+  if (!hydro_on()) return;
+  ScopedTimer t(times_.integrate);
+  sph::update_eos(store_, params_.hydro);
+}
+
+template class Simulation<1>;
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace virial::integrate

@@ -1,0 +1,23 @@
+#include "integrate/stop_request.hpp"
+
+#include <csignal>
+
+namespace virial::integrate {
+namespace {
+// The one piece of static mutable state in virial: a POSIX signal handler
+// can only communicate through an object of static storage duration.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+}  // namespace
+
+void install_stop_handlers() {
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGINT, on_stop_signal);
+}
+
+bool stop_requested() { return g_stop_signal != 0; }
+
+int stop_signal() { return g_stop_signal; }
+
+}  // namespace virial::integrate
