@@ -54,6 +54,8 @@ endfunction()
 virial_module(core src/core Eigen3::Eigen OpenMP::OpenMP_CXX)
 virial_module(tree src/tree virial_core)
 virial_module(gravity src/gravity virial_tree)
+# sqrt without errno (results unchanged) lets the gravity interaction loops vectorise.
+target_compile_options(virial_gravity PRIVATE -fno-math-errno)
 virial_module(sph src/sph virial_tree)
 virial_module(io src/io virial_core hdf5::hdf5 tomlplusplus::tomlplusplus)
 virial_module(ics ics virial_sph virial_gravity virial_io PkgConfig::FFTW3)

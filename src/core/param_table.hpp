@@ -7,16 +7,17 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "core/params.hpp"
 
 namespace virial {
 
 //! Type of a parameter's value.
-enum class ParamKind { Bool, Int, Double, String };
+enum class ParamKind { Bool, Int, Double, String, DoubleList };
 
 //! Pointer to the member a table row describes, inside one RunParams.
-using ParamRef = std::variant<bool*, int*, double*, std::string*>;
+using ParamRef = std::variant<bool*, int*, double*, std::string*, std::vector<double>*>;
 
 //! One row of the parameter table.
 struct ParamSpec {
@@ -24,7 +25,7 @@ struct ParamSpec {
   std::string_view key;
   ParamKind kind;
   ParamRef (*ref)(RunParams&);  //!< the member this row describes
-  double lo = 0, hi = 0;        //!< numeric range (ignored for bool/string)
+  double lo = 0, hi = 0;        //!< numeric range (lists: of every element; ignored for bool/string)
   bool has_lo = false, lo_open = false, has_hi = false, hi_open = false;
   std::string_view choices;     //!< strings: allowed values separated by '|'; empty = any
   std::string_view meaning;     //!< one line for the docs

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -49,6 +50,8 @@ const std::array kTable{
       "simulated time between snapshots"),
   row("output", "restart_interval", K::Double, VIRIAL_REF(output.restart_interval), gt(0), "",
       "wall-clock seconds between checkpoints in DIR/restart/"),
+  row("output", "extra_times", K::DoubleList, VIRIAL_REF(output.extra_times), ge(0), "",
+      "additional simulated times at which to write snapshots (e.g. a reference solution's)"),
   row("hydro", "enabled", K::Bool, VIRIAL_REF(hydro.enabled), any(), "", "compute SPH forces on gas"),
   row("hydro", "gamma", K::Double, VIRIAL_REF(hydro.gamma), open_closed(1, 10), "",
       "adiabatic index"),
@@ -109,8 +112,16 @@ std::string format_double(double v) {
 std::string quote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += buf;
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }
@@ -142,13 +153,19 @@ std::string param_value_text(const ParamSpec& s, const RunParams& cp) {
     case K::Int: return std::to_string(member<int>(s, p));
     case K::Double: return format_double(member<double>(s, p));
     case K::String: return quote(member<std::string>(s, p));
+    case K::DoubleList: {
+      std::string out = "[";
+      for (double v : member<std::vector<double>>(s, p))
+        out += (out.size() > 1 ? ", " : "") + format_double(v);
+      return out + "]";
+    }
   }
   return {};
 }
 
 std::string param_range_text(const ParamSpec& s) {
   switch (s.kind) {
-    case K::Bool: return "true or false";
+    case K::Bool: return "a boolean (true or false)";
     case K::String: {
       if (s.choices.empty()) return "a non-empty string";
       std::string out = "one of ";
@@ -161,6 +178,12 @@ std::string param_range_text(const ParamSpec& s) {
         c.remove_prefix(bar + 1);
       }
       return out;
+    }
+    case K::DoubleList: {
+      ParamSpec e = s;
+      e.kind = K::Double;
+      const std::string r = param_range_text(e);  // "a number ..."
+      return "a list of numbers" + r.substr(std::string("a number").size()) + " (may be empty)";
     }
     case K::Int:
     case K::Double: {
@@ -208,11 +231,18 @@ void check_param(const ParamSpec& s, const RunParams& cp) {
       return;
     }
     case K::Int:
-    case K::Double: {
-      const double v = s.kind == K::Int ? member<int>(s, p) : member<double>(s, p);
-      if (!std::isfinite(v)) fail();
-      if (s.has_lo && (s.lo_open ? !(v > s.lo) : !(v >= s.lo))) fail();
-      if (s.has_hi && (s.hi_open ? !(v < s.hi) : !(v <= s.hi))) fail();
+    case K::Double:
+    case K::DoubleList: {
+      auto check = [&](double v) {
+        if (!std::isfinite(v)) fail();
+        if (s.has_lo && (s.lo_open ? !(v > s.lo) : !(v >= s.lo))) fail();
+        if (s.has_hi && (s.hi_open ? !(v < s.hi) : !(v <= s.hi))) fail();
+      };
+      if (s.kind == K::DoubleList) {
+        for (double v : member<std::vector<double>>(s, p)) check(v);
+      } else {
+        check(s.kind == K::Int ? member<int>(s, p) : member<double>(s, p));
+      }
       return;
     }
   }
@@ -229,12 +259,15 @@ std::string parameter_reference_markdown() {
       section = s.section;
       o << "| **[" << section << "]** | | | | |\n";
     }
-    const char* type = s.kind == K::Bool     ? "bool"
-                       : s.kind == K::Int    ? "integer"
-                       : s.kind == K::Double ? "float"
-                                             : "string";
+    const char* type = s.kind == K::Bool         ? "bool"
+                       : s.kind == K::Int        ? "integer"
+                       : s.kind == K::Double     ? "float"
+                       : s.kind == K::DoubleList ? "array of floats"
+                                                 : "string";
+    std::string escaped;
+    for (char c : s.meaning) escaped += c == '|' ? std::string("\\|") : std::string(1, c);
     o << "| `" << s.section << "." << s.key << "` | " << type << " | `"
-      << param_value_text(s, defaults) << "` | " << param_range_text(s) << " | " << s.meaning
+      << param_value_text(s, defaults) << "` | " << param_range_text(s) << " | " << escaped
       << " |\n";
   }
   return o.str();

@@ -27,28 +27,37 @@ struct TreeParams {
 template <int Dim>
 inline constexpr int kQuadComponents = Dim * (Dim + 1) / 2;
 
+//! Position of component (a, b) of a symmetric Dim x Dim tensor in Octree::Quad
+//! (order xx, xy, yy, xz, yz, zz: column b, rows a <= b).
+constexpr int quad_index(int a, int b) {
+  return a <= b ? b * (b + 1) / 2 + a : a * (a + 1) / 2 + b;
+}
+
 template <int Dim>
 struct Octree {
   static constexpr int kChildren = 1 << Dim;
   using V = Vec<Dim>;
-  using Quad = Eigen::Matrix<double, kQuadComponents<Dim>, 1>;  //!< xx, (xy, yy), (xz, yz, zz)
+  //! Symmetric second moment, components xx (1D); xx, xy, yy (2D); xx, xy, yy, xz, yz, zz (3D).
+  using Quad = Eigen::Matrix<double, kQuadComponents<Dim>, 1>;
 
   // --- per node (index n) ---
-  std::vector<std::int32_t> first_child;  //!< -1 for a leaf; else children are first_child[n] + k, k < kChildren
+  //! -1 for a leaf; else the children are first_child[n] + k, k < kChildren (contiguous).
+  std::vector<std::int32_t> first_child;
   std::vector<std::uint32_t> begin, end;  //!< particle range in store order
   std::vector<std::uint8_t> depth;        //!< root = 0
-  std::vector<V> centre;                  //!< geometric centre of the cell
-  std::vector<double> half_size;          //!< half the cell's side length
-  std::vector<V> bbox_lo, bbox_hi;        //!< tight bounding box of the node's particles
-  std::vector<double> h_max;              //!< max smoothing length of its gas particles (0 if none)
-  std::vector<double> mass;               //!< total mass
-  std::vector<V> com;                     //!< centre of mass
-  std::vector<Quad> quad;                 //!< traceless-free raw second moment about com: sum m (x-com)_a (x-com)_b
+  std::vector<V> centre;                  //!< geometric centre of the cell [L]
+  std::vector<double> half_size;          //!< half the cell's side length [L]
+  std::vector<V> bbox_lo, bbox_hi;        //!< tight bounding box of the node's particles [L]
+  std::vector<double> h_max;  //!< max smoothing length of its gas particles (0 if none) [L]
+  std::vector<double> mass;   //!< total mass [M]
+  std::vector<V> com;         //!< centre of mass [L] (centre of the bbox if massless)
+  //! Raw (not traceless) second moment about com, sum m (x-com)_a (x-com)_b [M L^2].
+  std::vector<Quad> quad;
 
-  std::vector<std::int32_t> leaves;       //!< indices of all leaf nodes with particles, in curve order
-  std::vector<std::uint64_t> keys;        //!< space-filling-curve key of each particle (store order)
-  V root_lo = V::Zero();                  //!< lower corner of the root cell
-  double root_size = 0.0;                 //!< side length of the (cubic) root cell
+  std::vector<std::int32_t> leaves;  //!< indices of all leaf nodes with particles, in curve order
+  std::vector<std::uint64_t> keys;   //!< space-filling-curve key of each particle (store order)
+  V root_lo = V::Zero();             //!< lower corner of the root cell [L]
+  double root_size = 0.0;            //!< side length of the (cubic) root cell [L]
 
   //! Number of nodes.
   std::size_t size() const { return first_child.size(); }

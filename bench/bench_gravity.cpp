@@ -1,0 +1,185 @@
+// Gravity benchmarks: tree build, refit and the tree walk on Plummer spheres
+// (N = 1e4, 1e5, 1e6), and, with --accuracy-table N, the table of median and
+// 99th-percentile relative acceleration errors against direct summation.
+//   bench_gravity [--benchmark_filter=...]
+//   bench_gravity --accuracy-table 100000 [--softening EPS]
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "gravity/direct.hpp"
+#include "gravity/tree_gravity.hpp"
+#include "ics/plummer.hpp"
+#include "tree/octree.hpp"
+
+using namespace virial;
+
+namespace {
+
+constexpr double kBenchSoftening = 0.01;  // Plummer-equivalent eps, a = 1
+
+void BM_TreeBuild(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const ParticleStore<3> s0 = ics::plummer(n, 1);
+  for (auto _ : state) {
+    state.PauseTiming();
+    ParticleStore<3> s = s0;
+    state.ResumeTiming();
+    auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+    benchmark::DoNotOptimize(t.mass.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+}
+
+void BM_TreeRefit(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  ParticleStore<3> s = ics::plummer(n, 1);
+  auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+  for (auto _ : state) {
+    tree::refit(t, s);
+    benchmark::DoNotOptimize(t.mass.data());
+  }
+}
+
+// Args: N, theta x 100, quadrupole.
+void BM_TreeWalk(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  ParticleStore<3> s = ics::plummer(n, 1);
+  auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+  GravityParams p;
+  p.softening = kBenchSoftening;
+  p.theta = static_cast<double>(state.range(1)) / 100.0;
+  p.quadrupole = state.range(2) != 0;
+  gravity::GravityStats st;
+  for (auto _ : state) {
+    st = gravity::tree_gravity(s, t, p, false);
+    benchmark::DoNotOptimize(s.acc_grav.data());
+  }
+  state.counters["pp_per_particle"] = static_cast<double>(st.particle_interactions) / n;
+  state.counters["pn_per_particle"] = static_cast<double>(st.node_interactions) / n;
+  state.counters["threads"] = omp_get_max_threads();
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+}
+
+// Relative (GADGET) opening, a_old from a first geometric walk. Args: N, alpha x 1e4.
+void BM_TreeWalkRelative(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  ParticleStore<3> s = ics::plummer(n, 1);
+  auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+  GravityParams p;
+  p.softening = kBenchSoftening;
+  p.relative_tolerance = static_cast<double>(state.range(1)) * 1e-4;
+  gravity::tree_gravity(s, t, p, false);
+  const auto a_old = s.acc_grav;
+  gravity::GravityStats st;
+  for (auto _ : state) {
+    state.PauseTiming();
+    s.acc_grav = a_old;
+    state.ResumeTiming();
+    st = gravity::tree_gravity(s, t, p, true);
+  }
+  state.counters["pp_per_particle"] = static_cast<double>(st.particle_interactions) / n;
+  state.counters["pn_per_particle"] = static_cast<double>(st.node_interactions) / n;
+}
+
+BENCHMARK(BM_TreeBuild)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TreeRefit)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TreeWalk)
+    ->Args({10000, 50, 1})
+    ->Args({100000, 50, 1})
+    ->Args({1000000, 50, 1})
+    ->Args({1000000, 70, 1})
+    ->Args({1000000, 50, 0})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TreeWalkRelative)
+    ->Args({100000, 25})
+    ->Args({1000000, 25})
+    ->Unit(benchmark::kMillisecond);
+
+struct Err {
+  double median, p99;
+};
+
+Err errors(const std::vector<Vec<3>>& a, const std::vector<Vec<3>>& ref) {
+  std::vector<double> e(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) e[i] = (a[i] - ref[i]).norm() / ref[i].norm();
+  std::sort(e.begin(), e.end());
+  return {e[e.size() / 2], e[static_cast<std::size_t>(0.99 * e.size())]};
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+//! Accuracy table: Plummer sphere of n particles (seed 1), direct reference.
+int accuracy_table(std::size_t n, double eps) {
+  ParticleStore<3> s = ics::plummer(n, 1);
+  auto t0 = std::chrono::steady_clock::now();
+  auto tree = tree::build(s, Box<3>::open(), tree::TreeParams{});
+  std::printf("# Plummer N = %zu, softening eps = %g, leaf_size 16, threads %d; build %.3f s\n", n,
+              eps, omp_get_max_threads(), seconds_since(t0));
+  GravityParams p;
+  p.softening = eps;
+  ParticleStore<3> d = s;
+  t0 = std::chrono::steady_clock::now();
+  gravity::direct_gravity(d, p);
+  std::printf("# direct summation %.2f s, E_pot %.10f\n", seconds_since(t0),
+              gravity::potential_energy(d));
+  std::printf("%-6s %-5s %-10s %-10s %-10s %-9s %-9s %-8s\n", "theta", "order", "median", "p99",
+              "dE_pot/E", "pp/part", "pn/part", "walk_s");
+  for (bool quad : {false, true}) {
+    for (double theta : {0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0}) {
+      p.theta = theta;
+      p.quadrupole = quad;
+      t0 = std::chrono::steady_clock::now();
+      const auto st = gravity::tree_gravity(s, tree, p, false);
+      const double dt = seconds_since(t0);
+      const Err e = errors(s.acc_grav, d.acc_grav);
+      const double de = gravity::potential_energy(s) / gravity::potential_energy(d) - 1.0;
+      std::printf("%-6.1f %-5s %-10.3e %-10.3e %-10.2e %-9.1f %-9.1f %-8.3f\n", theta,
+                  quad ? "quad" : "mono", e.median, e.p99, de,
+                  static_cast<double>(st.particle_interactions) / n,
+                  static_cast<double>(st.node_interactions) / n, dt);
+    }
+  }
+  p.theta = 0.5;
+  p.quadrupole = true;
+  for (double alpha : {0.001, 0.0025, 0.005, 0.01, 0.02}) {
+    p.relative_tolerance = alpha;
+    s.acc_grav = d.acc_grav;  // a_old = the exact previous-step acceleration
+    t0 = std::chrono::steady_clock::now();
+    const auto st = gravity::tree_gravity(s, tree, p, true);
+    const double dt = seconds_since(t0);
+    const Err e = errors(s.acc_grav, d.acc_grav);
+    const double de = gravity::potential_energy(s) / gravity::potential_energy(d) - 1.0;
+    std::printf("rel a=%-6g quad  %-10.3e %-10.3e %-10.2e %-9.1f %-9.1f %-8.3f\n", alpha, e.median,
+                e.p99, de, static_cast<double>(st.particle_interactions) / n,
+                static_cast<double>(st.node_interactions) / n, dt);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int k = 1; k < argc; ++k) {
+    if (std::strcmp(argv[k], "--accuracy-table") == 0 && k + 1 < argc) {
+      const auto n = static_cast<std::size_t>(std::stod(argv[k + 1]));
+      double eps = 0.0;
+      for (int j = 1; j + 1 < argc; ++j)
+        if (std::strcmp(argv[j], "--softening") == 0) eps = std::stod(argv[j + 1]);
+      return accuracy_table(n, eps);
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,75 @@
+#pragma once
+//! The result of every initial-condition generator, and the gas-field helpers
+//! they share. Conventions (PHYSICS.md): h is the kernel support radius, set
+//! from the intended density by c_D h^D rho = N_ngb m; the entropic function
+//! is A = (gamma - 1) u / rho^(gamma - 1) (GADGET-2, Springel 2005 eq. 3).
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+#include "core/box.hpp"
+#include "core/particle_store.hpp"
+
+namespace virial::ics {
+
+//! Particles, domain and a suggested softening for one problem.
+template <int Dim>
+struct InitialConditions {
+  ParticleStore<Dim> store;  //!< the particles (gas fields filled for gas)
+  Box<Dim> box;              //!< open or periodic domain of the problem
+  double softening = 0;      //!< suggested Plummer-equivalent softening [L]; 0 = none
+  std::string description;   //!< one line: problem, N, layout, parameters
+};
+
+//! c_D in c_D h^D rho = N_ngb m: 2, pi, 4 pi / 3 (PHYSICS.md).
+template <int Dim>
+constexpr double neighbour_volume_constant() {
+  if constexpr (Dim == 1)
+    return 2.0;
+  else if constexpr (Dim == 2)
+    return M_PI;
+  else
+    return 4.0 * M_PI / 3.0;
+}
+
+//! Kernel support radius h [L] with N_ngb neighbours of mass m at density rho.
+template <int Dim>
+double support_radius(double mass, double rho, double n_ngb) {
+  return std::pow(n_ngb * mass / (neighbour_volume_constant<Dim>() * rho), 1.0 / Dim);
+}
+
+//! Entropic function A = (gamma - 1) u / rho^(gamma - 1) for specific energy u.
+inline double entropy_from_u(double u, double rho, double gamma) {
+  return (gamma - 1.0) * u / std::pow(rho, gamma - 1.0);
+}
+
+//! Sets h (support radius for n_ngb), entropy and pressure (gamma - 1) rho u
+//! of every gas particle from its mass, intended density rho and specific
+//! energy u, already filled in.
+template <int Dim>
+void finish_gas_fields(ParticleStore<Dim>& s, double gamma, double n_ngb) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.type[i] != ParticleType::Gas) continue;
+    s.h[i] = support_radius<Dim>(s.mass[i], s.rho[i], n_ngb);
+    s.entropy[i] = entropy_from_u(s.u[i], s.rho[i], gamma);
+    s.pressure[i] = (gamma - 1.0) * s.rho[i] * s.u[i];
+  }
+}
+
+//! A store of n gas particles at rest with IDs 1..n (positions, masses, u, rho
+//! still to be filled).
+template <int Dim>
+ParticleStore<Dim> make_gas_store(std::size_t n) {
+  ParticleStore<Dim> s;
+  s.resize(n, true);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.vel[i].setZero();
+    s.acc[i].setZero();
+    s.acc_grav[i].setZero();
+    s.id[i] = i + 1;
+    s.type[i] = ParticleType::Gas;
+  }
+  return s;
+}
+
+}  // namespace virial::ics

@@ -1,0 +1,18 @@
+#pragma once
+//! Direct O(N^2) summation of softened gravity (the reference for the tree;
+//! `virial forces --direct`). Softening: GADGET-2 spline, softening.hpp.
+#include "core/params.hpp"
+#include "core/particle_store.hpp"
+
+namespace virial::gravity {
+
+//! Sets store.acc_grav [L/T^2] and store.potential [L^2/T^2] of every particle
+//! (all types) by summing over all other particles j != i in index order,
+//! with G = params.G and Plummer-equivalent softening params.softening. A
+//! particle's own term is excluded from both, as GADGET-2 does (it removes the
+//! self potential -G m_i / eps after its walk). With zero softening, pairs at
+//! zero separation are skipped (they would be infinite). OpenMP over i;
+//! results do not depend on the thread count. Gravity is 3D only.
+void direct_gravity(ParticleStore<3>& store, const GravityParams& params);
+
+}  // namespace virial::gravity

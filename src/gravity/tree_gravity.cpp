@@ -1,0 +1,320 @@
+//! Barnes-Hut tree gravity with group interaction lists: monopole +
+//! quadrupole (Springel 2005, MNRAS 364, 1105, sec. 3.1 and eq. 18 for the
+//! relative opening criterion; Barnes & Hut 1986, Nature 324, 446), GADGET-2
+//! spline softening (eq. 4). PHYSICS.md "Gravity".
+#include "gravity/tree_gravity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "gravity/multipole.hpp"
+#include "gravity/softening.hpp"
+
+namespace virial::gravity {
+namespace {
+
+using V = Vec<3>;
+
+//! Interaction list of one target group, struct of arrays, reused across groups.
+struct Lists {
+  // Far particles: Newtonian for every target of the group.
+  std::vector<double> px, py, pz, pm;
+  // Near particles (possibly inside h_s or coincident): softened kernel.
+  std::vector<double> sx, sy, sz, sm;
+  // Far nodes: Newtonian multipole for every target.
+  std::vector<double> nx, ny, nz, nm, q0, q1, q2, q3, q4, q5;
+  // Near nodes (some target may be within h_s of the com).
+  std::vector<std::int32_t> near;
+
+  void clear() {
+    for (auto* v :
+         {&px, &py, &pz, &pm, &sx, &sy, &sz, &sm, &nx, &ny, &nz, &nm, &q0, &q1, &q2, &q3, &q4, &q5})
+      v->clear();
+    near.clear();
+  }
+};
+
+//! Squared distance between two boxes (0 when they overlap or touch).
+inline double box_box_dist2(const V& alo, const V& ahi, const V& blo, const V& bhi) {
+  double d2 = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const double e = std::max({blo[d] - ahi[d], 0.0, alo[d] - bhi[d]});
+    d2 += e * e;
+  }
+  return d2;
+}
+
+//! Target group size: the walk is done once per node of at most this many
+//! particles, its interaction list shared by them.
+constexpr std::uint32_t kGroupSize = 32;
+
+struct Setup {
+  double theta2;     // theta^2
+  double alpha;      // relative tolerance
+  double hs2, hinv;  // softening
+  bool relative;
+};
+
+//! What the walk needs of a node, packed in one cache line and a half.
+struct WalkNode {
+  double lo[3], hi[3];  //!< box that must not overlap the targets: cell enlarged by 20 %, and bbox
+  double com[3];        //!< centre of mass [L]
+  double l2;            //!< squared size: the largest side of the particles' bbox [L^2]
+  double ml2;           //!< mass * l^2 (relative criterion) [M L^2]
+};
+
+//! Packs the walk data of every node. The size l of the opening criteria is
+//! the largest side of the node's particle bounding box (never more than the
+//! cell side after a build; still right after a refit let particles drift out
+//! of their cell). The no-accept box is the cell enlarged by 20 % (GADGET-2
+//! uses 0.6 times the cell side around its centre) joined with the bbox.
+std::vector<WalkNode> walk_nodes(const tree::Octree<3>& t) {
+  std::vector<WalkNode> w(t.size());
+  const auto nn = static_cast<std::int64_t>(t.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < nn; ++k) {
+    const auto n = static_cast<std::size_t>(k);
+    const double ext = (t.bbox_hi[n] - t.bbox_lo[n]).maxCoeff();
+    const double l = ext, cell = 2.0 * t.half_size[n];
+    WalkNode& x = w[n];
+    for (int d = 0; d < 3; ++d) {
+      x.lo[d] = std::min(t.bbox_lo[n][d], t.centre[n][d] - 0.6 * cell);
+      x.hi[d] = std::max(t.bbox_hi[n][d], t.centre[n][d] + 0.6 * cell);
+      x.com[d] = t.com[n][d];
+    }
+    x.l2 = l * l;
+    x.ml2 = t.mass[n] * l * l;
+  }
+  return w;
+}
+
+//! A target group: a contiguous particle range of nearby particles that share
+//! one interaction list.
+struct Group {
+  std::uint32_t begin, end;  //!< particle range in store order
+  V lo, hi;                  //!< bounding box of its particles [L]
+};
+
+//! Target groups: runs of adjacent sibling nodes with at most `group_size`
+//! particles together (children of a node with more), plus leaves beyond
+//! `group_size` at maximum depth; in curve order.
+std::vector<Group> target_groups(const tree::Octree<3>& t, std::uint32_t group_size) {
+  std::vector<Group> g;
+  if (t.size() == 0 || t.count(0) == 0) return g;
+  auto node_group = [&](std::int32_t n) {
+    g.push_back({t.begin[n], t.end[n], t.bbox_lo[n], t.bbox_hi[n]});
+  };
+  if (t.count(0) <= group_size || t.is_leaf(0)) {
+    node_group(0);
+    return g;
+  }
+  tree::traverse(
+      t,
+      [&](std::int32_t n) {
+        if (t.count(n) <= group_size) return false;  // taken by its parent's run
+        if (t.is_leaf(n)) return true;
+        bool open = false;  // is g.back() a run still open for merging?
+        const std::int32_t c0 = t.first_child[n];
+        for (int k = 0; k < tree::Octree<3>::kChildren; ++k) {
+          const std::int32_t c = c0 + k;
+          const std::uint32_t cnt = t.count(c);
+          if (cnt == 0) continue;
+          if (cnt > group_size) {
+            open = false;
+            continue;
+          }
+          if (open && g.back().end == t.begin[c] &&
+              g.back().end - g.back().begin + cnt <= group_size) {
+            g.back().end = t.end[c];
+            g.back().lo = g.back().lo.cwiseMin(t.bbox_lo[c]);
+            g.back().hi = g.back().hi.cwiseMax(t.bbox_hi[c]);
+          } else {
+            node_group(c);
+            open = true;
+          }
+        }
+        return true;
+      },
+      node_group);
+  return g;
+}
+
+//! Builds the interaction list of target group `grp` (minimum old
+//! acceleration a_min per unit G) by one walk from the root.
+void build_lists(const tree::Octree<3>& t, const std::vector<WalkNode>& w,
+                 const ParticleStore<3>& s, const Group& grp, const Setup& su, double a_min,
+                 Lists& L) {
+  const double lo[3] = {grp.lo[0], grp.lo[1], grp.lo[2]};
+  const double hi[3] = {grp.hi[0], grp.hi[1], grp.hi[2]};
+  const std::uint32_t gb = grp.begin, ge = grp.end;
+  auto add_particles = [&](std::int32_t n) {
+    const bool far = box_box_dist2(grp.lo, grp.hi, t.bbox_lo[n], t.bbox_hi[n]) > su.hs2;
+    auto& X = far ? L.px : L.sx;
+    auto& Y = far ? L.py : L.sy;
+    auto& Z = far ? L.pz : L.sz;
+    auto& M = far ? L.pm : L.sm;
+    for (std::uint32_t j = t.begin[n]; j < t.end[n]; ++j) {
+      X.push_back(s.pos[j][0]);
+      Y.push_back(s.pos[j][1]);
+      Z.push_back(s.pos[j][2]);
+      M.push_back(s.mass[j]);
+    }
+  };
+  auto descend = [&](std::int32_t n) -> bool {
+    if (t.begin[n] >= gb && t.end[n] <= ge) return false;  // inside the group: own pairs
+    const WalkNode& x = w[static_cast<std::size_t>(n)];
+    // GADGET's extra condition: never accept a node whose (enlarged) box
+    // overlaps the targets.
+    if (hi[0] >= x.lo[0] && lo[0] <= x.hi[0] && hi[1] >= x.lo[1] && lo[1] <= x.hi[1] &&
+        hi[2] >= x.lo[2] && lo[2] <= x.hi[2])
+      return true;
+    double d2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double e = std::max({lo[d] - x.com[d], 0.0, x.com[d] - hi[d]});
+      d2 += e * e;
+    }
+    const bool accept =
+        su.relative ? (x.ml2 <= su.alpha * a_min * d2 * d2) : (x.l2 < su.theta2 * d2);
+    if (!accept) return true;
+    if (t.count(n) <= 2) {  // a node of one or two particles: exact and as cheap
+      add_particles(n);
+      return false;
+    }
+    if (d2 > su.hs2) {
+      L.nx.push_back(x.com[0]);
+      L.ny.push_back(x.com[1]);
+      L.nz.push_back(x.com[2]);
+      L.nm.push_back(t.mass[n]);
+      const auto& q = t.quad[n];
+      L.q0.push_back(q[0]);
+      L.q1.push_back(q[1]);
+      L.q2.push_back(q[2]);
+      L.q3.push_back(q[3]);
+      L.q4.push_back(q[4]);
+      L.q5.push_back(q[5]);
+    } else {
+      L.near.push_back(n);
+    }
+    return false;
+  };
+  tree::traverse(t, descend, add_particles);
+}
+
+//! Sums the list for every particle of group `grp`; writes acc_grav and potential.
+template <bool Quad>
+void evaluate(const tree::Octree<3>& t, ParticleStore<3>& s, const Group& grp, const Setup& su,
+              double G, const Lists& L) {
+  const std::size_t np = L.pm.size(), ns = L.sm.size(), nn = L.nm.size();
+  const double *px = L.px.data(), *py = L.py.data(), *pz = L.pz.data(), *pm = L.pm.data();
+  const double *nx = L.nx.data(), *ny = L.ny.data(), *nz = L.nz.data(), *nm = L.nm.data();
+  const double *q0 = L.q0.data(), *q1 = L.q1.data(), *q2 = L.q2.data(), *q3 = L.q3.data(),
+               *q4 = L.q4.data(), *q5 = L.q5.data();
+  const std::uint32_t b = grp.begin, e = grp.end;
+  for (std::uint32_t i = b; i < e; ++i) {
+    const double xi = s.pos[i][0], yi = s.pos[i][1], zi = s.pos[i][2];
+    double ax = 0, ay = 0, az = 0, phi = 0;
+#pragma omp simd reduction(+ : ax, ay, az, phi)
+    for (std::size_t k = 0; k < nn; ++k) {
+      node_field<Quad>(xi - nx[k], yi - ny[k], zi - nz[k], nm[k], q0[k], q1[k], q2[k], q3[k], q4[k],
+                       q5[k], ax, ay, az, phi);
+    }
+#pragma omp simd reduction(+ : ax, ay, az, phi)
+    for (std::size_t k = 0; k < np; ++k) {
+      point_field(xi - px[k], yi - py[k], zi - pz[k], pm[k], ax, ay, az, phi);
+    }
+    for (std::size_t k = 0; k < ns; ++k) {
+      softened_point_field(xi - L.sx[k], yi - L.sy[k], zi - L.sz[k], L.sm[k], su.hs2, su.hinv, ax,
+                           ay, az, phi);
+    }
+    for (const std::int32_t n : L.near) {
+      const double dx = xi - t.com[n][0], dy = yi - t.com[n][1], dz = zi - t.com[n][2];
+      if (dx * dx + dy * dy + dz * dz >= su.hs2) {
+        const auto& q = t.quad[n];
+        node_field<Quad>(dx, dy, dz, t.mass[n], q[0], q[1], q[2], q[3], q[4], q[5], ax, ay, az,
+                         phi);
+      } else {
+        softened_point_field(dx, dy, dz, t.mass[n], su.hs2, su.hinv, ax, ay, az, phi);
+      }
+    }
+    // The group's own particles, j != i, in index order.
+    for (std::uint32_t j = b; j < e; ++j) {
+      if (j == i) continue;
+      softened_point_field(xi - s.pos[j][0], yi - s.pos[j][1], zi - s.pos[j][2], s.mass[j], su.hs2,
+                           su.hinv, ax, ay, az, phi);
+    }
+    s.acc_grav[i] = V(G * ax, G * ay, G * az);
+    s.potential[i] = G * phi;
+  }
+}
+
+}  // namespace
+
+GravityStats tree_gravity(ParticleStore<3>& store, const tree::Octree<3>& tree,
+                          const GravityParams& params, bool use_relative_opening) {
+  if (!(params.softening >= 0.0)) throw InputError("gravity.softening must be >= 0");
+  if (!(params.theta >= 0.0)) throw InputError("gravity.theta must be >= 0");
+  const std::size_t n = store.size();
+  GravityStats stats;
+  const bool have_old = store.acc_grav.size() == n;
+  store.acc_grav.resize(n, V::Zero());
+  store.potential.resize(n, 0.0);
+  if (n == 0) return stats;
+  if (tree.size() == 0 || tree.count(0) != n)
+    throw RuntimeFailure("tree_gravity: the tree does not cover the particle store (rebuild it)");
+
+  const double hs = spline_radius(params.softening);
+  Setup su;
+  su.theta2 = params.theta * params.theta;
+  su.alpha = params.relative_tolerance;
+  su.hs2 = hs * hs;
+  su.hinv = hs > 0.0 ? 1.0 / hs : 0.0;
+  su.relative = use_relative_opening && have_old;
+  // Relative criterion per unit G: G M l^2 / d^4 <= alpha |a|  <=>  M l^2 <= alpha (|a| / G) d^4.
+  const double G = params.G;
+
+  const std::vector<WalkNode> walk = walk_nodes(tree);
+  const std::vector<Group> groups = target_groups(tree, kGroupSize);
+  const auto ngroups = static_cast<std::int64_t>(groups.size());
+  std::uint64_t n_part = 0, n_node = 0;
+#pragma omp parallel reduction(+ : n_part, n_node)
+  {
+    Lists L;
+    for (auto* v : {&L.px, &L.py, &L.pz, &L.pm, &L.nx, &L.ny, &L.nz, &L.nm, &L.q0, &L.q1, &L.q2,
+                    &L.q3, &L.q4, &L.q5})
+      v->reserve(4096);
+#pragma omp for schedule(dynamic, 4)
+    for (std::int64_t gi = 0; gi < ngroups; ++gi) {
+      const Group& grp = groups[static_cast<std::size_t>(gi)];
+      double a_min = 0.0;
+      if (su.relative) {
+        a_min = std::numeric_limits<double>::infinity();
+        for (std::uint32_t i = grp.begin; i < grp.end; ++i)
+          a_min = std::min(a_min, store.acc_grav[i].norm());
+        a_min = G > 0.0 ? a_min / G : 0.0;
+      }
+      L.clear();
+      build_lists(tree, walk, store, grp, su, a_min, L);
+      if (params.quadrupole)
+        evaluate<true>(tree, store, grp, su, G, L);
+      else
+        evaluate<false>(tree, store, grp, su, G, L);
+      const std::uint64_t nl = grp.end - grp.begin;
+      n_part += nl * (L.pm.size() + L.sm.size() + nl - 1);
+      n_node += nl * (L.nm.size() + L.near.size());
+    }
+  }
+  stats.particle_interactions = n_part;
+  stats.node_interactions = n_node;
+  return stats;
+}
+
+double potential_energy(const ParticleStore<3>& store) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < store.size(); ++i) e += store.mass[i] * store.potential[i];
+  return 0.5 * e;
+}
+
+}  // namespace virial::gravity

@@ -1,0 +1,245 @@
+//! Restart checkpoints (io/checkpoint.hpp): every store member by name, raw
+//! and bit-exact, plus box and integrator state, committed atomically.
+#include "io/checkpoint.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "core/errors.hpp"
+#include "io/file_util.hpp"
+#include "io/hdf5_util.hpp"
+#include "io/snapshot_detail.hpp"
+
+namespace virial::io {
+
+namespace {
+
+using h5::Handle;
+constexpr std::int64_t kFormatVersion = 1;
+
+std::string restart_dir(const std::string& dir) { return (std::filesystem::path(dir) / "restart").string(); }
+std::string main_file(const std::string& dir) { return restart_dir(dir) + "/checkpoint.h5"; }
+std::string prev_file(const std::string& dir) { return restart_dir(dir) + "/checkpoint.prev.h5"; }
+
+template <class T>
+hid_t mem_type() {
+  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+  if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_NATIVE_UINT64;
+  if constexpr (std::is_same_v<T, ParticleType>) return H5T_NATIVE_UINT8;
+  return H5T_NATIVE_DOUBLE;  // Vec<Dim>: Dim doubles
+}
+
+template <int Dim>
+void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
+               const CheckpointState& st) {
+  Handle hdr(H5Gcreate2(file, "Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!hdr.valid()) throw std::runtime_error("cannot create /Header");
+  const hid_t g = hdr.get();
+  h5::write_attr(g, "FormatVersion", kFormatVersion);
+  h5::write_attr(g, "Dimension", std::int64_t{Dim});
+  h5::write_attr(g, "NumParticles", static_cast<std::int64_t>(store.size()));
+  h5::write_attr(g, "HasGasFields", std::int64_t{store.has_gas_fields()});
+  h5::write_attr(g, "Periodic", std::int64_t{box.periodic});
+  h5::write_attr(g, "BoxSize", std::vector<double>(box.size.data(), box.size.data() + Dim));
+  h5::write_attr(g, "Time", st.time);
+  h5::write_attr(g, "Step", std::vector<std::uint64_t>{st.step});
+  h5::write_attr(g, "NextSnapshot", std::int64_t{st.next_snapshot});
+  h5::write_attr(g, "NextOutputTime", st.next_output_time);
+  h5::write_attr(g, "Dt", st.dt);
+  h5::write_attr(g, "E_tot0", st.E_tot0);
+  h5::write_attr(g, "TimeBegin", st.t_begin);
+  const std::vector<std::uint8_t> text(st.params_toml.begin(), st.params_toml.end());
+  h5::write_dataset(file, "ParamsToml", H5T_STD_U8LE, H5T_NATIVE_UINT8, {text.size()},
+                    text.data());
+  Handle grp(H5Gcreate2(file, "Store", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!grp.valid()) throw std::runtime_error("cannot create /Store");
+  store.for_each_field([&](const FieldInfo& info, const auto& v) {
+    using T = detail::elem_t<decltype(v)>;
+    const std::string name(info.member);
+    if constexpr (detail::is_vec_v<T>) {
+      std::vector<double> buf(Dim * v.size());
+      for (std::size_t i = 0; i < v.size(); ++i)
+        for (int d = 0; d < Dim; ++d) buf[Dim * i + d] = v[i][d];
+      h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                        {v.size(), static_cast<hsize_t>(Dim)}, buf.data());
+    } else if constexpr (std::is_same_v<T, double>) {
+      h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {v.size()}, v.data());
+    } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+      h5::write_dataset(grp.get(), name, H5T_STD_U64LE, H5T_NATIVE_UINT64, {v.size()}, v.data());
+    } else {
+      static_assert(sizeof(T) == 1, "enum fields are stored as one byte");
+      h5::write_dataset(grp.get(), name, H5T_STD_U8LE, H5T_NATIVE_UINT8, {v.size()}, v.data());
+    }
+  });
+}
+
+template <int Dim>
+CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Box<Dim>& box) {
+  auto fail = [&](const std::string& msg) -> void {
+    throw InputError("checkpoint '" + path + "': " + msg);
+  };
+  if (!file_exists(path)) fail("does not exist (was the run started with checkpoints on?)");
+  Handle file = h5::open_readonly(path);
+  if (!file.valid()) fail("cannot be opened as HDF5 (damaged or truncated)");
+  CheckpointState st;
+  try {
+    Handle hdr(H5Gopen2(file.get(), "Header", H5P_DEFAULT));
+    if (!hdr.valid()) throw std::runtime_error("no /Header");
+    const hid_t g = hdr.get();
+    auto one_int = [&](const char* name) {
+      auto v = h5::read_attr_ints(g, name);
+      if (!v || v->size() != 1) throw std::runtime_error(std::string("missing attribute ") + name);
+      return (*v)[0];
+    };
+    auto one_double = [&](const char* name) {
+      auto v = h5::read_attr_doubles(g, name);
+      if (!v || v->size() != 1) throw std::runtime_error(std::string("missing attribute ") + name);
+      return (*v)[0];
+    };
+    if (one_int("FormatVersion") != kFormatVersion)
+      fail("was written by an incompatible version of virial (format " +
+           std::to_string(one_int("FormatVersion")) + ")");
+    const std::int64_t dim = one_int("Dimension");
+    if (dim != Dim)
+      fail("is " + std::to_string(dim) + "-dimensional, not " + std::to_string(Dim) +
+           "-dimensional (use checkpoint_dimension to choose)");
+    const std::int64_t n = one_int("NumParticles");
+    if (n < 0 || n > (std::int64_t{1} << 40)) throw std::runtime_error("bad NumParticles");
+    const bool gas = one_int("HasGasFields") != 0;
+    box.periodic = one_int("Periodic") != 0;
+    auto L = h5::read_attr_doubles(g, "BoxSize");
+    if (!L || L->size() != Dim) throw std::runtime_error("bad BoxSize");
+    for (int d = 0; d < Dim; ++d) box.size[d] = (*L)[d];
+    st.time = one_double("Time");
+    auto step = h5::read_attr_ints(g, "Step");
+    if (!step || step->size() != 1) throw std::runtime_error("missing attribute Step");
+    st.step = static_cast<std::uint64_t>((*step)[0]);
+    st.next_snapshot = static_cast<int>(one_int("NextSnapshot"));
+    st.next_output_time = one_double("NextOutputTime");
+    st.dt = one_double("Dt");
+    st.E_tot0 = one_double("E_tot0");
+    st.t_begin = one_double("TimeBegin");
+    auto ti = h5::dataset_info(file.get(), "ParamsToml");
+    if (ti.dims.size() != 1) throw std::runtime_error("bad ParamsToml");
+    std::vector<std::uint8_t> text(ti.dims[0]);
+    if (!text.empty()) h5::read_dataset(file.get(), "ParamsToml", H5T_NATIVE_UINT8, text.data());
+    st.params_toml.assign(text.begin(), text.end());
+    ParticleStore<Dim> s;
+    s.resize(static_cast<std::size_t>(n), gas);
+    Handle grp(H5Gopen2(file.get(), "Store", H5P_DEFAULT));
+    if (!grp.valid()) throw std::runtime_error("no /Store");
+    s.for_each_field([&](const FieldInfo& info, auto& v) {
+      using T = detail::elem_t<decltype(v)>;
+      const std::string name(info.member);
+      if (!h5::exists(grp.get(), name))
+        fail("has no field " + name + " (written by an older virial? restart from a snapshot)");
+      auto di = h5::dataset_info(grp.get(), name);
+      const bool ok = !di.dims.empty() && di.dims[0] == v.size() &&
+                      (detail::is_vec_v<T> ? di.dims.size() == 2 && di.dims[1] == Dim
+                                           : di.dims.size() == 1);
+      if (!ok) fail("field " + name + " has the wrong shape for " + std::to_string(n) + " particles");
+      if (v.empty()) return;
+      if constexpr (detail::is_vec_v<T>) {
+        std::vector<double> buf(Dim * v.size());
+        h5::read_dataset(grp.get(), name, H5T_NATIVE_DOUBLE, buf.data());
+        for (std::size_t i = 0; i < v.size(); ++i)
+          for (int d = 0; d < Dim; ++d) v[i][d] = buf[Dim * i + d];
+      } else {
+        h5::read_dataset(grp.get(), name, mem_type<T>(), v.data());
+      }
+    });
+    for (auto t : s.type)
+      if (t != ParticleType::Gas && t != ParticleType::Collisionless) fail("holds an invalid particle type");
+    store = std::move(s);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    fail(std::string("is damaged: ") + e.what());
+  }
+  return st;
+}
+
+}  // namespace
+
+template <int Dim>
+void write_checkpoint(const std::string& dir, const ParticleStore<Dim>& store, const Box<Dim>& box,
+                      const CheckpointState& state) {
+  const std::string rdir = restart_dir(dir);
+  std::error_code ec;
+  std::filesystem::create_directories(rdir, ec);
+  if (ec) throw RuntimeFailure("cannot create checkpoint folder '" + rdir + "': " + ec.message());
+  const std::string path = main_file(dir);
+  h5::QuietErrors quiet;
+  TmpFile tmp(path + ".tmp");
+  try {
+    {
+      Handle file(H5Fcreate(tmp.path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+      if (!file.valid()) throw std::runtime_error("cannot create '" + tmp.path() + "'");
+      write_all(file.get(), store, box, state);
+      if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot flush (disk full?)");
+      if (!file.reset()) throw std::runtime_error("cannot close the file (disk full?)");
+    }
+    fsync_path(tmp.path());
+    if (file_exists(path)) {
+      // Keep the previous checkpoint: hard-link it to a temporary name, rename that over prev.
+      const std::string prev_tmp = prev_file(dir) + ".tmp";
+      ::unlink(prev_tmp.c_str());
+      if (::link(path.c_str(), prev_tmp.c_str()) == 0) {
+        if (std::rename(prev_tmp.c_str(), prev_file(dir).c_str()) != 0) ::unlink(prev_tmp.c_str());
+      }
+    }
+    commit_file(tmp.path(), path);
+    tmp.commit();
+  } catch (const RuntimeFailure& e) {
+    throw RuntimeFailure(std::string(e.what()) + " (the previous checkpoint is kept)");
+  } catch (const std::exception& e) {
+    throw RuntimeFailure("cannot write checkpoint '" + path + "': " + e.what() +
+                         " (the previous checkpoint is kept)");
+  }
+}
+
+template <int Dim>
+CheckpointState read_checkpoint(const std::string& dir, ParticleStore<Dim>& store, Box<Dim>& box) {
+  h5::QuietErrors quiet;
+  try {
+    return read_file(main_file(dir), store, box);
+  } catch (const InputError& e) {
+    if (!file_exists(prev_file(dir))) throw;
+    const std::string msg = e.what();
+    if (msg.find("-dimensional") != std::string::npos) throw;
+    return read_file(prev_file(dir), store, box);
+  }
+}
+
+int checkpoint_dimension(const std::string& dir) {
+  h5::QuietErrors quiet;
+  for (const std::string& path : {main_file(dir), prev_file(dir)}) {
+    if (!file_exists(path)) continue;
+    Handle file = h5::open_readonly(path);
+    if (!file.valid()) continue;
+    Handle hdr(H5Gopen2(file.get(), "Header", H5P_DEFAULT));
+    if (!hdr.valid()) continue;
+    try {
+      auto v = h5::read_attr_ints(hdr.get(), "Dimension");
+      if (v && v->size() == 1 && (*v)[0] >= 1 && (*v)[0] <= 3) return static_cast<int>((*v)[0]);
+    } catch (const std::runtime_error&) {
+    }
+  }
+  throw InputError("no readable checkpoint in '" + restart_dir(dir) +
+                   "' (expected checkpoint.h5; is DIR the output folder of a run?)");
+}
+
+template void write_checkpoint<1>(const std::string&, const ParticleStore<1>&, const Box<1>&,
+                                   const CheckpointState&);
+template CheckpointState read_checkpoint<1>(const std::string&, ParticleStore<1>&, Box<1>&);
+template void write_checkpoint<2>(const std::string&, const ParticleStore<2>&, const Box<2>&,
+                                   const CheckpointState&);
+template CheckpointState read_checkpoint<2>(const std::string&, ParticleStore<2>&, Box<2>&);
+template void write_checkpoint<3>(const std::string&, const ParticleStore<3>&, const Box<3>&,
+                                   const CheckpointState&);
+template CheckpointState read_checkpoint<3>(const std::string&, ParticleStore<3>&, Box<3>&);
+
+}  // namespace virial::io

@@ -1,0 +1,43 @@
+#pragma once
+//! Restart checkpoints: DIR/restart/checkpoint.h5 holds EVERY store field
+//! bit-exactly (all for_each_field members, by member name), the box and the
+//! integrator state. Written atomically: the new file is written as
+//! checkpoint.h5.tmp and fsync'ed, the previous checkpoint is kept as
+//! checkpoint.prev.h5, then the new one is renamed over checkpoint.h5, so a
+//! crash at any moment leaves a complete checkpoint.h5.
+#include <cstdint>
+#include <string>
+
+#include "core/box.hpp"
+#include "core/particle_store.hpp"
+
+namespace virial::io {
+
+//! Integrator state beyond the particles.
+struct CheckpointState {
+  double time = 0;               //!< simulated time [T]
+  std::uint64_t step = 0;        //!< global steps done
+  int next_snapshot = 0;         //!< number of the next snapshot_NNNN.h5
+  double next_output_time = 0;   //!< simulated time of the next snapshot [T]
+  double dt = 0;                 //!< current global step [T]
+  double E_tot0 = 0;             //!< total energy at the start (for conservation reports)
+  double t_begin = 0;            //!< start time of the run (origin of the output schedule) [T]
+  std::string params_toml;       //!< the resolved parameters (io::to_toml)
+};
+
+//! Writes DIR/restart/checkpoint.h5 atomically (creates DIR/restart/ if needed).
+//! Throws RuntimeFailure when the write fails; the previous checkpoint stays intact.
+template <int Dim>
+void write_checkpoint(const std::string& dir, const ParticleStore<Dim>& store, const Box<Dim>& box,
+                      const CheckpointState& state);
+
+//! Reads DIR/restart/checkpoint.h5 (or, if that is unreadable, checkpoint.prev.h5)
+//! into store and box; throws InputError when there is no readable checkpoint
+//! or its dimension is not Dim.
+template <int Dim>
+CheckpointState read_checkpoint(const std::string& dir, ParticleStore<Dim>& store, Box<Dim>& box);
+
+//! The dimension (1, 2 or 3) of the checkpoint in DIR/restart/; InputError if none is readable.
+int checkpoint_dimension(const std::string& dir);
+
+}  // namespace virial::io

@@ -1,0 +1,23 @@
+#pragma once
+//! GADGET format-1 and format-2 binary IC files (as written by N-GenIC and
+//! MUSIC): Fortran-record blocks HEAD, POS, VEL, ID, MASS, U; format 2 adds an
+//! 8-byte label record before each block. Either byte order (detected from
+//! the first record marker), 32- or 64-bit IDs and single or double precision
+//! (detected from the block sizes). 3D only. Read via io::read_particles.
+#include <string>
+
+#include "io/snapshot.hpp"
+
+namespace virial::io {
+
+//! True when the file starts like a GADGET binary (first record marker 256, or 8 + label).
+bool looks_like_gadget_binary(const std::string& path);
+
+//! Header, blocks and their shapes of a GADGET binary (no validation of particle values).
+FileSummary inspect_gadget_binary(const std::string& path);
+
+//! Reads and validates a GADGET binary; Dim must be 3 (InputError otherwise).
+template <int Dim>
+Loaded<Dim> read_gadget_binary(const std::string& path);
+
+}  // namespace virial::io

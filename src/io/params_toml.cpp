@@ -1,0 +1,216 @@
+//! TOML parameter files, driven by the parameter table (core/param_table.hpp).
+#include "io/params_toml.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "core/errors.hpp"
+#include "core/param_table.hpp"
+
+namespace virial::io {
+
+namespace {
+
+std::string known_sections() {
+  std::string out;
+  std::set<std::string_view> seen;
+  for (const auto& s : parameter_table())
+    if (seen.insert(s.section).second) out += (out.empty() ? "" : ", ") + std::string(s.section);
+  return out;
+}
+
+std::string known_keys(std::string_view section) {
+  std::string out;
+  for (const auto& s : parameter_table())
+    if (s.section == section) out += (out.empty() ? "" : ", ") + std::string(s.key);
+  return out;
+}
+
+std::string node_text(const toml::node& n) {
+  std::ostringstream o;
+  n.visit([&](const auto& x) { o << x; });
+  std::string s = o.str();
+  if (s.size() > 80) s = s.substr(0, 77) + "...";
+  return s;
+}
+
+std::string type_word(ParamKind k) {
+  switch (k) {
+    case ParamKind::Bool: return "a boolean (true or false)";
+    case ParamKind::Int: return "an integer";
+    case ParamKind::Double: return "a number";
+    case ParamKind::String: return "a string in quotes";
+    case ParamKind::DoubleList: return "an array of numbers";
+  }
+  return {};
+}
+
+// Stores node n into the member of row s; `where` prefixes messages.
+void apply(const ParamSpec& s, const toml::node& n, RunParams& p, const std::string& where) {
+  const std::string name = std::string(s.section) + "." + std::string(s.key);
+  auto wrong = [&] {
+    throw InputError(where + ": " + name + " = " + node_text(n) + " has the wrong type: expected " +
+                     param_range_text(s));
+  };
+  const ParamRef ref = s.ref(p);
+  switch (s.kind) {
+    case ParamKind::Bool:
+      if (!n.is_boolean()) wrong();
+      *std::get<bool*>(ref) = n.as_boolean()->get();
+      return;
+    case ParamKind::Int: {
+      if (!n.is_integer()) wrong();
+      const std::int64_t v = n.as_integer()->get();
+      if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+        throw InputError(where + ": " + name + " = " + std::to_string(v) +
+                         " is out of range: it must be " + param_range_text(s));
+      *std::get<int*>(ref) = static_cast<int>(v);
+      return;
+    }
+    case ParamKind::Double:
+      if (n.is_floating_point())
+        *std::get<double*>(ref) = n.as_floating_point()->get();
+      else if (n.is_integer())
+        *std::get<double*>(ref) = static_cast<double>(n.as_integer()->get());
+      else
+        wrong();
+      return;
+    case ParamKind::String:
+      if (!n.is_string()) wrong();
+      *std::get<std::string*>(ref) = n.as_string()->get();
+      return;
+    case ParamKind::DoubleList: {
+      if (!n.is_array()) wrong();
+      std::vector<double> out;
+      for (const auto& e : *n.as_array()) {
+        if (e.is_floating_point())
+          out.push_back(e.as_floating_point()->get());
+        else if (e.is_integer())
+          out.push_back(static_cast<double>(e.as_integer()->get()));
+        else
+          wrong();
+      }
+      *std::get<std::vector<double>*>(ref) = std::move(out);
+      return;
+    }
+  }
+}
+
+void check_all(const RunParams& p, const std::string& where) {
+  try {
+    for (const auto& s : parameter_table()) check_param(s, p);
+    p.validate();  // cross-key checks
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + e.what());
+  }
+}
+
+void apply_override(const std::string& ov, RunParams& p, bool& ic_file_overridden) {
+  const std::string where = "--set " + ov;
+  const auto eq = ov.find('=');
+  if (eq == std::string::npos)
+    throw InputError(where + ": expected section.key=value (e.g. --set hydro.alpha=1.0)");
+  const std::string key = ov.substr(0, eq), value = ov.substr(eq + 1);
+  const auto dot = key.find('.');
+  if (dot == std::string::npos)
+    throw InputError(where + ": '" + key + "' is not of the form section.key (e.g. hydro.alpha)");
+  const std::string section = key.substr(0, dot), k = key.substr(dot + 1);
+  const ParamSpec* s = find_param(section, k);
+  if (!s) {
+    const std::string keys = known_keys(section);
+    throw InputError(where + ": unknown parameter " + key +
+                     (keys.empty() ? " (known sections: " + known_sections() + ")"
+                                   : " (keys of [" + section + "]: " + keys + ")"));
+  }
+  if (section == "ic" && k == "file") ic_file_overridden = true;
+  toml::table t;
+  bool parsed = true;
+  try {
+    const std::string doc = "v = " + value;
+    t = toml::parse(std::string_view(doc), std::string_view("--set"));
+  } catch (const toml::parse_error&) {
+    parsed = false;
+  }
+  if (s->kind == ParamKind::String && (!parsed || !t["v"].is_string())) {
+    *std::get<std::string*>(s->ref(p)) = value;  // bare strings need no quotes on the command line
+    return;
+  }
+  if (!parsed || !t.contains("v"))
+    throw InputError(where + ": value '" + value + "' is not " + type_word(s->kind));
+  apply(*s, *t.get("v"), p, where);
+}
+
+}  // namespace
+
+RunParams parse_params_text(const std::string& text, const std::string& origin,
+                            const std::string& base_dir, const std::vector<std::string>& overrides) {
+  const std::string where = "parameter file '" + origin + "'";
+  toml::table tbl;
+  try {
+    tbl = toml::parse(std::string_view(text), std::string_view(origin));
+  } catch (const toml::parse_error& e) {
+    throw InputError(where + ", line " + std::to_string(e.source().begin.line) + ", column " +
+                     std::to_string(e.source().begin.column) + ": " +
+                     std::string(e.description()) + " (not valid TOML)");
+  }
+  RunParams p;
+  for (auto&& [sec, node] : tbl) {
+    const std::string section(sec.str());
+    const std::string keys = known_keys(section);
+    if (keys.empty())
+      throw InputError(where + ": unknown section [" + section + "] (known sections: " +
+                       known_sections() + ")");
+    if (!node.is_table())
+      throw InputError(where + ": '" + section + "' must be a section [" + section +
+                       "], not a value");
+    for (auto&& [key, val] : *node.as_table()) {
+      const std::string k(key.str());
+      const ParamSpec* s = find_param(section, k);
+      if (!s)
+        throw InputError(where + ": unknown key " + section + "." + k + " (keys of [" + section +
+                         "]: " + keys + ")");
+      apply(*s, val, p, where);
+    }
+  }
+  bool ic_overridden = false;
+  for (const auto& ov : overrides) apply_override(ov, p, ic_overridden);
+  check_all(p, overrides.empty() ? where : where + " with --set");
+  if (!ic_overridden && !base_dir.empty()) {
+    std::filesystem::path f(p.ic.file);
+    if (f.is_relative()) f = std::filesystem::path(base_dir) / f;
+    p.ic.file = std::filesystem::absolute(f).lexically_normal().string();
+  }
+  return p;
+}
+
+RunParams parse_params(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in)
+    throw InputError("cannot open parameter file '" + path +
+                     "': no such file or not readable (check the path)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::string base = parent.empty() ? std::string(".") : parent.string();
+  return parse_params_text(text.str(), path, base, overrides);
+}
+
+std::string to_toml(const RunParams& p) {
+  std::ostringstream o;
+  o << "# virial parameters, fully resolved (every key; see docs/parameters.md)\n";
+  std::string_view section;
+  for (const auto& s : parameter_table()) {
+    if (s.section != section) {
+      section = s.section;
+      o << "\n[" << section << "]\n";
+    }
+    o << s.key << " = " << param_value_text(s, p) << "  # " << s.meaning << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace virial::io

@@ -1,0 +1,86 @@
+#pragma once
+//! HDF5 snapshots and IC files in the GADGET/SWIFT layout of INTERFACE.md.
+//! Writing and reading are generated from ParticleStore::for_each_field; the
+//! reader also accepts other codes' GADGET/SWIFT-style HDF5 files and GADGET
+//! format-1/-2 binaries (io/gadget_binary.hpp), and validates what it reads.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/box.hpp"
+#include "core/params.hpp"
+#include "core/particle_store.hpp"
+#include "core/units.hpp"
+
+namespace virial::io {
+
+//! Header quantities that are not particle fields.
+struct SnapshotMeta {
+  double time = 0;       //!< simulated time [T]
+  double redshift = 0;   //!< 0 for non-cosmological runs
+  double softening = 0;  //!< gravitational softening epsilon [L]; 0 = absent from the file
+  UnitSystem units;      //!< code units in cgs (/Units group)
+};
+
+//! Writes store + box as an HDF5 snapshot (INTERFACE.md layout), atomically:
+//! "<path>.tmp" is written, flushed, fsync'ed and renamed to `path`. Gas goes
+//! to /PartType0, collisionless particles to /PartType1 (each in store order).
+//! `params` (may be null) is stored as /Parameters attributes "section:key".
+//! Throws InputError when the target folder is missing or not writable,
+//! RuntimeFailure when the write fails; never leaves a partial file.
+template <int Dim>
+void write_snapshot(const std::string& path, const ParticleStore<Dim>& store, const Box<Dim>& box,
+                    const SnapshotMeta& meta, const RunParams* params = nullptr);
+
+//! One dataset of a file, for `virial info`.
+struct DatasetSummary {
+  std::string group;               //!< e.g. "PartType0" (GADGET binary: block name)
+  std::string name;                //!< e.g. "Coordinates"
+  std::vector<std::uint64_t> dims; //!< shape
+  std::string type;                //!< e.g. "float64", "uint64", "float32"
+  std::string units;               //!< e.g. "L^1 M^0 t^-1" or "" when unknown
+};
+
+//! What a snapshot or IC file holds (any supported format), before choosing Dim.
+struct FileSummary {
+  std::string format;                   //!< "HDF5", "GADGET format 1 (little-endian)", ...
+  int dimension = 3;                    //!< 1, 2 or 3 (Header/Dimension; 3 when absent)
+  std::array<std::uint64_t, 6> count{}; //!< particles per GADGET type
+  std::array<double, 6> mass_table{};   //!< MassTable (0: masses per particle)
+  double time = 0;
+  double redshift = 0;
+  double box_size = 0;                  //!< largest side; 0 = open boundaries
+  std::array<double, 3> box_sides{};    //!< BoxSize per dimension (equal for a scalar BoxSize)
+  int num_files = 1;                    //!< NumFilesPerSnapshot
+  double softening = 0;                 //!< Header/Softening, 0 when absent
+  UnitSystem units;                     //!< from /Units, defaults when absent
+  std::vector<DatasetSummary> datasets; //!< particle datasets (and binary blocks)
+};
+
+//! Inspects `path` (HDF5 or GADGET binary) without loading particle data.
+//! Throws InputError when the file is missing, unreadable or not a supported format.
+FileSummary inspect(const std::string& path);
+
+//! Particles, domain and header of a file.
+template <int Dim>
+struct Loaded {
+  ParticleStore<Dim> store;
+  Box<Dim> box;
+  SnapshotMeta meta;
+};
+
+//! Reads our snapshots, GADGET/SWIFT-style HDF5 from other codes (types 1-5
+//! become collisionless) and GADGET format-1/-2 binaries (3D only). Gas comes
+//! first in the store. Validates everything (shapes, counts, finite values,
+//! masses > 0, internal energies >= 0, unique IDs, dimension) and throws
+//! InputError naming the file, the dataset or block, the problem and a fix.
+template <int Dim>
+Loaded<Dim> read_particles(const std::string& path);
+
+//! Checks a freshly loaded store (finite values, masses > 0, u >= 0, h >= 0,
+//! unique IDs); throws InputError starting with `what` (e.g. "IC file 'x'").
+template <int Dim>
+void validate_particles(const ParticleStore<Dim>& store, const std::string& what);
+
+}  // namespace virial::io

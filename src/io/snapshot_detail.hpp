@@ -1,0 +1,45 @@
+#pragma once
+//! Internal helpers shared by the snapshot writer, reader and checkpoints.
+#include <string>
+#include <type_traits>
+
+#include "core/particle_store.hpp"
+#include "io/hdf5_util.hpp"
+
+namespace virial::io::detail {
+
+//! Element type of a store field vector.
+template <class V>
+using elem_t = typename std::decay_t<V>::value_type;
+
+//! True for vector-valued fields (Vec<Dim>).
+template <class T>
+inline constexpr bool is_vec_v = !std::is_arithmetic_v<T> && !std::is_enum_v<T>;
+
+//! "PartType<t>".
+inline std::string type_group(int t) { return "PartType" + std::to_string(t); }
+
+//! Writes SWIFT's unit attributes and the description to a dataset.
+void write_unit_attrs(hid_t dset, const FieldInfo& info, const UnitSystem& units);
+
+//! Unit exponents as text, e.g. "L^1 M^0 t^-1".
+std::string units_text(const Dimensions& d);
+
+}  // namespace virial::io::detail
+
+namespace virial::io::detail {
+
+//! Sets every entry of every field to zero (Eigen vectors start uninitialised).
+template <int Dim>
+void zero_fields(ParticleStore<Dim>& s) {
+  s.for_each_field([](const FieldInfo&, auto& v) {
+    using T = elem_t<decltype(v)>;
+    if constexpr (is_vec_v<T>) {
+      for (auto& x : v) x.setZero();
+    } else {
+      for (auto& x : v) x = T{};
+    }
+  });
+}
+
+}  // namespace virial::io::detail

@@ -1,0 +1,450 @@
+//! Reading GADGET/SWIFT-layout HDF5 snapshots and IC files (ours and other
+//! codes'), generated from ParticleStore::for_each_field, plus format detection.
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include "core/errors.hpp"
+#include "io/file_util.hpp"
+#include "io/gadget_binary.hpp"
+#include "io/snapshot.hpp"
+#include "io/snapshot_detail.hpp"
+
+namespace virial::io {
+
+namespace {
+
+using h5::Handle;
+
+std::string quoted(const std::string& path) { return "'" + path + "'"; }
+
+// Fails with the file name in front.
+[[noreturn]] void fail(const std::string& path, const std::string& msg) {
+  throw InputError("file " + quoted(path) + ": " + msg);
+}
+
+enum class Format { Hdf5, Gadget, Unknown };
+
+Format detect(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot open " + quoted(path) + ": no such file or not readable");
+  if (!file_exists(path)) throw InputError("cannot read " + quoted(path) + ": not a regular file");
+  unsigned char sig[8] = {};
+  in.read(reinterpret_cast<char*>(sig), 8);
+  const unsigned char hdf5_sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  if (in.gcount() == 8 && std::equal(sig, sig + 8, hdf5_sig)) return Format::Hdf5;
+  if (looks_like_gadget_binary(path)) return Format::Gadget;
+  // HDF5 allows a user block of 512, 1024, ... bytes before the signature.
+  for (std::streamoff off = 512; off <= (1 << 20); off *= 2) {
+    in.clear();
+    in.seekg(off);
+    in.read(reinterpret_cast<char*>(sig), 8);
+    if (in.gcount() != 8) break;
+    if (std::equal(sig, sig + 8, hdf5_sig)) return Format::Hdf5;
+  }
+  return Format::Unknown;
+}
+
+Handle open_hdf5(const std::string& path) {
+  Handle file = h5::open_readonly(path);
+  if (!file.valid())
+    fail(path, "cannot be opened as HDF5 (the file is damaged or truncated; rewrite it)");
+  return file;
+}
+
+struct Header {
+  std::array<std::uint64_t, 6> count{};
+  std::array<double, 6> mass_table{};
+  double time = 0, redshift = 0, softening = 0;
+  std::array<double, 3> box{};
+  bool box_vector = false;
+  int num_files = 1;
+  int dimension = 3;
+  UnitSystem units;
+};
+
+Header read_header(hid_t file, const std::string& path) {
+  Header h;
+  if (!h5::exists(file, "/Header"))
+    fail(path, "has no /Header group (not a GADGET/SWIFT-style snapshot; add the header)");
+  Handle hdr(H5Gopen2(file, "/Header", H5P_DEFAULT));
+  if (!hdr.valid()) fail(path, "/Header cannot be opened (damaged file?)");
+  const hid_t g = hdr.get();
+  try {
+    auto ints6 = [&](const char* name, bool required) -> std::array<std::int64_t, 6> {
+      std::array<std::int64_t, 6> out{};
+      auto v = h5::read_attr_ints(g, name);
+      if (!v) {
+        if (required) fail(path, std::string("/Header has no attribute ") + name + " (add it)");
+        return out;
+      }
+      if (v->size() != 6)
+        fail(path, std::string("/Header/") + name + " has " + std::to_string(v->size()) +
+                       " values, expected 6 (one per particle type)");
+      for (int t = 0; t < 6; ++t) {
+        if ((*v)[t] < 0)
+          fail(path, std::string("/Header/") + name + "[" + std::to_string(t) + "] = " +
+                         std::to_string((*v)[t]) + " is negative");
+        out[t] = (*v)[t];
+      }
+      return out;
+    };
+    auto scalar = [&](const char* name, double dflt) {
+      auto v = h5::read_attr_doubles(g, name);
+      if (!v) return dflt;
+      if (v->size() != 1)
+        fail(path, std::string("/Header/") + name + " has " + std::to_string(v->size()) +
+                       " values, expected 1");
+      if (!std::isfinite((*v)[0]))
+        fail(path, std::string("/Header/") + name + " is not a finite number");
+      return (*v)[0];
+    };
+    const auto this_file = ints6("NumPart_ThisFile", true);
+    const auto total = ints6("NumPart_Total", false);
+    const auto high = ints6("NumPart_Total_HighWord", false);
+    h.num_files = static_cast<int>(scalar("NumFilesPerSnapshot", 1));
+    if (h.num_files > 1)
+      fail(path, "is part of a multi-file snapshot (NumFilesPerSnapshot = " +
+                     std::to_string(h.num_files) +
+                     "); combine the pieces into one file first (not supported yet)");
+    const bool has_total = h5::has_attr(g, "NumPart_Total");
+    for (int t = 0; t < 6; ++t) {
+      h.count[t] = static_cast<std::uint64_t>(this_file[t]);
+      const std::uint64_t tot =
+          static_cast<std::uint64_t>(total[t]) + (static_cast<std::uint64_t>(high[t]) << 32);
+      if (has_total && tot != h.count[t])
+        fail(path, "/Header/NumPart_Total[" + std::to_string(t) + "] = " + std::to_string(tot) +
+                       " differs from NumPart_ThisFile = " + std::to_string(h.count[t]) +
+                       " in a single-file snapshot (fix the header)");
+    }
+    if (auto mt = h5::read_attr_doubles(g, "MassTable")) {
+      if (mt->size() != 6)
+        fail(path, "/Header/MassTable has " + std::to_string(mt->size()) + " values, expected 6");
+      for (int t = 0; t < 6; ++t) {
+        if (!std::isfinite((*mt)[t]) || (*mt)[t] < 0)
+          fail(path, "/Header/MassTable[" + std::to_string(t) +
+                         "] is negative or not finite (use 0 for per-particle masses)");
+        h.mass_table[t] = (*mt)[t];
+      }
+    }
+    h.time = scalar("Time", 0);
+    h.redshift = scalar("Redshift", 0);
+    h.softening = scalar("Softening", 0);
+    if (h.softening < 0) fail(path, "/Header/Softening is negative");
+    const double dim = scalar("Dimension", 3);
+    if (dim != 1 && dim != 2 && dim != 3)
+      fail(path, "/Header/Dimension = " + std::to_string(dim) + " (must be 1, 2 or 3)");
+    h.dimension = static_cast<int>(dim);
+    if (auto b = h5::read_attr_doubles(g, "BoxSize")) {
+      if (b->size() == 1) {
+        h.box.fill((*b)[0]);
+      } else if (b->size() == 3) {
+        h.box_vector = true;
+        for (int d = 0; d < 3; ++d) h.box[d] = (*b)[d];
+      } else {
+        fail(path, "/Header/BoxSize has " + std::to_string(b->size()) +
+                       " values, expected 1 (cubic) or 3");
+      }
+      for (double L : h.box)
+        if (!std::isfinite(L) || L < 0)
+          fail(path, "/Header/BoxSize is negative or not finite (0 means open boundaries)");
+    }
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const InputError*>(&e)) throw;
+    fail(path, std::string("/Header cannot be read: ") + e.what());
+  }
+  if (h5::exists(file, "/Units")) {
+    Handle u(H5Gopen2(file, "/Units", H5P_DEFAULT));
+    try {
+      auto get = [&](const char* name) {
+        auto v = h5::read_attr_doubles(u.get(), name);
+        return (v && v->size() == 1 && std::isfinite((*v)[0]) && (*v)[0] > 0) ? (*v)[0] : 0.0;
+      };
+      const double L = get("Unit length in cgs (U_L)"), M = get("Unit mass in cgs (U_M)"),
+                   T = get("Unit time in cgs (U_t)");
+      if (L > 0) h.units.length_in_cm = L;
+      if (M > 0) h.units.mass_in_g = M;
+      if (L > 0 && T > 0) h.units.velocity_in_cm_per_s = L / T;
+    } catch (const std::runtime_error&) {
+      // Units are informative; unreadable ones fall back to code units.
+    }
+  }
+  return h;
+}
+
+std::string type_name(const h5::DatasetInfo& d) {
+  switch (d.type_class) {
+    case H5T_FLOAT: return "float" + std::to_string(8 * d.type_size);
+    case H5T_INTEGER: return (d.is_signed ? "int" : "uint") + std::to_string(8 * d.type_size);
+    case H5T_STRING: return "string";
+    default: return "other";
+  }
+}
+
+// Reads one field of particle type t into entries [offset, offset + n) of v.
+template <int Dim, class Vecs>
+void read_field(hid_t grp, const std::string& path, int t, const FieldInfo& info, Vecs& v,
+                std::size_t offset, std::size_t n) {
+  using T = detail::elem_t<Vecs>;
+  const std::string name(info.dataset);
+  const std::string where = "/" + detail::type_group(t) + "/" + name;
+  h5::DatasetInfo di;
+  try {
+    di = h5::dataset_info(grp, name);
+  } catch (const std::runtime_error& e) {
+    fail(path, where + ": " + e.what() + " (damaged file?)");
+  }
+  auto shape = [&] {
+    std::string s;
+    for (std::size_t k = 0; k < di.dims.size(); ++k) s += (k ? " x " : "") + std::to_string(di.dims[k]);
+    return s.empty() ? std::string("scalar") : s;
+  };
+  const std::string header_says =
+      " but /Header/NumPart_ThisFile says " + std::to_string(n) + " particles of type " +
+      std::to_string(t);
+  try {
+    if constexpr (detail::is_vec_v<T>) {
+      if (di.dims.size() != 2 || di.dims[0] != n || (di.dims[1] != 3 && di.dims[1] != Dim))
+        fail(path, where + " has shape " + shape() + header_says + " (expected " +
+                       std::to_string(n) + " x 3)");
+      if (di.type_class != H5T_FLOAT && di.type_class != H5T_INTEGER)
+        fail(path, where + " has type " + type_name(di) + ", expected floating point");
+      const std::size_t cols = di.dims[1];
+      std::vector<double> buf(cols * n);
+      if (n > 0) h5::read_dataset(grp, name, H5T_NATIVE_DOUBLE, buf.data());
+      for (std::size_t k = 0; k < n; ++k)
+        for (int d = 0; d < Dim; ++d) v[offset + k][d] = buf[cols * k + d];
+    } else {
+      const bool ok_shape = (di.dims.size() == 1 && di.dims[0] == n) ||
+                            (di.dims.size() == 2 && di.dims[0] == n && di.dims[1] == 1);
+      if (!ok_shape)
+        fail(path, where + " has shape " + shape() + header_says + " (expected " +
+                       std::to_string(n) + ")");
+      if constexpr (std::is_same_v<T, std::uint64_t>) {
+        if (di.type_class != H5T_INTEGER)
+          fail(path, where + " has type " + type_name(di) + ", expected integers");
+        std::vector<std::int64_t> sbuf;
+        if (di.is_signed) {
+          sbuf.resize(n);
+          if (n > 0) h5::read_dataset(grp, name, H5T_NATIVE_INT64, sbuf.data());
+          for (std::size_t k = 0; k < n; ++k) {
+            if (sbuf[k] < 0)
+              fail(path, where + "[" + std::to_string(k) + "] = " + std::to_string(sbuf[k]) +
+                             " is negative (IDs must be non-negative integers)");
+            v[offset + k] = static_cast<std::uint64_t>(sbuf[k]);
+          }
+        } else if (n > 0) {
+          h5::read_dataset(grp, name, H5T_NATIVE_UINT64, v.data() + offset);
+        }
+      } else if constexpr (std::is_same_v<T, double>) {
+        if (di.type_class != H5T_FLOAT && di.type_class != H5T_INTEGER)
+          fail(path, where + " has type " + type_name(di) + ", expected floating point");
+        if (n > 0) h5::read_dataset(grp, name, H5T_NATIVE_DOUBLE, v.data() + offset);
+      }
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    fail(path, where + ": " + e.what());
+  }
+}
+
+template <int Dim>
+Loaded<Dim> read_hdf5(const std::string& path) {
+  h5::QuietErrors quiet;
+  Handle file = open_hdf5(path);
+  const Header h = read_header(file.get(), path);
+  if (h.dimension != Dim)
+    fail(path, "is " + std::to_string(h.dimension) + "-dimensional (/Header/Dimension = " +
+                   std::to_string(h.dimension) + ") but a " + std::to_string(Dim) +
+                   "-dimensional run was asked to read it; use a " +
+                   std::to_string(h.dimension) + "D set-up or regenerate the file");
+  Loaded<Dim> out;
+  out.meta.time = h.time;
+  out.meta.redshift = h.redshift;
+  out.meta.softening = h.softening;
+  out.meta.units = h.units;
+  bool periodic = false;
+  for (int d = 0; d < Dim; ++d) periodic = periodic || h.box[d] > 0;
+  if (periodic) {
+    out.box.periodic = true;
+    for (int d = 0; d < Dim; ++d) {
+      if (!(h.box[d] > 0))
+        fail(path, "/Header/BoxSize has a zero side in a periodic box (give every side)");
+      out.box.size[d] = h.box[d];
+    }
+  }
+  std::uint64_t total = 0;
+  for (auto c : h.count) total += c;
+  if (total > (std::uint64_t{1} << 40)) fail(path, "/Header/NumPart_ThisFile is implausibly large");
+  // Check every type's Coordinates against the header before allocating, so a
+  // damaged count cannot make us allocate more than the file holds.
+  for (int t = 0; t < 6; ++t) {
+    if (h.count[t] == 0) continue;
+    const std::string where = "/" + detail::type_group(t) + "/Coordinates";
+    if (!h5::exists(file.get(), "/" + detail::type_group(t)))
+      fail(path, "has no group /" + detail::type_group(t) + " but the header says " +
+                     std::to_string(h.count[t]) + " particles of type " + std::to_string(t));
+    if (!h5::exists(file.get(), where))
+      fail(path, where + " is missing (Particle positions; required in IC files)");
+    std::vector<hsize_t> dims;
+    try {
+      dims = h5::dataset_info(file.get(), where).dims;
+    } catch (const std::runtime_error& e) {
+      fail(path, where + ": " + e.what() + " (damaged file?)");
+    }
+    hsize_t elements = dims.empty() ? 0 : 1;
+    for (auto d : dims) elements = d == 0 ? 0 : std::min<hsize_t>(elements * d, hsize_t{1} << 50);
+    if (elements < h.count[t])
+      fail(path, where + " holds " + std::to_string(elements) +
+                     " values but /Header/NumPart_ThisFile says " + std::to_string(h.count[t]) +
+                     " particles of type " + std::to_string(t) + " (fix the header or the dataset)");
+  }
+  auto& s = out.store;
+  s.resize(total, h.count[0] > 0);
+  detail::zero_fields(s);
+  std::size_t offset = 0;
+  for (int t = 0; t < 6; ++t) {
+    const std::size_t n = h.count[t];
+    const std::string gname = detail::type_group(t);
+    const bool has_group = h5::exists(file.get(), "/" + gname);
+    if (n == 0) {
+      // A stray non-empty group contradicts the header.
+      if (has_group && h5::exists(file.get(), "/" + gname + "/Coordinates")) {
+        try {
+          auto di = h5::dataset_info(file.get(), "/" + gname + "/Coordinates");
+          if (!di.dims.empty() && di.dims[0] > 0)
+            fail(path, "/" + gname + "/Coordinates holds " + std::to_string(di.dims[0]) +
+                           " particles but /Header/NumPart_ThisFile[" + std::to_string(t) +
+                           "] = 0 (fix the header)");
+        } catch (const std::runtime_error& e) {
+          if (dynamic_cast<const InputError*>(&e)) throw;
+        }
+      }
+      continue;
+    }
+    if (!has_group)
+      fail(path, "has no group /" + gname + " but the header says " + std::to_string(n) +
+                     " particles of type " + std::to_string(t));
+    Handle grp(H5Gopen2(file.get(), gname.c_str(), H5P_DEFAULT));
+    if (!grp.valid()) fail(path, "/" + gname + " cannot be opened (damaged file?)");
+    const auto ptype = t == 0 ? ParticleType::Gas : ParticleType::Collisionless;
+    for (std::size_t k = 0; k < n; ++k) s.type[offset + k] = ptype;
+    s.for_each_field([&](const FieldInfo& info, auto& v) {
+      if (info.dataset.empty()) return;
+      if (info.scope == FieldScope::GasOnly && t != 0) return;
+      const std::string name(info.dataset);
+      if (!h5::exists(grp.get(), name)) {
+        if (info.member == "mass" && h.mass_table[t] > 0) {
+          for (std::size_t k = 0; k < n; ++k) s.mass[offset + k] = h.mass_table[t];
+          return;
+        }
+        if (info.required_in_ic)
+          fail(path, "/" + gname + "/" + name + " is missing (" + std::string(info.description) +
+                         "; required in IC files" +
+                         (info.member == "mass" ? ", or set /Header/MassTable[" +
+                                                      std::to_string(t) + "] > 0)"
+                                                : ")"));
+        return;
+      }
+      read_field<Dim>(grp.get(), path, t, info, v, offset, n);
+    });
+    offset += n;
+  }
+  validate_particles(s, "file " + quoted(path));
+  if (out.box.periodic)
+    for (auto& x : s.pos) x = out.box.wrap(x);
+  return out;
+}
+
+FileSummary inspect_hdf5(const std::string& path) {
+  h5::QuietErrors quiet;
+  Handle file = open_hdf5(path);
+  const Header h = read_header(file.get(), path);
+  FileSummary f;
+  const auto code = [&]() -> std::string {
+    Handle hdr(H5Gopen2(file.get(), "/Header", H5P_DEFAULT));
+    try {
+      return h5::read_attr_string(hdr.get(), "Code").value_or("");
+    } catch (const std::runtime_error&) {
+      return "";
+    }
+  }();
+  f.format = code.empty() ? "HDF5 (GADGET/SWIFT layout)" : "HDF5 (" + code + " snapshot)";
+  f.dimension = h.dimension;
+  f.count = h.count;
+  f.mass_table = h.mass_table;
+  f.time = h.time;
+  f.redshift = h.redshift;
+  f.box_sides = h.box;
+  for (int d = 0; d < h.dimension; ++d) f.box_size = std::max(f.box_size, h.box[d]);
+  f.num_files = h.num_files;
+  f.softening = h.softening;
+  f.units = h.units;
+  for (int t = 0; t < 6; ++t) {
+    const std::string gname = detail::type_group(t);
+    if (!h5::exists(file.get(), "/" + gname)) continue;
+    Handle grp(H5Gopen2(file.get(), gname.c_str(), H5P_DEFAULT));
+    if (!grp.valid()) fail(path, "/" + gname + " cannot be opened (damaged file?)");
+    H5G_info_t gi{};
+    if (H5Gget_info(grp.get(), &gi) < 0) fail(path, "/" + gname + " cannot be listed");
+    for (hsize_t k = 0; k < gi.nlinks && k < 10000; ++k) {
+      char name[512] = {};
+      if (H5Lget_name_by_idx(grp.get(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name,
+                             H5P_DEFAULT) < 0)
+        continue;
+      H5O_info_t oi{};
+      if (H5Oget_info_by_name(grp.get(), name, &oi, H5P_DEFAULT) < 0 || oi.type != H5O_TYPE_DATASET)
+        continue;
+      DatasetSummary d;
+      d.group = gname;
+      d.name = name;
+      try {
+        auto di = h5::dataset_info(grp.get(), name);
+        d.dims.assign(di.dims.begin(), di.dims.end());
+        d.type = type_name(di);
+        Handle ds(H5Dopen2(grp.get(), name, H5P_DEFAULT));
+        auto L = h5::read_attr_doubles(ds.get(), "U_L exponent");
+        auto M = h5::read_attr_doubles(ds.get(), "U_M exponent");
+        auto T = h5::read_attr_doubles(ds.get(), "U_t exponent");
+        if (L && M && T && L->size() == 1 && M->size() == 1 && T->size() == 1)
+          d.units = detail::units_text({(*L)[0], (*M)[0], (*T)[0]});
+      } catch (const std::runtime_error&) {
+        d.type = "unreadable";
+      }
+      f.datasets.push_back(std::move(d));
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
+FileSummary inspect(const std::string& path) {
+  switch (detect(path)) {
+    case Format::Hdf5: return inspect_hdf5(path);
+    case Format::Gadget: return inspect_gadget_binary(path);
+    case Format::Unknown: break;
+  }
+  throw InputError("file " + quoted(path) +
+                   " is neither HDF5 nor a GADGET format-1/-2 binary (first bytes not recognised;"
+                   " check the path, or whether the file is complete)");
+}
+
+template <int Dim>
+Loaded<Dim> read_particles(const std::string& path) {
+  switch (detect(path)) {
+    case Format::Hdf5: return read_hdf5<Dim>(path);
+    case Format::Gadget: return read_gadget_binary<Dim>(path);
+    case Format::Unknown: break;
+  }
+  throw InputError("file " + quoted(path) +
+                   " is neither HDF5 nor a GADGET format-1/-2 binary (first bytes not recognised;"
+                   " check the path, or whether the file is complete)");
+}
+
+template Loaded<1> read_particles<1>(const std::string&);
+template Loaded<2> read_particles<2>(const std::string&);
+template Loaded<3> read_particles<3>(const std::string&);
+
+}  // namespace virial::io

@@ -1,0 +1,195 @@
+//! Snapshot writer: header, units, parameters and one dataset per store field
+//! that has a snapshot name (ParticleStore::for_each_field), written atomically.
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/errors.hpp"
+#include "core/param_table.hpp"
+#include "io/file_util.hpp"
+#include "io/snapshot.hpp"
+#include "io/snapshot_detail.hpp"
+
+namespace virial::io {
+
+namespace detail {
+
+void write_unit_attrs(hid_t dset, const FieldInfo& info, const UnitSystem& units) {
+  h5::write_attr(dset, "U_L exponent", info.dims.length);
+  h5::write_attr(dset, "U_M exponent", info.dims.mass);
+  h5::write_attr(dset, "U_t exponent", info.dims.time);
+  h5::write_attr(dset, "U_I exponent", 0.0);
+  h5::write_attr(dset, "U_T exponent", 0.0);
+  h5::write_attr(dset, "a-scale exponent", 0.0);
+  h5::write_attr(dset, "h-scale exponent", 0.0);
+  h5::write_attr(dset, "Conversion factor to CGS (not including cosmological corrections)",
+                 units.to_cgs(info.dims));
+  h5::write_attr(dset, "Description", std::string(info.description));
+}
+
+std::string units_text(const Dimensions& d) {
+  std::ostringstream o;
+  o << "L^" << d.length << " M^" << d.mass << " t^" << d.time;
+  return o.str();
+}
+
+}  // namespace detail
+
+namespace {
+
+using h5::Handle;
+
+Handle make_group(hid_t loc, const std::string& name) {
+  Handle g(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!g.valid()) throw std::runtime_error("cannot create group /" + name);
+  return g;
+}
+
+template <int Dim>
+void write_header(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
+                  const SnapshotMeta& meta) {
+  Handle hdr = make_group(file, "Header");
+  std::vector<std::uint64_t> n(6, 0);
+  n[0] = store.count(ParticleType::Gas);
+  n[1] = store.count(ParticleType::Collisionless);
+  h5::write_attr(hdr.get(), "NumPart_ThisFile", n);
+  h5::write_attr(hdr.get(), "NumPart_Total", n);
+  h5::write_attr(hdr.get(), "NumPart_Total_HighWord", std::vector<std::uint64_t>(6, 0), true);
+  h5::write_attr(hdr.get(), "MassTable", std::vector<double>(6, 0.0));
+  h5::write_attr(hdr.get(), "Time", meta.time);
+  h5::write_attr(hdr.get(), "Redshift", meta.redshift);
+  if (!box.periodic) {
+    h5::write_attr(hdr.get(), "BoxSize", 0.0);
+  } else {
+    bool cubic = true;
+    for (int d = 1; d < Dim; ++d) cubic = cubic && box.size[d] == box.size[0];
+    if (cubic) {
+      h5::write_attr(hdr.get(), "BoxSize", box.size[0]);
+    } else {
+      std::vector<double> L(3, 0.0);
+      for (int d = 0; d < Dim; ++d) L[d] = box.size[d];
+      h5::write_attr(hdr.get(), "BoxSize", L);
+    }
+  }
+  h5::write_attr(hdr.get(), "NumFilesPerSnapshot", std::int64_t{1});
+  h5::write_attr(hdr.get(), "Dimension", std::int64_t{Dim});
+  if (meta.softening > 0) h5::write_attr(hdr.get(), "Softening", meta.softening);
+  h5::write_attr(hdr.get(), "Omega0", 0.0);
+  h5::write_attr(hdr.get(), "OmegaLambda", 0.0);
+  h5::write_attr(hdr.get(), "HubbleParam", 1.0);
+  h5::write_attr(hdr.get(), "Flag_Entropy_ICs", std::int64_t{0});
+  h5::write_attr(hdr.get(), "Flag_DoublePrecision", std::int64_t{1});
+  h5::write_attr(hdr.get(), "Code", std::string("virial"));
+}
+
+void write_units(hid_t file, const UnitSystem& u) {
+  Handle g = make_group(file, "Units");
+  h5::write_attr(g.get(), "Unit length in cgs (U_L)", u.length_in_cm);
+  h5::write_attr(g.get(), "Unit mass in cgs (U_M)", u.mass_in_g);
+  h5::write_attr(g.get(), "Unit time in cgs (U_t)", u.time_in_s());
+  h5::write_attr(g.get(), "Unit current in cgs (U_I)", 1.0);
+  h5::write_attr(g.get(), "Unit temperature in cgs (U_T)", 1.0);
+}
+
+void write_parameters(hid_t file, const RunParams* params) {
+  Handle g = make_group(file, "Parameters");
+  if (!params) return;
+  for (const auto& s : parameter_table()) {
+    std::string v = param_value_text(s, *params);
+    if (s.kind == ParamKind::String && v.size() >= 2) v = v.substr(1, v.size() - 2);
+    h5::write_attr(g.get(), std::string(s.section) + ":" + std::string(s.key), v);
+  }
+}
+
+// Writes the datasets of one particle type; `idx` lists the store indices.
+template <int Dim>
+void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
+                const std::vector<std::size_t>& idx, const UnitSystem& units) {
+  Handle grp = make_group(file, detail::type_group(t));
+  const hsize_t n = idx.size();
+  store.for_each_field([&](const FieldInfo& info, const auto& v) {
+    using T = detail::elem_t<decltype(v)>;
+    if (info.dataset.empty()) return;
+    if (info.scope == FieldScope::GasOnly && t != 0) return;
+    if (v.size() != store.size())
+      throw std::runtime_error("store field " + std::string(info.member) + " has " +
+                               std::to_string(v.size()) + " entries for " +
+                               std::to_string(store.size()) + " particles");
+    const std::string name(info.dataset);
+    Handle dset;
+    if constexpr (detail::is_vec_v<T>) {
+      std::vector<double> buf(3 * n, 0.0);
+      for (hsize_t k = 0; k < n; ++k)
+        for (int d = 0; d < Dim; ++d) buf[3 * k + d] = v[idx[k]][d];
+      dset = h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3},
+                               buf.data());
+    } else if constexpr (std::is_same_v<T, double>) {
+      std::vector<double> buf(n);
+      for (hsize_t k = 0; k < n; ++k) buf[k] = v[idx[k]];
+      dset = h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, buf.data());
+    } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+      std::vector<std::uint64_t> buf(n);
+      for (hsize_t k = 0; k < n; ++k) buf[k] = v[idx[k]];
+      dset = h5::write_dataset(grp.get(), name, H5T_STD_U64LE, H5T_NATIVE_UINT64, {n}, buf.data());
+    } else {
+      throw std::runtime_error("field " + name + " has a type snapshots cannot store");
+    }
+    detail::write_unit_attrs(dset.get(), info, units);
+  });
+}
+
+template <int Dim>
+void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
+               const SnapshotMeta& meta, const RunParams* params) {
+  write_header(file, store, box, meta);
+  write_units(file, meta.units);
+  write_parameters(file, params);
+  for (int t = 0; t < 2; ++t) {
+    const auto want = t == 0 ? ParticleType::Gas : ParticleType::Collisionless;
+    std::vector<std::size_t> idx;
+    for (std::size_t i = 0; i < store.size(); ++i)
+      if (store.type[i] == want) idx.push_back(i);
+    if (!idx.empty()) write_type(file, t, store, idx, meta.units);
+  }
+}
+
+}  // namespace
+
+template <int Dim>
+void write_snapshot(const std::string& path, const ParticleStore<Dim>& store, const Box<Dim>& box,
+                    const SnapshotMeta& meta, const RunParams* params) {
+  check_output_folder(path, "snapshot");
+  if (store.type.size() != store.size())
+    throw RuntimeFailure("cannot write snapshot '" + path + "': the particle store is inconsistent");
+  if (store.count(ParticleType::Gas) > 0 && !store.has_gas_fields())
+    throw RuntimeFailure("cannot write snapshot '" + path +
+                         "': the store holds gas but no gas fields");
+  h5::QuietErrors quiet;
+  TmpFile tmp(path + ".tmp");
+  try {
+    {
+      Handle file(H5Fcreate(tmp.path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+      if (!file.valid()) throw std::runtime_error("cannot create '" + tmp.path() + "'");
+      write_all(file.get(), store, box, meta, params);
+      if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)
+        throw std::runtime_error("cannot flush the file (disk full?)");
+      if (!file.reset()) throw std::runtime_error("cannot close the file (disk full?)");
+    }
+    commit_file(tmp.path(), path);
+    tmp.commit();
+  } catch (const RuntimeFailure&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw RuntimeFailure("cannot write snapshot '" + path + "': " + e.what() +
+                         "; nothing was written");
+  }
+}
+
+template void write_snapshot<1>(const std::string&, const ParticleStore<1>&, const Box<1>&,
+                                const SnapshotMeta&, const RunParams*);
+template void write_snapshot<2>(const std::string&, const ParticleStore<2>&, const Box<2>&,
+                                const SnapshotMeta&, const RunParams*);
+template void write_snapshot<3>(const std::string&, const ParticleStore<3>&, const Box<3>&,
+                                const SnapshotMeta&, const RunParams*);
+
+}  // namespace virial::io

@@ -1,0 +1,256 @@
+//! Density and h driver (seed chapter eqs. 11.12, 11.13, corrected 11.36;
+//! PHYSICS.md "Density, grad-h"). OpenMP over tree leaves; each leaf collects
+//! its candidate neighbours once, each particle filters them and iterates.
+#include "sph/density.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "tree/neighbours.hpp"
+
+namespace virial::sph {
+namespace {
+
+constexpr double kSearchFactor = 1.15;  // leaf search radius / largest starting h
+
+//! Per-thread scratch (allocated once per call, reused over leaves).
+template <int Dim>
+struct Scratch {
+  std::vector<std::uint32_t> leaf_cand, own_cand;
+  std::vector<double> r, m;
+  std::vector<std::uint32_t> j;
+  std::vector<double> h_cap;  // per particle of the current leaf
+};
+
+//! Per-particle result or failure.
+struct Outcome {
+  int iterations = 0;
+  int neighbours = 0;
+  bool capped = false, floored = false, failed = false;
+  int recollected = 0;
+};
+
+//! Largest h: just below half the smallest periodic side (the neighbour search
+//! needs radius < L/2); open: twice the root cell (all in reach) or the previous h.
+template <int Dim>
+double cap_h(const tree::Octree<Dim>& tree, const Box<Dim>& box, double h_prev) {
+  if (box.periodic) return 0.5 * box.size.minCoeff() * (1.0 - 1e-6);
+  return std::max(2.0 * tree.root_size, h_prev);
+}
+
+//! Largest search radius the neighbour search accepts (periodic: < L/2).
+template <int Dim>
+double max_radius(const Box<Dim>& box) {
+  return box.periodic ? 0.5 * box.size.minCoeff() * (1.0 - 1e-12)
+                      : std::numeric_limits<double>::infinity();
+}
+
+template <int Dim, Kernel K>
+class DensitySolver {
+ public:
+  DensitySolver(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Dim>& b,
+                const HydroParams& p)
+      : s_(s), t_(t), b_(b), p_(p) {}
+
+  //! Fills the filtered list (r, m, j) of candidates within radius R of x.
+  void filter(const Vec<Dim>& x, const std::vector<std::uint32_t>& cand, double R,
+              Scratch<Dim>& w) const {
+    w.r.clear();
+    w.m.clear();
+    w.j.clear();
+    const double R2 = R * R;
+    for (const std::uint32_t j : cand) {
+      const double r2 = b_.separation(x, s_.pos[j]).squaredNorm();
+      if (r2 < R2) {
+        w.r.push_back(std::sqrt(r2));
+        w.m.push_back(s_.mass[j]);
+        w.j.push_back(j);
+      }
+    }
+  }
+
+  //! Solves for h_i and sets rho, h, grad_h, div_v, curl_v of particle i.
+  Outcome solve(std::uint32_t i, double h, double R, double h_cap, Scratch<Dim>& w) const {
+    Outcome out;
+    const Vec<Dim> x = s_.pos[i];
+    const double mi = s_.mass[i];
+    const double target = p_.n_ngb * mi;
+    constexpr double cD = kVolumeFactor<Dim>;
+    filter(x, w.leaf_cand, R, w);
+    HBracket br;
+    h = std::min(h, h_cap);
+    DensitySums ds;
+    bool done = false;
+    for (int it = 1; it <= p_.h_max_iterations && !done; ++it) {
+      out.iterations = it;
+      if (h >= R) {  // outgrew the search radius: re-collect around the particle
+        R = std::min(kSearchFactor * h, max_radius(b_));
+        w.own_cand.clear();
+        tree::collect_candidates(t_, s_, b_, x, x, R, tree::NeighbourMode::Gather, w.own_cand);
+        filter(x, w.own_cand, R, w);
+        ++out.recollected;
+      }
+      ds = density_sums<K>(w.r, w.m, h);
+      const double hD = std::pow(h, Dim);
+      const double F = cD * hD * ds.rho - target;
+      if (F == 0.0) break;
+      if (F > 0 && ds.n_distinct == 0) {  // only coincident particles inside h
+        // F is constant up to the nearest distinct particle r1: the floor is h = r1.
+        double r1 = std::numeric_limits<double>::infinity();
+        for (double r : w.r)
+          if (r > 0) r1 = std::min(r1, r);
+        if (std::isfinite(r1) || h >= h_cap) {
+          h = std::min(r1, h_cap);
+          ds = density_sums<K>(w.r, w.m, h);
+          out.floored = true;
+          break;
+        }
+        h = std::min(8.0 * R, h_cap);  // r1 lies beyond the search radius: look farther
+        continue;
+      }
+      if (F < 0 && h >= h_cap) {  // cap: not enough mass in reach
+        out.capped = true;
+        break;
+      }
+      const double dF = cD * (Dim * hD / h * ds.rho + hD * ds.drho_dh);
+      const double n_ratio = target / (cD * hD * ds.rho);
+      const double hn = next_h(h, F, dF, n_ratio, Dim, br, h_cap);
+      if (std::abs(hn - h) < p_.h_tolerance * h) break;  // accept h: rho is evaluated at it
+      h = hn;
+      if (it == p_.h_max_iterations) out.failed = true;
+    }
+    s_.h[i] = h;
+    s_.rho[i] = ds.rho;
+    out.neighbours = ds.n_within;
+    if (out.failed) return out;
+    const double f = grad_h_factor(h, ds.rho, ds.drho_dh, Dim);
+    s_.grad_h[i] = f;
+    VelocitySums vs;
+    const Vec<Dim> vi = s_.vel[i];
+    for (std::size_t k = 0; k < w.r.size(); ++k) {
+      if (w.r[k] >= h || w.r[k] == 0.0) continue;
+      const std::uint32_t j = w.j[k];
+      add_velocity_pair<K, Dim>(vs, b_.separation(x, s_.pos[j]), Vec<Dim>(vi - s_.vel[j]), w.r[k],
+                                w.m[k], h);
+    }
+    s_.div_v[i] = -f / ds.rho * vs.div;
+    s_.curl_v[i] = f / ds.rho * vs.curl.norm();
+    return out;
+  }
+
+  //! Starting h for a particle without one: from the leaf's number density.
+  double guess_h(std::int32_t n, double h_cap) const {
+    const double side = 2.0 * t_.half_size[n];
+    if (side > 0) {
+      const double ndens = t_.count(n) / std::pow(side, Dim);
+      return std::min(h_cap, std::pow(p_.n_ngb / (kVolumeFactor<Dim> * ndens), 1.0 / Dim));
+    }
+    return h_cap;
+  }
+
+  DensityStats run() {
+    DensityStats st;
+    const auto& leaves = t_.leaves;
+    const std::ptrdiff_t nl = static_cast<std::ptrdiff_t>(leaves.size());
+    std::size_t n_gas = 0, sum_it = 0, sum_ngb = 0, n_cap = 0, n_floor = 0, n_rec = 0;
+    std::size_t min_ngb = std::numeric_limits<std::size_t>::max(), max_ngb = 0;
+    int max_it = 0;
+    std::int64_t fail_index = -1;
+    std::string fail_msg;
+#pragma omp parallel reduction(+ : n_gas, sum_it, sum_ngb, n_cap, n_floor, n_rec) \
+    reduction(max : max_it, max_ngb) reduction(min : min_ngb)
+    {
+      Scratch<Dim> w;
+#pragma omp for schedule(dynamic, 4)
+      for (std::ptrdiff_t l = 0; l < nl; ++l) {
+        const std::int32_t n = leaves[l];
+        double hmax = 0.0;
+        bool any = false;
+        w.h_cap.assign(t_.count(n), 0.0);
+        for (std::uint32_t i = t_.begin[n]; i < t_.end[n]; ++i) {
+          if (s_.type[i] != ParticleType::Gas) continue;
+          any = true;
+          const double hc = cap_h(t_, b_, s_.h[i]);
+          w.h_cap[i - t_.begin[n]] = hc;
+          if (!(s_.h[i] > 0)) s_.h[i] = guess_h(n, hc);
+          hmax = std::max(hmax, std::min(s_.h[i], hc));
+        }
+        if (!any) continue;
+        const double R = std::min(kSearchFactor * hmax, max_radius(b_));
+        w.leaf_cand.clear();
+        tree::collect_candidates(t_, s_, b_, t_.bbox_lo[n], t_.bbox_hi[n], R,
+                                 tree::NeighbourMode::Gather, w.leaf_cand);
+        for (std::uint32_t i = t_.begin[n]; i < t_.end[n]; ++i) {
+          if (s_.type[i] != ParticleType::Gas) continue;
+          const Outcome o = solve(i, s_.h[i], R, w.h_cap[i - t_.begin[n]], w);
+          ++n_gas;
+          sum_it += o.iterations;
+          sum_ngb += o.neighbours;
+          n_cap += o.capped;
+          n_floor += o.floored;
+          n_rec += o.recollected;
+          max_it = std::max(max_it, o.iterations);
+          max_ngb = std::max<std::size_t>(max_ngb, o.neighbours);
+          min_ngb = std::min<std::size_t>(min_ngb, o.neighbours);
+          if (o.failed) {
+#pragma omp critical(virial_sph_density_failure)
+            if (fail_index < 0 || i < fail_index) {
+              fail_index = i;
+              std::ostringstream msg;
+              msg << "SPH density: the h iteration of gas particle ID " << s_.id[i]
+                  << " did not converge in " << p_.h_max_iterations << " steps (h = " << s_.h[i]
+                  << ", rho = " << s_.rho[i] << ", neighbours within h = " << o.neighbours
+                  << ", target N_ngb = " << p_.n_ngb
+                  << "); raise hydro.h_max_iterations or check the particle data";
+              fail_msg = msg.str();
+            }
+          }
+        }
+      }
+    }
+    if (fail_index >= 0) throw RuntimeFailure(fail_msg);
+    st.n_gas = n_gas;
+    st.max_iterations = max_it;
+    st.mean_iterations = n_gas ? double(sum_it) / n_gas : 0.0;
+    st.mean_neighbours = n_gas ? double(sum_ngb) / n_gas : 0.0;
+    st.min_neighbours = n_gas ? min_ngb : 0;
+    st.max_neighbours = max_ngb;
+    st.n_capped = n_cap;
+    st.n_floored = n_floor;
+    st.n_recollected = n_rec;
+    return st;
+  }
+
+ private:
+  ParticleStore<Dim>& s_;
+  const tree::Octree<Dim>& t_;
+  const Box<Dim>& b_;
+  const HydroParams& p_;
+};
+
+}  // namespace
+
+template <int Dim>
+DensityStats compute_density(ParticleStore<Dim>& store, const tree::Octree<Dim>& tree,
+                             const Box<Dim>& box, const HydroParams& params) {
+  if (store.count(ParticleType::Gas) == 0) return {};
+  return with_kernel<Dim>(params.kernel, [&](auto k) {
+    using K = decltype(k);
+    return DensitySolver<Dim, K>(store, tree, box, params).run();
+  });
+}
+
+template DensityStats compute_density<1>(ParticleStore<1>&, const tree::Octree<1>&, const Box<1>&,
+                                         const HydroParams&);
+template DensityStats compute_density<2>(ParticleStore<2>&, const tree::Octree<2>&, const Box<2>&,
+                                         const HydroParams&);
+template DensityStats compute_density<3>(ParticleStore<3>&, const tree::Octree<3>&, const Box<3>&,
+                                         const HydroParams&);
+
+}  // namespace virial::sph

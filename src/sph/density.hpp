@@ -1,0 +1,132 @@
+#pragma once
+//! SPH density and smoothing length (seed chapter eqs. 11.12, 11.13 and the
+//! corrected 11.36 of PHYSICS.md; Springel & Hernquist 2002, MNRAS 333, 649):
+//! rho_i = sum_j m_j W(r_ij, h_i), with h_i solving c_D h_i^D rho_i = N_ngb m_i
+//! by Newton-Raphson with a bisection bracket, and the grad-h factor
+//! f_i = [1 + h_i / (D rho_i) d rho_i / d h_i]^(-1). Velocity divergence and
+//! curl use the grad-h-consistent estimate div v_i = -(f_i / rho_i) sum_j m_j
+//! v_ij . grad_i W(r_ij, h_i) (curl likewise with the cross product).
+//!
+//! Limits (documented in docs/notes/sph.md):
+//! - Cap: when all the gas in reach cannot provide N_ngb (isolated particle,
+//!   tiny system), h = h_cap: half the smallest periodic side, or twice the
+//!   open root cell (everything in reach); if the open root has zero size
+//!   (one particle, or all at one point), the previous h (or 1 if none).
+//! - Floor: when coincident particles alone exceed N_ngb, F(h) is constant
+//!   below the nearest particle at a different position, so h is set to that
+//!   distance (or to the search radius if none lies within it).
+//! - f is computed from a bracket clamped below at 0.1 (f <= 10), so it stays
+//!   finite when only coincident particles lie inside h.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <span>
+
+#include "core/box.hpp"
+#include "core/params.hpp"
+#include "core/particle_store.hpp"
+#include "core/vec.hpp"
+#include "sph/kernels.hpp"
+#include "tree/octree.hpp"
+
+namespace virial::sph {
+
+//! Summary of one density pass.
+struct DensityStats {
+  std::size_t n_gas = 0;           //!< gas particles processed
+  int max_iterations = 0;          //!< most h-iteration steps any particle needed
+  double mean_iterations = 0.0;    //!< mean h-iteration steps
+  double mean_neighbours = 0.0;    //!< mean number of particles within h (self included)
+  std::size_t min_neighbours = 0;  //!< fewest particles within h
+  std::size_t max_neighbours = 0;  //!< most particles within h
+  std::size_t n_capped = 0;        //!< h limited by the cap (too little mass in reach)
+  std::size_t n_floored = 0;       //!< h limited by coincident particles
+  std::size_t n_recollected = 0;   //!< candidate re-collections (h outgrew the search radius)
+};
+
+//! Computes rho, h, grad_h, div_v and curl_v of every gas particle (non-gas
+//! particles are ignored), starting from store.h (h <= 0: a guess from the
+//! leaf size). The tree must be built over `store`; afterwards h has changed,
+//! so call tree::refit before a Symmetric neighbour search (forces).
+//! Throws RuntimeFailure naming the particle if the iteration fails.
+template <int Dim>
+DensityStats compute_density(ParticleStore<Dim>& store, const tree::Octree<Dim>& tree,
+                             const Box<Dim>& box, const HydroParams& params);
+
+// --- per-particle kernels (pure: spans and scalars in) ---
+
+//! Kernel sums of one particle at trial h over its candidate list.
+struct DensitySums {
+  double rho = 0.0;      //!< sum_j m_j W(r_j, h) [M/L^Dim]
+  double drho_dh = 0.0;  //!< sum_j m_j dW/dh(r_j, h) [M/L^(Dim+1)]
+  int n_within = 0;      //!< candidates with r < h (self included)
+  int n_distinct = 0;    //!< of those, with r > 0
+};
+
+//! Density and d rho / d h at h from distances r[j] and masses m[j] (self with r = 0).
+template <Kernel K>
+DensitySums density_sums(std::span<const double> r, std::span<const double> m, double h) {
+  DensitySums s;
+  for (std::size_t j = 0; j < r.size(); ++j) {
+    if (r[j] >= h) continue;
+    s.rho += m[j] * K::W(r[j], h);
+    s.drho_dh += m[j] * K::dW_dh(r[j], h);
+    ++s.n_within;
+    s.n_distinct += r[j] > 0.0;
+  }
+  return s;
+}
+
+//! Grad-h factor f = [1 + h / (D rho) d rho / d h]^(-1), bracket clamped at >= 0.1.
+inline double grad_h_factor(double h, double rho, double drho_dh, int dim) {
+  const double bracket = 1.0 + h * drho_dh / (dim * rho);
+  return 1.0 / std::max(bracket, 0.1);
+}
+
+//! State of the h iteration of one particle: the bracket [lo, hi] of the root of
+//! the monotone F(h) = c_D h^D rho(h) - N_ngb m.
+struct HBracket {
+  double lo = 0.0;                                      //!< F(lo) < 0 (0: none yet) [L]
+  double hi = std::numeric_limits<double>::infinity();  //!< F(hi) > 0 (inf: none yet) [L]
+};
+
+//! One step of the h iteration: updates the bracket with F(h) and returns the
+//! next h (Newton if it stays inside the bracket, else a neighbour-count
+//! rescaling while the bracket is open, else bisection), never above h_cap.
+inline double next_h(double h, double F, double dF, double n_ratio, int dim, HBracket& b,
+                     double h_cap) {
+  if (F < 0)
+    b.lo = h;
+  else
+    b.hi = h;
+  double hn = h - F / dF;
+  const bool newton_ok = dF > 0 && std::isfinite(hn) && hn > b.lo && hn < b.hi;
+  if (!newton_ok) {
+    if (b.lo > 0 && std::isfinite(b.hi))
+      hn = 0.5 * (b.lo + b.hi);
+    else
+      hn = h * std::pow(n_ratio, 1.0 / dim);  // N_ngb / N(h): > 1 when F < 0
+    if (!(hn > b.lo && hn < b.hi)) hn = std::isfinite(b.hi) ? 0.5 * (b.lo + b.hi) : 2.0 * h;
+  }
+  return std::min(hn, h_cap);
+}
+
+//! Velocity divergence and curl sums of one particle: sum_j m_j dv_j . grad W and
+//! sum_j m_j dv_j x grad W (padded to 3D), grad W = dW/dr(r_j, h) dx_j / r_j.
+struct VelocitySums {
+  double div = 0.0;          //!< sum m dv . gradW [M/(L^Dim T)]
+  Vec3 curl = Vec3::Zero();  //!< sum m dv x gradW [M/(L^Dim T)]
+};
+
+//! Accumulates one neighbour (dx = x_i - x_j, dv = v_i - v_j, r = |dx| > 0).
+template <Kernel K, int Dim>
+void add_velocity_pair(VelocitySums& s, const Vec<Dim>& dx, const Vec<Dim>& dv, double r, double m,
+                       double h) {
+  const double g = m * K::dW_dr(r, h) / r;
+  s.div += g * dv.dot(dx);
+  s.curl += g * to_vec3<Dim>(dv).cross(to_vec3<Dim>(dx));
+}
+
+}  // namespace virial::sph

@@ -1,0 +1,118 @@
+#pragma once
+//! Equations of state for the entropy formulation (Springel & Hernquist 2002,
+//! MNRAS 333, 649; seed chapter eq. 11.29; PHYSICS.md): P = A rho^gamma,
+//! u = A rho^(gamma-1) / (gamma - 1). Isothermal and barotropic variants give
+//! P from rho alone; they keep A = P / rho^gamma so that A, P and u agree.
+//! The one run-time choice (HydroParams::eos) is made in with_eos().
+#include <cmath>
+#include <concepts>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/params.hpp"
+#include "core/particle_store.hpp"
+
+namespace virial::sph {
+
+//! An equation of state: pressure from (A, rho), sound speed and u from (P, rho).
+template <class E>
+concept EquationOfState = requires(const E& e, double a, double rho, double p) {
+  { E::name } -> std::convertible_to<std::string_view>;
+  { E::evolves_entropy } -> std::convertible_to<bool>;  //!< dA/dt from viscosity is meaningful
+  { e.pressure(a, rho) } -> std::same_as<double>;
+  { e.sound_speed(p, rho) } -> std::same_as<double>;
+  { e.internal_energy(p, rho) } -> std::same_as<double>;
+};
+
+//! Adiabatic gas in the entropy formulation: P = A rho^gamma (eq. 11.29).
+struct Adiabatic {
+  static constexpr std::string_view name = "adiabatic";
+  static constexpr bool evolves_entropy = true;
+  double gamma = 5.0 / 3.0;  //!< adiabatic index
+  //! P = A rho^gamma.
+  double pressure(double a, double rho) const { return a * std::pow(rho, gamma); }
+  //! c = sqrt(gamma P / rho).
+  double sound_speed(double p, double rho) const {
+    return rho > 0 ? std::sqrt(gamma * p / rho) : 0;
+  }
+  //! u = P / ((gamma - 1) rho) = A rho^(gamma-1) / (gamma - 1).
+  double internal_energy(double p, double rho) const {
+    return rho > 0 ? p / ((gamma - 1) * rho) : 0;
+  }
+};
+
+//! Isothermal gas: P = c_s^2 rho, u = c_s^2 / (gamma - 1) (so that P = (gamma-1) rho u).
+struct Isothermal {
+  static constexpr std::string_view name = "isothermal";
+  static constexpr bool evolves_entropy = false;
+  double gamma = 5.0 / 3.0;  //!< only for u and A bookkeeping
+  double cs = 1.0;           //!< sound speed [L/T]
+  //! P = c_s^2 rho (A is ignored).
+  double pressure(double, double rho) const { return cs * cs * rho; }
+  //! c = c_s.
+  double sound_speed(double, double) const { return cs; }
+  //! u = P / ((gamma - 1) rho) = c_s^2 / (gamma - 1).
+  double internal_energy(double p, double rho) const {
+    return rho > 0 ? p / ((gamma - 1) * rho) : 0;
+  }
+};
+
+//! Barotropic gas: P = c_s^2 rho [1 + (rho / rho_crit)^(gamma - 1)] (isothermal at low
+//! density, adiabatic above rho_crit).
+struct Barotropic {
+  static constexpr std::string_view name = "barotropic";
+  static constexpr bool evolves_entropy = false;
+  double gamma = 5.0 / 3.0;  //!< high-density adiabatic index
+  double cs = 1.0;           //!< low-density sound speed [L/T]
+  double rho_crit = 1e10;    //!< transition density [M/L^Dim]
+  //! P = c_s^2 rho [1 + (rho/rho_crit)^(gamma-1)] (A is ignored).
+  double pressure(double, double rho) const {
+    return cs * cs * rho * (1.0 + std::pow(rho / rho_crit, gamma - 1));
+  }
+  //! c^2 = dP/drho = c_s^2 [1 + gamma (rho/rho_crit)^(gamma-1)].
+  double sound_speed(double, double rho) const {
+    return cs * std::sqrt(1.0 + gamma * std::pow(rho / rho_crit, gamma - 1));
+  }
+  //! u = P / ((gamma - 1) rho) (a thermal-energy proxy; documented in docs/notes/sph.md).
+  double internal_energy(double p, double rho) const {
+    return rho > 0 ? p / ((gamma - 1) * rho) : 0;
+  }
+};
+
+static_assert(EquationOfState<Adiabatic> && EquationOfState<Isothermal> &&
+              EquationOfState<Barotropic>);
+
+//! The one run-time EOS choice: calls f(eos) for HydroParams::eos; throws
+//! InputError listing the valid names otherwise.
+template <class F>
+decltype(auto) with_eos(const HydroParams& p, F&& f) {
+  if (p.eos == "adiabatic") return f(Adiabatic{p.gamma});
+  if (p.eos == "isothermal") return f(Isothermal{p.gamma, p.sound_speed});
+  if (p.eos == "barotropic") return f(Barotropic{p.gamma, p.sound_speed, p.rho_crit});
+  throw InputError("hydro.eos = \"" + p.eos +
+                   "\" is not a known equation of state; valid: adiabatic, isothermal, barotropic");
+}
+
+//! Entropic function A = (gamma - 1) u / rho^(gamma - 1) (for initial conditions).
+inline double entropy_from_u(double u, double rho, double gamma) {
+  return (gamma - 1) * u / std::pow(rho, gamma - 1);
+}
+
+//! Specific internal energy u = A rho^(gamma - 1) / (gamma - 1).
+inline double u_from_entropy(double a, double rho, double gamma) {
+  return a * std::pow(rho, gamma - 1) / (gamma - 1);
+}
+
+//! Sets pressure and u of every gas particle from entropy and rho (call after
+//! compute_density). Isothermal/barotropic also reset entropy to P / rho^gamma.
+template <int Dim>
+void update_eos(ParticleStore<Dim>& store, const HydroParams& params);
+
+//! Sound speed c_i of every particle (0 for non-gas) from pressure and rho.
+template <int Dim>
+void sound_speeds(const ParticleStore<Dim>& store, const HydroParams& params,
+                  std::vector<double>& c);
+
+}  // namespace virial::sph

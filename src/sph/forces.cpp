@@ -1,0 +1,103 @@
+//! Hydro force driver (seed chapter eqs. 11.35, 11.37, corrected 11.38;
+//! Springel 2005 eqs. 7-14; PHYSICS.md). OpenMP over tree leaves; each leaf
+//! collects its Symmetric candidates once; each particle gathers its own sum
+//! (no scatter), so the result does not depend on the thread count.
+#include "sph/forces.hpp"
+
+#include <cstdint>
+#include <vector>
+
+#include "sph/eos.hpp"
+#include "tree/neighbours.hpp"
+
+namespace virial::sph {
+namespace {
+
+template <int Dim, Kernel K, class Eos>
+void forces_impl(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Dim>& box,
+                 const HydroParams& p, const Eos& eos) {
+  const std::size_t n = s.size();
+  std::vector<HydroState> state(n);
+  const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < ns; ++i) {
+    if (s.type[i] != ParticleType::Gas) continue;
+    HydroState& st = state[i];
+    st.h = s.h[i];
+    st.rho = s.rho[i];
+    st.p_term = s.grad_h[i] * s.pressure[i] / (s.rho[i] * s.rho[i]);
+    st.c = eos.sound_speed(s.pressure[i], s.rho[i]);
+    st.balsara = p.balsara ? balsara_factor(s.div_v[i], s.curl_v[i], st.c, st.h) : 1.0;
+  }
+  const double alpha = p.alpha;
+  const double gm1 = p.gamma - 1.0;
+  const auto& leaves = t.leaves;
+  const std::ptrdiff_t nl = static_cast<std::ptrdiff_t>(leaves.size());
+#pragma omp parallel
+  {
+    std::vector<std::uint32_t> cand;
+#pragma omp for schedule(dynamic, 4)
+    for (std::ptrdiff_t l = 0; l < nl; ++l) {
+      const std::int32_t node = leaves[l];
+      double hmax = 0.0;
+      for (std::uint32_t i = t.begin[node]; i < t.end[node]; ++i)
+        if (s.type[i] == ParticleType::Gas) hmax = std::max(hmax, s.h[i]);
+      if (hmax <= 0) continue;
+      cand.clear();
+      tree::collect_candidates(t, s, box, t.bbox_lo[node], t.bbox_hi[node], hmax,
+                               tree::NeighbourMode::Symmetric, cand);
+      for (std::uint32_t i = t.begin[node]; i < t.end[node]; ++i) {
+        if (s.type[i] != ParticleType::Gas) continue;
+        const HydroState& a = state[i];
+        const Vec<Dim> xi = s.pos[i];
+        const Vec<Dim> vi = s.vel[i];
+        Vec<Dim> acc = Vec<Dim>::Zero();
+        double dA = 0.0;
+        double vsig = a.c;
+        for (const std::uint32_t j : cand) {
+          if (j == i || s.type[j] != ParticleType::Gas) continue;
+          const Vec<Dim> dx = box.separation(xi, s.pos[j]);
+          const double r2 = dx.squaredNorm();
+          const double hij = std::max(a.h, state[j].h);
+          if (r2 >= hij * hij || r2 == 0.0) continue;
+          const double r = std::sqrt(r2);
+          const Vec<Dim> dv = vi - s.vel[j];
+          const double w = dv.dot(dx) / r;
+          const PairTerms pt = hydro_pair<K>(a, state[j], r, w, alpha);
+          const double mj = s.mass[j];
+          acc -= (mj * pt.s / r) * dx;
+          dA += mj * pt.visc * w;
+          vsig = std::max(vsig, pt.v_sig);
+        }
+        s.acc[i] = acc;
+        s.v_sig[i] = vsig;
+        if constexpr (Eos::evolves_entropy) {
+          s.dentropy_dt[i] = 0.5 * gm1 / std::pow(a.rho, gm1) * dA;
+        } else {
+          s.dentropy_dt[i] = 0.0;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+template <int Dim>
+void compute_hydro_forces(ParticleStore<Dim>& store, const tree::Octree<Dim>& tree,
+                          const Box<Dim>& box, const HydroParams& params) {
+  if (store.count(ParticleType::Gas) == 0) return;
+  with_eos(params, [&](const auto eos) {
+    with_kernel<Dim>(params.kernel,
+                     [&](auto k) { forces_impl<Dim, decltype(k)>(store, tree, box, params, eos); });
+  });
+}
+
+template void compute_hydro_forces<1>(ParticleStore<1>&, const tree::Octree<1>&, const Box<1>&,
+                                      const HydroParams&);
+template void compute_hydro_forces<2>(ParticleStore<2>&, const tree::Octree<2>&, const Box<2>&,
+                                      const HydroParams&);
+template void compute_hydro_forces<3>(ParticleStore<3>&, const tree::Octree<3>&, const Box<3>&,
+                                      const HydroParams&);
+
+}  // namespace virial::sph

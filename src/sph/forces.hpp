@@ -1,0 +1,78 @@
+#pragma once
+//! SPH hydrodynamic accelerations and entropy change (entropy formulation,
+//! Springel & Hernquist 2002; Springel 2005 "GADGET-2", eqs. 7-14):
+//! seed chapter eq. (11.35) with grad-h factors,
+//!   dv_k/dt = -sum_i m_i [ f_k P_k/rho_k^2 grad_k W(r_ki, h_k)
+//!                         + f_i P_i/rho_i^2 grad_k W(r_ki, h_i) + Pi_ki grad_k Wbar_ki ],
+//! the GADGET-2 signal-velocity viscosity with the Balsara (1995) switch
+//! (PHYSICS.md, corrected 11.37-11.39):
+//!   w = v_ki . x_ki / |x_ki|, Pi_ki = -(alpha/2) (c_k + c_i - 3w) w / rho_ki * (fB_k + fB_i)/2
+//!   for w < 0 (else 0), rho_ki = (rho_k + rho_i)/2, fB = |div v| / (|div v| + |curl v| + 1e-4
+//!   c/h),
+//! and the corrected (11.38) dA_k/dt = 1/2 (gamma-1)/rho_k^(gamma-1) sum_i m_i Pi_ki v_ki . grad_k
+//! Wbar_ki. Every pair term is one scalar S_ki = S_ik evaluated symmetrically, so the pair forces
+//! m_k a_ki = -m_i a_ik cancel to round-off.
+#include <algorithm>
+#include <cmath>
+
+#include "core/box.hpp"
+#include "core/params.hpp"
+#include "core/particle_store.hpp"
+#include "sph/kernels.hpp"
+#include "tree/octree.hpp"
+
+namespace virial::sph {
+
+//! Sets, for every gas particle, acc (overwritten with the hydro acceleration),
+//! dentropy_dt (0 unless the EOS is adiabatic) and v_sig (max over neighbours,
+//! at least the sound speed). Non-gas particles are untouched. Uses store.vel,
+//! pressure, rho, h, grad_h, div_v, curl_v as given (the integrator passes
+//! predicted values); neighbours are pairs with r < max(h_i, h_j), so the
+//! tree's h_max must be current (tree::refit after compute_density).
+template <int Dim>
+void compute_hydro_forces(ParticleStore<Dim>& store, const tree::Octree<Dim>& tree,
+                          const Box<Dim>& box, const HydroParams& params);
+
+// --- per-particle and pair kernels (pure) ---
+
+//! The per-particle quantities a pair term needs.
+struct HydroState {
+  double h = 0.0;        //!< support radius [L]
+  double rho = 0.0;      //!< density [M/L^Dim]
+  double p_term = 0.0;   //!< f P / rho^2 [L^(Dim+2) / (M T^2)]
+  double c = 0.0;        //!< sound speed [L/T]
+  double balsara = 1.0;  //!< Balsara factor fB in [0, 1]
+};
+
+//! Balsara (1995) factor |div v| / (|div v| + |curl v| + 1e-4 c / h) (0 if all vanish).
+inline double balsara_factor(double div_v, double curl_v, double c, double h) {
+  const double den = std::abs(div_v) + std::abs(curl_v) + 1e-4 * c / h;
+  return den > 0 ? std::abs(div_v) / den : 0.0;
+}
+
+//! The symmetric scalars of one pair at separation r > 0 with w = v_ab . x_ab / r.
+struct PairTerms {
+  double s = 0.0;      //!< a_a += -m_b s x_ab / r [L^(Dim+1) / (M T^2)]
+  double visc = 0.0;   //!< Pi_ab dWbar/dr: dA_a/dt sum += m_b visc w
+  double v_sig = 0.0;  //!< signal velocity c_a + c_b - 3 min(w, 0) [L/T]
+};
+
+//! Pair terms of (a, b); swapping a and b gives bitwise the same values.
+template <Kernel K>
+PairTerms hydro_pair(const HydroState& a, const HydroState& b, double r, double w, double alpha) {
+  const double ga = K::dW_dr(r, a.h);
+  const double gb = K::dW_dr(r, b.h);
+  PairTerms t;
+  const double csum = a.c + b.c;
+  t.v_sig = w < 0 ? csum - 3.0 * w : csum;
+  double pi_ab = 0.0;
+  if (w < 0) {
+    const double rho_ab = 0.5 * (a.rho + b.rho);
+    pi_ab = -0.5 * alpha * t.v_sig * w / rho_ab * (0.5 * (a.balsara + b.balsara));
+  }
+  t.visc = pi_ab * (0.5 * (ga + gb));
+  t.s = (a.p_term * ga + b.p_term * gb) + t.visc;
+  return t;
+}
+
+}  // namespace virial::sph

@@ -1,0 +1,376 @@
+//! Neighbour search over the octree (see neighbours.hpp). Interaction lists
+//! per leaf as in SPH-EXA/SWIFT practice: one walk per leaf, then an exact
+//! per-particle filter.
+#include "tree/neighbours.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/errors.hpp"
+
+namespace virial::tree {
+
+namespace {
+
+//! Largest particle count of a walk group (a subtree whose particles share one tree walk).
+constexpr std::uint32_t kGroupSize = 64;
+
+//! Round-off margin added to every search radius so the candidates stay a
+//! superset of the exact test despite the centre/half-width arithmetic.
+inline double margin(double radius, double scale) {
+  return 1e-12 * radius + 1e-13 * scale;
+}
+
+//! Squared distance between the box c +- w and the query box qc +- qw (minimum
+//! image per dimension when Periodic, as Box::separation: |d| > L/2 -> L - |d|).
+template <int Dim, bool Periodic>
+inline double box_gap2(const Vec<Dim>& L, const Vec<Dim>& c, const Vec<Dim>& w, const Vec<Dim>& qc,
+                       const Vec<Dim>& qw) {
+  double g2 = 0.0;
+  for (int a = 0; a < Dim; ++a) {
+    double d = std::abs(c[a] - qc[a]);
+    if constexpr (Periodic) {
+      if (d > 0.5 * L[a]) d = L[a] - d;
+    }
+    const double g = d - w[a] - qw[a];
+    if (g > 0.0) g2 += g * g;
+  }
+  return g2;
+}
+
+//! The tree walk of collect_candidates, specialised on boundary and mode.
+template <int Dim, bool Periodic, bool Sym>
+void collect_impl(const Octree<Dim>& tree, const ParticleStore<Dim>& store, const Vec<Dim>& L,
+                  const Vec<Dim>& qc, const Vec<Dim>& qw, double r2, double scale,
+                  std::vector<std::uint32_t>& out) {
+  using V = Vec<Dim>;
+  const auto& pos = store.pos;
+  const auto& type = store.type;
+  const auto& h = store.h;
+  const V zero = V::Zero();
+  traverse(
+      tree,
+      [&](std::int32_t n) {
+        const V c = 0.5 * (tree.bbox_lo[n] + tree.bbox_hi[n]);
+        const V w = 0.5 * (tree.bbox_hi[n] - tree.bbox_lo[n]);
+        const double g2 = box_gap2<Dim, Periodic>(L, c, w, qc, qw);
+        if (g2 <= r2) return true;
+        if constexpr (Sym) {
+          const double rh = tree.h_max[n] + margin(tree.h_max[n], scale);
+          return g2 <= rh * rh;
+        }
+        return false;
+      },
+      [&](std::int32_t n) {
+        const std::size_t base = out.size();
+        out.resize(base + tree.count(n));
+        std::uint32_t* o = out.data() + base;
+        std::size_t c = 0;
+        for (std::uint32_t j = tree.begin[n]; j < tree.end[n]; ++j) {  // branch-free append
+          const double g2 = box_gap2<Dim, Periodic>(L, pos[j], zero, qc, qw);
+          bool take = g2 <= r2;
+          if constexpr (Sym) {
+            const double rh = h[j] + margin(h[j], scale);
+            take = take | (g2 <= rh * rh);
+          }
+          o[c] = j;
+          c += take & (type[j] == ParticleType::Gas);
+        }
+        out.resize(base + c);
+      });
+}
+
+//! Bounding box and max h of the gas particles in [b, e); false if there are none.
+template <int Dim>
+bool gas_bbox(const ParticleStore<Dim>& s, std::uint32_t b, std::uint32_t e, Vec<Dim>& lo,
+              Vec<Dim>& hi, double& hmax) {
+  bool any = false;
+  hmax = 0.0;
+  for (std::uint32_t i = b; i < e; ++i) {
+    if (s.type[i] != ParticleType::Gas) continue;
+    if (!any) {
+      lo = hi = s.pos[i];
+      any = true;
+    }
+    lo = lo.cwiseMin(s.pos[i]);
+    hi = hi.cwiseMax(s.pos[i]);
+    hmax = std::max(hmax, s.h[i]);
+  }
+  return any;
+}
+
+template <int Dim, bool Periodic, bool Sym>
+void filter_impl(const ParticleStore<Dim>& s, const Vec<Dim>& L,
+                 const std::vector<std::uint32_t>& in, const Vec<Dim>& qc, const Vec<Dim>& qw,
+                 double r2, double scale, std::vector<std::uint32_t>& out) {
+  const Vec<Dim> zero = Vec<Dim>::Zero();
+  const std::size_t base = out.size();
+  out.resize(base + in.size());
+  std::uint32_t* w = out.data() + base;
+  std::size_t c = 0;
+  for (const std::uint32_t j : in) {  // branch-free: the outcome is unpredictable
+    const double g2 = box_gap2<Dim, Periodic>(L, s.pos[j], zero, qc, qw);
+    bool take = g2 <= r2;
+    if constexpr (Sym) {
+      const double rh = s.h[j] + margin(s.h[j], scale);
+      take = take | (g2 <= rh * rh);
+    }
+    w[c] = j;
+    c += take;
+  }
+  out.resize(base + c);
+}
+
+//! Keeps the candidates of `in` that collect_candidates would return for the
+//! box [lo, hi] and radius (same tests, on a list instead of the tree).
+template <int Dim>
+void filter_to_box(const ParticleStore<Dim>& s, const Box<Dim>& box,
+                   const std::vector<std::uint32_t>& in, const Vec<Dim>& lo, const Vec<Dim>& hi,
+                   double radius, NeighbourMode mode, double scale,
+                   std::vector<std::uint32_t>& out) {
+  const Vec<Dim> qc = 0.5 * (lo + hi), qw = 0.5 * (hi - lo);
+  scale = std::max({scale, lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
+  const double r = radius + margin(radius, scale);
+  const double r2 = r * r;
+  const bool sym = mode == NeighbourMode::Symmetric;
+  if (box.periodic) {
+    if (sym)
+      filter_impl<Dim, true, true>(s, box.size, in, qc, qw, r2, scale, out);
+    else
+      filter_impl<Dim, true, false>(s, box.size, in, qc, qw, r2, scale, out);
+  } else {
+    if (sym)
+      filter_impl<Dim, false, true>(s, box.size, in, qc, qw, r2, scale, out);
+    else
+      filter_impl<Dim, false, false>(s, box.size, in, qc, qw, r2, scale, out);
+  }
+}
+
+template <int Dim>
+void check_radius(const Box<Dim>& box, double radius, const char* who) {
+  if (box.periodic && !(2.0 * radius < box.size.minCoeff())) {
+    throw InputError(std::string(who) + ": search radius " + std::to_string(radius) +
+                     " is not below half the smallest periodic box side " +
+                     std::to_string(box.size.minCoeff()) +
+                     "; use a larger box or fewer neighbours");
+  }
+}
+
+}  // namespace
+
+template <int Dim>
+void collect_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
+                        const Box<Dim>& box, const Vec<Dim>& lo, const Vec<Dim>& hi, double radius,
+                        NeighbourMode mode, std::vector<std::uint32_t>& out) {
+  using V = Vec<Dim>;
+  check_radius(box, radius, "tree::collect_candidates");
+  if (!store.has_gas_fields() || tree.size() == 0 || tree.count(0) == 0) return;
+  const V qc = 0.5 * (lo + hi), qw = 0.5 * (hi - lo);
+  const double scale =
+      std::max({tree.bbox_lo[0].cwiseAbs().maxCoeff(), tree.bbox_hi[0].cwiseAbs().maxCoeff(),
+                lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
+  const double r = radius + margin(radius, scale);
+  const double r2 = r * r;
+  const bool sym = mode == NeighbourMode::Symmetric;
+  const Vec<Dim>& L = box.size;
+  if (box.periodic) {
+    if (sym)
+      collect_impl<Dim, true, true>(tree, store, L, qc, qw, r2, scale, out);
+    else
+      collect_impl<Dim, true, false>(tree, store, L, qc, qw, r2, scale, out);
+  } else {
+    if (sym)
+      collect_impl<Dim, false, true>(tree, store, L, qc, qw, r2, scale, out);
+    else
+      collect_impl<Dim, false, false>(tree, store, L, qc, qw, r2, scale, out);
+  }
+}
+
+template <int Dim>
+NeighbourLists find_neighbours(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
+                               const Box<Dim>& box, NeighbourMode mode) {
+  using V = Vec<Dim>;
+  const std::size_t n = store.size();
+  NeighbourLists nl;
+  nl.offset.assign(n + 1, 0);
+  if (!store.has_gas_fields() || n == 0) return nl;
+  if (tree.size() == 0 || tree.end[0] != n)
+    throw std::invalid_argument("tree::find_neighbours: tree does not match the store");
+  const auto& pos = store.pos;
+  const auto& type = store.type;
+  const auto& h = store.h;
+  double h_all = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (type[i] == ParticleType::Gas) h_all = std::max(h_all, h[i]);
+  check_radius(box, h_all, "tree::find_neighbours");
+
+  // Walk groups: the largest nodes with at most kGroupSize particles (or fat
+  // leaves). One walk per group gives its candidates; each of its leaves cuts
+  // them down to its own bbox + radius (the leaf's interaction list), which its
+  // particles then filter exactly. Groups come out in curve (= store) order.
+  std::vector<std::int32_t> groups;
+  traverse(
+      tree,
+      [&](std::int32_t nd) {
+        if (tree.is_leaf(nd) || tree.count(nd) <= kGroupSize) {
+          groups.push_back(nd);
+          return false;
+        }
+        return true;
+      },
+      [](std::int32_t) {});
+  const auto& leaves = tree.leaves;
+  const auto ngroups = static_cast<std::ptrdiff_t>(groups.size());
+  std::vector<std::size_t> group_leaf(groups.size() + 1, 0);
+  {
+    std::size_t li = 0;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      group_leaf[g] = li;
+      while (li < leaves.size() && tree.begin[leaves[li]] < tree.end[groups[g]]) ++li;
+    }
+    group_leaf[groups.size()] = li;
+  }
+  const double scale =
+      std::max(tree.bbox_lo[0].cwiseAbs().maxCoeff(), tree.bbox_hi[0].cwiseAbs().maxCoeff());
+
+  struct Record {
+    int thread = 0;
+    std::size_t start = 0;
+  };
+  std::vector<Record> rec(groups.size());
+  std::vector<std::vector<std::uint32_t>> buf(omp_get_max_threads());
+  std::vector<std::size_t> counts(n, 0);
+
+#pragma omp parallel if (ngroups > 8)
+  {
+    const int tid = omp_get_thread_num();
+    auto& b = buf[tid];
+    std::vector<std::uint32_t> gcand, lcand;
+#pragma omp for schedule(dynamic, 4)
+    for (std::ptrdiff_t g = 0; g < ngroups; ++g) {
+      rec[g] = {tid, b.size()};
+      V lo, hi;
+      double hmax;
+      if (!gas_bbox(store, tree.begin[groups[g]], tree.end[groups[g]], lo, hi, hmax)) continue;
+      gcand.clear();
+      collect_candidates(tree, store, box, lo, hi, hmax, mode, gcand);
+      if (!std::is_sorted(gcand.begin(), gcand.end())) std::sort(gcand.begin(), gcand.end());
+      const bool one_leaf = group_leaf[g + 1] - group_leaf[g] == 1;
+      for (std::size_t li = group_leaf[g]; li < group_leaf[g + 1]; ++li) {
+        const std::int32_t leaf = leaves[li];
+        const std::vector<std::uint32_t>* cand = &gcand;
+        if (!one_leaf) {
+          if (!gas_bbox(store, tree.begin[leaf], tree.end[leaf], lo, hi, hmax)) continue;
+          lcand.clear();
+          filter_to_box(store, box, gcand, lo, hi, hmax, mode, scale, lcand);
+          cand = &lcand;
+        }
+        for (std::uint32_t i = tree.begin[leaf]; i < tree.end[leaf]; ++i) {
+          if (type[i] != ParticleType::Gas) continue;
+          const V xi = pos[i];
+          const double hi_ = h[i];
+          const std::size_t base = b.size();
+          b.resize(base + cand->size());
+          std::uint32_t* w = b.data() + base;
+          std::size_t c = 0;
+          for (const std::uint32_t j : *cand) {  // branch-free append
+            const double r2 = box.separation(xi, pos[j]).squaredNorm();
+            w[c] = j;
+            c += (j == i) | is_neighbour(r2, hi_, h[j], mode);
+          }
+          b.resize(base + c);
+          counts[i] = c;
+        }
+      }
+    }
+  }
+
+  for (std::size_t i = 0; i < n; ++i) nl.offset[i + 1] = nl.offset[i] + counts[i];
+  nl.index.resize(nl.offset[n]);
+#pragma omp parallel for schedule(static) if (ngroups > 256)
+  for (std::ptrdiff_t g = 0; g < ngroups; ++g) {
+    const std::size_t dst = nl.offset[tree.begin[groups[g]]];
+    const std::size_t len = nl.offset[tree.end[groups[g]]] - dst;
+    const auto& src = buf[rec[g].thread];
+    std::copy_n(src.begin() + static_cast<std::ptrdiff_t>(rec[g].start), len,
+                nl.index.begin() + static_cast<std::ptrdiff_t>(dst));
+  }
+  return nl;
+}
+
+template <int Dim>
+NeighbourLists brute_force_neighbours(const ParticleStore<Dim>& store, const Box<Dim>& box,
+                                      NeighbourMode mode) {
+  const std::size_t n = store.size();
+  NeighbourLists nl;
+  nl.offset.assign(n + 1, 0);
+  if (!store.has_gas_fields()) return nl;
+  double h_all = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (store.type[i] == ParticleType::Gas) h_all = std::max(h_all, store.h[i]);
+  check_radius(box, h_all, "tree::brute_force_neighbours");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (store.type[i] == ParticleType::Gas) {
+      for (std::size_t j = 0; j < n; ++j) {
+        if (store.type[j] != ParticleType::Gas) continue;
+        const double r2 = box.separation(store.pos[i], store.pos[j]).squaredNorm();
+        if (j == i || is_neighbour(r2, store.h[i], store.h[j], mode))
+          nl.index.push_back(static_cast<std::uint32_t>(j));
+      }
+    }
+    nl.offset[i + 1] = nl.index.size();
+  }
+  return nl;
+}
+
+template <int Dim>
+void update_h_max(Octree<Dim>& tree, const ParticleStore<Dim>& store) {
+  const std::size_t nn = tree.size();
+  tree.h_max.assign(nn, 0.0);
+  if (!store.has_gas_fields() || nn == 0) return;
+  // Children have larger indices than their parent (depth-first numbering).
+  for (std::size_t k = nn; k-- > 0;) {
+    const auto nd = static_cast<std::int32_t>(k);
+    double hm = 0.0;
+    if (tree.is_leaf(nd)) {
+      for (std::uint32_t i = tree.begin[nd]; i < tree.end[nd]; ++i)
+        if (store.type[i] == ParticleType::Gas) hm = std::max(hm, store.h[i]);
+    } else {
+      for (int c = 0; c < Octree<Dim>::kChildren; ++c)
+        hm = std::max(hm, tree.h_max[tree.first_child[nd] + c]);
+    }
+    tree.h_max[nd] = hm;
+  }
+}
+
+template void collect_candidates<1>(const Octree<1>&, const ParticleStore<1>&, const Box<1>&,
+                                    const Vec<1>&, const Vec<1>&, double, NeighbourMode,
+                                    std::vector<std::uint32_t>&);
+template NeighbourLists find_neighbours<1>(const Octree<1>&, const ParticleStore<1>&, const Box<1>&,
+                                           NeighbourMode);
+template NeighbourLists brute_force_neighbours<1>(const ParticleStore<1>&, const Box<1>&,
+                                                  NeighbourMode);
+template void update_h_max<1>(Octree<1>&, const ParticleStore<1>&);
+
+template void collect_candidates<2>(const Octree<2>&, const ParticleStore<2>&, const Box<2>&,
+                                    const Vec<2>&, const Vec<2>&, double, NeighbourMode,
+                                    std::vector<std::uint32_t>&);
+template NeighbourLists find_neighbours<2>(const Octree<2>&, const ParticleStore<2>&, const Box<2>&,
+                                           NeighbourMode);
+template NeighbourLists brute_force_neighbours<2>(const ParticleStore<2>&, const Box<2>&,
+                                                  NeighbourMode);
+template void update_h_max<2>(Octree<2>&, const ParticleStore<2>&);
+
+template void collect_candidates<3>(const Octree<3>&, const ParticleStore<3>&, const Box<3>&,
+                                    const Vec<3>&, const Vec<3>&, double, NeighbourMode,
+                                    std::vector<std::uint32_t>&);
+template NeighbourLists find_neighbours<3>(const Octree<3>&, const ParticleStore<3>&, const Box<3>&,
+                                           NeighbourMode);
+template NeighbourLists brute_force_neighbours<3>(const ParticleStore<3>&, const Box<3>&,
+                                                  NeighbourMode);
+template void update_h_max<3>(Octree<3>&, const ParticleStore<3>&);
+
+}  // namespace virial::tree

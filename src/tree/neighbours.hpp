@@ -1,0 +1,66 @@
+#pragma once
+//! SPH neighbour search over the one octree: candidate collection for a box
+//! (the interaction list shared by a leaf's particles), CSR neighbour lists,
+//! and the O(N^2) reference. Positions in a periodic box are assumed wrapped
+//! into [0, L) (Box::wrap), so that one application of Box::separation gives
+//! the minimum image.
+#include <cstdint>
+#include <vector>
+
+#include "core/box.hpp"
+#include "core/particle_store.hpp"
+#include "tree/octree.hpp"
+
+namespace virial::tree {
+
+//! Which pairs are neighbours.
+enum class NeighbourMode {
+  Gather,    //!< r_ij < h_i (density, h iteration)
+  Symmetric  //!< r_ij < max(h_i, h_j) (forces)
+};
+
+//! Appends to `out` (store indices, ascending) every GAS particle j that may
+//! lie within `radius` of some point of the box [lo, hi] (minimum image in a
+//! periodic box); in Symmetric mode also every gas j whose own h_j reaches the
+//! box (uses node h_max: refit or update_h_max after changing h). A superset:
+//! callers filter by exact distance. Throws InputError if a periodic box has a
+//! side <= 2 * radius.
+template <int Dim>
+void collect_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
+                        const Box<Dim>& box, const Vec<Dim>& lo, const Vec<Dim>& hi, double radius,
+                        NeighbourMode mode, std::vector<std::uint32_t>& out);
+
+//! CSR neighbour lists: the neighbours of particle i are index[offset[i] .. offset[i+1]).
+struct NeighbourLists {
+  std::vector<std::size_t> offset;   //!< size N + 1
+  std::vector<std::uint32_t> index;  //!< store indices
+  //! Number of neighbours of particle i.
+  std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
+};
+
+//! CSR neighbour lists of every gas particle (self included, sorted ascending);
+//! non-gas particles get empty lists. One tree walk per leaf, OpenMP over
+//! leaves, output independent of the thread count. Uses the tree's h_max in
+//! Symmetric mode (call update_h_max first if h changed since build/refit).
+//! Throws InputError in a periodic box if some h >= half the smallest side.
+template <int Dim>
+NeighbourLists find_neighbours(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
+                               const Box<Dim>& box, NeighbourMode mode);
+
+//! The O(N^2) reference, same output as find_neighbours.
+template <int Dim>
+NeighbourLists brute_force_neighbours(const ParticleStore<Dim>& store, const Box<Dim>& box,
+                                      NeighbourMode mode);
+
+//! Recomputes only the nodes' h_max bottom-up (cheaper than refit when only h changed).
+template <int Dim>
+void update_h_max(Octree<Dim>& tree, const ParticleStore<Dim>& store);
+
+//! The exact pair test shared by the tree search and the reference: is j a
+//! neighbour of i, given the squared minimum-image distance r2 = |x_i - x_j|^2?
+inline bool is_neighbour(double r2, double h_i, double h_j, NeighbourMode mode) {
+  const double h = mode == NeighbourMode::Gather ? h_i : (h_i > h_j ? h_i : h_j);
+  return r2 < h * h;
+}
+
+}  // namespace virial::tree

@@ -1,0 +1,239 @@
+// Tree gravity against direct summation on a Plummer sphere (accuracy table of
+// PHYSICS.md), exactness at theta = 0, thread independence, degenerate cases.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "gravity/direct.hpp"
+#include "gravity/tree_gravity.hpp"
+#include "ics/plummer.hpp"
+#include "tree/octree.hpp"
+
+using namespace virial;
+
+namespace {
+
+struct Errors {
+  double median, p99;
+};
+
+Errors accel_errors(const ParticleStore<3>& s, const std::vector<Vec<3>>& ref) {
+  std::vector<double> e(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) e[i] = (s.acc_grav[i] - ref[i]).norm() / ref[i].norm();
+  std::sort(e.begin(), e.end());
+  return {e[e.size() / 2], e[static_cast<std::size_t>(0.99 * e.size())]};
+}
+
+class TreeVsDirect : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    store_ = new ParticleStore<3>(ics::plummer(20000, 2026));
+    tree_ = new tree::Octree<3>(tree::build(*store_, Box<3>::open(), tree::TreeParams{}));
+    GravityParams p;
+    p.softening = 0.0;  // PHYSICS.md's table is unsoftened
+    ParticleStore<3> d = *store_;
+    gravity::direct_gravity(d, p);
+    ref_acc_ = new std::vector<Vec<3>>(d.acc_grav);
+    ref_epot_ = gravity::potential_energy(d);
+  }
+  static void TearDownTestSuite() {
+    delete store_;
+    delete tree_;
+    delete ref_acc_;
+  }
+  static Errors run(double theta, bool quad, double eps = 0.0) {
+    GravityParams p;
+    p.softening = eps;
+    p.theta = theta;
+    p.quadrupole = quad;
+    ParticleStore<3> s = *store_;
+    gravity::tree_gravity(s, *tree_, p, false);
+    return accel_errors(s, *ref_acc_);
+  }
+  static inline ParticleStore<3>* store_ = nullptr;
+  static inline tree::Octree<3>* tree_ = nullptr;
+  static inline std::vector<Vec<3>>* ref_acc_ = nullptr;
+  static inline double ref_epot_ = 0.0;
+};
+
+}  // namespace
+
+TEST_F(TreeVsDirect, DefaultAccuracy) {
+  const Errors e = run(0.5, true);
+  EXPECT_LT(e.p99, 0.01);
+}
+
+TEST_F(TreeVsDirect, MatchesOrBeatsPhysicsTable) {
+  // PHYSICS.md (Plummer N = 2e4, no softening): median / 99th percentile.
+  struct Row {
+    double theta;
+    bool quad;
+    double median, p99;
+  };
+  const Row rows[] = {{0.5, false, 1.4e-3, 9.7e-3},
+                      {0.7, false, 3.5e-3, 2.3e-2},
+                      {0.5, true, 4.1e-4, 2.1e-3},
+                      {0.7, true, 1.5e-3, 8.0e-3}};
+  for (const Row& r : rows) {
+    const Errors e = run(r.theta, r.quad);
+    EXPECT_LT(e.median, 1.05 * r.median) << "theta " << r.theta << " quad " << r.quad;
+    EXPECT_LT(e.p99, 1.05 * r.p99) << "theta " << r.theta << " quad " << r.quad;
+    std::printf("theta %.1f %s: median %.3g  p99 %.3g\n", r.theta, r.quad ? "quad" : "mono",
+                e.median, e.p99);
+  }
+}
+
+TEST_F(TreeVsDirect, QuadrupoleBeatsMonopoleAndErrorGrowsWithTheta) {
+  const Errors m5 = run(0.5, false), q5 = run(0.5, true), q3 = run(0.3, true), q8 = run(0.8, true);
+  EXPECT_LT(q5.median, 0.5 * m5.median);
+  EXPECT_LT(q3.median, q5.median);
+  EXPECT_LT(q5.median, q8.median);
+  EXPECT_GT(q8.median, 1e-4);  // a walk that opened everything would be exact
+}
+
+TEST_F(TreeVsDirect, PotentialEnergy) {
+  GravityParams p;
+  p.softening = 0.0;
+  ParticleStore<3> s = *store_;
+  gravity::tree_gravity(s, *tree_, p, false);
+  EXPECT_NEAR(gravity::potential_energy(s) / ref_epot_, 1.0, 1e-3);
+}
+
+TEST_F(TreeVsDirect, RelativeOpening) {
+  GravityParams p;
+  p.softening = 0.0;
+  ParticleStore<3> s = *store_;
+  s.acc_grav = *ref_acc_;  // a_old
+  p.relative_tolerance = 0.0025;
+  gravity::tree_gravity(s, *tree_, p, true);
+  const Errors tight = accel_errors(s, *ref_acc_);
+  s.acc_grav = *ref_acc_;
+  p.relative_tolerance = 0.02;
+  const auto st = gravity::tree_gravity(s, *tree_, p, true);
+  const Errors loose = accel_errors(s, *ref_acc_);
+  EXPECT_LT(tight.p99, 0.01);
+  EXPECT_LT(tight.median, loose.median);
+  EXPECT_GT(st.node_interactions, 0u);
+  std::printf("relative alpha 0.0025: median %.3g p99 %.3g; 0.02: %.3g %.3g\n", tight.median,
+              tight.p99, loose.median, loose.p99);
+}
+
+TEST_F(TreeVsDirect, ThetaZeroIsDirectSummation) {
+  GravityParams p;
+  p.softening = 0.0;
+  p.theta = 0.0;
+  ParticleStore<3> s = *store_;
+  const auto st = gravity::tree_gravity(s, *tree_, p, false);
+  EXPECT_EQ(st.node_interactions, 0u);
+  EXPECT_EQ(st.particle_interactions, 20000ull * 19999ull);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    ASSERT_LT((s.acc_grav[i] - (*ref_acc_)[i]).norm(), 1e-11 * (*ref_acc_)[i].norm()) << i;
+}
+
+TEST_F(TreeVsDirect, SoftenedMatchesSoftenedDirect) {
+  GravityParams p;
+  p.softening = 0.05;  // h_s = 0.14: many near nodes and near particles
+  ParticleStore<3> d = *store_, s = *store_;
+  gravity::direct_gravity(d, p);
+  gravity::tree_gravity(s, *tree_, p, false);
+  const Errors e = accel_errors(s, d.acc_grav);
+  EXPECT_LT(e.p99, 0.01);
+  EXPECT_NEAR(gravity::potential_energy(s) / gravity::potential_energy(d), 1.0, 1e-3);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    ASSERT_NEAR(s.potential[i], d.potential[i], 2e-3 * std::abs(d.potential[i])) << i;
+}
+
+TEST_F(TreeVsDirect, ThreadCountIndependent) {
+  GravityParams p;
+  ParticleStore<3> s1 = *store_, s2 = *store_;
+  const int nt = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto a = gravity::tree_gravity(s1, *tree_, p, false);
+  omp_set_num_threads(2);
+  const auto b = gravity::tree_gravity(s2, *tree_, p, false);
+  omp_set_num_threads(nt);
+  EXPECT_EQ(a.particle_interactions, b.particle_interactions);
+  EXPECT_EQ(a.node_interactions, b.node_interactions);
+  for (std::size_t i = 0; i < s1.size(); ++i) {
+    ASSERT_EQ(s1.acc_grav[i], s2.acc_grav[i]);
+    ASSERT_EQ(s1.potential[i], s2.potential[i]);
+  }
+}
+
+TEST(TreeGravity, OneAndTwoParticles) {
+  GravityParams p;
+  p.softening = 0.01;
+  ParticleStore<3> s;
+  s.resize(1, false);
+  s.pos[0] = Vec<3>(1, 2, 3);
+  s.mass[0] = 1;
+  auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+  gravity::tree_gravity(s, t, p, false);
+  EXPECT_EQ(s.acc_grav[0], Vec<3>::Zero());
+  EXPECT_EQ(s.potential[0], 0.0);
+  s.resize(2, false);
+  s.pos[0] = Vec<3>(0, 0, 0);
+  s.pos[1] = Vec<3>(2, 0, 0);
+  s.mass[0] = 1;
+  s.mass[1] = 3;
+  t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+  gravity::tree_gravity(s, t, p, false);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::size_t j = 1 - i;
+    const Vec<3> d = s.pos[j] - s.pos[i];
+    EXPECT_LT((s.acc_grav[i] - s.mass[j] * d / 8).norm(), 1e-15);
+    EXPECT_DOUBLE_EQ(s.potential[i], -s.mass[j] / 2);
+  }
+}
+
+TEST(TreeGravity, AllParticlesAtOnePoint) {
+  GravityParams p;
+  p.softening = 0.05;
+  ParticleStore<3> s;
+  s.resize(100, false);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.pos[i] = Vec<3>(0.5, -0.25, 1.0);
+    s.mass[i] = 0.01;
+    s.id[i] = i + 1;
+  }
+  auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+  gravity::tree_gravity(s, t, p, false);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    EXPECT_EQ(s.acc_grav[i], Vec<3>::Zero());
+    EXPECT_NEAR(s.potential[i], -99 * 0.01 / 0.05, 1e-10);
+  }
+}
+
+TEST(TreeGravity, TwoDistantClustersUseNodes) {
+  // Two tight clusters far apart: the far cluster must enter as a node.
+  ParticleStore<3> s = ics::plummer(2000, 9, 1.0, 1.0, 0.01);
+  for (std::size_t i = 1000; i < 2000; ++i) s.pos[i] += Vec<3>(10, 0, 0);
+  GravityParams p;
+  p.softening = 0.001;
+  ParticleStore<3> d = s;
+  auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+  const auto st = gravity::tree_gravity(s, t, p, false);
+  gravity::direct_gravity(d, p);
+  EXPECT_GT(st.node_interactions, 0u);
+  EXPECT_LT(st.particle_interactions, 2000ull * 1999ull);
+  EXPECT_NEAR(gravity::potential_energy(s) / gravity::potential_energy(d), 1.0, 1e-3);
+}
+
+TEST(TreeGravity, AccurateAfterRefitWithDrift) {
+  // Particles drift out of their cells; the refitted tree must stay accurate.
+  ParticleStore<3> s = ics::plummer(5000, 12);
+  auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+  for (std::size_t i = 0; i < s.size(); ++i) s.pos[i] += 0.05 * s.vel[i];
+  tree::refit(t, s);
+  GravityParams p;
+  p.softening = 0.01;
+  ParticleStore<3> d = s;
+  gravity::direct_gravity(d, p);
+  gravity::tree_gravity(s, t, p, false);
+  const Errors e = accel_errors(s, d.acc_grav);
+  EXPECT_LT(e.p99, 0.01);
+  EXPECT_LT(e.median, 1e-3);
+}

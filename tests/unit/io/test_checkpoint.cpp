@@ -1,0 +1,180 @@
+//! Checkpoints: every store member bit-identical (1D/2D/3D), state, box,
+//! previous checkpoint kept, atomic against a failing write.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+
+#include "core/errors.hpp"
+#include "io/checkpoint.hpp"
+#include "io_test_util.hpp"
+
+namespace virial::io {
+namespace {
+
+using test::TempDir;
+
+CheckpointState state(double time, std::uint64_t step) {
+  CheckpointState s;
+  s.time = time;
+  s.step = step;
+  s.params_toml = "x";
+  return s;
+}
+
+// True when every member of a and b holds the same bytes.
+template <int Dim>
+bool same_store(const ParticleStore<Dim>& a, const ParticleStore<Dim>& b, std::string& which) {
+  if (a.size() != b.size() || a.has_gas_fields() != b.has_gas_fields()) {
+    which = "size";
+    return false;
+  }
+  bool ok = true;
+  a.for_each_field([&](const FieldInfo& info, const auto& va) {
+    using Vt = std::decay_t<decltype(va)>;
+    b.for_each_field([&](const FieldInfo& ib, const auto& vb) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(vb)>, Vt>) {
+        if (ib.member != info.member) return;
+        if (va.size() != vb.size() ||
+            (!va.empty() && std::memcmp(va.data(), vb.data(), va.size() * sizeof(va[0])) != 0)) {
+          ok = false;
+          which = std::string(info.member);
+        }
+      }
+    });
+  });
+  return ok;
+}
+
+template <int Dim>
+void check_round_trip(std::size_t n_gas, std::size_t n_dm) {
+  TempDir dir;
+  auto s = test::random_store<Dim>(n_gas, n_dm, 99 + Dim, false);
+  if (n_gas) s.u[0] = -0.0;
+  Box<Dim> box = Box<Dim>::cubic(2.0);
+  box.size[0] = 3.5;
+  CheckpointState st;
+  st.time = 1.25;
+  st.step = 1234567890123ull;
+  st.next_snapshot = 17;
+  st.next_output_time = 1.3;
+  st.dt = 1e-3 / 3;
+  st.E_tot0 = -0.7071;
+  st.params_toml = "[hydro]\nalpha = 1.0\n";
+  st.t_begin = 0.25;
+  write_checkpoint(dir.str(), s, box, st);
+  EXPECT_EQ(checkpoint_dimension(dir.str()), Dim);
+  ParticleStore<Dim> r;
+  Box<Dim> rb;
+  const CheckpointState got = read_checkpoint(dir.str(), r, rb);
+  std::string which;
+  EXPECT_TRUE(same_store(s, r, which)) << "field " << which;
+  EXPECT_TRUE(rb.periodic);
+  EXPECT_EQ(rb.size[0], 3.5);
+  EXPECT_EQ(got.time, st.time);
+  EXPECT_EQ(got.step, st.step);
+  EXPECT_EQ(got.next_snapshot, 17);
+  EXPECT_EQ(got.next_output_time, st.next_output_time);
+  EXPECT_EQ(got.dt, st.dt);
+  EXPECT_EQ(got.E_tot0, st.E_tot0);
+  EXPECT_EQ(got.params_toml, st.params_toml);
+  EXPECT_EQ(got.t_begin, 0.25);
+  // Mixed order is kept exactly (checkpoints do not sort by type).
+  EXPECT_EQ(r.type, s.type);
+}
+
+TEST(Checkpoint, RoundTripEveryMember1D) { check_round_trip<1>(30, 20); }
+TEST(Checkpoint, RoundTripEveryMember2D) { check_round_trip<2>(25, 25); }
+TEST(Checkpoint, RoundTripEveryMember3D) { check_round_trip<3>(40, 60); }
+TEST(Checkpoint, RoundTripWithoutGas) { check_round_trip<3>(0, 50); }
+
+TEST(Checkpoint, DetectsAComparisonThatShouldFail) {
+  // Guard for the helper itself: a one-bit change in a derived field is seen.
+  auto a = test::random_store<3>(5, 5, 1);
+  auto b = a;
+  std::uint64_t bits;
+  std::memcpy(&bits, &b.grad_h[3], 8);
+  bits ^= 1;
+  std::memcpy(&b.grad_h[3], &bits, 8);
+  std::string which;
+  EXPECT_FALSE(same_store(a, b, which));
+  EXPECT_EQ(which, "grad_h");
+}
+
+TEST(Checkpoint, KeepsPreviousAndFallsBackWhenMainIsDamaged) {
+  TempDir dir;
+  const auto s1 = test::random_store<3>(5, 5, 1);
+  const auto s2 = test::random_store<3>(7, 7, 2);
+  write_checkpoint(dir.str(), s1, Box<3>::open(), state(1.0, 1));
+  write_checkpoint(dir.str(), s2, Box<3>::open(), state(2.0, 2));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("restart/checkpoint.prev.h5")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("restart/checkpoint.h5.tmp")));
+  ParticleStore<3> r;
+  Box<3> b;
+  EXPECT_EQ(read_checkpoint(dir.str(), r, b).time, 2.0);
+  EXPECT_EQ(r.size(), 14u);
+  // Damage the main file: the previous one is used.
+  auto bytes = test::read_bytes(dir.file("restart/checkpoint.h5"));
+  bytes.resize(bytes.size() / 3);
+  test::write_bytes(dir.file("restart/checkpoint.h5"), bytes);
+  EXPECT_EQ(read_checkpoint(dir.str(), r, b).time, 1.0);
+  EXPECT_EQ(r.size(), 10u);
+}
+
+TEST(Checkpoint, MissingOrWrongDimensionIsInputError) {
+  TempDir dir;
+  ParticleStore<3> r;
+  Box<3> b;
+  EXPECT_THROW(read_checkpoint(dir.str(), r, b), InputError);
+  EXPECT_THROW(checkpoint_dimension(dir.str()), InputError);
+  write_checkpoint(dir.str(), test::random_store<2>(3, 3, 1), Box<2>::open(), {});
+  try {
+    read_checkpoint(dir.str(), r, b);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("2-dimensional"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Atomicity, FailedCheckpointWriteKeepsEarlierCheckpoint) {
+  TempDir dir;
+  const auto small = test::random_store<3>(10, 10, 1);
+  write_checkpoint(dir.str(), small, Box<3>::open(), state(0.5, 5));
+  const auto before = test::read_bytes(dir.file("restart/checkpoint.h5"));
+  const auto big = test::random_store<3>(20000, 20000, 2);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit lim{256 * 1024, 256 * 1024};
+    ::setrlimit(RLIMIT_FSIZE, &lim);
+    int code = 3;
+    try {
+      write_checkpoint(dir.str(), big, Box<3>::open(), {});
+      code = 4;
+    } catch (const RuntimeFailure&) {
+      code = 0;
+    } catch (...) {
+      code = 5;
+    }
+    ::_exit(code);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "3: no exit, 4: write succeeded, 5: wrong exception";
+  EXPECT_EQ(test::read_bytes(dir.file("restart/checkpoint.h5")), before);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("restart/checkpoint.h5.tmp")));
+  ParticleStore<3> r;
+  Box<3> b;
+  EXPECT_EQ(read_checkpoint(dir.str(), r, b).step, 5u);
+  std::string which;
+  EXPECT_TRUE(same_store(small, r, which)) << which;
+}
+
+}  // namespace
+}  // namespace virial::io

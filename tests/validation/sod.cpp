@@ -1,0 +1,89 @@
+//! Sod shock tube (gamma = 1.4; left rho = P = 1, right rho = 0.125, P = 0.1)
+//! at t = 0.2 against the exact Riemann solution (Toro 2009, ch. 4), in 1D
+//! and 3D, each at two resolutions: L1 errors of density, velocity and
+//! pressure must be small and must shrink with resolution.
+#include <cmath>
+#include <fstream>
+
+#include "io/snapshot.hpp"
+#include "riemann_exact.hpp"
+#include "run_util.hpp"
+
+namespace virial::validation {
+namespace {
+
+struct L1 {
+  double rho = 0, vel = 0, pressure = 0;
+};
+
+//! Volume-weighted L1 errors over the standard domain [0, 1] (tube x in
+//! [0.5, 1.5], shifted by -0.5), and a profile file for the plots.
+template <int Dim>
+L1 sod_errors(const std::string& snapshot, const std::string& profile_csv) {
+  auto snap = io::read_particles<Dim>(snapshot);
+  const auto& s = snap.store;
+  const double t = snap.meta.time;
+  const ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
+  std::ofstream csv(profile_csv);
+  csv << "# x rho v_x P rho_exact v_exact P_exact (t = " << t << ")\n";
+  L1 e;
+  double volume = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double x = s.pos[i][0] - 0.5;
+    if (x < 0 || x > 1) continue;
+    const GasState q = exact.sample((x - 0.5) / t);
+    const double w = s.mass[i] / s.rho[i];
+    e.rho += w * std::abs(s.rho[i] - q.rho);
+    e.vel += w * std::abs(s.vel[i][0] - q.u);
+    e.pressure += w * std::abs(s.pressure[i] - q.p);
+    volume += w;
+    csv << x << " " << s.rho[i] << " " << s.vel[i][0] << " " << s.pressure[i] << " " << q.rho
+        << " " << q.u << " " << q.p << "\n";
+  }
+  e.rho /= volume;
+  e.vel /= volume;
+  e.pressure /= volume;
+  return e;
+}
+
+template <int Dim>
+L1 run_sod(std::size_t n, const std::string& extra) {
+  const std::string name = "sod_" + std::to_string(Dim) + "d_" + std::to_string(n);
+  const std::string dir = fresh_dir(name);
+  EXPECT_EQ(virial("ic sod --dim " + std::to_string(Dim) + " --n " + std::to_string(n) + " -o " +
+                   dir + "/ics.h5"),
+            0);
+  EXPECT_EQ(virial("run " + source_path("examples/sod/params.toml") + " --set ic.file=" + dir +
+                   "/ics.h5 --out " + dir + "/out " + extra),
+            0);
+  const L1 e = sod_errors<Dim>(dir + "/out/snapshot_0002.h5", dir + "/profile.csv");
+  std::printf("%s: L1 rho = %.4f, v = %.4f, P = %.4f\n", name.c_str(), e.rho, e.vel, e.pressure);
+  return e;
+}
+
+TEST(Sod, OneDimensionConvergesToExactSolution) {
+  const L1 coarse = run_sod<1>(450, "--set hydro.n_ngb=5");
+  const L1 fine = run_sod<1>(1800, "--set hydro.n_ngb=5");
+  // Measured (docs/validation.md): coarse ~0.01 in rho; a wrong shock speed,
+  // jump or rarefaction gives errors of 0.05 and more.
+  EXPECT_LT(coarse.rho, 0.02);
+  EXPECT_LT(coarse.vel, 0.04);
+  EXPECT_LT(coarse.pressure, 0.02);
+  EXPECT_LT(fine.rho, 0.7 * coarse.rho);
+  EXPECT_LT(fine.vel, 0.7 * coarse.vel);
+  EXPECT_LT(fine.pressure, 0.7 * coarse.pressure);
+}
+
+TEST(Sod, ThreeDimensionsConvergesToExactSolution) {
+  const L1 coarse = run_sod<3>(12000, "");
+  const L1 fine = run_sod<3>(50000, "");
+  EXPECT_LT(coarse.rho, 0.05);
+  EXPECT_LT(coarse.vel, 0.08);
+  EXPECT_LT(coarse.pressure, 0.05);
+  EXPECT_LT(fine.rho, 0.85 * coarse.rho);
+  EXPECT_LT(fine.vel, 0.85 * coarse.vel);
+  EXPECT_LT(fine.pressure, 0.85 * coarse.pressure);
+}
+
+}  // namespace
+}  // namespace virial::validation

@@ -1,0 +1,88 @@
+//! A smooth flow: a small-amplitude sound wave in a periodic 1D tube and in a
+//! 3D periodic box (gamma = 5/3, rho = 1, c = 1). With no shocks, the entropy
+//! of every particle must stay constant to 1e-3 (here far better), and after
+//! one period L / c the wave must be back where it started (sound speed and
+//! dispersion of the SPH scheme).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "integrate/simulation.hpp"
+
+namespace virial::validation {
+namespace {
+
+constexpr double kGamma = 5.0 / 3.0;
+constexpr double kAmplitude = 1e-3;  // delta rho / rho
+
+//! Lattice of n^Dim particles in a unit periodic box, displaced along x by a
+//! right-moving wave of one wavelength.
+template <int Dim>
+ParticleStore<Dim> sound_wave(int n_side) {
+  std::size_t n = 1;
+  for (int d = 0; d < Dim; ++d) n *= n_side;
+  ParticleStore<Dim> s;
+  s.resize(n, true);
+  const double k = 2 * M_PI, c = 1.0, P0 = c * c / kGamma;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t rest = i;
+    Vec<Dim> x;
+    for (int d = 0; d < Dim; ++d) {
+      x[d] = (static_cast<double>(rest % n_side) + 0.5) / n_side;
+      rest /= n_side;
+    }
+    const double x0 = x[0];
+    x[0] = x0 - kAmplitude / k * std::sin(k * x0);  // rho = 1 + A cos(k x0)
+    s.pos[i] = x;
+    s.vel[i] = Vec<Dim>::Zero();
+    s.vel[i][0] = c * kAmplitude * std::cos(k * x0);
+    s.mass[i] = 1.0 / static_cast<double>(n);
+    s.id[i] = i + 1;
+    s.type[i] = ParticleType::Gas;
+    const double rho = 1 + kAmplitude * std::cos(k * x0);
+    s.rho[i] = rho;
+    s.u[i] = P0 * std::pow(rho, kGamma) / rho / (kGamma - 1);  // isentropic
+    s.h[i] = 0;  // let the density solver find it
+  }
+  return s;
+}
+
+template <int Dim>
+void check_wave(int n_side, double n_ngb) {
+  RunParams p;
+  p.gravity.enabled = false;
+  p.hydro.gamma = kGamma;
+  p.hydro.n_ngb = n_ngb;
+  integrate::Simulation<Dim> sim(p, sound_wave<Dim>(n_side), Box<Dim>::cubic(1.0), 0.0);
+  sim.start();
+  std::vector<double> A0(sim.store().size()), v0(sim.store().size());
+  std::vector<std::uint64_t> id0 = sim.store().id;
+  for (std::size_t i = 0; i < A0.size(); ++i) {
+    A0[i] = sim.store().entropy[i];
+    v0[i] = sim.store().vel[i][0];
+  }
+  const double period = 1.0;  // L / c
+  while (sim.time() < period) sim.step(std::min(sim.timestep(), period - sim.time()));
+  // Match particles by ID (the tree reorders the store).
+  std::vector<std::size_t> where(id0.size() + 1);
+  for (std::size_t i = 0; i < id0.size(); ++i) where[sim.store().id[i]] = i;
+  double max_dA = 0, max_dv = 0;
+  for (std::size_t k = 0; k < id0.size(); ++k) {
+    const std::size_t i = where[id0[k]];
+    max_dA = std::max(max_dA, std::abs(sim.store().entropy[i] / A0[k] - 1));
+    max_dv = std::max(max_dv, std::abs(sim.store().vel[i][0] - v0[k]));
+  }
+  std::printf("%dD sound wave, %d per side: max |dA/A| = %.2e, max |dv| / v_amp = %.3f\n", Dim,
+              n_side, max_dA, max_dv / kAmplitude);
+  EXPECT_LT(max_dA, 1e-3);
+  // After one period the wave is back: velocity error a fraction of the amplitude
+  // (a wrong sound speed by 10 % would give ~0.6 of it).
+  EXPECT_LT(max_dv, 0.25 * kAmplitude);
+}
+
+TEST(SoundWave, OneDimensionEntropyConstantAndSpeedRight) { check_wave<1>(200, 5); }
+
+TEST(SoundWave, ThreeDimensionsEntropyConstantAndSpeedRight) { check_wave<3>(24, 50); }
+
+}  // namespace
+}  // namespace virial::validation
