@@ -88,18 +88,36 @@ void BM_TreeWalkRelative(benchmark::State& state) {
   state.counters["pn_per_particle"] = static_cast<double>(st.node_interactions) / n;
 }
 
-BENCHMARK(BM_TreeBuild)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TreeRefit)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+// Real (wall) time and the CPU time of all threads: on a loaded machine,
+// CPU / threads estimates the unloaded wall time.
+BENCHMARK(BM_TreeBuild)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TreeRefit)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TreeWalk)
     ->Args({10000, 50, 1})
     ->Args({100000, 50, 1})
     ->Args({1000000, 50, 1})
     ->Args({1000000, 70, 1})
     ->Args({1000000, 50, 0})
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TreeWalkRelative)
     ->Args({100000, 25})
     ->Args({1000000, 25})
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
 struct Err {

@@ -15,6 +15,7 @@
 
 namespace virial::ics {
 
+//! Fixed-radius neighbour queries over a snapshot of positions (copied in).
 template <int Dim>
 class CellList {
  public:

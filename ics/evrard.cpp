@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
 #include <vector>
 
@@ -43,18 +42,6 @@ std::vector<Vec<3>> lattice_in_sphere(std::size_t n, double& spacing) {
 }
 
 }  // namespace
-
-std::size_t lattice_points_in_unit_sphere(double a) {
-  const int k = static_cast<int>(std::ceil(1.0 / a));
-  std::size_t c = 0;
-  for (int iz = -k; iz < k; ++iz)
-    for (int iy = -k; iy < k; ++iy)
-      for (int ix = -k; ix < k; ++ix) {
-        const double x = (ix + 0.5) * a, y = (iy + 0.5) * a, z = (iz + 0.5) * a;
-        c += (x * x + y * y + z * z < 1.0);
-      }
-  return c;
-}
 
 InitialConditions<3> evrard(const EvrardOptions& opt) {
   if (opt.n < 8) throw InputError("evrard: --n must be at least 8");

@@ -26,7 +26,4 @@ struct EvrardOptions {
 //! The Evrard sphere (M = R = 1); IDs 1..N.
 InitialConditions<3> evrard(const EvrardOptions& opt);
 
-//! Number of lattice points (i + 1/2) * spacing, i integer, with |x| < 1.
-std::size_t lattice_points_in_unit_sphere(double spacing);
-
 }  // namespace virial::ics

@@ -141,7 +141,7 @@ Glass<Dim> make_glass(std::size_t n, const Box<Dim>& box, std::uint64_t seed,
       cells.for_each_neighbour(g.pos[i], [&](std::uint32_t, const Vec<Dim>& d, double r2) {
         const double r = std::sqrt(r2);
         sum_w += cubic_w<Dim>(r, H);
-        if (r2 == 0) return;  // self (or an exact duplicate: pushed apart next step)
+        if (r2 == 0) return;  // self (duplicates cannot occur: one start point per cell)
         const double t = 1 - r / H;
         f += (t * t / r) * d;
       });
@@ -167,14 +167,17 @@ Glass<Dim> make_glass(std::size_t n, const Box<Dim>& box, std::uint64_t seed,
   return g;
 }
 
-#define VIRIAL_ICS_GLASS(D)                                                                       \
-  template Glass<D> make_glass<D>(std::size_t, const Box<D>&, std::uint64_t, const GlassParams&); \
-  template std::vector<double> fixed_h_density<D>(std::span<const Vec<D>>, const Box<D>&, double, \
-                                                  double);                                        \
-  template double density_scatter<D>(std::span<const Vec<D>>, const Box<D>&, double);
-VIRIAL_ICS_GLASS(1)
-VIRIAL_ICS_GLASS(2)
-VIRIAL_ICS_GLASS(3)
-#undef VIRIAL_ICS_GLASS
+template Glass<1> make_glass<1>(std::size_t, const Box<1>&, std::uint64_t, const GlassParams&);
+template std::vector<double> fixed_h_density<1>(std::span<const Vec<1>>, const Box<1>&, double,
+                                                double);
+template double density_scatter<1>(std::span<const Vec<1>>, const Box<1>&, double);
+template Glass<2> make_glass<2>(std::size_t, const Box<2>&, std::uint64_t, const GlassParams&);
+template std::vector<double> fixed_h_density<2>(std::span<const Vec<2>>, const Box<2>&, double,
+                                                double);
+template double density_scatter<2>(std::span<const Vec<2>>, const Box<2>&, double);
+template Glass<3> make_glass<3>(std::size_t, const Box<3>&, std::uint64_t, const GlassParams&);
+template std::vector<double> fixed_h_density<3>(std::span<const Vec<3>>, const Box<3>&, double,
+                                                double);
+template double density_scatter<3>(std::span<const Vec<3>>, const Box<3>&, double);
 
 }  // namespace virial::ics

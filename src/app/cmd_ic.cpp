@@ -213,8 +213,7 @@ void add_ic_command(CLI::App& root) {
   cmd->add_option("--n", c->n_raw, "total particle count (the nearest the layout allows is used)");
   cmd->add_option("--seed", c->seed, "random seed (glasses, plummer) [1]");
   cmd->add_option("--dim", c->dim, "uniform, sod: dimension 1, 2 or 3 (sod: 1 or 3) [3]");
-  cmd->add_flag("--glass", c->glass,
-                "uniform, sod (3D), sedov, evrard: relaxed glass, not lattice");
+  cmd->add_flag("--glass", c->glass, "uniform, sod, sedov, evrard: relaxed glass, not lattice");
   cmd->add_option("--box", c->box, "uniform, sedov: box side L");
   cmd->add_option("--rho", c->rho, "uniform, sedov: density");
   cmd->add_option("--u", c->u, "uniform, evrard: specific internal energy");

@@ -34,14 +34,18 @@ void print_particles(const std::string& path, bool has_potential) {
     if (s.type[i] == ParticleType::Gas) e_int += s.mass[i] * s.u[i];
     e_pot += 0.5 * s.mass[i] * s.potential[i];
   }
-  std::cout << "particles:   " << s.size() << " (validated: finite, masses > 0, unique IDs)\n";
+  std::cout << "validated:   " << s.size() << " particles (finite, masses > 0, u >= 0, unique IDs)\n";
   if (s.size() > 0)
     std::cout << "mass:        total " << fmt(m_tot) << ", min " << fmt(m_min) << ", max "
               << fmt(m_max) << "\n";
   std::cout << "E_kin:       " << fmt(e_kin) << "   (sum 1/2 m v^2)\n";
   std::cout << "E_int:       " << fmt(e_int) << "   (sum m u over gas)\n";
-  if (has_potential)
+  const bool computed =
+      std::any_of(s.potential.begin(), s.potential.end(), [](double x) { return x != 0; });
+  if (has_potential && computed)
     std::cout << "E_pot:       " << fmt(e_pot) << "   (1/2 sum m Phi, from Potential)\n";
+  else if (has_potential)
+    std::cout << "E_pot:       (Potential is all zero: not computed; run `virial forces`)\n";
   else
     std::cout << "E_pot:       (no Potential dataset; run `virial forces` to compute it)\n";
 }
@@ -54,9 +58,12 @@ void info(const std::string& path) {
   std::cout << "particles:  ";
   for (int t = 0; t < 6; ++t)
     if (f.count[t] > 0 || t < 2)
-      std::cout << " type " << t << (t == 0 ? " (gas)" : t == 1 ? " (collisionless)" : "") << ": "
-                << f.count[t] << (f.mass_table[t] > 0 ? " [MassTable " + fmt(f.mass_table[t]) + "]" : "")
-                << ";";
+      std::cout << " type " << t
+                << (t == 0   ? " (gas)"
+                    : t == 1 ? " (collisionless)"
+                             : "")
+                << ": " << f.count[t]
+                << (f.mass_table[t] > 0 ? " [MassTable " + fmt(f.mass_table[t]) + "]" : "") << ";";
   std::cout << "\n";
   std::cout << "time:        " << fmt(f.time) << "\n";
   std::cout << "redshift:    " << fmt(f.redshift) << "\n";
@@ -74,15 +81,22 @@ void info(const std::string& path) {
   bool has_potential = false;
   for (const auto& d : f.datasets) {
     std::string shape;
-    for (std::size_t k = 0; k < d.dims.size(); ++k) shape += (k ? " x " : "") + std::to_string(d.dims[k]);
+    for (std::size_t k = 0; k < d.dims.size(); ++k)
+      shape += (k ? " x " : "") + std::to_string(d.dims[k]);
     std::cout << "  " << d.group << "/" << d.name << "  " << shape << "  " << d.type
               << (d.units.empty() ? "" : "  [" + d.units + "]") << "\n";
     if (d.name == "Potential") has_potential = true;
   }
   switch (f.dimension) {
-    case 1: print_particles<1>(path, has_potential); break;
-    case 2: print_particles<2>(path, has_potential); break;
-    default: print_particles<3>(path, has_potential); break;
+    case 1:
+      print_particles<1>(path, has_potential);
+      break;
+    case 2:
+      print_particles<2>(path, has_potential);
+      break;
+    default:
+      print_particles<3>(path, has_potential);
+      break;
   }
 }
 
@@ -90,8 +104,9 @@ void info(const std::string& path) {
 
 void add_info_command(CLI::App& root) {
   auto* cmd = root.add_subcommand(
-      "info", "Print format, dimension, particle counts, time, box, fields (shapes, units), "
-              "mass range and energies of a snapshot or IC file (HDF5 or GADGET binary)");
+      "info",
+      "Print format, dimension, particle counts, time, box, fields (shapes, units), "
+      "mass range and energies of a snapshot or IC file (HDF5 or GADGET binary)");
   auto file = std::make_shared<std::string>();
   cmd->add_option("FILE", *file, "snapshot or IC file")->required();
   cmd->callback([file] { info(*file); });

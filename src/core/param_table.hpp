@@ -25,10 +25,10 @@ struct ParamSpec {
   std::string_view key;
   ParamKind kind;
   ParamRef (*ref)(RunParams&);  //!< the member this row describes
-  double lo = 0, hi = 0;        //!< numeric range (lists: of every element; ignored for bool/string)
+  double lo = 0, hi = 0;  //!< numeric range (lists: of every element; ignored for bool/string)
   bool has_lo = false, lo_open = false, has_hi = false, hi_open = false;
-  std::string_view choices;     //!< strings: allowed values separated by '|'; empty = any
-  std::string_view meaning;     //!< one line for the docs
+  std::string_view choices;  //!< strings: allowed values separated by '|'; empty = any
+  std::string_view meaning;  //!< one line for the docs
 };
 
 //! Every parameter key, in documentation order.

@@ -20,17 +20,27 @@ struct R {
   double lo = 0, hi = 0;
   bool has_lo = false, lo_open = false, has_hi = false, hi_open = false;
 };
-constexpr R any() { return {}; }
-constexpr R gt(double a) { return {a, 0, true, true, false, false}; }
-constexpr R ge(double a) { return {a, 0, true, false, false, false}; }
-constexpr R closed(double a, double b) { return {a, b, true, false, true, false}; }
-constexpr R open_closed(double a, double b) { return {a, b, true, true, true, false}; }
+constexpr R any() {
+  return {};
+}
+constexpr R gt(double a) {
+  return {a, 0, true, true, false, false};
+}
+constexpr R ge(double a) {
+  return {a, 0, true, false, false, false};
+}
+constexpr R closed(double a, double b) {
+  return {a, b, true, false, true, false};
+}
+constexpr R open_closed(double a, double b) {
+  return {a, b, true, true, true, false};
+}
 
 constexpr ParamSpec row(std::string_view sec, std::string_view key, K kind,
                         ParamRef (*ref)(RunParams&), R r, std::string_view choices,
                         std::string_view meaning) {
-  return ParamSpec{sec,      key,        kind,     ref,     r.lo,    r.hi, r.has_lo,
-                   r.lo_open, r.has_hi, r.hi_open, choices, meaning};
+  return ParamSpec{sec,      key,       kind,     ref,       r.lo,    r.hi,
+                   r.has_lo, r.lo_open, r.has_hi, r.hi_open, choices, meaning};
 }
 
 #define VIRIAL_REF(member) [](RunParams& p) -> ParamRef { return &p.member; }
@@ -117,7 +127,8 @@ std::string quote(const std::string& s) {
       out += c;
     } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
       char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      std::snprintf(buf, sizeof buf, "\\u%04x",
+                    static_cast<unsigned>(static_cast<unsigned char>(c)));
       out += buf;
     } else {
       out += c;
@@ -138,7 +149,9 @@ void validate_section(std::string_view section, const RunParams& p) {
 
 }  // namespace
 
-std::span<const ParamSpec> parameter_table() { return kTable; }
+std::span<const ParamSpec> parameter_table() {
+  return kTable;
+}
 
 const ParamSpec* find_param(std::string_view section, std::string_view key) {
   for (const auto& s : kTable)
@@ -149,10 +162,14 @@ const ParamSpec* find_param(std::string_view section, std::string_view key) {
 std::string param_value_text(const ParamSpec& s, const RunParams& cp) {
   RunParams p = cp;
   switch (s.kind) {
-    case K::Bool: return member<bool>(s, p) ? "true" : "false";
-    case K::Int: return std::to_string(member<int>(s, p));
-    case K::Double: return format_double(member<double>(s, p));
-    case K::String: return quote(member<std::string>(s, p));
+    case K::Bool:
+      return member<bool>(s, p) ? "true" : "false";
+    case K::Int:
+      return std::to_string(member<int>(s, p));
+    case K::Double:
+      return format_double(member<double>(s, p));
+    case K::String:
+      return quote(member<std::string>(s, p));
     case K::DoubleList: {
       std::string out = "[";
       for (double v : member<std::vector<double>>(s, p))
@@ -165,7 +182,8 @@ std::string param_value_text(const ParamSpec& s, const RunParams& cp) {
 
 std::string param_range_text(const ParamSpec& s) {
   switch (s.kind) {
-    case K::Bool: return "a boolean (true or false)";
+    case K::Bool:
+      return "a boolean (true or false)";
     case K::String: {
       if (s.choices.empty()) return "a non-empty string";
       std::string out = "one of ";
@@ -213,7 +231,8 @@ void check_param(const ParamSpec& s, const RunParams& cp) {
                      " is out of range: it must be " + param_range_text(s));
   };
   switch (s.kind) {
-    case K::Bool: return;
+    case K::Bool:
+      return;
     case K::String: {
       const std::string& v = member<std::string>(s, p);
       if (s.choices.empty()) {
@@ -284,9 +303,8 @@ void TimeParams::validate() const {
   p.time = *this;
   validate_section("time", p);
   if (dt_max > 0 && dt_min > dt_max)
-    throw InputError("parameters time.dt_min = " + format_double(dt_min) +
-                     " and time.dt_max = " + format_double(dt_max) +
-                     " are inconsistent: dt_min must not exceed dt_max");
+    throw InputError("parameters time.dt_min = " + format_double(dt_min) + " and time.dt_max = " +
+                     format_double(dt_max) + " are inconsistent: dt_min must not exceed dt_max");
 }
 
 void OutputParams::validate() const {

@@ -10,6 +10,7 @@
 //!   a   = -M r / r^3 + 3 S.r / r^5 + (3 tr S / (2 r^5) - 15 r.S.r / (2 r^7)) r,
 //! i.e. the traceless moment Q = 3 S - tr(S) I expanded to second order.
 #include <cmath>
+#include <type_traits>
 
 #include "gravity/softening.hpp"
 
@@ -18,28 +19,32 @@ namespace virial::gravity {
 //! Adds the Newtonian field of a node (mass m [M], moments q0..q5 = S_xx, S_xy,
 //! S_yy, S_xz, S_yz, S_zz [M L^2]) at offset (dx, dy, dz) = x - com [L] to
 //! (ax, ay, az) [M/L^2] and phi [M/L]; quadrupole terms only when Quad.
-template <bool Quad>
-inline void node_field(double dx, double dy, double dz, double m, double q0, double q1, double q2,
-                       double q3, double q4, double q5, double& ax, double& ay, double& az,
-                       double& phi) {
-  const double r2 = dx * dx + dy * dy + dz * dz;
-  const double rinv = 1.0 / std::sqrt(r2);
-  const double rinv2 = rinv * rinv;
-  const double rinv3 = rinv * rinv2;
-  double fr = -m * rinv3;  // coefficient of r in a
-  double p = -m * rinv;
+//! T = double, or float for the walk's single-precision far field.
+template <bool Quad, class T = double>
+inline void node_field(std::type_identity_t<T> dx, std::type_identity_t<T> dy,
+                       std::type_identity_t<T> dz, std::type_identity_t<T> m,
+                       std::type_identity_t<T> q0, std::type_identity_t<T> q1,
+                       std::type_identity_t<T> q2, std::type_identity_t<T> q3,
+                       std::type_identity_t<T> q4, std::type_identity_t<T> q5, T& ax, T& ay, T& az,
+                       T& phi) {
+  const T r2 = dx * dx + dy * dy + dz * dz;
+  const T rinv = T(1) / std::sqrt(r2);
+  const T rinv2 = rinv * rinv;
+  const T rinv3 = rinv * rinv2;
+  T fr = -m * rinv3;  // coefficient of r in a
+  T p = -m * rinv;
   if constexpr (Quad) {
-    const double sx = q0 * dx + q1 * dy + q3 * dz;
-    const double sy = q1 * dx + q2 * dy + q4 * dz;
-    const double sz = q3 * dx + q4 * dy + q5 * dz;
-    const double rsr = dx * sx + dy * sy + dz * sz;
-    const double tr = q0 + q2 + q5;
-    const double rinv5 = rinv3 * rinv2;
-    p -= 1.5 * rsr * rinv5 - 0.5 * tr * rinv3;
-    fr += (1.5 * tr - 7.5 * rsr * rinv2) * rinv5;
-    ax += 3.0 * sx * rinv5;
-    ay += 3.0 * sy * rinv5;
-    az += 3.0 * sz * rinv5;
+    const T sx = q0 * dx + q1 * dy + q3 * dz;
+    const T sy = q1 * dx + q2 * dy + q4 * dz;
+    const T sz = q3 * dx + q4 * dy + q5 * dz;
+    const T rsr = dx * sx + dy * sy + dz * sz;
+    const T tr = q0 + q2 + q5;
+    const T rinv5 = rinv3 * rinv2;
+    p -= T(1.5) * rsr * rinv5 - T(0.5) * tr * rinv3;
+    fr += (T(1.5) * tr - T(7.5) * rsr * rinv2) * rinv5;
+    ax += T(3) * sx * rinv5;
+    ay += T(3) * sy * rinv5;
+    az += T(3) * sz * rinv5;
   }
   ax += fr * dx;
   ay += fr * dy;
@@ -48,12 +53,14 @@ inline void node_field(double dx, double dy, double dz, double m, double q0, dou
 }
 
 //! Adds the Newtonian field of a point mass m [M] at offset (dx, dy, dz) = x - x_j
-//! (r > 0) to (ax, ay, az) and phi.
-inline void point_field(double dx, double dy, double dz, double m, double& ax, double& ay,
-                        double& az, double& phi) {
-  const double r2 = dx * dx + dy * dy + dz * dz;
-  const double rinv = 1.0 / std::sqrt(r2);
-  const double mr3 = m * rinv * rinv * rinv;
+//! (r > 0) to (ax, ay, az) and phi. T = double or float.
+template <class T = double>
+inline void point_field(std::type_identity_t<T> dx, std::type_identity_t<T> dy,
+                        std::type_identity_t<T> dz, std::type_identity_t<T> m, T& ax, T& ay, T& az,
+                        T& phi) {
+  const T r2 = dx * dx + dy * dy + dz * dz;
+  const T rinv = T(1) / std::sqrt(r2);
+  const T mr3 = m * rinv * rinv * rinv;
   ax -= mr3 * dx;
   ay -= mr3 * dy;
   az -= mr3 * dz;

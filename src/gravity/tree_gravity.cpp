@@ -18,21 +18,29 @@ namespace {
 
 using V = Vec<3>;
 
-//! Interaction list of one target group, struct of arrays, reused across groups.
+//! Interaction list of one target group, struct of arrays, reused across
+//! groups. Far-field entries (type T) are offsets from the group centre c in
+//! scaled units (lengths * sl, masses * sm); near-field entries are plain double.
+template <class T>
 struct Lists {
   // Far particles: Newtonian for every target of the group.
-  std::vector<double> px, py, pz, pm;
+  std::vector<T> px, py, pz, pm;
+  // Far nodes: Newtonian multipole for every target.
+  std::vector<T> nx, ny, nz, nm, q0, q1, q2, q3, q4, q5;
   // Near particles (possibly inside h_s or coincident): softened kernel.
   std::vector<double> sx, sy, sz, sm;
-  // Far nodes: Newtonian multipole for every target.
-  std::vector<double> nx, ny, nz, nm, q0, q1, q2, q3, q4, q5;
   // Near nodes (some target may be within h_s of the com).
   std::vector<std::int32_t> near;
+  double c[3] = {0, 0, 0};  // group centre [L]
 
+  Lists() {
+    for (auto* v : {&px, &py, &pz, &pm, &nx, &ny, &nz, &nm, &q0, &q1, &q2, &q3, &q4, &q5})
+      v->reserve(4096);
+  }
   void clear() {
-    for (auto* v :
-         {&px, &py, &pz, &pm, &sx, &sy, &sz, &sm, &nx, &ny, &nz, &nm, &q0, &q1, &q2, &q3, &q4, &q5})
+    for (auto* v : {&px, &py, &pz, &pm, &nx, &ny, &nz, &nm, &q0, &q1, &q2, &q3, &q4, &q5})
       v->clear();
+    for (auto* v : {&sx, &sy, &sz, &sm}) v->clear();
     near.clear();
   }
 };
@@ -55,6 +63,8 @@ struct Setup {
   double theta2;     // theta^2
   double alpha;      // relative tolerance
   double hs2, hinv;  // softening
+  double far2;       // squared distance beyond which an entry is far field: max(h_s, 1e-5 L0)^2
+  double sl, sm;     // far-field scales: 1 / root cell size, 1 / total mass
   bool relative;
 };
 
@@ -144,23 +154,29 @@ std::vector<Group> target_groups(const tree::Octree<3>& t, std::uint32_t group_s
 
 //! Builds the interaction list of target group `grp` (minimum old
 //! acceleration a_min per unit G) by one walk from the root.
+template <class T>
 void build_lists(const tree::Octree<3>& t, const std::vector<WalkNode>& w,
                  const ParticleStore<3>& s, const Group& grp, const Setup& su, double a_min,
-                 Lists& L) {
+                 Lists<T>& L) {
   const double lo[3] = {grp.lo[0], grp.lo[1], grp.lo[2]};
   const double hi[3] = {grp.hi[0], grp.hi[1], grp.hi[2]};
+  for (int d = 0; d < 3; ++d) L.c[d] = 0.5 * (lo[d] + hi[d]);
   const std::uint32_t gb = grp.begin, ge = grp.end;
+  const double sl = su.sl, sm = su.sm, sq = su.sm * su.sl * su.sl;
   auto add_particles = [&](std::int32_t n) {
-    const bool far = box_box_dist2(grp.lo, grp.hi, t.bbox_lo[n], t.bbox_hi[n]) > su.hs2;
-    auto& X = far ? L.px : L.sx;
-    auto& Y = far ? L.py : L.sy;
-    auto& Z = far ? L.pz : L.sz;
-    auto& M = far ? L.pm : L.sm;
+    const bool far = box_box_dist2(grp.lo, grp.hi, t.bbox_lo[n], t.bbox_hi[n]) > su.far2;
     for (std::uint32_t j = t.begin[n]; j < t.end[n]; ++j) {
-      X.push_back(s.pos[j][0]);
-      Y.push_back(s.pos[j][1]);
-      Z.push_back(s.pos[j][2]);
-      M.push_back(s.mass[j]);
+      if (far) {
+        L.px.push_back(static_cast<T>((s.pos[j][0] - L.c[0]) * sl));
+        L.py.push_back(static_cast<T>((s.pos[j][1] - L.c[1]) * sl));
+        L.pz.push_back(static_cast<T>((s.pos[j][2] - L.c[2]) * sl));
+        L.pm.push_back(static_cast<T>(s.mass[j] * sm));
+      } else {
+        L.sx.push_back(s.pos[j][0]);
+        L.sy.push_back(s.pos[j][1]);
+        L.sz.push_back(s.pos[j][2]);
+        L.sm.push_back(s.mass[j]);
+      }
     }
   };
   auto descend = [&](std::int32_t n) -> bool {
@@ -183,18 +199,18 @@ void build_lists(const tree::Octree<3>& t, const std::vector<WalkNode>& w,
       add_particles(n);
       return false;
     }
-    if (d2 > su.hs2) {
-      L.nx.push_back(x.com[0]);
-      L.ny.push_back(x.com[1]);
-      L.nz.push_back(x.com[2]);
-      L.nm.push_back(t.mass[n]);
+    if (d2 > su.far2) {
+      L.nx.push_back(static_cast<T>((x.com[0] - L.c[0]) * sl));
+      L.ny.push_back(static_cast<T>((x.com[1] - L.c[1]) * sl));
+      L.nz.push_back(static_cast<T>((x.com[2] - L.c[2]) * sl));
+      L.nm.push_back(static_cast<T>(t.mass[n] * sm));
       const auto& q = t.quad[n];
-      L.q0.push_back(q[0]);
-      L.q1.push_back(q[1]);
-      L.q2.push_back(q[2]);
-      L.q3.push_back(q[3]);
-      L.q4.push_back(q[4]);
-      L.q5.push_back(q[5]);
+      L.q0.push_back(static_cast<T>(q[0] * sq));
+      L.q1.push_back(static_cast<T>(q[1] * sq));
+      L.q2.push_back(static_cast<T>(q[2] * sq));
+      L.q3.push_back(static_cast<T>(q[3] * sq));
+      L.q4.push_back(static_cast<T>(q[4] * sq));
+      L.q5.push_back(static_cast<T>(q[5] * sq));
     } else {
       L.near.push_back(n);
     }
@@ -204,27 +220,34 @@ void build_lists(const tree::Octree<3>& t, const std::vector<WalkNode>& w,
 }
 
 //! Sums the list for every particle of group `grp`; writes acc_grav and potential.
-template <bool Quad>
+template <bool Quad, class T>
 void evaluate(const tree::Octree<3>& t, ParticleStore<3>& s, const Group& grp, const Setup& su,
-              double G, const Lists& L) {
+              double G, const Lists<T>& L) {
   const std::size_t np = L.pm.size(), ns = L.sm.size(), nn = L.nm.size();
-  const double *px = L.px.data(), *py = L.py.data(), *pz = L.pz.data(), *pm = L.pm.data();
-  const double *nx = L.nx.data(), *ny = L.ny.data(), *nz = L.nz.data(), *nm = L.nm.data();
-  const double *q0 = L.q0.data(), *q1 = L.q1.data(), *q2 = L.q2.data(), *q3 = L.q3.data(),
-               *q4 = L.q4.data(), *q5 = L.q5.data();
+  const T *px = L.px.data(), *py = L.py.data(), *pz = L.pz.data(), *pm = L.pm.data();
+  const T *nx = L.nx.data(), *ny = L.ny.data(), *nz = L.nz.data(), *nm = L.nm.data();
+  const T *q0 = L.q0.data(), *q1 = L.q1.data(), *q2 = L.q2.data(), *q3 = L.q3.data(),
+          *q4 = L.q4.data(), *q5 = L.q5.data();
+  // Scaled far-field units back to code units: a ~ M / L^2, phi ~ M / L.
+  const double aconv = su.sl * su.sl / su.sm, pconv = su.sl / su.sm;
   const std::uint32_t b = grp.begin, e = grp.end;
   for (std::uint32_t i = b; i < e; ++i) {
     const double xi = s.pos[i][0], yi = s.pos[i][1], zi = s.pos[i][2];
-    double ax = 0, ay = 0, az = 0, phi = 0;
-#pragma omp simd reduction(+ : ax, ay, az, phi)
+    const T fx = static_cast<T>((xi - L.c[0]) * su.sl), fy = static_cast<T>((yi - L.c[1]) * su.sl),
+            fz = static_cast<T>((zi - L.c[2]) * su.sl);
+    T bx = 0, by = 0, bz = 0, bp = 0;
+#pragma omp simd reduction(+ : bx, by, bz, bp)
     for (std::size_t k = 0; k < nn; ++k) {
-      node_field<Quad>(xi - nx[k], yi - ny[k], zi - nz[k], nm[k], q0[k], q1[k], q2[k], q3[k], q4[k],
-                       q5[k], ax, ay, az, phi);
+      node_field<Quad, T>(fx - nx[k], fy - ny[k], fz - nz[k], nm[k], q0[k], q1[k], q2[k], q3[k],
+                          q4[k], q5[k], bx, by, bz, bp);
     }
-#pragma omp simd reduction(+ : ax, ay, az, phi)
+    T cx = 0, cy = 0, cz = 0, cp = 0;
+#pragma omp simd reduction(+ : cx, cy, cz, cp)
     for (std::size_t k = 0; k < np; ++k) {
-      point_field(xi - px[k], yi - py[k], zi - pz[k], pm[k], ax, ay, az, phi);
+      point_field<T>(fx - px[k], fy - py[k], fz - pz[k], pm[k], cx, cy, cz, cp);
     }
+    double ax = aconv * (double(bx) + double(cx)), ay = aconv * (double(by) + double(cy)),
+           az = aconv * (double(bz) + double(cz)), phi = pconv * (double(bp) + double(cp));
     for (std::size_t k = 0; k < ns; ++k) {
       softened_point_field(xi - L.sx[k], yi - L.sy[k], zi - L.sz[k], L.sm[k], su.hs2, su.hinv, ax,
                            ay, az, phi);
@@ -253,7 +276,8 @@ void evaluate(const tree::Octree<3>& t, ParticleStore<3>& s, const Group& grp, c
 }  // namespace
 
 GravityStats tree_gravity(ParticleStore<3>& store, const tree::Octree<3>& tree,
-                          const GravityParams& params, bool use_relative_opening) {
+                          const GravityParams& params, bool use_relative_opening,
+                          FarField precision) {
   if (!(params.softening >= 0.0)) throw InputError("gravity.softening must be >= 0");
   if (!(params.theta >= 0.0)) throw InputError("gravity.theta must be >= 0");
   const std::size_t n = store.size();
@@ -272,6 +296,12 @@ GravityStats tree_gravity(ParticleStore<3>& store, const tree::Octree<3>& tree,
   su.hs2 = hs * hs;
   su.hinv = hs > 0.0 ? 1.0 / hs : 0.0;
   su.relative = use_relative_opening && have_old;
+  const double L0 = tree.root_size > 0.0 ? tree.root_size : 1.0;
+  const double M0 = tree.mass[0] > 0.0 ? tree.mass[0] : 1.0;
+  su.sl = 1.0 / L0;
+  su.sm = 1.0 / M0;
+  // Far-field entries need r >= 1e-5 L0 so that float r^-7 cannot overflow.
+  su.far2 = std::max(su.hs2, 1e-10 * L0 * L0);
   // Relative criterion per unit G: G M l^2 / d^4 <= alpha |a|  <=>  M l^2 <= alpha (|a| / G) d^4.
   const double G = params.G;
 
@@ -279,33 +309,36 @@ GravityStats tree_gravity(ParticleStore<3>& store, const tree::Octree<3>& tree,
   const std::vector<Group> groups = target_groups(tree, kGroupSize);
   const auto ngroups = static_cast<std::int64_t>(groups.size());
   std::uint64_t n_part = 0, n_node = 0;
+  auto run = [&]<class T>(T) {
 #pragma omp parallel reduction(+ : n_part, n_node)
-  {
-    Lists L;
-    for (auto* v : {&L.px, &L.py, &L.pz, &L.pm, &L.nx, &L.ny, &L.nz, &L.nm, &L.q0, &L.q1, &L.q2,
-                    &L.q3, &L.q4, &L.q5})
-      v->reserve(4096);
+    {
+      Lists<T> L;
 #pragma omp for schedule(dynamic, 4)
-    for (std::int64_t gi = 0; gi < ngroups; ++gi) {
-      const Group& grp = groups[static_cast<std::size_t>(gi)];
-      double a_min = 0.0;
-      if (su.relative) {
-        a_min = std::numeric_limits<double>::infinity();
-        for (std::uint32_t i = grp.begin; i < grp.end; ++i)
-          a_min = std::min(a_min, store.acc_grav[i].norm());
-        a_min = G > 0.0 ? a_min / G : 0.0;
+      for (std::int64_t gi = 0; gi < ngroups; ++gi) {
+        const Group& grp = groups[static_cast<std::size_t>(gi)];
+        double a_min = 0.0;
+        if (su.relative) {
+          a_min = std::numeric_limits<double>::infinity();
+          for (std::uint32_t i = grp.begin; i < grp.end; ++i)
+            a_min = std::min(a_min, store.acc_grav[i].norm());
+          a_min = G > 0.0 ? a_min / G : 0.0;
+        }
+        L.clear();
+        build_lists(tree, walk, store, grp, su, a_min, L);
+        if (params.quadrupole)
+          evaluate<true>(tree, store, grp, su, G, L);
+        else
+          evaluate<false>(tree, store, grp, su, G, L);
+        const std::uint64_t nl = grp.end - grp.begin;
+        n_part += nl * (L.pm.size() + L.sm.size() + nl - 1);
+        n_node += nl * (L.nm.size() + L.near.size());
       }
-      L.clear();
-      build_lists(tree, walk, store, grp, su, a_min, L);
-      if (params.quadrupole)
-        evaluate<true>(tree, store, grp, su, G, L);
-      else
-        evaluate<false>(tree, store, grp, su, G, L);
-      const std::uint64_t nl = grp.end - grp.begin;
-      n_part += nl * (L.pm.size() + L.sm.size() + nl - 1);
-      n_node += nl * (L.nm.size() + L.near.size());
     }
-  }
+  };
+  if (precision == FarField::Single)
+    run(float{});
+  else
+    run(double{});
   stats.particle_interactions = n_part;
   stats.node_interactions = n_node;
   return stats;

@@ -17,19 +17,32 @@ struct GravityStats {
   std::uint64_t node_interactions = 0;      //!< particle-node (multipole) evaluations
 };
 
+//! Arithmetic of the far-field sums (multipoles and particles farther than h_s
+//! from the whole group). Single: float terms, offsets from the group centre,
+//! in units of the root cell and total mass, accumulated per list in float and
+//! added in double (GADGET-2's default precision; ~1e-7 relative, far below
+//! the multipole error, 1.8x faster on SSE2). Double: the plain twin. Near
+//! field, softening and own-group pairs are always double.
+enum class FarField { Single, Double };
+
 //! Sets store.acc_grav [L/T^2] and store.potential [L^2/T^2] of every particle
 //! from the tree (built or refitted over the current positions of `store`).
-//! Opening: l / d < params.theta with d the distance from the node's centre of
-//! mass to the target leaf's bounding box, l the cell side; or, when
-//! use_relative_opening, G M l^2 / d^4 <= params.relative_tolerance * |a_old|
-//! with a_old = store.acc_grav on entry (minimum over the leaf). A node whose
-//! box (cell enlarged by 20 %, and its particles' bounding box) overlaps the
-//! leaf's box is always opened. Accepted nodes farther than h_s = 2.8 eps from
-//! the whole leaf use monopole (+ quadrupole when params.quadrupole); nearer
-//! ones use the softened monopole for targets inside h_s. Own term excluded.
-//! OpenMP over leaves; results independent of the thread count.
+//! One walk per target group (<= 32 nearby particles, contiguous in the
+//! store) with an interaction list shared by the group. Opening, conservative
+//! for the whole group: l / d < params.theta, with d the distance from the
+//! node's centre of mass to the group's bounding box and l the largest side
+//! of the node's particle bounding box; or, when use_relative_opening,
+//! G M l^2 / d^4 <= params.relative_tolerance * |a_old| with a_old =
+//! store.acc_grav on entry (minimum over the group; pass false on the first
+//! step). A node whose box (cell enlarged by 20 %, and its bbox) overlaps the
+//! group's box is always opened. Accepted nodes farther than h_s = 2.8 eps
+//! from the whole group use monopole (+ quadrupole when params.quadrupole);
+//! nearer ones use the softened monopole for targets inside h_s (GADGET-2).
+//! Own term excluded. OpenMP over groups; results independent of the thread
+//! count. Throws RuntimeFailure when the tree does not cover the store.
 GravityStats tree_gravity(ParticleStore<3>& store, const tree::Octree<3>& tree,
-                          const GravityParams& params, bool use_relative_opening);
+                          const GravityParams& params, bool use_relative_opening,
+                          FarField precision = FarField::Single);
 
 //! Gravitational potential energy 1/2 sum_i m_i phi_i [M L^2/T^2] from store.potential.
 double potential_energy(const ParticleStore<3>& store);

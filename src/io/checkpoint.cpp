@@ -20,9 +20,15 @@ namespace {
 using h5::Handle;
 constexpr std::int64_t kFormatVersion = 1;
 
-std::string restart_dir(const std::string& dir) { return (std::filesystem::path(dir) / "restart").string(); }
-std::string main_file(const std::string& dir) { return restart_dir(dir) + "/checkpoint.h5"; }
-std::string prev_file(const std::string& dir) { return restart_dir(dir) + "/checkpoint.prev.h5"; }
+std::string restart_dir(const std::string& dir) {
+  return (std::filesystem::path(dir) / "restart").string();
+}
+std::string main_file(const std::string& dir) {
+  return restart_dir(dir) + "/checkpoint.h5";
+}
+std::string prev_file(const std::string& dir) {
+  return restart_dir(dir) + "/checkpoint.prev.h5";
+}
 
 template <class T>
 hid_t mem_type() {
@@ -52,8 +58,7 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
   h5::write_attr(g, "E_tot0", st.E_tot0);
   h5::write_attr(g, "TimeBegin", st.t_begin);
   const std::vector<std::uint8_t> text(st.params_toml.begin(), st.params_toml.end());
-  h5::write_dataset(file, "ParamsToml", H5T_STD_U8LE, H5T_NATIVE_UINT8, {text.size()},
-                    text.data());
+  h5::write_dataset(file, "ParamsToml", H5T_STD_U8LE, H5T_NATIVE_UINT8, {text.size()}, text.data());
   Handle grp(H5Gcreate2(file, "Store", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (!grp.valid()) throw std::runtime_error("cannot create /Store");
   store.for_each_field([&](const FieldInfo& info, const auto& v) {
@@ -137,10 +142,11 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
       if (!h5::exists(grp.get(), name))
         fail("has no field " + name + " (written by an older virial? restart from a snapshot)");
       auto di = h5::dataset_info(grp.get(), name);
-      const bool ok = !di.dims.empty() && di.dims[0] == v.size() &&
-                      (detail::is_vec_v<T> ? di.dims.size() == 2 && di.dims[1] == Dim
-                                           : di.dims.size() == 1);
-      if (!ok) fail("field " + name + " has the wrong shape for " + std::to_string(n) + " particles");
+      const bool ok =
+          !di.dims.empty() && di.dims[0] == v.size() &&
+          (detail::is_vec_v<T> ? di.dims.size() == 2 && di.dims[1] == Dim : di.dims.size() == 1);
+      if (!ok)
+        fail("field " + name + " has the wrong shape for " + std::to_string(n) + " particles");
       if (v.empty()) return;
       if constexpr (detail::is_vec_v<T>) {
         std::vector<double> buf(Dim * v.size());
@@ -152,7 +158,8 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
       }
     });
     for (auto t : s.type)
-      if (t != ParticleType::Gas && t != ParticleType::Collisionless) fail("holds an invalid particle type");
+      if (t != ParticleType::Gas && t != ParticleType::Collisionless)
+        fail("holds an invalid particle type");
     store = std::move(s);
   } catch (const InputError&) {
     throw;
@@ -179,7 +186,8 @@ void write_checkpoint(const std::string& dir, const ParticleStore<Dim>& store, c
       Handle file(H5Fcreate(tmp.path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
       if (!file.valid()) throw std::runtime_error("cannot create '" + tmp.path() + "'");
       write_all(file.get(), store, box, state);
-      if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot flush (disk full?)");
+      if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)
+        throw std::runtime_error("cannot flush (disk full?)");
       if (!file.reset()) throw std::runtime_error("cannot close the file (disk full?)");
     }
     fsync_path(tmp.path());
@@ -233,13 +241,13 @@ int checkpoint_dimension(const std::string& dir) {
 }
 
 template void write_checkpoint<1>(const std::string&, const ParticleStore<1>&, const Box<1>&,
-                                   const CheckpointState&);
+                                  const CheckpointState&);
 template CheckpointState read_checkpoint<1>(const std::string&, ParticleStore<1>&, Box<1>&);
 template void write_checkpoint<2>(const std::string&, const ParticleStore<2>&, const Box<2>&,
-                                   const CheckpointState&);
+                                  const CheckpointState&);
 template CheckpointState read_checkpoint<2>(const std::string&, ParticleStore<2>&, Box<2>&);
 template void write_checkpoint<3>(const std::string&, const ParticleStore<3>&, const Box<3>&,
-                                   const CheckpointState&);
+                                  const CheckpointState&);
 template CheckpointState read_checkpoint<3>(const std::string&, ParticleStore<3>&, Box<3>&);
 
 }  // namespace virial::io

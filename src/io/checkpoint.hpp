@@ -15,14 +15,14 @@ namespace virial::io {
 
 //! Integrator state beyond the particles.
 struct CheckpointState {
-  double time = 0;               //!< simulated time [T]
-  std::uint64_t step = 0;        //!< global steps done
-  int next_snapshot = 0;         //!< number of the next snapshot_NNNN.h5
-  double next_output_time = 0;   //!< simulated time of the next snapshot [T]
-  double dt = 0;                 //!< current global step [T]
-  double E_tot0 = 0;             //!< total energy at the start (for conservation reports)
-  double t_begin = 0;            //!< start time of the run (origin of the output schedule) [T]
-  std::string params_toml;       //!< the resolved parameters (io::to_toml)
+  double time = 0;              //!< simulated time [T]
+  std::uint64_t step = 0;       //!< global steps done
+  int next_snapshot = 0;        //!< number of the next snapshot_NNNN.h5
+  double next_output_time = 0;  //!< simulated time of the next snapshot [T]
+  double dt = 0;                //!< current global step [T]
+  double E_tot0 = 0;            //!< total energy at the start (for conservation reports)
+  double t_begin = 0;           //!< start time of the run (origin of the output schedule) [T]
+  std::string params_toml;      //!< the resolved parameters (io::to_toml)
 };
 
 //! Writes DIR/restart/checkpoint.h5 atomically (creates DIR/restart/ if needed).

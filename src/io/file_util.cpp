@@ -45,7 +45,8 @@ bool file_exists(const std::string& path) {
 
 void fsync_path(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) throw RuntimeFailure("cannot open '" + path + "' to flush it: " + std::strerror(errno));
+  if (fd < 0)
+    throw RuntimeFailure("cannot open '" + path + "' to flush it: " + std::strerror(errno));
   const int r = ::fsync(fd);
   const int err = errno;
   ::close(fd);

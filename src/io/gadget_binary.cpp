@@ -137,7 +137,8 @@ Parsed parse(const std::string& path) {
         if (!need_mass) ++next_name;
       }
       if (header_done && next_name == 5 && p.npart[0] == 0) ++next_name;
-      name = next_name < order.size() ? order[next_name] : "extra block " + std::to_string(next_name);
+      name =
+          next_name < order.size() ? order[next_name] : "extra block " + std::to_string(next_name);
       ++next_name;
     }
     const Block blk = r.record(name);
@@ -160,9 +161,9 @@ Parsed parse(const std::string& path) {
       p.box = get<double>(p, h + 128);
       p.entropy_instead_u = get<std::int32_t>(p, h + 192);
       for (int t = 0; t < 6; ++t) {
-        const std::uint64_t tot = get<std::uint32_t>(p, h + 96 + 4 * t) +
-                                  (static_cast<std::uint64_t>(get<std::uint32_t>(p, h + 168 + 4 * t))
-                                   << 32);
+        const std::uint64_t tot =
+            get<std::uint32_t>(p, h + 96 + 4 * t) +
+            (static_cast<std::uint64_t>(get<std::uint32_t>(p, h + 168 + 4 * t)) << 32);
         if (tot != 0 && tot != p.npart[t] && p.num_files <= 1)
           fail(path, "block HEAD: npartTotal[" + std::to_string(t) + "] = " + std::to_string(tot) +
                          " differs from npart = " + std::to_string(p.npart[t]) +
@@ -172,7 +173,8 @@ Parsed parse(const std::string& path) {
         fail(path, "is one of " + std::to_string(p.num_files) +
                        " files of a multi-file IC (num_files > 1); combine them first (not "
                        "supported yet)");
-      if (!std::isfinite(p.time) || !std::isfinite(p.redshift) || !std::isfinite(p.box) || p.box < 0)
+      if (!std::isfinite(p.time) || !std::isfinite(p.redshift) || !std::isfinite(p.box) ||
+          p.box < 0)
         fail(path, "block HEAD: time, redshift or BoxSize is negative or not finite");
       header_done = true;
     }
@@ -214,8 +216,7 @@ bool looks_like_gadget_binary(const std::string& path) {
   std::uint32_t m;
   std::memcpy(&m, c, 4);
   if (m == 256 || bswap32(m) == 256) return true;
-  if ((m == 8 || bswap32(m) == 8) && in.gcount() >= 8)
-    return std::memcmp(c + 4, "HEAD", 4) == 0;
+  if ((m == 8 || bswap32(m) == 8) && in.gcount() >= 8) return std::memcmp(c + 4, "HEAD", 4) == 0;
   return false;
 }
 
@@ -264,12 +265,14 @@ template <int Dim>
 Loaded<Dim> read_gadget_binary(const std::string& path) {
   if constexpr (Dim != 3) {
     throw InputError("GADGET binary file '" + path + "' is 3-dimensional but a " +
-                     std::to_string(Dim) + "-dimensional run was asked to read it (use a 3D set-up)");
+                     std::to_string(Dim) +
+                     "-dimensional run was asked to read it (use a 3D set-up)");
   } else {
     const Parsed p = parse(path);
     if (p.entropy_instead_u)
-      fail(path, "block HEAD: flag_entropy_instead_u is set (the U block holds entropies); "
-                 "write specific internal energies instead");
+      fail(path,
+           "block HEAD: flag_entropy_instead_u is set (the U block holds entropies); "
+           "write specific internal energies instead");
     std::uint64_t ntot = 0, nmass = 0;
     for (int t = 0; t < 6; ++t) {
       ntot += p.npart[t];

@@ -8,14 +8,30 @@ bool Handle::reset() {
   if (id_ < 0) return true;
   herr_t r = 0;
   switch (H5Iget_type(id_)) {
-    case H5I_FILE: r = H5Fclose(id_); break;
-    case H5I_GROUP: r = H5Gclose(id_); break;
-    case H5I_DATASET: r = H5Dclose(id_); break;
-    case H5I_DATASPACE: r = H5Sclose(id_); break;
-    case H5I_DATATYPE: r = H5Tclose(id_); break;
-    case H5I_ATTR: r = H5Aclose(id_); break;
-    case H5I_GENPROP_LST: r = H5Pclose(id_); break;
-    default: r = H5Idec_ref(id_); break;
+    case H5I_FILE:
+      r = H5Fclose(id_);
+      break;
+    case H5I_GROUP:
+      r = H5Gclose(id_);
+      break;
+    case H5I_DATASET:
+      r = H5Dclose(id_);
+      break;
+    case H5I_DATASPACE:
+      r = H5Sclose(id_);
+      break;
+    case H5I_DATATYPE:
+      r = H5Tclose(id_);
+      break;
+    case H5I_ATTR:
+      r = H5Aclose(id_);
+      break;
+    case H5I_GENPROP_LST:
+      r = H5Pclose(id_);
+      break;
+    default:
+      r = H5Idec_ref(id_);
+      break;
   }
   id_ = H5I_INVALID_HID;
   return r >= 0;
@@ -26,7 +42,9 @@ QuietErrors::QuietErrors() {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
 
-QuietErrors::~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+QuietErrors::~QuietErrors() {
+  H5Eset_auto2(H5E_DEFAULT, func_, data_);
+}
 
 Handle open_readonly(const std::string& path) {
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
@@ -62,8 +80,9 @@ void check(herr_t r, const std::string& what) {
 
 void write_attr_raw(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
                     const std::vector<hsize_t>& dims, const void* data) {
-  Handle space(dims.empty() ? H5Screate(H5S_SCALAR)
-                            : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
+  Handle space(dims.empty()
+                   ? H5Screate(H5S_SCALAR)
+                   : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
   if (!space.valid()) throw std::runtime_error("cannot create dataspace for attribute " + name);
   Handle attr(H5Acreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT));
   if (!attr.valid()) throw std::runtime_error("cannot create attribute " + name);
@@ -126,7 +145,8 @@ std::optional<std::vector<double>> read_attr_doubles(hid_t loc, const std::strin
   if (cls != H5T_INTEGER && cls != H5T_FLOAT)
     throw std::runtime_error("attribute " + name + " is not numeric");
   std::vector<double> v(n);
-  if (n > 0) check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, v.data()), "cannot read attribute " + name);
+  if (n > 0)
+    check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, v.data()), "cannot read attribute " + name);
   return v;
 }
 
@@ -137,7 +157,8 @@ std::optional<std::vector<std::int64_t>> read_attr_ints(hid_t loc, const std::st
   Handle attr = open_attr(loc, name, n, cls);
   if (cls != H5T_INTEGER) throw std::runtime_error("attribute " + name + " is not an integer");
   std::vector<std::int64_t> v(n);
-  if (n > 0) check(H5Aread(attr.get(), H5T_NATIVE_INT64, v.data()), "cannot read attribute " + name);
+  if (n > 0)
+    check(H5Aread(attr.get(), H5T_NATIVE_INT64, v.data()), "cannot read attribute " + name);
   return v;
 }
 
@@ -175,8 +196,8 @@ Handle write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t 
                      const std::vector<hsize_t>& dims, const void* data) {
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
   if (!space.valid()) throw std::runtime_error("cannot create dataspace for " + name);
-  Handle dset(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                         H5P_DEFAULT));
+  Handle dset(
+      H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (!dset.valid()) throw std::runtime_error("cannot create dataset " + name);
   hsize_t n = 1;
   for (auto d : dims) n *= d;

@@ -1,12 +1,13 @@
 //! TOML parameter files, driven by the parameter table (core/param_table.hpp).
 #include "io/params_toml.hpp"
 
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/errors.hpp"
 #include "core/param_table.hpp"
@@ -40,11 +41,16 @@ std::string node_text(const toml::node& n) {
 
 std::string type_word(ParamKind k) {
   switch (k) {
-    case ParamKind::Bool: return "a boolean (true or false)";
-    case ParamKind::Int: return "an integer";
-    case ParamKind::Double: return "a number";
-    case ParamKind::String: return "a string in quotes";
-    case ParamKind::DoubleList: return "an array of numbers";
+    case ParamKind::Bool:
+      return "a boolean (true or false)";
+    case ParamKind::Int:
+      return "an integer";
+    case ParamKind::Double:
+      return "a number";
+    case ParamKind::String:
+      return "a string in quotes";
+    case ParamKind::DoubleList:
+      return "an array of numbers";
   }
   return {};
 }
@@ -147,23 +153,24 @@ void apply_override(const std::string& ov, RunParams& p, bool& ic_file_overridde
 }  // namespace
 
 RunParams parse_params_text(const std::string& text, const std::string& origin,
-                            const std::string& base_dir, const std::vector<std::string>& overrides) {
+                            const std::string& base_dir,
+                            const std::vector<std::string>& overrides) {
   const std::string where = "parameter file '" + origin + "'";
   toml::table tbl;
   try {
     tbl = toml::parse(std::string_view(text), std::string_view(origin));
   } catch (const toml::parse_error& e) {
     throw InputError(where + ", line " + std::to_string(e.source().begin.line) + ", column " +
-                     std::to_string(e.source().begin.column) + ": " +
-                     std::string(e.description()) + " (not valid TOML)");
+                     std::to_string(e.source().begin.column) + ": " + std::string(e.description()) +
+                     " (not valid TOML)");
   }
   RunParams p;
   for (auto&& [sec, node] : tbl) {
     const std::string section(sec.str());
     const std::string keys = known_keys(section);
     if (keys.empty())
-      throw InputError(where + ": unknown section [" + section + "] (known sections: " +
-                       known_sections() + ")");
+      throw InputError(where + ": unknown section [" + section +
+                       "] (known sections: " + known_sections() + ")");
     if (!node.is_table())
       throw InputError(where + ": '" + section + "' must be a section [" + section +
                        "], not a value");

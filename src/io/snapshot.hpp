@@ -35,27 +35,27 @@ void write_snapshot(const std::string& path, const ParticleStore<Dim>& store, co
 
 //! One dataset of a file, for `virial info`.
 struct DatasetSummary {
-  std::string group;               //!< e.g. "PartType0" (GADGET binary: block name)
-  std::string name;                //!< e.g. "Coordinates"
-  std::vector<std::uint64_t> dims; //!< shape
-  std::string type;                //!< e.g. "float64", "uint64", "float32"
-  std::string units;               //!< e.g. "L^1 M^0 t^-1" or "" when unknown
+  std::string group;                //!< e.g. "PartType0" (GADGET binary: block name)
+  std::string name;                 //!< e.g. "Coordinates"
+  std::vector<std::uint64_t> dims;  //!< shape
+  std::string type;                 //!< e.g. "float64", "uint64", "float32"
+  std::string units;                //!< e.g. "L^1 M^0 t^-1" or "" when unknown
 };
 
 //! What a snapshot or IC file holds (any supported format), before choosing Dim.
 struct FileSummary {
-  std::string format;                   //!< "HDF5", "GADGET format 1 (little-endian)", ...
-  int dimension = 3;                    //!< 1, 2 or 3 (Header/Dimension; 3 when absent)
-  std::array<std::uint64_t, 6> count{}; //!< particles per GADGET type
-  std::array<double, 6> mass_table{};   //!< MassTable (0: masses per particle)
+  std::string format;                    //!< "HDF5", "GADGET format 1 (little-endian)", ...
+  int dimension = 3;                     //!< 1, 2 or 3 (Header/Dimension; 3 when absent)
+  std::array<std::uint64_t, 6> count{};  //!< particles per GADGET type
+  std::array<double, 6> mass_table{};    //!< MassTable (0: masses per particle)
   double time = 0;
   double redshift = 0;
-  double box_size = 0;                  //!< largest side; 0 = open boundaries
-  std::array<double, 3> box_sides{};    //!< BoxSize per dimension (equal for a scalar BoxSize)
-  int num_files = 1;                    //!< NumFilesPerSnapshot
-  double softening = 0;                 //!< Header/Softening, 0 when absent
-  UnitSystem units;                     //!< from /Units, defaults when absent
-  std::vector<DatasetSummary> datasets; //!< particle datasets (and binary blocks)
+  double box_size = 0;                   //!< largest side; 0 = open boundaries
+  std::array<double, 3> box_sides{};     //!< BoxSize per dimension (equal for a scalar BoxSize)
+  int num_files = 1;                     //!< NumFilesPerSnapshot
+  double softening = 0;                  //!< Header/Softening, 0 when absent
+  UnitSystem units;                      //!< from /Units, defaults when absent
+  std::vector<DatasetSummary> datasets;  //!< particle datasets (and binary blocks)
 };
 
 //! Inspects `path` (HDF5 or GADGET binary) without loading particle data.

@@ -17,7 +17,9 @@ template <class T>
 inline constexpr bool is_vec_v = !std::is_arithmetic_v<T> && !std::is_enum_v<T>;
 
 //! "PartType<t>".
-inline std::string type_group(int t) { return "PartType" + std::to_string(t); }
+inline std::string type_group(int t) {
+  return "PartType" + std::to_string(t);
+}
 
 //! Writes SWIFT's unit attributes and the description to a dataset.
 void write_unit_attrs(hid_t dset, const FieldInfo& info, const UnitSystem& units);

@@ -16,7 +16,9 @@ namespace {
 
 using h5::Handle;
 
-std::string quoted(const std::string& path) { return "'" + path + "'"; }
+std::string quoted(const std::string& path) {
+  return "'" + path + "'";
+}
 
 // Fails with the file name in front.
 [[noreturn]] void fail(const std::string& path, const std::string& msg) {
@@ -83,8 +85,8 @@ Header read_header(hid_t file, const std::string& path) {
                        " values, expected 6 (one per particle type)");
       for (int t = 0; t < 6; ++t) {
         if ((*v)[t] < 0)
-          fail(path, std::string("/Header/") + name + "[" + std::to_string(t) + "] = " +
-                         std::to_string((*v)[t]) + " is negative");
+          fail(path, std::string("/Header/") + name + "[" + std::to_string(t) +
+                         "] = " + std::to_string((*v)[t]) + " is negative");
         out[t] = (*v)[t];
       }
       return out;
@@ -174,10 +176,14 @@ Header read_header(hid_t file, const std::string& path) {
 
 std::string type_name(const h5::DatasetInfo& d) {
   switch (d.type_class) {
-    case H5T_FLOAT: return "float" + std::to_string(8 * d.type_size);
-    case H5T_INTEGER: return (d.is_signed ? "int" : "uint") + std::to_string(8 * d.type_size);
-    case H5T_STRING: return "string";
-    default: return "other";
+    case H5T_FLOAT:
+      return "float" + std::to_string(8 * d.type_size);
+    case H5T_INTEGER:
+      return (d.is_signed ? "int" : "uint") + std::to_string(8 * d.type_size);
+    case H5T_STRING:
+      return "string";
+    default:
+      return "other";
   }
 }
 
@@ -196,12 +202,12 @@ void read_field(hid_t grp, const std::string& path, int t, const FieldInfo& info
   }
   auto shape = [&] {
     std::string s;
-    for (std::size_t k = 0; k < di.dims.size(); ++k) s += (k ? " x " : "") + std::to_string(di.dims[k]);
+    for (std::size_t k = 0; k < di.dims.size(); ++k)
+      s += (k ? " x " : "") + std::to_string(di.dims[k]);
     return s.empty() ? std::string("scalar") : s;
   };
-  const std::string header_says =
-      " but /Header/NumPart_ThisFile says " + std::to_string(n) + " particles of type " +
-      std::to_string(t);
+  const std::string header_says = " but /Header/NumPart_ThisFile says " + std::to_string(n) +
+                                  " particles of type " + std::to_string(t);
   try {
     if constexpr (detail::is_vec_v<T>) {
       if (di.dims.size() != 2 || di.dims[0] != n || (di.dims[1] != 3 && di.dims[1] != Dim))
@@ -255,9 +261,9 @@ Loaded<Dim> read_hdf5(const std::string& path) {
   Handle file = open_hdf5(path);
   const Header h = read_header(file.get(), path);
   if (h.dimension != Dim)
-    fail(path, "is " + std::to_string(h.dimension) + "-dimensional (/Header/Dimension = " +
-                   std::to_string(h.dimension) + ") but a " + std::to_string(Dim) +
-                   "-dimensional run was asked to read it; use a " +
+    fail(path, "is " + std::to_string(h.dimension) +
+                   "-dimensional (/Header/Dimension = " + std::to_string(h.dimension) + ") but a " +
+                   std::to_string(Dim) + "-dimensional run was asked to read it; use a " +
                    std::to_string(h.dimension) + "D set-up or regenerate the file");
   Loaded<Dim> out;
   out.meta.time = h.time;
@@ -298,7 +304,8 @@ Loaded<Dim> read_hdf5(const std::string& path) {
     if (elements < h.count[t])
       fail(path, where + " holds " + std::to_string(elements) +
                      " values but /Header/NumPart_ThisFile says " + std::to_string(h.count[t]) +
-                     " particles of type " + std::to_string(t) + " (fix the header or the dataset)");
+                     " particles of type " + std::to_string(t) +
+                     " (fix the header or the dataset)");
   }
   auto& s = out.store;
   s.resize(total, h.count[0] > 0);
@@ -342,9 +349,9 @@ Loaded<Dim> read_hdf5(const std::string& path) {
         if (info.required_in_ic)
           fail(path, "/" + gname + "/" + name + " is missing (" + std::string(info.description) +
                          "; required in IC files" +
-                         (info.member == "mass" ? ", or set /Header/MassTable[" +
-                                                      std::to_string(t) + "] > 0)"
-                                                : ")"));
+                         (info.member == "mass"
+                              ? ", or set /Header/MassTable[" + std::to_string(t) + "] > 0)"
+                              : ")"));
         return;
       }
       read_field<Dim>(grp.get(), path, t, info, v, offset, n);
@@ -422,9 +429,12 @@ FileSummary inspect_hdf5(const std::string& path) {
 
 FileSummary inspect(const std::string& path) {
   switch (detect(path)) {
-    case Format::Hdf5: return inspect_hdf5(path);
-    case Format::Gadget: return inspect_gadget_binary(path);
-    case Format::Unknown: break;
+    case Format::Hdf5:
+      return inspect_hdf5(path);
+    case Format::Gadget:
+      return inspect_gadget_binary(path);
+    case Format::Unknown:
+      break;
   }
   throw InputError("file " + quoted(path) +
                    " is neither HDF5 nor a GADGET format-1/-2 binary (first bytes not recognised;"
@@ -434,9 +444,12 @@ FileSummary inspect(const std::string& path) {
 template <int Dim>
 Loaded<Dim> read_particles(const std::string& path) {
   switch (detect(path)) {
-    case Format::Hdf5: return read_hdf5<Dim>(path);
-    case Format::Gadget: return read_gadget_binary<Dim>(path);
-    case Format::Unknown: break;
+    case Format::Hdf5:
+      return read_hdf5<Dim>(path);
+    case Format::Gadget:
+      return read_gadget_binary<Dim>(path);
+    case Format::Unknown:
+      break;
   }
   throw InputError("file " + quoted(path) +
                    " is neither HDF5 nor a GADGET format-1/-2 binary (first bytes not recognised;"

@@ -121,8 +121,8 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
       std::vector<double> buf(3 * n, 0.0);
       for (hsize_t k = 0; k < n; ++k)
         for (int d = 0; d < Dim; ++d) buf[3 * k + d] = v[idx[k]][d];
-      dset = h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3},
-                               buf.data());
+      dset =
+          h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3}, buf.data());
     } else if constexpr (std::is_same_v<T, double>) {
       std::vector<double> buf(n);
       for (hsize_t k = 0; k < n; ++k) buf[k] = v[idx[k]];
@@ -160,7 +160,8 @@ void write_snapshot(const std::string& path, const ParticleStore<Dim>& store, co
                     const SnapshotMeta& meta, const RunParams* params) {
   check_output_folder(path, "snapshot");
   if (store.type.size() != store.size())
-    throw RuntimeFailure("cannot write snapshot '" + path + "': the particle store is inconsistent");
+    throw RuntimeFailure("cannot write snapshot '" + path +
+                         "': the particle store is inconsistent");
   if (store.count(ParticleType::Gas) > 0 && !store.has_gas_fields())
     throw RuntimeFailure("cannot write snapshot '" + path +
                          "': the store holds gas but no gas fields");

@@ -86,8 +86,8 @@ class DensitySolver {
     HBracket br;
     h = std::min(h, h_cap);
     DensitySums ds;
-    bool done = false;
-    for (int it = 1; it <= p_.h_max_iterations && !done; ++it) {
+    bool converged = false;
+    for (int it = 1; it <= p_.h_max_iterations && !converged; ++it) {
       out.iterations = it;
       if (h >= R) {  // outgrew the search radius: re-collect around the particle
         R = std::min(kSearchFactor * h, max_radius(b_));
@@ -99,7 +99,10 @@ class DensitySolver {
       ds = density_sums<K>(w.r, w.m, h);
       const double hD = std::pow(h, Dim);
       const double F = cD * hD * ds.rho - target;
-      if (F == 0.0) break;
+      if (F == 0.0) {
+        converged = true;
+        break;
+      }
       if (F > 0 && ds.n_distinct == 0) {  // only coincident particles inside h
         // F is constant up to the nearest distinct particle r1: the floor is h = r1.
         double r1 = std::numeric_limits<double>::infinity();
@@ -108,23 +111,26 @@ class DensitySolver {
         if (std::isfinite(r1) || h >= h_cap) {
           h = std::min(r1, h_cap);
           ds = density_sums<K>(w.r, w.m, h);
-          out.floored = true;
+          out.floored = converged = true;
           break;
         }
         h = std::min(8.0 * R, h_cap);  // r1 lies beyond the search radius: look farther
         continue;
       }
       if (F < 0 && h >= h_cap) {  // cap: not enough mass in reach
-        out.capped = true;
+        out.capped = converged = true;
         break;
       }
       const double dF = cD * (Dim * hD / h * ds.rho + hD * ds.drho_dh);
       const double n_ratio = target / (cD * hD * ds.rho);
       const double hn = next_h(h, F, dF, n_ratio, Dim, br, h_cap);
-      if (std::abs(hn - h) < p_.h_tolerance * h) break;  // accept h: rho is evaluated at it
+      if (std::abs(hn - h) < p_.h_tolerance * h) {  // accept h: rho is evaluated at it
+        converged = true;
+        break;
+      }
       h = hn;
-      if (it == p_.h_max_iterations) out.failed = true;
     }
+    out.failed = !converged;
     s_.h[i] = h;
     s_.rho[i] = ds.rho;
     out.neighbours = ds.n_within;

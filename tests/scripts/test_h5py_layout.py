@@ -139,6 +139,8 @@ def main():
         cases = [
             (["plummer", "--n", "100"], "plummer.h5", False),
             (["sod", "--n", "200"], "sod.h5", True),
+            (["sod", "--dim", "1", "--n", "200"], "sod1d.h5", True),
+            (["uniform", "--dim", "2", "--n", "100"], "uniform2d.h5", True),
             (["evrard", "--n", "500"], "evrard.h5", True),
         ]
         for args, name, gas in cases:
@@ -159,6 +161,15 @@ def main():
             return 0
         for out, gas in made:
             check_file(out, gas)
+        # `virial info` reads every file it wrote, and rejects a missing one with exit 2.
+        for out, _ in made:
+            r = subprocess.run([virial, "info", out], capture_output=True, text=True, timeout=120)
+            check(r.returncode == 0 and "dimension:" in r.stdout and "E_kin:" in r.stdout,
+                  f"virial info {out}: rc {r.returncode}, {r.stderr.strip()[:200]}")
+        r = subprocess.run([virial, "info", os.path.join(tmp, "missing.h5")], capture_output=True,
+                           text=True, timeout=60)
+        check(r.returncode == 2 and "missing.h5" in r.stderr,
+              f"virial info on a missing file: rc {r.returncode} (expected 2), {r.stderr.strip()}")
     if failures:
         print(f"{len(failures)} layout problem(s)")
         return 1

@@ -47,11 +47,11 @@ L1 sod_errors(const std::string& snapshot, const std::string& profile_csv) {
 }
 
 template <int Dim>
-L1 run_sod(std::size_t n, const std::string& extra) {
+L1 run_sod(std::size_t n, const std::string& ic_options, const std::string& extra) {
   const std::string name = "sod_" + std::to_string(Dim) + "d_" + std::to_string(n);
   const std::string dir = fresh_dir(name);
-  EXPECT_EQ(virial("ic sod --dim " + std::to_string(Dim) + " --n " + std::to_string(n) + " -o " +
-                   dir + "/ics.h5"),
+  EXPECT_EQ(virial("ic sod --dim " + std::to_string(Dim) + " --n " + std::to_string(n) + " " +
+                   ic_options + " -o " + dir + "/ics.h5"),
             0);
   EXPECT_EQ(virial("run " + source_path("examples/sod/params.toml") + " --set ic.file=" + dir +
                    "/ics.h5 --out " + dir + "/out " + extra),
@@ -62,21 +62,25 @@ L1 run_sod(std::size_t n, const std::string& extra) {
 }
 
 TEST(Sod, OneDimensionConvergesToExactSolution) {
-  const L1 coarse = run_sod<1>(450, "--set hydro.n_ngb=5");
-  const L1 fine = run_sod<1>(1800, "--set hydro.n_ngb=5");
-  // Measured (docs/validation.md): coarse ~0.01 in rho; a wrong shock speed,
-  // jump or rarefaction gives errors of 0.05 and more.
-  EXPECT_LT(coarse.rho, 0.02);
-  EXPECT_LT(coarse.vel, 0.04);
-  EXPECT_LT(coarse.pressure, 0.02);
-  EXPECT_LT(fine.rho, 0.7 * coarse.rho);
-  EXPECT_LT(fine.vel, 0.7 * coarse.vel);
-  EXPECT_LT(fine.pressure, 0.7 * coarse.pressure);
+  const L1 coarse = run_sod<1>(450, "", "--set hydro.n_ngb=5");
+  const L1 fine = run_sod<1>(1800, "", "--set hydro.n_ngb=5");
+  // Measured (docs/validation.md): 0.0066 / 0.020 / 0.0077 at N = 450 and
+  // 0.0024 / 0.0043 / 0.0026 at N = 1800. A shock speed or post-shock state
+  // wrong by a few per cent gives errors of 0.02 and more.
+  EXPECT_LT(coarse.rho, 0.01);
+  EXPECT_LT(coarse.vel, 0.03);
+  EXPECT_LT(coarse.pressure, 0.012);
+  EXPECT_LT(fine.rho, 0.6 * coarse.rho);
+  EXPECT_LT(fine.vel, 0.6 * coarse.vel);
+  EXPECT_LT(fine.pressure, 0.6 * coarse.pressure);
 }
 
 TEST(Sod, ThreeDimensionsConvergesToExactSolution) {
-  const L1 coarse = run_sod<3>(12000, "");
-  const L1 fine = run_sod<3>(50000, "");
+  // Glasses, as GADGET-2 and SWIFT use: on two cubic lattices the rarefied
+  // gas stays a lattice stretched along x and the star state comes out wrong
+  // (P = 0.42 left of the contact, 0.27 right of it; docs/validation.md).
+  const L1 coarse = run_sod<3>(10000, "--glass", "");
+  const L1 fine = run_sod<3>(40000, "--glass", "");
   EXPECT_LT(coarse.rho, 0.05);
   EXPECT_LT(coarse.vel, 0.08);
   EXPECT_LT(coarse.pressure, 0.05);

@@ -48,7 +48,7 @@ ParticleStore<Dim> sound_wave(int n_side) {
 }
 
 template <int Dim>
-void check_wave(int n_side, double n_ngb) {
+void check_wave(int n_side, double n_ngb, double max_velocity_error) {
   RunParams p;
   p.gravity.enabled = false;
   p.hydro.gamma = kGamma;
@@ -75,14 +75,17 @@ void check_wave(int n_side, double n_ngb) {
   std::printf("%dD sound wave, %d per side: max |dA/A| = %.2e, max |dv| / v_amp = %.3f\n", Dim,
               n_side, max_dA, max_dv / kAmplitude);
   EXPECT_LT(max_dA, 1e-3);
-  // After one period the wave is back: velocity error a fraction of the amplitude
-  // (a wrong sound speed by 10 % would give ~0.6 of it).
-  EXPECT_LT(max_dv, 0.25 * kAmplitude);
+  // After one period the wave is back: velocity error a fraction of the
+  // amplitude (a sound speed wrong by a fraction f shifts the phase by
+  // 2 pi f: 10 % gives ~0.6 of the amplitude, 2 % ~0.13). The 3D wave has
+  // only 24 particles per wavelength and is damped by the viscosity (Balsara
+  // cannot tell a compression wave from a shock).
+  EXPECT_LT(max_dv, max_velocity_error * kAmplitude);
 }
 
-TEST(SoundWave, OneDimensionEntropyConstantAndSpeedRight) { check_wave<1>(200, 5); }
+TEST(SoundWave, OneDimensionEntropyConstantAndSpeedRight) { check_wave<1>(200, 5, 0.06); }
 
-TEST(SoundWave, ThreeDimensionsEntropyConstantAndSpeedRight) { check_wave<3>(24, 50); }
+TEST(SoundWave, ThreeDimensionsEntropyConstantAndSpeedRight) { check_wave<3>(24, 50, 0.35); }
 
 }  // namespace
 }  // namespace virial::validation

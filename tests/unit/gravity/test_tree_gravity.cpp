@@ -125,12 +125,36 @@ TEST_F(TreeVsDirect, ThetaZeroIsDirectSummation) {
   GravityParams p;
   p.softening = 0.0;
   p.theta = 0.0;
-  ParticleStore<3> s = *store_;
-  const auto st = gravity::tree_gravity(s, *tree_, p, false);
-  EXPECT_EQ(st.node_interactions, 0u);
-  EXPECT_EQ(st.particle_interactions, 20000ull * 19999ull);
-  for (std::size_t i = 0; i < s.size(); ++i)
-    ASSERT_LT((s.acc_grav[i] - (*ref_acc_)[i]).norm(), 1e-11 * (*ref_acc_)[i].norm()) << i;
+  for (auto prec : {gravity::FarField::Double, gravity::FarField::Single}) {
+    ParticleStore<3> s = *store_;
+    const auto st = gravity::tree_gravity(s, *tree_, p, false, prec);
+    EXPECT_EQ(st.node_interactions, 0u);
+    EXPECT_EQ(st.particle_interactions, 20000ull * 19999ull);
+    // Double: round-off only. Single: float far-field terms.
+    const double tol = prec == gravity::FarField::Double ? 1e-11 : 2e-5;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      ASSERT_LT((s.acc_grav[i] - (*ref_acc_)[i]).norm(), tol * (*ref_acc_)[i].norm()) << i;
+  }
+}
+
+TEST_F(TreeVsDirect, SingleFarFieldMatchesDoubleTwin) {
+  GravityParams p;
+  p.softening = 0.01;
+  for (bool quad : {true, false}) {
+    p.quadrupole = quad;
+    ParticleStore<3> a = *store_, b = *store_;
+    const auto sa = gravity::tree_gravity(a, *tree_, p, false, gravity::FarField::Single);
+    const auto sb = gravity::tree_gravity(b, *tree_, p, false, gravity::FarField::Double);
+    EXPECT_EQ(sa.node_interactions, sb.node_interactions);
+    double worst_a = 0, worst_p = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      worst_a = std::max(worst_a, (a.acc_grav[i] - b.acc_grav[i]).norm() / b.acc_grav[i].norm());
+      worst_p = std::max(worst_p, std::abs(a.potential[i] / b.potential[i] - 1));
+    }
+    EXPECT_LT(worst_a, 2e-5) << quad;
+    EXPECT_LT(worst_p, 2e-6) << quad;
+    EXPECT_GT(worst_a, 0.0);  // the two paths really differ in precision
+  }
 }
 
 TEST_F(TreeVsDirect, SoftenedMatchesSoftenedDirect) {
@@ -236,4 +260,28 @@ TEST(TreeGravity, AccurateAfterRefitWithDrift) {
   const Errors e = accel_errors(s, d.acc_grav);
   EXPECT_LT(e.p99, 0.01);
   EXPECT_LT(e.median, 1e-3);
+}
+
+TEST(TreeGravity, CgsScaleIsAccurate) {
+  // A solar-mass Plummer sphere in cgs: float far-field terms must not overflow.
+  const double G = 6.674e-8, M = 1.989e33, a = 1.2e11;
+  ParticleStore<3> s = ics::plummer(4000, 21, G, M, a);
+  GravityParams p;
+  p.G = G;
+  p.softening = 1e-3 * a;
+  ParticleStore<3> d = s;
+  auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+  gravity::tree_gravity(s, t, p, false);
+  gravity::direct_gravity(d, p);
+  // Compare by ID (the build reordered s).
+  std::vector<double> e;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const std::size_t j = s.id[i] - 1;
+    ASSERT_TRUE(std::isfinite(s.acc_grav[i].norm()));
+    e.push_back((s.acc_grav[i] - d.acc_grav[j]).norm() / d.acc_grav[j].norm());
+  }
+  std::sort(e.begin(), e.end());
+  EXPECT_LT(e[e.size() / 2], 1e-3);
+  EXPECT_LT(e[e.size() * 99 / 100], 1e-2);
+  EXPECT_NEAR(gravity::potential_energy(s) / gravity::potential_energy(d), 1.0, 1e-3);
 }

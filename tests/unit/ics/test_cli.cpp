@@ -82,6 +82,13 @@ TEST_F(IcCli, SodOneDimensionalAndUniformGlass) {
   EXPECT_EQ(s.store.size(), 900u);
   EXPECT_TRUE(s.box.periodic);
   EXPECT_DOUBLE_EQ(s.box.size[0], 2.0);
+  r = run("sod --n 20000 -o " + path("s3.h5"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s3 = io::read_particles<3>(path("s3.h5"));
+  EXPECT_EQ(s3.store.size(), printed_n(r.out));
+  EXPECT_DOUBLE_EQ(s3.box.size[0], 2.0);
+  EXPECT_LT(s3.box.size[1], 0.2);  // the tube's width survives the file
+  EXPECT_DOUBLE_EQ(s3.box.size[1], s3.box.size[2]);
   r = run("uniform --dim 2 --glass --n 1500 --seed 4 -o " + path("u1.h5"));
   ASSERT_EQ(r.status, 0) << r.err;
   r = run("uniform --dim 2 --glass --n 1500 --seed 4 -o " + path("u2.h5"));

@@ -88,7 +88,7 @@ struct GadgetFixture {
       f64(0.7);
       f64(0.7);  // Omega0, OmegaLambda, HubbleParam
       i32(0);
-      i32(0);  // stellarage, metals
+      i32(0);                              // stellarage, metals
       for (int k = 0; k < 6; ++k) u32(0);  // high words
       i32(entropy_flag);
       out.resize(start + 256, 0);

@@ -19,8 +19,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("virial_io_") + (info ? info->name() : "x") + "_" +
-                       std::to_string(::getpid());
+    std::string name =
+        std::string("virial_io_") + (info ? info->name() : "x") + "_" + std::to_string(::getpid());
     for (auto& c : name)
       if (c == '/') c = '_';
     path_ = std::filesystem::temp_directory_path() / name;

@@ -87,10 +87,18 @@ void check_round_trip(std::size_t n_gas, std::size_t n_dm) {
   EXPECT_EQ(r.type, s.type);
 }
 
-TEST(Checkpoint, RoundTripEveryMember1D) { check_round_trip<1>(30, 20); }
-TEST(Checkpoint, RoundTripEveryMember2D) { check_round_trip<2>(25, 25); }
-TEST(Checkpoint, RoundTripEveryMember3D) { check_round_trip<3>(40, 60); }
-TEST(Checkpoint, RoundTripWithoutGas) { check_round_trip<3>(0, 50); }
+TEST(Checkpoint, RoundTripEveryMember1D) {
+  check_round_trip<1>(30, 20);
+}
+TEST(Checkpoint, RoundTripEveryMember2D) {
+  check_round_trip<2>(25, 25);
+}
+TEST(Checkpoint, RoundTripEveryMember3D) {
+  check_round_trip<3>(40, 60);
+}
+TEST(Checkpoint, RoundTripWithoutGas) {
+  check_round_trip<3>(0, 50);
+}
 
 TEST(Checkpoint, DetectsAComparisonThatShouldFail) {
   // Guard for the helper itself: a one-bit change in a derived field is seen.

@@ -3,7 +3,6 @@
 //! must each be read or rejected with InputError, never crash or throw
 //! anything else. Run under ASan+UBSan by the project's sanitizer build.
 #include <gtest/gtest.h>
-
 #include <hdf5.h>
 
 #include <random>

@@ -69,11 +69,12 @@ TEST_P(GadgetVariants, ReadsEveryEncoding) {
   EXPECT_EQ(f.datasets.size(), 6u);  // HEAD POS VEL ID MASS U
 }
 
-INSTANTIATE_TEST_SUITE_P(AllEncodings, GadgetVariants,
-                         ::testing::Values(Variant{1, false, false, false}, Variant{1, true, false, false},
-                                           Variant{1, false, true, true}, Variant{1, true, true, true},
-                                           Variant{2, false, false, true}, Variant{2, true, true, false},
-                                           Variant{2, false, true, false}, Variant{2, true, false, true}));
+INSTANTIATE_TEST_SUITE_P(
+    AllEncodings, GadgetVariants,
+    ::testing::Values(Variant{1, false, false, false}, Variant{1, true, false, false},
+                      Variant{1, false, true, true}, Variant{1, true, true, true},
+                      Variant{2, false, false, true}, Variant{2, true, true, false},
+                      Variant{2, false, true, false}, Variant{2, true, false, true}));
 
 TEST(GadgetBinary, NoMassBlockWhenAllMassesInTableAndPeriodicBox) {
   TempDir dir;

@@ -11,8 +11,8 @@
 #include <limits>
 
 #include "core/errors.hpp"
-#include "io/snapshot.hpp"
 #include "foreign_hdf5.hpp"
+#include "io/snapshot.hpp"
 #include "io_test_util.hpp"
 
 namespace virial::io {
@@ -29,7 +29,8 @@ void expect_input_error(const std::string& path, std::initializer_list<std::stri
     ADD_FAILURE() << "no error reading " << path;
   } catch (const InputError& e) {
     const std::string msg = e.what();
-    for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+    for (const auto& p : parts)
+      EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
   } catch (const std::exception& e) {
     ADD_FAILURE() << "wrong exception type: " << e.what();
   }
@@ -82,8 +83,8 @@ TEST(ForeignHdf5, DoubleCoordinates64BitIdsAndOtherTypes) {
   EXPECT_FALSE(in.store.has_gas_fields());
   EXPECT_EQ(in.store.id[1], 2000000000000000u);
   for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(in.store.type[i], ParticleType::Collisionless);
-  EXPECT_EQ(in.store.mass[3], 0.5);    // type 2 from MassTable
-  EXPECT_EQ(in.store.mass[5], 0.5);    // type 4 per particle
+  EXPECT_EQ(in.store.mass[3], 0.5);  // type 2 from MassTable
+  EXPECT_EQ(in.store.mass[5], 0.5);  // type 4 per particle
   EXPECT_EQ(in.store.pos[0][0], 0.125 + 0.0625);
 }
 
@@ -177,7 +178,8 @@ TEST(BadInput, WrongShapeOrCount) {
 
 TEST(BadInput, NanAndInf) {
   TempDir dir;
-  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+  for (double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     ForeignFile f;
     f.fill_valid();
     f.data["PartType1"]["Coordinates"].second[4] = bad;
@@ -186,7 +188,8 @@ TEST(BadInput, NanAndInf) {
     f.fill_valid();
     f.data["PartType0"]["InternalEnergy"].second[2] = -bad;
     f.write(dir.file("ic.h5"));
-    expect_input_error(dir.file("ic.h5"), {"InternalEnergy", "NaN or infinite", "PartType0 index 2"});
+    expect_input_error(dir.file("ic.h5"),
+                       {"InternalEnergy", "NaN or infinite", "PartType0 index 2"});
   }
 }
 

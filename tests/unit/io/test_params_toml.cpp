@@ -36,12 +36,20 @@ std::string error_of(const std::string& text, std::vector<std::string> ov = {}) 
 
 TEST(Params, InterfaceKeysExistWithTheirDefaults) {
   const RunParams p = parse_params_text("", "empty", "");
-  const std::vector<std::pair<std::string, std::string>> keys{
-      {"ic.file", "\"ics/evrard.h5\""}, {"time.t_end", "3.0"},      {"output.dir", "\"runs/evrard\""},
-      {"output.interval", "0.1"},       {"hydro.enabled", "true"},  {"hydro.gamma", "1.6666667"},
-      {"hydro.kernel", "\"cubic\""},    {"hydro.n_ngb", "50.0"},    {"hydro.alpha", "0.8"},
-      {"hydro.courant", "0.15"},        {"gravity.enabled", "true"}, {"gravity.G", "1.0"},
-      {"gravity.softening", "0.04"},    {"gravity.theta", "0.5"}};
+  const std::vector<std::pair<std::string, std::string>> keys{{"ic.file", "\"ics/evrard.h5\""},
+                                                              {"time.t_end", "3.0"},
+                                                              {"output.dir", "\"runs/evrard\""},
+                                                              {"output.interval", "0.1"},
+                                                              {"hydro.enabled", "true"},
+                                                              {"hydro.gamma", "1.6666667"},
+                                                              {"hydro.kernel", "\"cubic\""},
+                                                              {"hydro.n_ngb", "50.0"},
+                                                              {"hydro.alpha", "0.8"},
+                                                              {"hydro.courant", "0.15"},
+                                                              {"gravity.enabled", "true"},
+                                                              {"gravity.G", "1.0"},
+                                                              {"gravity.softening", "0.04"},
+                                                              {"gravity.theta", "0.5"}};
   for (const auto& [key, value] : keys) {
     const auto dot = key.find('.');
     const ParamSpec* s = find_param(key.substr(0, dot), key.substr(dot + 1));
@@ -115,7 +123,8 @@ TEST(Params, ToTomlRoundTripsExactly) {
   EXPECT_EQ(q.hydro.balsara, false);
   EXPECT_EQ(q.tree.leaf_size, 1);
   EXPECT_EQ(q.output.extra_times, p.output.extra_times);
-  for (const auto& s : parameter_table()) EXPECT_NE(text.find(std::string(s.key) + " = "), std::string::npos);
+  for (const auto& s : parameter_table())
+    EXPECT_NE(text.find(std::string(s.key) + " = "), std::string::npos);
 }
 
 TEST(Params, UnknownSectionOrKey) {
@@ -203,7 +212,8 @@ TEST(Params, ValidateChecksEachStruct) {
 // regenerate it: VIRIAL_UPDATE_DOCS=1 build/tests/test_io --gtest_filter=Params.Docs*
 TEST(Params, DocsMatchTheParameterTable) {
   const std::string path = std::string(VIRIAL_SOURCE_DIR) + "/docs/parameters.md";
-  const std::string begin = "<!-- BEGIN PARAMETER TABLE (generated; see tests/unit/io/test_params_toml.cpp) -->\n";
+  const std::string begin =
+      "<!-- BEGIN PARAMETER TABLE (generated; see tests/unit/io/test_params_toml.cpp) -->\n";
   const std::string end = "<!-- END PARAMETER TABLE -->";
   std::ifstream in(path);
   std::stringstream buf;
@@ -219,10 +229,11 @@ TEST(Params, DocsMatchTheParameterTable) {
     std::ofstream(path) << doc;
     return;
   }
-  EXPECT_EQ(table, want) << "docs/parameters.md is out of date; regenerate with\n"
-                            "  VIRIAL_UPDATE_DOCS=1 <build>/tests/test_io --gtest_filter=Params.Docs*\n"
-                            "or paste this table:\n"
-                         << want;
+  EXPECT_EQ(table, want)
+      << "docs/parameters.md is out of date; regenerate with\n"
+         "  VIRIAL_UPDATE_DOCS=1 <build>/tests/test_io --gtest_filter=Params.Docs*\n"
+         "or paste this table:\n"
+      << want;
 }
 
 }  // namespace

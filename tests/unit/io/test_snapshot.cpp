@@ -16,7 +16,9 @@ using test::random_store;
 using test::TempDir;
 
 // Bitwise equality of doubles (distinguishes -0.0 and NaN payloads).
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 template <int Dim>
 void check_round_trip(std::size_t n_gas, std::size_t n_dm, bool gas_first) {
@@ -78,11 +80,21 @@ void check_round_trip(std::size_t n_gas, std::size_t n_dm, bool gas_first) {
   EXPECT_GE(n_fields_checked, n_gas > 0 ? 11 : 6);
 }
 
-TEST(Snapshot, RoundTripBitIdentical1D) { check_round_trip<1>(40, 25, true); }
-TEST(Snapshot, RoundTripBitIdentical2D) { check_round_trip<2>(33, 17, false); }
-TEST(Snapshot, RoundTripBitIdentical3D) { check_round_trip<3>(50, 70, false); }
-TEST(Snapshot, RoundTripGasOnly3D) { check_round_trip<3>(64, 0, true); }
-TEST(Snapshot, RoundTripCollisionlessOnly3D) { check_round_trip<3>(0, 64, true); }
+TEST(Snapshot, RoundTripBitIdentical1D) {
+  check_round_trip<1>(40, 25, true);
+}
+TEST(Snapshot, RoundTripBitIdentical2D) {
+  check_round_trip<2>(33, 17, false);
+}
+TEST(Snapshot, RoundTripBitIdentical3D) {
+  check_round_trip<3>(50, 70, false);
+}
+TEST(Snapshot, RoundTripGasOnly3D) {
+  check_round_trip<3>(64, 0, true);
+}
+TEST(Snapshot, RoundTripCollisionlessOnly3D) {
+  check_round_trip<3>(0, 64, true);
+}
 
 TEST(Snapshot, PeriodicBoxCubicAndNonCubic) {
   TempDir dir;
@@ -138,8 +150,8 @@ TEST(Snapshot, HeaderAndUnitAttributes) {
   EXPECT_EQ((*h5::read_attr_doubles(ds.get(), "U_L exponent"))[0], 1.0);
   EXPECT_EQ((*h5::read_attr_doubles(ds.get(), "U_t exponent"))[0], -1.0);
   EXPECT_DOUBLE_EQ(
-      (*h5::read_attr_doubles(ds.get(),
-                              "Conversion factor to CGS (not including cosmological corrections)"))[0],
+      (*h5::read_attr_doubles(
+          ds.get(), "Conversion factor to CGS (not including cosmological corrections)"))[0],
       4.0);
   h5::Handle rho(H5Dopen2(f.get(), "/PartType0/Density", H5P_DEFAULT));
   EXPECT_EQ((*h5::read_attr_doubles(rho.get(), "U_L exponent"))[0], -2.0);  // M/L^Dim in 2D

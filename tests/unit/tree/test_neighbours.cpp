@@ -5,6 +5,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
+#include <random>
 
 #include "core/errors.hpp"
 #include "particles.hpp"
@@ -131,6 +133,78 @@ NEIGHBOUR_TESTS(1)
 NEIGHBOUR_TESTS(2)
 NEIGHBOUR_TESTS(3)
 #undef NEIGHBOUR_TESTS
+
+//! Distance from point x to the box [lo, hi] (minimum image per dimension when periodic).
+template <int Dim>
+double point_box_distance(const Box<Dim>& box, const Vec<Dim>& x, const Vec<Dim>& lo,
+                          const Vec<Dim>& hi) {
+  double g2 = 0.0;
+  for (int a = 0; a < Dim; ++a) {
+    double best = 1e300;
+    for (int k = -1; k <= 1; ++k) {
+      if (!box.periodic && k != 0) continue;
+      const double xa = x[a] + (box.periodic ? k * box.size[a] : 0.0);
+      const double g = std::max({0.0, lo[a] - xa, xa - hi[a]});
+      best = std::min(best, g);
+    }
+    g2 += best * best;
+  }
+  return std::sqrt(g2);
+}
+
+template <int Dim>
+void run_candidates(bool periodic, NeighbourMode mode) {
+  const Box<Dim> box = periodic ? Box<Dim>::cubic(1.0) : Box<Dim>::open();
+  auto s = make_set<Dim>(Set::Cluster, 3000, 2, 31);
+  const auto t = build(s, box, TreeParams{});
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int q = 0; q < 60; ++q) {
+    Vec<Dim> lo, hi;
+    for (int d = 0; d < Dim; ++d) {
+      lo[d] = u(rng);
+      hi[d] = lo[d] + (q % 3 == 0 ? 0.0 : 0.1 * u(rng));  // points and boxes
+    }
+    const double radius = 0.2 * u(rng) * u(rng);
+    std::vector<std::uint32_t> out;
+    collect_candidates<Dim>(t, s, box, lo, hi, radius, mode, out);
+    ASSERT_TRUE(std::is_sorted(out.begin(), out.end()));
+    ASSERT_TRUE(std::adjacent_find(out.begin(), out.end()) == out.end());
+    std::size_t must = 0;
+    for (std::uint32_t j = 0; j < s.size(); ++j) {
+      const bool in = std::binary_search(out.begin(), out.end(), j);
+      if (s.type[j] != ParticleType::Gas) {
+        ASSERT_FALSE(in) << j;
+        continue;
+      }
+      const double dist = point_box_distance(box, s.pos[j], lo, hi);
+      const double reach = mode == NeighbourMode::Symmetric ? std::max(radius, s.h[j]) : radius;
+      if (dist < reach * (1 - 1e-9)) {
+        ASSERT_TRUE(in) << "missed " << j << " at distance " << dist;
+        ++must;
+      }
+      if (dist > reach * (1 + 1e-9) + 1e-12) {
+        ASSERT_FALSE(in) << "far " << j;
+      }
+    }
+    if (q == 1) {
+      EXPECT_GT(must, 0u);
+    }
+  }
+}
+
+TEST(Neighbours, CandidatesExactForBoxes1d) {
+  for (bool per : {false, true})
+    for (auto m : {NeighbourMode::Gather, NeighbourMode::Symmetric}) run_candidates<1>(per, m);
+}
+TEST(Neighbours, CandidatesExactForBoxes2d) {
+  for (bool per : {false, true})
+    for (auto m : {NeighbourMode::Gather, NeighbourMode::Symmetric}) run_candidates<2>(per, m);
+}
+TEST(Neighbours, CandidatesExactForBoxes3d) {
+  for (bool per : {false, true})
+    for (auto m : {NeighbourMode::Gather, NeighbourMode::Symmetric}) run_candidates<3>(per, m);
+}
 
 TEST(Neighbours, PeriodicWrapFindsImages) {
   // two particles near opposite faces are neighbours only through the boundary
