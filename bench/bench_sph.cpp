@@ -74,6 +74,7 @@ void BM_Density(benchmark::State& state) {
   state.counters["cpu_us_per_part"] = cpu * 1e6 / (N * state.iterations());
   state.counters["ngb"] = s.stats.mean_neighbours;
   state.counters["iter"] = s.stats.mean_iterations;
+  state.counters["recollect"] = static_cast<double>(s.stats.n_recollected);
   // Wall-clock microseconds per particle (UseRealTime: the rate uses real time).
   state.counters["us_per_part"] = benchmark::Counter(
       N * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);

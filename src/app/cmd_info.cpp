@@ -34,7 +34,8 @@ void print_particles(const std::string& path, bool has_potential) {
     if (s.type[i] == ParticleType::Gas) e_int += s.mass[i] * s.u[i];
     e_pot += 0.5 * s.mass[i] * s.potential[i];
   }
-  std::cout << "validated:   " << s.size() << " particles (finite, masses > 0, u >= 0, unique IDs)\n";
+  std::cout << "validated:   " << s.size()
+            << " particles (finite, masses > 0, u >= 0, unique IDs)\n";
   if (s.size() > 0)
     std::cout << "mass:        total " << fmt(m_tot) << ", min " << fmt(m_min) << ", max "
               << fmt(m_max) << "\n";

@@ -41,7 +41,7 @@ hid_t mem_type() {
 template <int Dim>
 void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
                const CheckpointState& st) {
-  Handle hdr(H5Gcreate2(file, "Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  Handle hdr = h5::create_group(file, "Header");
   if (!hdr.valid()) throw std::runtime_error("cannot create /Header");
   const hid_t g = hdr.get();
   h5::write_attr(g, "FormatVersion", kFormatVersion);
@@ -59,7 +59,7 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
   h5::write_attr(g, "TimeBegin", st.t_begin);
   const std::vector<std::uint8_t> text(st.params_toml.begin(), st.params_toml.end());
   h5::write_dataset(file, "ParamsToml", H5T_STD_U8LE, H5T_NATIVE_UINT8, {text.size()}, text.data());
-  Handle grp(H5Gcreate2(file, "Store", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  Handle grp = h5::create_group(file, "Store");
   if (!grp.valid()) throw std::runtime_error("cannot create /Store");
   store.for_each_field([&](const FieldInfo& info, const auto& v) {
     using T = detail::elem_t<decltype(v)>;
@@ -183,7 +183,7 @@ void write_checkpoint(const std::string& dir, const ParticleStore<Dim>& store, c
   TmpFile tmp(path + ".tmp");
   try {
     {
-      Handle file(H5Fcreate(tmp.path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+      Handle file = h5::create_file(tmp.path());
       if (!file.valid()) throw std::runtime_error("cannot create '" + tmp.path() + "'");
       write_all(file.get(), store, box, state);
       if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)

@@ -53,6 +53,28 @@ Handle open_readonly(const std::string& path) {
   return Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()));
 }
 
+Handle create_file(const std::string& path) {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  if (!fapl.valid()) return Handle();
+  if (H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18) < 0) return Handle();
+  return Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()));
+}
+
+namespace {
+// Up to this many links/attributes stay in the object header (HDF5's default is 8).
+constexpr unsigned kMaxCompact = 256, kMinDense = 200;
+}  // namespace
+
+Handle create_group(hid_t loc, const std::string& name) {
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
+  if (!gcpl.valid() || H5Pset_link_phase_change(gcpl.get(), kMaxCompact, kMinDense) < 0 ||
+      H5Pset_attr_phase_change(gcpl.get(), kMaxCompact, kMinDense) < 0)
+    throw std::runtime_error("cannot set up group /" + name);
+  Handle g(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT));
+  if (!g.valid()) throw std::runtime_error("cannot create group /" + name);
+  return g;
+}
+
 bool exists(hid_t loc, const std::string& path) {
   // Check each component so that a missing intermediate group is not an error.
   std::size_t pos = 0;
@@ -196,8 +218,11 @@ Handle write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t 
                      const std::vector<hsize_t>& dims, const void* data) {
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
   if (!space.valid()) throw std::runtime_error("cannot create dataspace for " + name);
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  if (!dcpl.valid() || H5Pset_attr_phase_change(dcpl.get(), kMaxCompact, kMinDense) < 0)
+    throw std::runtime_error("cannot set up dataset " + name);
   Handle dset(
-      H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+      H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
   if (!dset.valid()) throw std::runtime_error("cannot create dataset " + name);
   hsize_t n = 1;
   for (auto d : dims) n *= d;

@@ -57,6 +57,16 @@ class QuietErrors {
 //! The handle is invalid when the file cannot be opened.
 Handle open_readonly(const std::string& path);
 
+//! Creates (truncates) an HDF5 file in the HDF5 1.8 file format, whose
+//! metadata (superblock, object headers, heaps, B-trees) carry checksums, so
+//! that a damaged file is rejected by the library instead of being misread.
+//! The handle is invalid when the file cannot be created.
+Handle create_file(const std::string& path);
+
+//! Creates a group whose links and attributes are stored compactly in its
+//! (checksummed) object header rather than in an unchecksummed fractal heap.
+Handle create_group(hid_t loc, const std::string& name);
+
 //! True when the object (group or dataset) at `path` exists below `loc`.
 bool exists(hid_t loc, const std::string& path);
 //! True when `loc` has an attribute called `name`.
@@ -84,7 +94,8 @@ std::optional<std::vector<std::int64_t>> read_attr_ints(hid_t loc, const std::st
 //! Reads a string attribute (fixed or variable length; empty when absent).
 std::optional<std::string> read_attr_string(hid_t loc, const std::string& name);
 
-//! Creates a dataset of the given file type and shape and writes `data` (memory type mem_type).
+//! Creates a dataset of the given file type and shape and writes `data` (memory
+//! type mem_type); its attributes are kept compact (checksummed object header).
 Handle write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
                      const std::vector<hsize_t>& dims, const void* data);
 

@@ -40,9 +40,7 @@ namespace {
 using h5::Handle;
 
 Handle make_group(hid_t loc, const std::string& name) {
-  Handle g(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  if (!g.valid()) throw std::runtime_error("cannot create group /" + name);
-  return g;
+  return h5::create_group(loc, name);
 }
 
 template <int Dim>
@@ -169,7 +167,7 @@ void write_snapshot(const std::string& path, const ParticleStore<Dim>& store, co
   TmpFile tmp(path + ".tmp");
   try {
     {
-      Handle file(H5Fcreate(tmp.path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+      Handle file = h5::create_file(tmp.path());
       if (!file.valid()) throw std::runtime_error("cannot create '" + tmp.path() + "'");
       write_all(file.get(), store, box, meta, params);
       if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)

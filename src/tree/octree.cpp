@@ -288,7 +288,7 @@ void refit(Octree<Dim>& t, const ParticleStore<Dim>& s) {
       top.push_back(static_cast<std::int32_t>(i));
   }
   const auto nroots = static_cast<std::ptrdiff_t>(roots.size());
-#pragma omp parallel for schedule(dynamic, 4) if (nn > 2048)
+#pragma omp parallel for schedule(dynamic, 4) if (nn > 8192)
   for (std::ptrdiff_t k = 0; k < nroots; ++k) refit_subtree(t, s, roots[k], gas);
   // children have larger indices than their parent: reverse order is bottom-up
   for (std::size_t k = top.size(); k-- > 0;) {

@@ -238,3 +238,25 @@ TEST(Params, DocsMatchTheParameterTable) {
 
 }  // namespace
 }  // namespace virial::io
+
+namespace virial::io {
+namespace {
+
+// Every example's parameter file is valid and round-trips through to_toml.
+TEST(Params, ExampleParameterFilesParse) {
+  const std::filesystem::path examples = std::filesystem::path(VIRIAL_SOURCE_DIR) / "examples";
+  if (!std::filesystem::exists(examples)) GTEST_SKIP() << "no examples/ folder";
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(examples)) {
+    const auto file = e.path() / "params.toml";
+    if (!std::filesystem::exists(file)) continue;
+    ++n;
+    RunParams p;
+    ASSERT_NO_THROW(p = parse_params(file.string())) << file;
+    EXPECT_EQ(to_toml(parse_params_text(to_toml(p), "round trip")), to_toml(p)) << file;
+  }
+  EXPECT_GT(n, 0);
+}
+
+}  // namespace
+}  // namespace virial::io

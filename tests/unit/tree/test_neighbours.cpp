@@ -285,11 +285,14 @@ void run_thread_independence(bool periodic) {
   auto s1 = make_set<Dim>(Set::Cluster, 20000, 2, 77);
   auto s2 = s1;
   const int saved = omp_get_max_threads();
+  TreeParams p;
+  p.leaf_size = 4;  // > 8192 nodes: the parallel refit path runs
   omp_set_num_threads(1);
-  const auto t1 = build(s1, box, TreeParams{});
+  const auto t1 = build(s1, box, p);
   const auto n1 = find_neighbours(t1, s1, box, NeighbourMode::Symmetric);
   omp_set_num_threads(2);
-  const auto t2 = build(s2, box, TreeParams{});
+  const auto t2 = build(s2, box, p);
+  ASSERT_GT(t2.size(), 8192u);
   const auto n2 = find_neighbours(t2, s2, box, NeighbourMode::Symmetric);
   omp_set_num_threads(saved);
   EXPECT_EQ(s1.id, s2.id);
