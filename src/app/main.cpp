@@ -1,12 +1,29 @@
 //! virial: SPH + self-gravity. Entry point: parses the subcommand and maps
 //! failures to exit codes (INTERFACE.md: 0 ok, 1 runtime failure, 2 bad input).
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 
 #include "app/commands.hpp"
 #include "core/errors.hpp"
 
+namespace {
+//! Prints the error and ends the process without the library exit handlers:
+//! after a failed write (disk full) libhdf5 1.10 can crash while closing the
+//! half-written file at exit. Our own files are closed by then (RAII).
+int fail(int status, const char* kind, const std::exception& e) {
+  std::cerr << "virial: " << kind << ": " << e.what() << std::endl;
+  std::fflush(stdout);
+  std::_Exit(status);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) or quota should fail a write with EFBIG, which
+  // the I/O layer reports and recovers from, not kill the process mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App root{"virial: smoothed particle hydrodynamics with self-gravity"};
   root.require_subcommand(1);
   root.set_version_flag("--version", "virial 0.1.0");
@@ -21,14 +38,9 @@ int main(int argc, char** argv) {
     const int code = root.exit(e);
     return code == 0 ? 0 : 2;
   } catch (const virial::InputError& e) {
-    std::cerr << "virial: error: " << e.what() << "\n";
-    return 2;
-  } catch (const virial::RuntimeFailure& e) {
-    std::cerr << "virial: failed: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "virial: failed: " << e.what() << "\n";
-    return 1;
+    return fail(2, "error", e);
+  } catch (const std::exception& e) {  // RuntimeFailure and anything unexpected
+    return fail(1, "failed", e);
   }
   return 0;
 }

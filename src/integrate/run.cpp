@@ -177,9 +177,10 @@ int run_new_dim(const RunParams& params, const std::string& out_dir) {
   LoopState st;
   st.out_dir = out_dir;
   st.t_begin = ic.meta.time;
-  if (params.time.t_end <= st.t_begin) {
+  if (params.time.t_end < st.t_begin) {
     throw InputError("[time] t_end = " + std::to_string(params.time.t_end) +
-                     " is not after the IC file's Time = " + std::to_string(st.t_begin));
+                     " is before the IC file's Time = " + std::to_string(st.t_begin) +
+                     " (t_end = Time writes only snapshot_0000 with densities and forces)");
   }
   sim.start();
   return run_loop(sim, st, /*appending=*/false);

@@ -43,8 +43,11 @@ bool Simulation<Dim>::hydro_on() const {
 template <int Dim>
 void Simulation<Dim>::start() {
   rebuild_tree();
+  // The ICs' u is what the user gave: A is derived from it, and u is kept as
+  // read (recomputing it from A would change it by round-off).
+  const std::vector<double> u_ic = store_.u;
   compute_forces(/*first=*/true);
-  update_internal_energy();
+  store_.u = u_ic;
   started_ = true;
 }
 

@@ -32,9 +32,11 @@ TEST(EvrardSmall, EnergyConservedAndCollapseTimedRight) {
   std::printf("peak E_kin at t = %.3f, minimum E_pot at t = %.3f\n", t[i_kin], t[i_pot]);
   EXPECT_NEAR(t[i_kin], 0.9, 0.1);
   EXPECT_NEAR(t[i_pot], 1.075, 0.1);
-  // A virialised remnant: at t = 3, 2 E_kin + E_pot is small against E_pot.
-  const double vir = (2 * s["E_kin"].back() + s["E_pot"].back()) / std::abs(s["E_pot"].back());
-  std::printf("virial ratio residual at t = 3: %.3f\n", vir);
+  // The remnant at t = 3 is close to virial equilibrium, 2 E_kin + 3 (gamma-1) E_int + E_pot
+  // = 0 (reported, not asserted: the outer envelope is still settling).
+  const double vir = (2 * s["E_kin"].back() + 2 * s["E_int"].back() + s["E_pot"].back()) /
+                     std::abs(s["E_pot"].back());
+  std::printf("virial residual (2K + 2U + W) / |W| at t = 3: %.3f\n", vir);
 }
 
 }  // namespace virial::validation

@@ -1,0 +1,144 @@
+#!/usr/bin/python3
+"""Run-level guarantees of `virial run` / `virial restart` (issue: files users
+can trust), checked the way a user would with h5py:
+
+1. IC -> run 0 steps -> snapshot_0000: every field of the IC bit-identical.
+2. A run stopped by SIGTERM mid-way and continued with `virial restart` ends
+   bit-identical to an uninterrupted run (same thread count), statistics too.
+3. A write that fails (file-size limit, as on a full disk) ends the run with
+   exit status 1 and a message naming the file, and loses no earlier snapshot.
+4. Bad parameters are rejected before the run with exit 2, naming the key.
+
+usage: test_runs.py VIRIAL_BINARY SOURCE_DIR
+"""
+import glob
+import os
+import resource
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+import h5py
+import numpy as np
+
+VIRIAL, SRC = sys.argv[1], sys.argv[2]
+PARAMS = os.path.join(SRC, "examples", "evrard", "params.toml")
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what, flush=True)
+    if not cond:
+        failures.append(what)
+
+
+def virial(*args, **kw):
+    return subprocess.run([VIRIAL, *args], capture_output=True, text=True, **kw)
+
+
+def by_id(group):
+    ids = group["ParticleIDs"][:]
+    order = np.argsort(ids)
+    return {name: group[name][:][order] for name in group}
+
+
+def same_snapshot(a, b):
+    with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+        if fa["Header"].attrs["Time"] != fb["Header"].attrs["Time"]:
+            return False
+        for g in ("PartType0", "PartType1"):
+            if (g in fa) != (g in fb):
+                return False
+            if g not in fa:
+                continue
+            for name in fa[g]:
+                if not np.array_equal(fa[g][name][:], fb[g][name][:]):
+                    print(f"     {g}/{name} differs")
+                    return False
+    return True
+
+
+def statistics_rows(path):
+    data = np.loadtxt(path, ndmin=2)
+    return data[:, :-1]  # all but the wall-clock column
+
+
+work = tempfile.mkdtemp(prefix="virial-runs-")
+ics = os.path.join(work, "ics.h5")
+r = virial("ic", "evrard", "--n", "3000", "--seed", "3", "-o", ics)
+check(r.returncode == 0, "virial ic evrard writes ICs")
+common = ["--set", f"ic.file={ics}", "--threads", "1"]
+
+# 1. Zero steps: the initial snapshot carries the IC fields unchanged.
+out0 = os.path.join(work, "zero")
+r = virial("run", PARAMS, *common, "--set", "time.t_end=0", "--out", out0)
+check(r.returncode == 0, "run with t_end = 0 succeeds: " + r.stderr.strip()[-200:])
+with h5py.File(ics, "r") as fi, h5py.File(os.path.join(out0, "snapshot_0000.h5"), "r") as fs:
+    a, b = by_id(fi["PartType0"]), by_id(fs["PartType0"])
+    for name in ("Coordinates", "Velocities", "Masses", "ParticleIDs", "InternalEnergy"):
+        check(np.array_equal(a[name], b[name]), f"IC -> 0 steps -> snapshot: {name} bit-identical")
+    check(np.all(b["Density"] > 0) and np.all(np.isfinite(b["Acceleration"])),
+          "snapshot_0000 has densities and accelerations")
+
+# 2. SIGTERM and restart.
+opts = common + ["--set", "time.t_end=0.6", "--set", "output.interval=0.2"]
+ref = os.path.join(work, "ref")
+r = virial("run", PARAMS, *opts, "--out", ref)
+check(r.returncode == 0, "uninterrupted run succeeds")
+cut = os.path.join(work, "cut")
+proc = subprocess.Popen([VIRIAL, "run", PARAMS, *opts, "--out", cut],
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+stats = os.path.join(cut, "statistics.txt")
+deadline = time.time() + 300
+while time.time() < deadline and proc.poll() is None:
+    if os.path.exists(stats) and sum(1 for _ in open(stats)) > 40:
+        break
+    time.sleep(0.05)
+proc.send_signal(signal.SIGTERM)
+out, err = proc.communicate(timeout=300)
+check(proc.returncode == 0, f"SIGTERM: run exits cleanly (status {proc.returncode})")
+check("checkpoint written" in out, "SIGTERM: says a checkpoint was written")
+check(os.path.exists(os.path.join(cut, "restart", "checkpoint.h5")), "SIGTERM: checkpoint exists")
+final = "snapshot_0003.h5"
+check(not os.path.exists(os.path.join(cut, final)), "SIGTERM came before the end of the run")
+r = virial("restart", cut, "--threads", "1")
+check(r.returncode == 0, "virial restart continues the run: " + r.stderr.strip()[-200:])
+check(os.path.exists(os.path.join(cut, final)), "restarted run reaches t_end")
+for snap in sorted(glob.glob(os.path.join(ref, "snapshot_*.h5"))):
+    name = os.path.basename(snap)
+    check(same_snapshot(snap, os.path.join(cut, name)), f"restart: {name} bit-identical")
+a, b = statistics_rows(os.path.join(ref, "statistics.txt")), statistics_rows(stats)
+check(a.shape == b.shape and np.array_equal(a, b), "restart: statistics.txt rows identical")
+
+# 3. A failing write (file-size limit between a snapshot and a checkpoint).
+full = os.path.join(work, "full")
+snap_size = os.path.getsize(os.path.join(ref, "snapshot_0000.h5"))
+limit = int(snap_size * 1.3)
+
+
+def small_files():
+    resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+
+r = virial("run", PARAMS, *opts, "--out", full, preexec_fn=small_files)
+check(r.returncode == 1, f"failing write: exit status 1 (got {r.returncode})")
+check("checkpoint" in r.stderr and full in r.stderr,
+      "failing write: message names the file: " + r.stderr.strip()[-300:])
+snaps = sorted(glob.glob(os.path.join(full, "snapshot_*.h5")))
+check(len(snaps) == 4, f"failing write: all four snapshots before it are kept ({len(snaps)})")
+for s in snaps:
+    check(same_snapshot(s, os.path.join(ref, os.path.basename(s))), f"failing write: {os.path.basename(s)} intact")
+check(not glob.glob(os.path.join(full, "**", "*.tmp"), recursive=True), "failing write: no .tmp left")
+
+# 4. Bad parameters: exit 2 before anything is written.
+bad = os.path.join(work, "bad")
+for setting, word in (("hydro.gama=1.4", "gama"), ("hydro.n_ngb=abc", "n_ngb"),
+                      ("hydro.courant=-1", "courant")):
+    r = virial("run", PARAMS, *common, "--set", setting, "--out", bad)
+    check(r.returncode == 2 and word in r.stderr, f"bad parameter {setting}: exit 2 naming it")
+check(not os.path.exists(os.path.join(bad, "snapshot_0000.h5")), "bad parameters: no output")
+
+print(f"{len(failures)} failed" if failures else "all run checks passed")
+sys.exit(1 if failures else 0)
