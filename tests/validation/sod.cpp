@@ -81,9 +81,11 @@ TEST(Sod, ThreeDimensionsConvergesToExactSolution) {
   // (P = 0.42 left of the contact, 0.27 right of it; docs/validation.md).
   const L1 coarse = run_sod<3>(10000, "--glass", "");
   const L1 fine = run_sod<3>(40000, "--glass", "");
-  EXPECT_LT(coarse.rho, 0.05);
-  EXPECT_LT(coarse.vel, 0.08);
-  EXPECT_LT(coarse.pressure, 0.05);
+  // Measured: 0.011 / 0.039 / 0.012 at N = 10^4 and 0.0078 / 0.031 / 0.0088 at
+  // 4 x 10^4; the lattice ICs' wrong star state gave 0.039 / 0.078 / 0.044.
+  EXPECT_LT(coarse.rho, 0.02);
+  EXPECT_LT(coarse.vel, 0.06);
+  EXPECT_LT(coarse.pressure, 0.02);
   EXPECT_LT(fine.rho, 0.85 * coarse.rho);
   EXPECT_LT(fine.vel, 0.85 * coarse.vel);
   EXPECT_LT(fine.pressure, 0.85 * coarse.pressure);
