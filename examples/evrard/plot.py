@@ -88,6 +88,10 @@ def main():
     axes[2].plot(ppm["r"], ppm["A"], "k-")
     axes[2].plot(centres, prof["A"], "o", ms=3)
     axes[2].set_ylabel("entropy A = P / rho^gamma")
+    axes[2].set_yscale("log")
+    finite = prof["A"][np.isfinite(prof["A"])]
+    if finite.size:
+        axes[2].set_ylim(0.3 * finite.min(), 3 * finite.max())
     for a in axes:
         a.set_xscale("log")
         a.set_xlim(5e-3, 2)
