@@ -186,6 +186,22 @@ int run_new_dim(const RunParams& params, const std::string& out_dir) {
   return run_loop(sim, st, /*appending=*/false);
 }
 
+//! Drops the rows of DIR/statistics.txt written after the checkpoint's step
+//! (a run killed without warning may have logged steps past its last
+//! checkpoint; the restarted run logs them again).
+void truncate_statistics(const std::string& dir, std::uint64_t step) {
+  const std::string path = (fs::path(dir) / "statistics.txt").string();
+  std::ifstream in(path);
+  if (!in) return;
+  std::string text, line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != '#' && std::stoull(line) > step) break;
+    text += line + "\n";
+  }
+  in.close();
+  write_text_atomically(path, text);
+}
+
 template <int Dim>
 int run_restart_dim(const std::string& dir) {
   ParticleStore<Dim> store;
@@ -200,6 +216,7 @@ int run_restart_dim(const std::string& dir) {
   st.next_snapshot = cs.next_snapshot;
   st.E_tot0 = cs.E_tot0;
   st.t_begin = cs.t_begin;
+  truncate_statistics(dir, cs.step);
   return run_loop(sim, st, /*appending=*/true);
 }
 

@@ -112,6 +112,29 @@ for snap in sorted(glob.glob(os.path.join(ref, "snapshot_*.h5"))):
 a, b = statistics_rows(os.path.join(ref, "statistics.txt")), statistics_rows(stats)
 check(a.shape == b.shape and np.array_equal(a, b), "restart: statistics.txt rows identical")
 
+# 2b. A hard kill (SIGKILL, no warning) after wall-clock checkpoints: the
+# restart continues from the last complete checkpoint, drops the statistics
+# rows logged after it, and still ends bit-identical.
+hard = os.path.join(work, "hard")
+proc = subprocess.Popen([VIRIAL, "run", PARAMS, *opts, "--set", "output.restart_interval=0.3",
+                         "--out", hard], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+hard_stats = os.path.join(hard, "statistics.txt")
+checkpoint = os.path.join(hard, "restart", "checkpoint.h5")
+deadline = time.time() + 300
+while time.time() < deadline and proc.poll() is None:
+    if os.path.exists(checkpoint) and sum(1 for _ in open(hard_stats)) > 60:
+        break
+    time.sleep(0.02)
+proc.kill()
+proc.wait()
+check(not os.path.exists(os.path.join(hard, final)), "SIGKILL came before the end of the run")
+r = virial("restart", hard, "--threads", "1")
+check(r.returncode == 0, "restart after SIGKILL: " + r.stderr.strip()[-200:])
+check(same_snapshot(os.path.join(ref, final), os.path.join(hard, final)),
+      "restart after SIGKILL: final snapshot bit-identical")
+b = statistics_rows(hard_stats)
+check(a.shape == b.shape and np.array_equal(a, b), "restart after SIGKILL: statistics rows identical")
+
 # 3. A failing write (file-size limit between a snapshot and a checkpoint).
 full = os.path.join(work, "full")
 snap_size = os.path.getsize(os.path.join(ref, "snapshot_0000.h5"))
