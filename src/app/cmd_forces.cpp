@@ -59,8 +59,9 @@ void run_forces(const ForcesOptions& o) {
   gp.quadrupole = !o.monopole;
   gp.softening = o.softening >= 0 ? o.softening : loaded.meta.softening;
   if (o.softening < 0 && loaded.meta.softening <= 0) {
-    throw InputError("'" + o.in +
-                     "' has no Header/Softening attribute: give the softening with --softening EPS");
+    throw InputError(
+        "'" + o.in +
+        "' has no Header/Softening attribute: give the softening with --softening EPS");
   }
   gp.validate();
   ParticleStore<3>& store = loaded.store;
@@ -77,9 +78,9 @@ void run_forces(const ForcesOptions& o) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "tree, theta = %g, %s, %.3g interactions per particle", gp.theta,
                   gp.quadrupole ? "quadrupole" : "monopole",
-                  store.size() ? double(stats.particle_interactions + stats.node_interactions) /
-                                     store.size()
-                               : 0.0);
+                  store.size()
+                      ? double(stats.particle_interactions + stats.node_interactions) / store.size()
+                      : 0.0);
     method = buf;
   }
   for (std::size_t i = 0; i < store.size(); ++i) store.acc[i] = store.acc_grav[i];

@@ -11,7 +11,8 @@ namespace virial::app {
 
 void add_restart_command(CLI::App& root) {
   auto* cmd = root.add_subcommand(
-      "restart", "Continue a run from the checkpoint in DIR/restart/ (DIR: the run's output folder)");
+      "restart",
+      "Continue a run from the checkpoint in DIR/restart/ (DIR: the run's output folder)");
   auto dir = std::make_shared<std::string>();
   auto threads = std::make_shared<int>(0);
   cmd->add_option("dir", *dir, "Output directory of the run")->required();

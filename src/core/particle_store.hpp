@@ -23,12 +23,12 @@ enum class FieldScope : std::uint8_t {
 
 //! Static description of one field of the store.
 struct FieldInfo {
-  std::string_view member;        //!< C++ member name (for messages)
-  std::string_view dataset;       //!< HDF5 dataset name; empty: not in snapshots
-  std::string_view description;   //!< one line for the snapshot attribute
-  Dimensions dims;                //!< physical dimensions in code units
+  std::string_view member;       //!< C++ member name (for messages)
+  std::string_view dataset;      //!< HDF5 dataset name; empty: not in snapshots
+  std::string_view description;  //!< one line for the snapshot attribute
+  Dimensions dims;               //!< physical dimensions in code units
   FieldScope scope = FieldScope::All;
-  bool required_in_ic = false;    //!< an IC file must provide it (gas-only fields: for gas)
+  bool required_in_ic = false;  //!< an IC file must provide it (gas-only fields: for gas)
 };
 
 //! Struct of arrays of particle data in Dim dimensions. Holds fields only,
@@ -40,26 +40,27 @@ class ParticleStore {
   using V = Vec<Dim>;
 
   // --- fields for every particle type ---
-  std::vector<V> pos;                 //!< position [L]
-  std::vector<V> vel;                 //!< velocity [L/T]
-  std::vector<V> acc;                 //!< total acceleration [L/T^2]
-  std::vector<V> acc_grav;            //!< gravitational acceleration [L/T^2] (relative opening)
-  std::vector<double> mass;           //!< mass [M]
-  std::vector<double> potential;      //!< specific gravitational potential [L^2/T^2]
-  std::vector<std::uint64_t> id;      //!< unique particle ID
-  std::vector<ParticleType> type;     //!< gas or collisionless
-  std::vector<V> pos_at_build;        //!< position when the tree was last built [L] (rebuild test, restarts)
+  std::vector<V> pos;              //!< position [L]
+  std::vector<V> vel;              //!< velocity [L/T]
+  std::vector<V> acc;              //!< total acceleration [L/T^2]
+  std::vector<V> acc_grav;         //!< gravitational acceleration [L/T^2] (relative opening)
+  std::vector<double> mass;        //!< mass [M]
+  std::vector<double> potential;   //!< specific gravitational potential [L^2/T^2]
+  std::vector<std::uint64_t> id;   //!< unique particle ID
+  std::vector<ParticleType> type;  //!< gas or collisionless
+  std::vector<V>
+      pos_at_build;  //!< position when the tree was last built [L] (rebuild test, restarts)
   // --- gas-only fields ---
-  std::vector<double> h;              //!< smoothing length = kernel support radius [L]
-  std::vector<double> rho;            //!< SPH density [M/L^Dim]
-  std::vector<double> entropy;        //!< A in P = A rho^gamma
-  std::vector<double> dentropy_dt;    //!< dA/dt from viscosity
-  std::vector<double> u;              //!< specific internal energy [L^2/T^2]
-  std::vector<double> pressure;       //!< pressure [M L^(2-Dim) T^-2]
-  std::vector<double> grad_h;         //!< grad-h factor f_i (PHYSICS.md)
-  std::vector<double> div_v;          //!< velocity divergence [1/T]
-  std::vector<double> curl_v;         //!< |curl v| [1/T]
-  std::vector<double> v_sig;          //!< max signal velocity over neighbours [L/T]
+  std::vector<double> h;            //!< smoothing length = kernel support radius [L]
+  std::vector<double> rho;          //!< SPH density [M/L^Dim]
+  std::vector<double> entropy;      //!< A in P = A rho^gamma
+  std::vector<double> dentropy_dt;  //!< dA/dt from viscosity
+  std::vector<double> u;            //!< specific internal energy [L^2/T^2]
+  std::vector<double> pressure;     //!< pressure [M L^(2-Dim) T^-2]
+  std::vector<double> grad_h;       //!< grad-h factor f_i (PHYSICS.md)
+  std::vector<double> div_v;        //!< velocity divergence [1/T]
+  std::vector<double> curl_v;       //!< |curl v| [1/T]
+  std::vector<double> v_sig;        //!< max signal velocity over neighbours [L/T]
 
   //! Calls f(info, field_vector) for every field, in declaration order. This is
   //! the one list of fields; everything generic over fields goes through it.
@@ -125,16 +126,23 @@ class ParticleStore {
     f(FieldInfo{"mass", "Masses", "Particle masses", {0, 1, 0}, FS::All, true}, s.mass);
     f(FieldInfo{"potential", "Potential", "Specific gravitational potential", {2, 0, -2}, FS::All},
       s.potential);
-    f(FieldInfo{"id", "ParticleIDs", "Unique particle identifiers", {0, 0, 0}, FS::All, true}, s.id);
+    f(FieldInfo{"id", "ParticleIDs", "Unique particle identifiers", {0, 0, 0}, FS::All, true},
+      s.id);
     f(FieldInfo{"type", "", "Particle type", {0, 0, 0}, FS::All}, s.type);
     f(FieldInfo{"pos_at_build", "", "Position at the last tree build", {1, 0, 0}, FS::All},
       s.pos_at_build);
-    f(FieldInfo{"h", "SmoothingLength", "Kernel support radius (W = 0 for r > h)", {1, 0, 0},
+    f(FieldInfo{"h",
+                "SmoothingLength",
+                "Kernel support radius (W = 0 for r > h)",
+                {1, 0, 0},
                 FS::GasOnly},
       s.h);
     f(FieldInfo{"rho", "Density", "SPH density", {-D, 1, 0}, FS::GasOnly}, s.rho);
-    f(FieldInfo{"entropy", "Entropy", "Entropic function A in P = A rho^gamma (code units)",
-                {0, 0, 0}, FS::GasOnly},
+    f(FieldInfo{"entropy",
+                "Entropy",
+                "Entropic function A in P = A rho^gamma (code units)",
+                {0, 0, 0},
+                FS::GasOnly},
       s.entropy);
     f(FieldInfo{"dentropy_dt", "", "Rate of change of A", {0, 0, -1}, FS::GasOnly}, s.dentropy_dt);
     f(FieldInfo{"u", "InternalEnergy", "Specific internal energy", {2, 0, -2}, FS::GasOnly, true},

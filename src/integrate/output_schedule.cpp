@@ -5,7 +5,9 @@
 
 namespace virial::integrate {
 namespace {
-bool same_time(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b)); }
+bool same_time(double a, double b) {
+  return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b));
+}
 }  // namespace
 
 OutputSchedule::OutputSchedule(double t_begin, double t_end, double interval,

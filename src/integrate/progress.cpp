@@ -22,8 +22,7 @@ ProgressLine::~ProgressLine() {
   if (tty_ && drawn_) std::fputc('\n', stderr);
 }
 
-void ProgressLine::update(double time, std::uint64_t step, double dt, double rel_err,
-                          double wall) {
+void ProgressLine::update(double time, std::uint64_t step, double dt, double rel_err, double wall) {
   ++steps_;
   if (!tty_ || (wall - last_draw_ < 0.25 && time < t_end_)) return;
   last_draw_ = wall;

@@ -40,7 +40,8 @@ void write_text_atomically(const std::string& path, const std::string& text) {
     if (!out) {
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw RuntimeFailure("cannot write '" + path + "' (is the disk full or the folder read-only?)");
+      throw RuntimeFailure("cannot write '" + path +
+                           "' (is the disk full or the folder read-only?)");
     }
   }
   fs::rename(tmp, path);
@@ -125,9 +126,9 @@ int run_loop(Simulation<Dim>& sim, LoopState& st, bool appending) {
     dt = step_towards(sim.timestep(), sim.time(), target, lands);
     if (!(dt >= p.time.dt_min)) {
       checkpoint(dt);
-      throw RuntimeFailure("time step " + std::to_string(dt) + " at t = " +
-                           std::to_string(sim.time()) + " fell below [time] dt_min = " +
-                           std::to_string(p.time.dt_min) +
+      throw RuntimeFailure("time step " + std::to_string(dt) +
+                           " at t = " + std::to_string(sim.time()) +
+                           " fell below [time] dt_min = " + std::to_string(p.time.dt_min) +
                            " (a checkpoint was written; check the ICs, softening and courant)");
     }
     sim.step(dt);
@@ -147,9 +148,9 @@ int run_loop(Simulation<Dim>& sim, LoopState& st, bool appending) {
     progress.update(sim.time(), st.step, dt, rel_error(c), wall);
     if (stop_requested()) {
       checkpoint(dt);
-      progress.message("virial: stopped by signal " + std::to_string(stop_signal()) + " at t = " +
-                       std::to_string(sim.time()) + "; checkpoint written, continue with: virial restart " +
-                       st.out_dir);
+      progress.message("virial: stopped by signal " + std::to_string(stop_signal()) +
+                       " at t = " + std::to_string(sim.time()) +
+                       "; checkpoint written, continue with: virial restart " + st.out_dir);
       return 0;
     }
     if (omp_get_wtime() - last_checkpoint > p.output.restart_interval) checkpoint(dt);
@@ -158,12 +159,13 @@ int run_loop(Simulation<Dim>& sim, LoopState& st, bool appending) {
   const PhaseTimes& tm = sim.times();
   const double wall = omp_get_wtime() - wall0;
   char line[512];
-  std::snprintf(line, sizeof line,
-                "virial: reached t = %g in %llu steps, %.1f s (tree %.1f, density %.1f, hydro %.1f, "
-                "gravity %.1f, integrate %.1f, I/O %.1f s); %.3g particle updates/s",
-                sim.time(), static_cast<unsigned long long>(st.step), wall, tm.tree, tm.density,
-                tm.hydro, tm.gravity, tm.integrate, tm.io,
-                wall > 0 ? static_cast<double>(st.step) * sim.store().size() / wall : 0.0);
+  std::snprintf(
+      line, sizeof line,
+      "virial: reached t = %g in %llu steps, %.1f s (tree %.1f, density %.1f, hydro %.1f, "
+      "gravity %.1f, integrate %.1f, I/O %.1f s); %.3g particle updates/s",
+      sim.time(), static_cast<unsigned long long>(st.step), wall, tm.tree, tm.density, tm.hydro,
+      tm.gravity, tm.integrate, tm.io,
+      wall > 0 ? static_cast<double>(st.step) * sim.store().size() / wall : 0.0);
   progress.message(line);
   return 0;
 }
@@ -207,7 +209,8 @@ int run_restart_dim(const std::string& dir) {
   ParticleStore<Dim> store;
   Box<Dim> box;
   const io::CheckpointState cs = io::read_checkpoint(dir, store, box);
-  RunParams params = io::parse_params_text(cs.params_toml, dir + "/restart (checkpoint parameters)");
+  RunParams params =
+      io::parse_params_text(cs.params_toml, dir + "/restart (checkpoint parameters)");
   Simulation<Dim> sim(params, std::move(store), box, cs.time);
   sim.resume();
   LoopState st;
@@ -226,20 +229,28 @@ int run_new(const RunParams& params, const std::string& out_dir) {
   install_stop_handlers();
   const int dim = io::inspect(params.ic.file).dimension;
   switch (dim) {
-    case 1: return run_new_dim<1>(params, out_dir);
-    case 2: return run_new_dim<2>(params, out_dir);
-    case 3: return run_new_dim<3>(params, out_dir);
-    default: throw InputError("IC file '" + params.ic.file + "': Dimension must be 1, 2 or 3");
+    case 1:
+      return run_new_dim<1>(params, out_dir);
+    case 2:
+      return run_new_dim<2>(params, out_dir);
+    case 3:
+      return run_new_dim<3>(params, out_dir);
+    default:
+      throw InputError("IC file '" + params.ic.file + "': Dimension must be 1, 2 or 3");
   }
 }
 
 int run_restart(const std::string& dir) {
   install_stop_handlers();
   switch (io::checkpoint_dimension(dir)) {
-    case 1: return run_restart_dim<1>(dir);
-    case 2: return run_restart_dim<2>(dir);
-    case 3: return run_restart_dim<3>(dir);
-    default: throw InputError("checkpoint in '" + dir + "/restart': Dimension must be 1, 2 or 3");
+    case 1:
+      return run_restart_dim<1>(dir);
+    case 2:
+      return run_restart_dim<2>(dir);
+    case 3:
+      return run_restart_dim<3>(dir);
+    default:
+      throw InputError("checkpoint in '" + dir + "/restart': Dimension must be 1, 2 or 3");
   }
 }
 

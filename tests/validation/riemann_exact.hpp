@@ -25,7 +25,7 @@ class ExactRiemann {
   //! The state at similarity coordinate xi = (x - x0) / t.
   GasState sample(double xi) const {
     const double g = g_;
-    if (xi <= u_star_) {  // left of the contact
+    if (xi <= u_star_) {     // left of the contact
       if (p_star_ > L_.p) {  // left shock
         const double pr = p_star_ / L_.p;
         const double s = L_.u - cL_ * std::sqrt((g + 1) / (2 * g) * pr + (g - 1) / (2 * g));

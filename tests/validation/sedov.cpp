@@ -65,9 +65,10 @@ TEST(Sedov, ShockRadiusFollowsSimilaritySolution) {
     const std::string snap = dir + "/out/snapshot_000" + std::to_string(k) + ".h5";
     const Blast b = measure_blast(snap, dir + "/profile_" + std::to_string(k) + ".csv");
     const double exact = 1.15167 * std::pow(b.time * b.time, 0.2);
-    std::printf("t = %.3f: shock radius %.4f (similarity %.4f, %+.1f %%), peak density %.2f "
-                "(strong-shock limit 4)\n",
-                b.time, b.radius, exact, 100 * (b.radius / exact - 1), b.peak_density);
+    std::printf(
+        "t = %.3f: shock radius %.4f (similarity %.4f, %+.1f %%), peak density %.2f "
+        "(strong-shock limit 4)\n",
+        b.time, b.radius, exact, 100 * (b.radius / exact - 1), b.peak_density);
     EXPECT_NEAR(b.radius / exact, 1.0, 0.05);
     EXPECT_GT(b.peak_density, 1.8) << "a blast with no density jump is not a shock";
     EXPECT_LT(b.peak_density, 4.4) << "above the strong-shock limit";

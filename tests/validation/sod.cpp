@@ -37,8 +37,8 @@ L1 sod_errors(const std::string& snapshot, const std::string& profile_csv) {
     e.vel += w * std::abs(s.vel[i][0] - q.u);
     e.pressure += w * std::abs(s.pressure[i] - q.p);
     volume += w;
-    csv << x << " " << s.rho[i] << " " << s.vel[i][0] << " " << s.pressure[i] << " " << q.rho
-        << " " << q.u << " " << q.p << "\n";
+    csv << x << " " << s.rho[i] << " " << s.vel[i][0] << " " << s.pressure[i] << " " << q.rho << " "
+        << q.u << " " << q.p << "\n";
   }
   e.rho /= volume;
   e.vel /= volume;

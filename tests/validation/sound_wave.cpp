@@ -42,7 +42,7 @@ ParticleStore<Dim> sound_wave(int n_side) {
     const double rho = 1 + kAmplitude * std::cos(k * x0);
     s.rho[i] = rho;
     s.u[i] = P0 * std::pow(rho, kGamma) / rho / (kGamma - 1);  // isentropic
-    s.h[i] = 0;  // let the density solver find it
+    s.h[i] = 0;                                                // let the density solver find it
   }
   return s;
 }
@@ -83,9 +83,13 @@ void check_wave(int n_side, double n_ngb, double max_velocity_error) {
   EXPECT_LT(max_dv, max_velocity_error * kAmplitude);
 }
 
-TEST(SoundWave, OneDimensionEntropyConstantAndSpeedRight) { check_wave<1>(200, 5, 0.06); }
+TEST(SoundWave, OneDimensionEntropyConstantAndSpeedRight) {
+  check_wave<1>(200, 5, 0.06);
+}
 
-TEST(SoundWave, ThreeDimensionsEntropyConstantAndSpeedRight) { check_wave<3>(24, 50, 0.35); }
+TEST(SoundWave, ThreeDimensionsEntropyConstantAndSpeedRight) {
+  check_wave<3>(24, 50, 0.35);
+}
 
 }  // namespace
 }  // namespace virial::validation
