@@ -9,6 +9,7 @@
 
 #include "core/box.hpp"
 #include "core/particle_store.hpp"
+#include "sph/eos.hpp"
 
 namespace virial::ics {
 
@@ -38,10 +39,8 @@ double support_radius(double mass, double rho, double n_ngb) {
   return std::pow(n_ngb * mass / (neighbour_volume_constant<Dim>() * rho), 1.0 / Dim);
 }
 
-//! Entropic function A = (gamma - 1) u / rho^(gamma - 1) for specific energy u.
-inline double entropy_from_u(double u, double rho, double gamma) {
-  return (gamma - 1.0) * u / std::pow(rho, gamma - 1.0);
-}
+//! Entropic function A = (gamma - 1) u / rho^(gamma - 1): the SPH module's one.
+using sph::entropy_from_u;
 
 //! Sets h (support radius for n_ngb), entropy and pressure (gamma - 1) rho u
 //! of every gas particle from its mass, intended density rho and specific
