@@ -8,7 +8,9 @@ namespace {
 // can only communicate through an object of static storage duration.
 volatile std::sig_atomic_t g_stop_signal = 0;
 
-extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+extern "C" void on_stop_signal(int sig) {
+  g_stop_signal = sig;
+}
 }  // namespace
 
 void install_stop_handlers() {
@@ -16,8 +18,12 @@ void install_stop_handlers() {
   std::signal(SIGINT, on_stop_signal);
 }
 
-bool stop_requested() { return g_stop_signal != 0; }
+bool stop_requested() {
+  return g_stop_signal != 0;
+}
 
-int stop_signal() { return g_stop_signal; }
+int stop_signal() {
+  return g_stop_signal;
+}
 
 }  // namespace virial::integrate

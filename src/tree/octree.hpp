@@ -25,7 +25,7 @@ struct TreeParams {
 //! Number of independent quadrupole components in Dim dimensions (symmetric
 //! tensor: 1, 3, 6).
 template <int Dim>
-inline constexpr int kQuadComponents = Dim * (Dim + 1) / 2;
+inline constexpr int kQuadComponents = Dim*(Dim + 1) / 2;
 
 //! Position of component (a, b) of a symmetric Dim x Dim tensor in Octree::Quad
 //! (order xx, xy, yy, xz, yz, zz: column b, rows a <= b).
