@@ -12,6 +12,7 @@
 #include "sph/eos.hpp"
 #include "sph/forces.hpp"
 #include "sph/timestep.hpp"
+#include "tree/neighbours.hpp"
 
 namespace virial::integrate {
 
@@ -207,7 +208,9 @@ void Simulation<Dim>::compute_forces(bool first) {
     }
     {
       ScopedTimer t(times_.tree);
-      tree::refit(tree_, store_);  // h changed: neighbour search needs the new h_max
+      // h changed: the symmetric neighbour search needs the new node h_max (the
+      // moments are still those of update_tree, positions have not moved).
+      tree::update_h_max(tree_, store_);
     }
     if (first) {
       // ICs carry u; the entropy formulation evolves A = (gamma-1) u / rho^(gamma-1).
