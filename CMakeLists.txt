@@ -54,8 +54,10 @@ endfunction()
 virial_module(core src/core Eigen3::Eigen OpenMP::OpenMP_CXX)
 virial_module(tree src/tree virial_core)
 virial_module(gravity src/gravity virial_tree)
-# sqrt without errno (results unchanged) lets the gravity interaction loops vectorise.
-target_compile_options(virial_gravity PRIVATE -fno-math-errno)
+# sqrt without errno (results unchanged) lets the gravity interaction loops
+# vectorise; 512-bit vectors in the AVX-512 clones (core/simd_clones.hpp; GCC
+# uses 256 by default even there). Neither changes the generic code path.
+target_compile_options(virial_gravity PRIVATE -fno-math-errno -mprefer-vector-width=512)
 virial_module(sph src/sph virial_tree)
 virial_module(io src/io virial_core hdf5::hdf5 tomlplusplus::tomlplusplus)
 virial_module(ics ics virial_sph virial_gravity virial_io PkgConfig::FFTW3)

@@ -82,4 +82,35 @@ inline void softened_point_field(double dx, double dy, double dz, double m, doub
   phi += m * w;
 }
 
+//! Branch-free twin of softened_point_field for the SIMD loops of the walk,
+//! in T = float or double: the same spline kernel (softening.hpp) with both
+//! pieces and the Newtonian tail evaluated and the right one selected. h_s2 =
+//! h_s^2, hinv = 1 / h_s, h_s > 0 (all in the caller's units). r = 0 gives
+//! the spline's finite centre value; 1 / r is clamped so that no lane
+//! overflows T (r >= 1e-10 in the caller's units keeps r^-3 finite in float).
+template <class T>
+inline void softened_point_field_simd(std::type_identity_t<T> dx, std::type_identity_t<T> dy,
+                                      std::type_identity_t<T> dz, std::type_identity_t<T> m,
+                                      std::type_identity_t<T> h_s2, std::type_identity_t<T> hinv,
+                                      std::type_identity_t<T> h_s, T& ax, T& ay, T& az, T& phi) {
+  const T r2 = dx * dx + dy * dy + dz * dz;
+  const T rinv = T(1) / std::sqrt(r2 > T(1e-20) ? r2 : T(1e-20));
+  const T u = r2 * rinv * hinv, u2 = u * u;
+  const T uinv = h_s * rinv;  // 1 / u, used only for u >= 0.5
+  const T g_in = T(10.666666666667) + u2 * (T(32.0) * u - T(38.4));
+  const T w_in = T(-2.8) + u2 * (T(5.333333333333) + u2 * (T(6.4) * u - T(9.6)));
+  const T g_mid = T(21.333333333333) - T(48.0) * u + T(38.4) * u2 - T(10.666666666667) * u2 * u -
+                  T(0.066666666667) * uinv * uinv * uinv;
+  const T w_mid = T(-3.2) + T(0.066666666667) * uinv +
+                  u2 * (T(10.666666666667) + u * (T(-16.0) + u * (T(9.6) - T(2.133333333333) * u)));
+  const T h3 = hinv * hinv * hinv;
+  const bool inner = u < T(0.5), outside = r2 >= h_s2;
+  const T g = outside ? rinv * rinv * rinv : (inner ? g_in : g_mid) * h3;
+  const T w = outside ? -rinv : (inner ? w_in : w_mid) * hinv;
+  ax -= m * g * dx;
+  ay -= m * g * dy;
+  az -= m * g * dz;
+  phi += m * w;
+}
+
 }  // namespace virial::gravity

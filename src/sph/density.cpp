@@ -1,6 +1,7 @@
 //! Density and h driver (seed chapter eqs. 11.12, 11.13, corrected 11.36;
-//! PHYSICS.md "Density, grad-h"). OpenMP over tree leaves; each leaf collects
-//! its candidate neighbours once, each particle filters them and iterates.
+//! PHYSICS.md "Density, grad-h"). OpenMP over walk groups (~64 particles):
+//! each group collects candidate neighbours once, each of its leaves cuts them
+//! down to its own box, each particle filters those and iterates.
 #include "sph/density.hpp"
 
 #include <omp.h>
@@ -22,10 +23,11 @@ constexpr double kSearchFactor = 1.15;  // leaf search radius / largest starting
 //! Per-thread scratch (allocated once per call, reused over leaves).
 template <int Dim>
 struct Scratch {
-  std::vector<std::uint32_t> leaf_cand, own_cand;
+  std::vector<std::uint32_t> group_cand, leaf_cand, own_cand;
   std::vector<double> r, m;
   std::vector<std::uint32_t> j;
-  std::vector<double> h_cap;  // per particle of the current leaf
+  std::vector<double> h_cap;   // per particle of the current group
+  std::vector<double> leaf_R;  // search radius per leaf of the current group (0: no gas)
 };
 
 //! Per-particle result or failure.
@@ -163,7 +165,8 @@ class DensitySolver {
   DensityStats run() {
     DensityStats st;
     const auto& leaves = t_.leaves;
-    const std::ptrdiff_t nl = static_cast<std::ptrdiff_t>(leaves.size());
+    const tree::WalkGroups groups = tree::walk_groups(t_);
+    const auto ng = static_cast<std::ptrdiff_t>(groups.size());
     std::size_t n_gas = 0, sum_it = 0, sum_ngb = 0, n_cap = 0, n_floor = 0, n_rec = 0;
     std::size_t min_ngb = std::numeric_limits<std::size_t>::max(), max_ngb = 0;
     int max_it = 0;
@@ -173,48 +176,66 @@ class DensitySolver {
     reduction(max : max_it, max_ngb) reduction(min : min_ngb)
     {
       Scratch<Dim> w;
-#pragma omp for schedule(dynamic, 4)
-      for (std::ptrdiff_t l = 0; l < nl; ++l) {
-        const std::int32_t n = leaves[l];
-        double hmax = 0.0;
-        bool any = false;
-        w.h_cap.assign(t_.count(n), 0.0);
-        for (std::uint32_t i = t_.begin[n]; i < t_.end[n]; ++i) {
-          if (s_.type[i] != ParticleType::Gas) continue;
-          any = true;
-          const double hc = cap_h(t_, b_, s_.h[i]);
-          w.h_cap[i - t_.begin[n]] = hc;
-          if (!(s_.h[i] > 0)) s_.h[i] = guess_h(n, hc);
-          hmax = std::max(hmax, std::min(s_.h[i], hc));
+#pragma omp for schedule(dynamic, 2)
+      for (std::ptrdiff_t g = 0; g < ng; ++g) {
+        const std::int32_t gn = groups.node[g];
+        const std::uint32_t gb = t_.begin[gn];
+        const std::size_t l0 = groups.first_leaf[g], l1 = groups.first_leaf[g + 1];
+        // Starting h and the search radius of every leaf (1.15 x its largest h).
+        w.h_cap.assign(t_.count(gn), 0.0);
+        w.leaf_R.assign(l1 - l0, 0.0);
+        double R_group = 0.0;
+        for (std::size_t l = l0; l < l1; ++l) {
+          const std::int32_t n = leaves[l];
+          double hmax = 0.0;
+          bool any = false;
+          for (std::uint32_t i = t_.begin[n]; i < t_.end[n]; ++i) {
+            if (s_.type[i] != ParticleType::Gas) continue;
+            any = true;
+            const double hc = cap_h(t_, b_, s_.h[i]);
+            w.h_cap[i - gb] = hc;
+            if (!(s_.h[i] > 0)) s_.h[i] = guess_h(n, hc);
+            hmax = std::max(hmax, std::min(s_.h[i], hc));
+          }
+          if (!any) continue;
+          w.leaf_R[l - l0] = std::min(kSearchFactor * hmax, max_radius(b_));
+          R_group = std::max(R_group, w.leaf_R[l - l0]);
         }
-        if (!any) continue;
-        const double R = std::min(kSearchFactor * hmax, max_radius(b_));
-        w.leaf_cand.clear();
-        tree::collect_candidates(t_, s_, b_, t_.bbox_lo[n], t_.bbox_hi[n], R,
-                                 tree::NeighbourMode::Gather, w.leaf_cand);
-        for (std::uint32_t i = t_.begin[n]; i < t_.end[n]; ++i) {
-          if (s_.type[i] != ParticleType::Gas) continue;
-          const Outcome o = solve(i, s_.h[i], R, w.h_cap[i - t_.begin[n]], w);
-          ++n_gas;
-          sum_it += o.iterations;
-          sum_ngb += o.neighbours;
-          n_cap += o.capped;
-          n_floor += o.floored;
-          n_rec += o.recollected;
-          max_it = std::max(max_it, o.iterations);
-          max_ngb = std::max<std::size_t>(max_ngb, o.neighbours);
-          min_ngb = std::min<std::size_t>(min_ngb, o.neighbours);
-          if (o.failed) {
+        if (R_group == 0.0) continue;
+        w.group_cand.clear();
+        tree::collect_candidates(t_, s_, b_, t_.bbox_lo[gn], t_.bbox_hi[gn], R_group,
+                                 tree::NeighbourMode::Gather, w.group_cand);
+        for (std::size_t l = l0; l < l1; ++l) {
+          const std::int32_t n = leaves[l];
+          const double R = w.leaf_R[l - l0];
+          if (R == 0.0) continue;
+          w.leaf_cand.clear();
+          tree::filter_candidates(t_, s_, b_, w.group_cand, t_.bbox_lo[n], t_.bbox_hi[n], R,
+                                  tree::NeighbourMode::Gather, w.leaf_cand);
+          for (std::uint32_t i = t_.begin[n]; i < t_.end[n]; ++i) {
+            if (s_.type[i] != ParticleType::Gas) continue;
+            const Outcome o = solve(i, s_.h[i], R, w.h_cap[i - gb], w);
+            ++n_gas;
+            sum_it += o.iterations;
+            sum_ngb += o.neighbours;
+            n_cap += o.capped;
+            n_floor += o.floored;
+            n_rec += o.recollected;
+            max_it = std::max(max_it, o.iterations);
+            max_ngb = std::max<std::size_t>(max_ngb, o.neighbours);
+            min_ngb = std::min<std::size_t>(min_ngb, o.neighbours);
+            if (o.failed) {
 #pragma omp critical(virial_sph_density_failure)
-            if (fail_index < 0 || i < fail_index) {
-              fail_index = i;
-              std::ostringstream msg;
-              msg << "SPH density: the h iteration of gas particle ID " << s_.id[i]
-                  << " did not converge in " << p_.h_max_iterations << " steps (h = " << s_.h[i]
-                  << ", rho = " << s_.rho[i] << ", neighbours within h = " << o.neighbours
-                  << ", target N_ngb = " << p_.n_ngb
-                  << "); raise hydro.h_max_iterations or check the particle data";
-              fail_msg = msg.str();
+              if (fail_index < 0 || i < fail_index) {
+                fail_index = i;
+                std::ostringstream msg;
+                msg << "SPH density: the h iteration of gas particle ID " << s_.id[i]
+                    << " did not converge in " << p_.h_max_iterations << " steps (h = " << s_.h[i]
+                    << ", rho = " << s_.rho[i] << ", neighbours within h = " << o.neighbours
+                    << ", target N_ngb = " << p_.n_ngb
+                    << "); raise hydro.h_max_iterations or check the particle data";
+                fail_msg = msg.str();
+              }
             }
           }
         }

@@ -1,6 +1,7 @@
 //! Hydro force driver (seed chapter eqs. 11.35, 11.37, corrected 11.38;
-//! Springel 2005 eqs. 7-14; PHYSICS.md). OpenMP over tree leaves; each leaf
-//! collects its Symmetric candidates once; each particle gathers its own sum
+//! Springel 2005 eqs. 7-14; PHYSICS.md). OpenMP over walk groups (~64
+//! particles): each group collects its Symmetric candidates once, each of its
+//! leaves cuts them down to its own box; each particle gathers its own sum
 //! (no scatter), so the result does not depend on the thread count.
 #include "sph/forces.hpp"
 
@@ -32,49 +33,62 @@ void forces_impl(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Di
   const double alpha = p.alpha;
   const double gm1 = p.gamma - 1.0;
   const auto& leaves = t.leaves;
-  const std::ptrdiff_t nl = static_cast<std::ptrdiff_t>(leaves.size());
+  const tree::WalkGroups groups = tree::walk_groups(t);
+  const auto ng = static_cast<std::ptrdiff_t>(groups.size());
+  auto leaf_h_max = [&](std::int32_t node) {
+    double hmax = 0.0;
+    for (std::uint32_t i = t.begin[node]; i < t.end[node]; ++i)
+      if (s.type[i] == ParticleType::Gas) hmax = std::max(hmax, s.h[i]);
+    return hmax;
+  };
 #pragma omp parallel
   {
-    std::vector<std::uint32_t> cand;
-#pragma omp for schedule(dynamic, 4)
-    for (std::ptrdiff_t l = 0; l < nl; ++l) {
-      const std::int32_t node = leaves[l];
-      double hmax = 0.0;
-      for (std::uint32_t i = t.begin[node]; i < t.end[node]; ++i)
-        if (s.type[i] == ParticleType::Gas) hmax = std::max(hmax, s.h[i]);
-      if (hmax <= 0) continue;
-      cand.clear();
-      tree::collect_candidates(t, s, box, t.bbox_lo[node], t.bbox_hi[node], hmax,
-                               tree::NeighbourMode::Symmetric, cand);
-      for (std::uint32_t i = t.begin[node]; i < t.end[node]; ++i) {
-        if (s.type[i] != ParticleType::Gas) continue;
-        const HydroState& a = state[i];
-        const Vec<Dim> xi = s.pos[i];
-        const Vec<Dim> vi = s.vel[i];
-        Vec<Dim> acc = Vec<Dim>::Zero();
-        double dA = 0.0;
-        double vsig = a.c;
-        for (const std::uint32_t j : cand) {
-          if (j == i || s.type[j] != ParticleType::Gas) continue;
-          const Vec<Dim> dx = box.separation(xi, s.pos[j]);
-          const double r2 = dx.squaredNorm();
-          const double hij = std::max(a.h, state[j].h);
-          if (r2 >= hij * hij || r2 == 0.0) continue;
-          const double r = std::sqrt(r2);
-          const Vec<Dim> dv = vi - s.vel[j];
-          const double w = dv.dot(dx) / r;
-          const PairTerms pt = hydro_pair<K>(a, state[j], r, w, alpha);
-          const double mj = s.mass[j];
-          acc -= (mj * pt.s / r) * dx;
-          dA += mj * pt.visc * w;
-          vsig = std::max(vsig, pt.v_sig);
-        }
-        s.acc[i] = acc;
-        s.v_sig[i] = vsig;
-        if constexpr (Eos::evolves_entropy) {
-          s.dentropy_dt[i] = 0.5 * gm1 / std::pow(a.rho, gm1) * dA;
-        } else {
-          s.dentropy_dt[i] = 0.0;
+    std::vector<std::uint32_t> group_cand, cand;
+#pragma omp for schedule(dynamic, 2)
+    for (std::ptrdiff_t g = 0; g < ng; ++g) {
+      const std::int32_t gn = groups.node[g];
+      const double hmax_group = leaf_h_max(gn);
+      if (hmax_group <= 0) continue;
+      group_cand.clear();
+      tree::collect_candidates(t, s, box, t.bbox_lo[gn], t.bbox_hi[gn], hmax_group,
+                               tree::NeighbourMode::Symmetric, group_cand);
+      for (std::size_t l = groups.first_leaf[g]; l < groups.first_leaf[g + 1]; ++l) {
+        const std::int32_t node = leaves[l];
+        const double hmax = leaf_h_max(node);
+        if (hmax <= 0) continue;
+        cand.clear();
+        tree::filter_candidates(t, s, box, group_cand, t.bbox_lo[node], t.bbox_hi[node], hmax,
+                                tree::NeighbourMode::Symmetric, cand);
+        for (std::uint32_t i = t.begin[node]; i < t.end[node]; ++i) {
+          if (s.type[i] != ParticleType::Gas) continue;
+          const HydroState& a = state[i];
+          const Vec<Dim> xi = s.pos[i];
+          const Vec<Dim> vi = s.vel[i];
+          Vec<Dim> acc = Vec<Dim>::Zero();
+          double dA = 0.0;
+          double vsig = a.c;
+          for (const std::uint32_t j : cand) {
+            if (j == i || s.type[j] != ParticleType::Gas) continue;
+            const Vec<Dim> dx = box.separation(xi, s.pos[j]);
+            const double r2 = dx.squaredNorm();
+            const double hij = std::max(a.h, state[j].h);
+            if (r2 >= hij * hij || r2 == 0.0) continue;
+            const double r = std::sqrt(r2);
+            const Vec<Dim> dv = vi - s.vel[j];
+            const double w = dv.dot(dx) / r;
+            const PairTerms pt = hydro_pair<K>(a, state[j], r, w, alpha);
+            const double mj = s.mass[j];
+            acc -= (mj * pt.s / r) * dx;
+            dA += mj * pt.visc * w;
+            vsig = std::max(vsig, pt.v_sig);
+          }
+          s.acc[i] = acc;
+          s.v_sig[i] = vsig;
+          if constexpr (Eos::evolves_entropy) {
+            s.dentropy_dt[i] = 0.5 * gm1 / std::pow(a.rho, gm1) * dA;
+          } else {
+            s.dentropy_dt[i] = 0.0;
+          }
         }
       }
     }

@@ -162,6 +162,42 @@ void check_radius(const Box<Dim>& box, double radius, const char* who) {
 }  // namespace
 
 template <int Dim>
+WalkGroups walk_groups(const Octree<Dim>& tree, std::uint32_t max_particles) {
+  WalkGroups wg;
+  if (tree.size() == 0) return wg;
+  traverse(
+      tree,
+      [&](std::int32_t nd) {
+        if (tree.is_leaf(nd) || tree.count(nd) <= max_particles) {
+          wg.node.push_back(nd);
+          return false;
+        }
+        return true;
+      },
+      [](std::int32_t) {});
+  const auto& leaves = tree.leaves;
+  wg.first_leaf.assign(wg.node.size() + 1, 0);
+  std::size_t li = 0;
+  for (std::size_t g = 0; g < wg.node.size(); ++g) {
+    wg.first_leaf[g] = li;
+    while (li < leaves.size() && tree.begin[leaves[li]] < tree.end[wg.node[g]]) ++li;
+  }
+  wg.first_leaf[wg.node.size()] = li;
+  return wg;
+}
+
+template <int Dim>
+void filter_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
+                       const Box<Dim>& box, const std::vector<std::uint32_t>& in,
+                       const Vec<Dim>& lo, const Vec<Dim>& hi, double radius, NeighbourMode mode,
+                       std::vector<std::uint32_t>& out) {
+  if (tree.size() == 0) return;
+  const double scale =
+      std::max(tree.bbox_lo[0].cwiseAbs().maxCoeff(), tree.bbox_hi[0].cwiseAbs().maxCoeff());
+  filter_to_box(store, box, in, lo, hi, radius, mode, scale, out);
+}
+
+template <int Dim>
 void collect_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
                         const Box<Dim>& box, const Vec<Dim>& lo, const Vec<Dim>& hi, double radius,
                         NeighbourMode mode, std::vector<std::uint32_t>& out) {
@@ -207,32 +243,14 @@ NeighbourLists find_neighbours(const Octree<Dim>& tree, const ParticleStore<Dim>
     if (type[i] == ParticleType::Gas) h_all = std::max(h_all, h[i]);
   check_radius(box, h_all, "tree::find_neighbours");
 
-  // Walk groups: the largest nodes with at most kGroupSize particles (or fat
-  // leaves). One walk per group gives its candidates; each of its leaves cuts
-  // them down to its own bbox + radius (the leaf's interaction list), which its
+  // One walk per group gives its candidates; each of its leaves cuts them down
+  // to its own bbox + radius (the leaf's interaction list), which its
   // particles then filter exactly. Groups come out in curve (= store) order.
-  std::vector<std::int32_t> groups;
-  traverse(
-      tree,
-      [&](std::int32_t nd) {
-        if (tree.is_leaf(nd) || tree.count(nd) <= kGroupSize) {
-          groups.push_back(nd);
-          return false;
-        }
-        return true;
-      },
-      [](std::int32_t) {});
+  const WalkGroups wg = walk_groups(tree, kGroupSize);
+  const std::vector<std::int32_t>& groups = wg.node;
+  const std::vector<std::size_t>& group_leaf = wg.first_leaf;
   const auto& leaves = tree.leaves;
   const auto ngroups = static_cast<std::ptrdiff_t>(groups.size());
-  std::vector<std::size_t> group_leaf(groups.size() + 1, 0);
-  {
-    std::size_t li = 0;
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      group_leaf[g] = li;
-      while (li < leaves.size() && tree.begin[leaves[li]] < tree.end[groups[g]]) ++li;
-    }
-    group_leaf[groups.size()] = li;
-  }
   const double scale =
       std::max(tree.bbox_lo[0].cwiseAbs().maxCoeff(), tree.bbox_hi[0].cwiseAbs().maxCoeff());
 
@@ -354,6 +372,10 @@ template NeighbourLists find_neighbours<1>(const Octree<1>&, const ParticleStore
 template NeighbourLists brute_force_neighbours<1>(const ParticleStore<1>&, const Box<1>&,
                                                   NeighbourMode);
 template void update_h_max<1>(Octree<1>&, const ParticleStore<1>&);
+template WalkGroups walk_groups<1>(const Octree<1>&, std::uint32_t);
+template void filter_candidates<1>(const Octree<1>&, const ParticleStore<1>&, const Box<1>&,
+                                   const std::vector<std::uint32_t>&, const Vec<1>&, const Vec<1>&,
+                                   double, NeighbourMode, std::vector<std::uint32_t>&);
 
 template void collect_candidates<2>(const Octree<2>&, const ParticleStore<2>&, const Box<2>&,
                                     const Vec<2>&, const Vec<2>&, double, NeighbourMode,
@@ -363,6 +385,10 @@ template NeighbourLists find_neighbours<2>(const Octree<2>&, const ParticleStore
 template NeighbourLists brute_force_neighbours<2>(const ParticleStore<2>&, const Box<2>&,
                                                   NeighbourMode);
 template void update_h_max<2>(Octree<2>&, const ParticleStore<2>&);
+template WalkGroups walk_groups<2>(const Octree<2>&, std::uint32_t);
+template void filter_candidates<2>(const Octree<2>&, const ParticleStore<2>&, const Box<2>&,
+                                   const std::vector<std::uint32_t>&, const Vec<2>&, const Vec<2>&,
+                                   double, NeighbourMode, std::vector<std::uint32_t>&);
 
 template void collect_candidates<3>(const Octree<3>&, const ParticleStore<3>&, const Box<3>&,
                                     const Vec<3>&, const Vec<3>&, double, NeighbourMode,
@@ -372,5 +398,9 @@ template NeighbourLists find_neighbours<3>(const Octree<3>&, const ParticleStore
 template NeighbourLists brute_force_neighbours<3>(const ParticleStore<3>&, const Box<3>&,
                                                   NeighbourMode);
 template void update_h_max<3>(Octree<3>&, const ParticleStore<3>&);
+template WalkGroups walk_groups<3>(const Octree<3>&, std::uint32_t);
+template void filter_candidates<3>(const Octree<3>&, const ParticleStore<3>&, const Box<3>&,
+                                   const std::vector<std::uint32_t>&, const Vec<3>&, const Vec<3>&,
+                                   double, NeighbourMode, std::vector<std::uint32_t>&);
 
 }  // namespace virial::tree

@@ -30,6 +30,33 @@ void collect_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store
                         const Box<Dim>& box, const Vec<Dim>& lo, const Vec<Dim>& hi, double radius,
                         NeighbourMode mode, std::vector<std::uint32_t>& out);
 
+//! Walk groups of the SPH passes: subtrees whose particles share one
+//! candidate walk (collect_candidates for the group's box), which each of
+//! their leaves then cuts down with filter_candidates. One walk per ~64
+//! particles instead of one per leaf of ~3 particles.
+struct WalkGroups {
+  std::vector<std::int32_t>
+      node;  //!< the largest nodes with <= max particles, or fat leaves; curve order
+  std::vector<std::size_t> first_leaf;  //!< size node.size() + 1: group g owns
+                                        //!< tree.leaves[first_leaf[g] .. first_leaf[g+1])
+  std::size_t size() const { return node.size(); }
+};
+
+//! The walk groups of `tree` (groups of at most `max_particles`, except fat leaves).
+template <int Dim>
+WalkGroups walk_groups(const Octree<Dim>& tree, std::uint32_t max_particles = 64);
+
+//! Keeps, in order, the candidates of `in` that collect_candidates(tree, ...,
+//! lo, hi, radius, mode) would return, appending them to `out`: the same
+//! per-particle tests on a list instead of the tree. `in` must be a superset,
+//! e.g. the candidates of an enclosing box with a radius >= `radius`; then the
+//! result equals collect_candidates' exactly.
+template <int Dim>
+void filter_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
+                       const Box<Dim>& box, const std::vector<std::uint32_t>& in,
+                       const Vec<Dim>& lo, const Vec<Dim>& hi, double radius, NeighbourMode mode,
+                       std::vector<std::uint32_t>& out);
+
 //! CSR neighbour lists: the neighbours of particle i are index[offset[i] .. offset[i+1]).
 struct NeighbourLists {
   std::vector<std::size_t> offset;   //!< size N + 1

@@ -168,6 +168,20 @@ TEST_F(TreeVsDirect, SoftenedMatchesSoftenedDirect) {
   EXPECT_NEAR(gravity::potential_energy(s) / gravity::potential_energy(d), 1.0, 1e-3);
   for (std::size_t i = 0; i < s.size(); ++i)
     ASSERT_NEAR(s.potential[i], d.potential[i], 2e-3 * std::abs(d.potential[i])) << i;
+  // theta = 0: every pair exact, so the SIMD softened kernel (near particles
+  // and the group's own pairs, in float or double) must reproduce the scalar
+  // double one of the direct sum to round-off.
+  p.theta = 0.0;
+  for (auto prec : {gravity::FarField::Double, gravity::FarField::Single}) {
+    ParticleStore<3> t = *store_;
+    const auto st = gravity::tree_gravity(t, *tree_, p, false, prec);
+    EXPECT_EQ(st.particle_interactions, 20000ull * 19999ull);
+    const double tol = prec == gravity::FarField::Double ? 1e-11 : 2e-5;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      ASSERT_LT((t.acc_grav[i] - d.acc_grav[i]).norm(), tol * d.acc_grav[i].norm()) << i;
+      ASSERT_NEAR(t.potential[i], d.potential[i], tol * std::abs(d.potential[i])) << i;
+    }
+  }
 }
 
 TEST_F(TreeVsDirect, ThreadCountIndependent) {
@@ -187,47 +201,60 @@ TEST_F(TreeVsDirect, ThreadCountIndependent) {
   }
 }
 
+// The exact answers below hold to round-off in the double twin and to float
+// precision (a few 1e-7, summed in float) in the default single path.
+double precision_tolerance(gravity::FarField prec) {
+  return prec == gravity::FarField::Double ? 1e-14 : 1e-6;
+}
+
 TEST(TreeGravity, OneAndTwoParticles) {
-  GravityParams p;
-  p.softening = 0.01;
-  ParticleStore<3> s;
-  s.resize(1, false);
-  s.pos[0] = Vec<3>(1, 2, 3);
-  s.mass[0] = 1;
-  auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
-  gravity::tree_gravity(s, t, p, false);
-  EXPECT_EQ(s.acc_grav[0], Vec<3>::Zero());
-  EXPECT_EQ(s.potential[0], 0.0);
-  s.resize(2, false);
-  s.pos[0] = Vec<3>(0, 0, 0);
-  s.pos[1] = Vec<3>(2, 0, 0);
-  s.mass[0] = 1;
-  s.mass[1] = 3;
-  t = tree::build(s, Box<3>::open(), tree::TreeParams{});
-  gravity::tree_gravity(s, t, p, false);
-  for (std::size_t i = 0; i < 2; ++i) {
-    const std::size_t j = 1 - i;
-    const Vec<3> d = s.pos[j] - s.pos[i];
-    EXPECT_LT((s.acc_grav[i] - s.mass[j] * d / 8).norm(), 1e-15);
-    EXPECT_DOUBLE_EQ(s.potential[i], -s.mass[j] / 2);
+  for (auto prec : {gravity::FarField::Double, gravity::FarField::Single}) {
+    const double tol = precision_tolerance(prec);
+    GravityParams p;
+    p.softening = 0.01;
+    ParticleStore<3> s;
+    s.resize(1, false);
+    s.pos[0] = Vec<3>(1, 2, 3);
+    s.mass[0] = 1;
+    auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+    gravity::tree_gravity(s, t, p, false, prec);
+    EXPECT_EQ(s.acc_grav[0], Vec<3>::Zero());
+    EXPECT_EQ(s.potential[0], 0.0);
+    s.resize(2, false);
+    s.pos[0] = Vec<3>(0, 0, 0);
+    s.pos[1] = Vec<3>(2, 0, 0);
+    s.mass[0] = 1;
+    s.mass[1] = 3;
+    t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+    gravity::tree_gravity(s, t, p, false, prec);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const std::size_t j = 1 - i;
+      const Vec<3> d = s.pos[j] - s.pos[i];
+      const Vec<3> exact = s.mass[j] * d / 8;
+      EXPECT_LT((s.acc_grav[i] - exact).norm(), tol * exact.norm());
+      EXPECT_NEAR(s.potential[i], -s.mass[j] / 2, tol * s.mass[j] / 2);
+    }
   }
 }
 
 TEST(TreeGravity, AllParticlesAtOnePoint) {
-  GravityParams p;
-  p.softening = 0.05;
-  ParticleStore<3> s;
-  s.resize(100, false);
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    s.pos[i] = Vec<3>(0.5, -0.25, 1.0);
-    s.mass[i] = 0.01;
-    s.id[i] = i + 1;
-  }
-  auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
-  gravity::tree_gravity(s, t, p, false);
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    EXPECT_EQ(s.acc_grav[i], Vec<3>::Zero());
-    EXPECT_NEAR(s.potential[i], -99 * 0.01 / 0.05, 1e-10);
+  for (auto prec : {gravity::FarField::Double, gravity::FarField::Single}) {
+    GravityParams p;
+    p.softening = 0.05;
+    ParticleStore<3> s;
+    s.resize(100, false);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      s.pos[i] = Vec<3>(0.5, -0.25, 1.0);
+      s.mass[i] = 0.01;
+      s.id[i] = i + 1;
+    }
+    auto t = tree::build(s, Box<3>::open(), tree::TreeParams{});
+    gravity::tree_gravity(s, t, p, false, prec);
+    const double exact = -99 * 0.01 / 0.05;  // the Plummer-equivalent centre value
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      EXPECT_EQ(s.acc_grav[i], Vec<3>::Zero());
+      EXPECT_NEAR(s.potential[i], exact, precision_tolerance(prec) * std::abs(exact));
+    }
   }
 }
 

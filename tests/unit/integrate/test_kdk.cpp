@@ -50,10 +50,13 @@ TEST(Kdk, TwoBodyOrbitIsTimeReversible) {
   for (auto& v : sim.store().vel) v = -v;
   for (int k = 0; k < n; ++k) sim.step(dt);
   for (int i = 0; i < 2; ++i) {
-    // IDs identify particles: the tree may reorder the store.
+    // IDs identify particles: the tree may reorder the store. Back to the
+    // start up to round-off: the pair force is summed in float (~1e-7), which
+    // after 6000 steps leaves ~1e-8; a scheme that is not time-symmetric
+    // misses by the truncation error, ~1e-3 here.
     const int j = sim.store().id[i] == start.id[0] ? 0 : 1;
-    EXPECT_LT((sim.store().pos[i] - start.pos[j]).norm(), 1e-9);
-    EXPECT_LT((sim.store().vel[i] + start.vel[j]).norm(), 1e-9);
+    EXPECT_LT((sim.store().pos[i] - start.pos[j]).norm(), 1e-7);
+    EXPECT_LT((sim.store().vel[i] + start.vel[j]).norm(), 1e-7);
   }
 }
 
