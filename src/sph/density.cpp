@@ -63,18 +63,24 @@ class DensitySolver {
   //! Fills the filtered list (r, m, j) of candidates within radius R of x.
   void filter(const Vec<Dim>& x, const std::vector<std::uint32_t>& cand, double R,
               Scratch<Dim>& w) const {
-    w.r.clear();
-    w.m.clear();
-    w.j.clear();
+    // Branch-free append (the outcome is unpredictable), then the square roots.
+    const std::size_t nc = cand.size();
+    w.r.resize(nc);
+    w.m.resize(nc);
+    w.j.resize(nc);
     const double R2 = R * R;
+    std::size_t c = 0;
     for (const std::uint32_t j : cand) {
       const double r2 = b_.separation(x, s_.pos[j]).squaredNorm();
-      if (r2 < R2) {
-        w.r.push_back(std::sqrt(r2));
-        w.m.push_back(s_.mass[j]);
-        w.j.push_back(j);
-      }
+      w.r[c] = r2;
+      w.m[c] = s_.mass[j];
+      w.j[c] = j;
+      c += r2 < R2;
     }
+    w.r.resize(c);
+    w.m.resize(c);
+    w.j.resize(c);
+    for (double& r : w.r) r = std::sqrt(r);
   }
 
   //! Solves for h_i and sets rho, h, grad_h, div_v, curl_v of particle i.
@@ -99,7 +105,8 @@ class DensitySolver {
         ++out.recollected;
       }
       ds = density_sums<K>(w.r, w.m, h);
-      const double hD = std::pow(h, Dim);
+      double hD = h;
+      for (int d = 1; d < Dim; ++d) hD *= h;
       const double F = cD * hD * ds.rho - target;
       if (F == 0.0) {
         converged = true;
@@ -141,11 +148,14 @@ class DensitySolver {
     s_.grad_h[i] = f;
     VelocitySums vs;
     const Vec<Dim> vi = s_.vel[i];
+    const double hinv = 1.0 / h;
+    double dnorm = K::sigma * hinv;
+    for (int d = 0; d < Dim; ++d) dnorm *= hinv;
     for (std::size_t k = 0; k < w.r.size(); ++k) {
       if (w.r[k] >= h || w.r[k] == 0.0) continue;
       const std::uint32_t j = w.j[k];
       add_velocity_pair<K, Dim>(vs, b_.separation(x, s_.pos[j]), Vec<Dim>(vi - s_.vel[j]), w.r[k],
-                                w.m[k], h);
+                                w.m[k], hinv, dnorm);
     }
     s_.div_v[i] = -f / ds.rho * vs.div;
     s_.curl_v[i] = f / ds.rho * vs.curl.norm();

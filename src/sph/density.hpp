@@ -66,16 +66,25 @@ struct DensitySums {
 };
 
 //! Density and d rho / d h at h from distances r[j] and masses m[j] (self with r = 0).
+//! The shape sums are normalised once at the end (no division per pair).
 template <Kernel K>
 DensitySums density_sums(std::span<const double> r, std::span<const double> m, double h) {
   DensitySums s;
+  const double hinv = 1.0 / h;
+  double sum_w = 0.0, sum_dh = 0.0;  // sum m w(q), sum m (D w + q dw/dq)
   for (std::size_t j = 0; j < r.size(); ++j) {
     if (r[j] >= h) continue;
-    s.rho += m[j] * K::W(r[j], h);
-    s.drho_dh += m[j] * K::dW_dh(r[j], h);
+    const double q = r[j] * hinv;
+    const double w = K::w_q(q);
+    sum_w += m[j] * w;
+    sum_dh += m[j] * (K::dim * w + q * K::dw_q(q));
     ++s.n_within;
     s.n_distinct += r[j] > 0.0;
   }
+  double norm = K::sigma;
+  for (int d = 0; d < K::dim; ++d) norm *= hinv;
+  s.rho = norm * sum_w;
+  s.drho_dh = -norm * hinv * sum_dh;
   return s;
 }
 
@@ -120,11 +129,12 @@ struct VelocitySums {
   Vec3 curl = Vec3::Zero();  //!< sum m dv x gradW [M/(L^Dim T)]
 };
 
-//! Accumulates one neighbour (dx = x_i - x_j, dv = v_i - v_j, r = |dx| > 0).
+//! Accumulates one neighbour (dx = x_i - x_j, dv = v_i - v_j, r = |dx| > 0);
+//! hinv = 1 / h and dnorm = sigma h^-(Dim+1) of the particle (K::dw_q).
 template <Kernel K, int Dim>
 void add_velocity_pair(VelocitySums& s, const Vec<Dim>& dx, const Vec<Dim>& dv, double r, double m,
-                       double h) {
-  const double g = m * K::dW_dr(r, h) / r;
+                       double hinv, double dnorm) {
+  const double g = m * dnorm * K::dw_q(r * hinv) / r;
   s.div += g * dv.dot(dx);
   s.curl += g * to_vec3<Dim>(dv).cross(to_vec3<Dim>(dx));
 }

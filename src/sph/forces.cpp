@@ -23,12 +23,10 @@ void forces_impl(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Di
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < ns; ++i) {
     if (s.type[i] != ParticleType::Gas) continue;
-    HydroState& st = state[i];
-    st.h = s.h[i];
-    st.rho = s.rho[i];
-    st.p_term = s.grad_h[i] * s.pressure[i] / (s.rho[i] * s.rho[i]);
-    st.c = eos.sound_speed(s.pressure[i], s.rho[i]);
-    st.balsara = p.balsara ? balsara_factor(s.div_v[i], s.curl_v[i], st.c, st.h) : 1.0;
+    const double c = eos.sound_speed(s.pressure[i], s.rho[i]);
+    state[i] = make_hydro_state<K>(
+        s.h[i], s.rho[i], s.grad_h[i] * s.pressure[i] / (s.rho[i] * s.rho[i]), c,
+        p.balsara ? balsara_factor(s.div_v[i], s.curl_v[i], c, s.h[i]) : 1.0);
   }
   const double alpha = p.alpha;
   const double gm1 = p.gamma - 1.0;
@@ -73,12 +71,13 @@ void forces_impl(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Di
             const double r2 = dx.squaredNorm();
             const double hij = std::max(a.h, state[j].h);
             if (r2 >= hij * hij || r2 == 0.0) continue;
-            const double r = std::sqrt(r2);
+            const double rinv = 1.0 / std::sqrt(r2);
+            const double r = r2 * rinv;
             const Vec<Dim> dv = vi - s.vel[j];
-            const double w = dv.dot(dx) / r;
+            const double w = dv.dot(dx) * rinv;
             const PairTerms pt = hydro_pair<K>(a, state[j], r, w, alpha);
             const double mj = s.mass[j];
-            acc -= (mj * pt.s / r) * dx;
+            acc -= (mj * pt.s * rinv) * dx;
             dA += mj * pt.visc * w;
             vsig = std::max(vsig, pt.v_sig);
           }

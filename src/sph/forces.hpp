@@ -42,7 +42,19 @@ struct HydroState {
   double p_term = 0.0;   //!< f P / rho^2 [L^(Dim+2) / (M T^2)]
   double c = 0.0;        //!< sound speed [L/T]
   double balsara = 1.0;  //!< Balsara factor fB in [0, 1]
+  double hinv = 0.0;     //!< 1 / h [1/L]
+  double dw_norm = 0.0;  //!< sigma h^-(Dim+1): dW/dr = dw_norm K::dw_q(r / h)
 };
+
+//! The HydroState of a particle for kernel K (fills the derived hinv and dw_norm).
+template <Kernel K>
+HydroState make_hydro_state(double h, double rho, double p_term, double c, double balsara) {
+  HydroState s{h, rho, p_term, c, balsara};
+  s.hinv = 1.0 / h;
+  s.dw_norm = K::sigma * s.hinv;
+  for (int d = 0; d < K::dim; ++d) s.dw_norm *= s.hinv;
+  return s;
+}
 
 //! Balsara (1995) factor |div v| / (|div v| + |curl v| + 1e-4 c / h) (0 if all vanish).
 inline double balsara_factor(double div_v, double curl_v, double c, double h) {
@@ -57,11 +69,12 @@ struct PairTerms {
   double v_sig = 0.0;  //!< signal velocity c_a + c_b - 3 min(w, 0) [L/T]
 };
 
-//! Pair terms of (a, b); swapping a and b gives bitwise the same values.
+//! Pair terms of (a, b) (states from make_hydro_state<K>); swapping a and b
+//! gives bitwise the same values.
 template <Kernel K>
 PairTerms hydro_pair(const HydroState& a, const HydroState& b, double r, double w, double alpha) {
-  const double ga = K::dW_dr(r, a.h);
-  const double gb = K::dW_dr(r, b.h);
+  const double ga = a.dw_norm * K::dw_q(r * a.hinv);
+  const double gb = b.dw_norm * K::dw_q(r * b.hinv);
   PairTerms t;
   const double csum = a.c + b.c;
   t.v_sig = w < 0 ? csum - 3.0 * w : csum;

@@ -30,6 +30,9 @@ concept Kernel = requires(double r, double h) {
   { K::dW_dr(r, h) } -> std::same_as<double>;
   { K::dW_dh(r, h) } -> std::same_as<double>;
   { K::eval(r, h) } -> std::same_as<KernelValue>;
+  { K::w_q(r) } -> std::same_as<double>;
+  { K::dw_q(r) } -> std::same_as<double>;
+  { K::sigma } -> std::convertible_to<double>;
 };
 
 namespace detail {
@@ -65,6 +68,11 @@ struct ShapeKernel {
     if (q >= 1.0) return 0.0;
     return -sigma / ipow(h, dim + 1) * (dim * Shape::w(q) + q * Shape::dw(q));
   }
+  //! The dimensionless shape w(q) and dw/dq, zero for q >= 1, so that
+  //! W = sigma h^-Dim w_q(r / h) and dW/dr = sigma h^-(Dim+1) dw_q(r / h): the
+  //! pair loops multiply by 1/h and the norm, computed once per particle.
+  static double w_q(double q) { return q < 1.0 ? Shape::w(q) : 0.0; }
+  static double dw_q(double q) { return q < 1.0 ? Shape::dw(q) : 0.0; }
   //! W and dW/dr together (one division, one branch).
   static KernelValue eval(double r, double h) {
     const double hinv = 1.0 / h;

@@ -130,8 +130,8 @@ TEST(HydroForces, PairTermsAreBitwiseSymmetric) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.1, 1.0);
   for (int k = 0; k < 1000; ++k) {
-    const HydroState a{u(rng), u(rng), u(rng), u(rng), u(rng)};
-    const HydroState b{u(rng), u(rng), u(rng), u(rng), u(rng)};
+    const HydroState a = make_hydro_state<CubicSpline<3>>(u(rng), u(rng), u(rng), u(rng), u(rng));
+    const HydroState b = make_hydro_state<CubicSpline<3>>(u(rng), u(rng), u(rng), u(rng), u(rng));
     const double r = u(rng) * std::max(a.h, b.h), w = u(rng) - 0.5;
     const PairTerms ab = hydro_pair<CubicSpline<3>>(a, b, r, w, 0.8);
     const PairTerms ba = hydro_pair<CubicSpline<3>>(b, a, r, w, 0.8);
