@@ -21,12 +21,11 @@ namespace virial::gravity {
 //! (ax, ay, az) [M/L^2] and phi [M/L]; quadrupole terms only when Quad.
 //! T = double, or float for the walk's single-precision far field.
 template <bool Quad, class T = double>
-inline void node_field(std::type_identity_t<T> dx, std::type_identity_t<T> dy,
-                       std::type_identity_t<T> dz, std::type_identity_t<T> m,
-                       std::type_identity_t<T> q0, std::type_identity_t<T> q1,
-                       std::type_identity_t<T> q2, std::type_identity_t<T> q3,
-                       std::type_identity_t<T> q4, std::type_identity_t<T> q5, T& ax, T& ay, T& az,
-                       T& phi) {
+[[gnu::always_inline]] inline void node_field(
+    std::type_identity_t<T> dx, std::type_identity_t<T> dy, std::type_identity_t<T> dz,
+    std::type_identity_t<T> m, std::type_identity_t<T> q0, std::type_identity_t<T> q1,
+    std::type_identity_t<T> q2, std::type_identity_t<T> q3, std::type_identity_t<T> q4,
+    std::type_identity_t<T> q5, T& ax, T& ay, T& az, T& phi) {
   const T r2 = dx * dx + dy * dy + dz * dz;
   const T rinv = T(1) / std::sqrt(r2);
   const T rinv2 = rinv * rinv;
@@ -55,9 +54,11 @@ inline void node_field(std::type_identity_t<T> dx, std::type_identity_t<T> dy,
 //! Adds the Newtonian field of a point mass m [M] at offset (dx, dy, dz) = x - x_j
 //! (r > 0) to (ax, ay, az) and phi. T = double or float.
 template <class T = double>
-inline void point_field(std::type_identity_t<T> dx, std::type_identity_t<T> dy,
-                        std::type_identity_t<T> dz, std::type_identity_t<T> m, T& ax, T& ay, T& az,
-                        T& phi) {
+[[gnu::always_inline]] inline void point_field(std::type_identity_t<T> dx,
+                                               std::type_identity_t<T> dy,
+                                               std::type_identity_t<T> dz,
+                                               std::type_identity_t<T> m, T& ax, T& ay, T& az,
+                                               T& phi) {
   const T r2 = dx * dx + dy * dy + dz * dz;
   const T rinv = T(1) / std::sqrt(r2);
   const T mr3 = m * rinv * rinv * rinv;
@@ -89,10 +90,10 @@ inline void softened_point_field(double dx, double dy, double dz, double m, doub
 //! the spline's finite centre value; 1 / r is clamped so that no lane
 //! overflows T (r >= 1e-10 in the caller's units keeps r^-3 finite in float).
 template <class T>
-inline void softened_point_field_simd(std::type_identity_t<T> dx, std::type_identity_t<T> dy,
-                                      std::type_identity_t<T> dz, std::type_identity_t<T> m,
-                                      std::type_identity_t<T> h_s2, std::type_identity_t<T> hinv,
-                                      std::type_identity_t<T> h_s, T& ax, T& ay, T& az, T& phi) {
+[[gnu::always_inline]] inline void softened_point_field_simd(
+    std::type_identity_t<T> dx, std::type_identity_t<T> dy, std::type_identity_t<T> dz,
+    std::type_identity_t<T> m, std::type_identity_t<T> h_s2, std::type_identity_t<T> hinv,
+    std::type_identity_t<T> h_s, T& ax, T& ay, T& az, T& phi) {
   const T r2 = dx * dx + dy * dy + dz * dz;
   const T rinv = T(1) / std::sqrt(r2 > T(1e-20) ? r2 : T(1e-20));
   const T u = r2 * rinv * hinv, u2 = u * u;
