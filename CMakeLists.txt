@@ -9,9 +9,18 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# -O2 -g is CMake's RelWithDebInfo default; we want -O3 and the native ISA off
-# by default so results are reproducible across CI machines.
+# -O2 -g is CMake's RelWithDebInfo default; we want -O3.
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG")
+
+# Like SWIFT and GADGET builds, optimise for the CPU we build on (AVX-512 /
+# AVX2 + FMA where present: 10-30 % on the Evrard run). Results then agree
+# between machines to round-off, not bit for bit (restarts on one machine stay
+# bit-identical). Turn off for a binary that must run on older CPUs: the
+# gravity sums still pick AVX-512/AVX2 at run time (core/simd_clones.hpp).
+option(VIRIAL_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+if(VIRIAL_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 option(VIRIAL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(VIRIAL_BUILD_TESTS "Build the GoogleTest suites" ON)

@@ -84,7 +84,11 @@ PairTerms hydro_pair(const HydroState& a, const HydroState& b, double r, double 
     pi_ab = -0.5 * alpha * t.v_sig * w / rho_ab * (0.5 * (a.balsara + b.balsara));
   }
   t.visc = pi_ab * (0.5 * (ga + gb));
-  t.s = (a.p_term * ga + b.p_term * gb) + t.visc;
+  // The two products pass through min/max so that no FMA can fuse one of them
+  // into the sum (-march=native contracts a*b + c): the sum of the rounded
+  // products is commutative, so (a, b) and (b, a) agree bitwise.
+  const double pa = a.p_term * ga, pb = b.p_term * gb;
+  t.s = (std::min(pa, pb) + std::max(pa, pb)) + t.visc;
   return t;
 }
 
