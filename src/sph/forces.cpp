@@ -41,7 +41,7 @@ void forces_impl(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Di
   };
 #pragma omp parallel
   {
-    std::vector<std::uint32_t> group_cand, cand;
+    std::vector<std::uint32_t> group_cand, cand, pair;
 #pragma omp for schedule(dynamic, 2)
     for (std::ptrdiff_t g = 0; g < ng; ++g) {
       const std::int32_t gn = groups.node[g];
@@ -65,12 +65,20 @@ void forces_impl(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Di
           Vec<Dim> acc = Vec<Dim>::Zero();
           double dA = 0.0;
           double vsig = a.c;
+          // The pairs among the (gas-only) candidates, branch-free: about a
+          // third pass, unpredictably.
+          pair.resize(cand.size());
+          std::size_t np = 0;
           for (const std::uint32_t j : cand) {
-            if (j == i || s.type[j] != ParticleType::Gas) continue;
+            const double r2 = box.separation(xi, s.pos[j]).squaredNorm();
+            const double hij = std::max(a.h, state[j].h);
+            pair[np] = j;
+            np += (r2 < hij * hij) & (r2 > 0.0) & (j != i);
+          }
+          for (std::size_t k = 0; k < np; ++k) {
+            const std::uint32_t j = pair[k];
             const Vec<Dim> dx = box.separation(xi, s.pos[j]);
             const double r2 = dx.squaredNorm();
-            const double hij = std::max(a.h, state[j].h);
-            if (r2 >= hij * hij || r2 == 0.0) continue;
             const double rinv = 1.0 / std::sqrt(r2);
             const double r = r2 * rinv;
             const Vec<Dim> dv = vi - s.vel[j];
