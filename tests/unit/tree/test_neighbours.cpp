@@ -193,6 +193,51 @@ void run_candidates(bool periodic, NeighbourMode mode) {
   }
 }
 
+// The SPH passes walk once per group and cut per leaf: filter_candidates of
+// the group's candidates must equal collect_candidates for each leaf exactly.
+template <int Dim>
+void run_group_cut(bool periodic, NeighbourMode mode) {
+  const Box<Dim> box = periodic ? Box<Dim>::cubic(1.0) : Box<Dim>::open();
+  auto s = make_set<Dim>(Set::Cluster, 4000, 3, 17);
+  const auto t = build(s, box, TreeParams{});
+  const WalkGroups g = walk_groups(t, 64);
+  ASSERT_EQ(g.first_leaf.size(), g.size() + 1);
+  ASSERT_EQ(g.first_leaf.back(), t.leaves.size());  // every leaf in one group
+  std::size_t compared = 0;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const std::int32_t gn = g.node[k];
+    EXPECT_TRUE(t.is_leaf(gn) || t.count(gn) <= 64);
+    double rmax = 0.0;
+    for (std::size_t l = g.first_leaf[k]; l < g.first_leaf[k + 1]; ++l) {
+      const std::int32_t leaf = t.leaves[l];
+      ASSERT_GE(t.begin[leaf], t.begin[gn]);
+      ASSERT_LE(t.end[leaf], t.end[gn]);
+      for (std::uint32_t i = t.begin[leaf]; i < t.end[leaf]; ++i) rmax = std::max(rmax, s.h[i]);
+    }
+    std::vector<std::uint32_t> group_cand;
+    collect_candidates<Dim>(t, s, box, t.bbox_lo[gn], t.bbox_hi[gn], rmax, mode, group_cand);
+    for (std::size_t l = g.first_leaf[k]; l < g.first_leaf[k + 1]; ++l) {
+      const std::int32_t leaf = t.leaves[l];
+      double r = 0.0;
+      for (std::uint32_t i = t.begin[leaf]; i < t.end[leaf]; ++i) r = std::max(r, s.h[i]);
+      std::vector<std::uint32_t> direct, cut;
+      collect_candidates<Dim>(t, s, box, t.bbox_lo[leaf], t.bbox_hi[leaf], r, mode, direct);
+      filter_candidates<Dim>(t, s, box, group_cand, t.bbox_lo[leaf], t.bbox_hi[leaf], r, mode, cut);
+      ASSERT_EQ(cut, direct) << "group " << k << " leaf " << leaf;
+      compared += direct.size();
+    }
+  }
+  EXPECT_GT(compared, 1000u);
+}
+
+TEST(Neighbours, GroupCandidatesCutPerLeafEqualLeafWalks) {
+  for (bool per : {false, true})
+    for (auto m : {NeighbourMode::Gather, NeighbourMode::Symmetric}) {
+      run_group_cut<2>(per, m);
+      run_group_cut<3>(per, m);
+    }
+}
+
 TEST(Neighbours, CandidatesExactForBoxes1d) {
   for (bool per : {false, true})
     for (auto m : {NeighbourMode::Gather, NeighbourMode::Symmetric}) run_candidates<1>(per, m);
