@@ -23,7 +23,7 @@ constexpr double kSearchFactor = 1.15;  // leaf search radius / largest starting
 //! Per-thread scratch (allocated once per call, reused over leaves).
 template <int Dim>
 struct Scratch {
-  std::vector<std::uint32_t> group_cand, leaf_cand, own_cand;
+  std::vector<std::uint32_t> group_cand, run_cand, leaf_cand, own_cand;
   std::vector<double> r, m;
   std::vector<std::uint32_t> j;
   std::vector<double> h_cap;   // per particle of the current group
@@ -215,40 +215,41 @@ class DensitySolver {
         w.group_cand.clear();
         tree::collect_candidates(t_, s_, b_, t_.bbox_lo[gn], t_.bbox_hi[gn], R_group,
                                  tree::NeighbourMode::Gather, w.group_cand);
-        for (std::size_t l = l0; l < l1; ++l) {
-          const std::int32_t n = leaves[l];
-          const double R = w.leaf_R[l - l0];
-          if (R == 0.0) continue;
-          w.leaf_cand.clear();
-          tree::filter_candidates(t_, s_, b_, w.group_cand, t_.bbox_lo[n], t_.bbox_hi[n], R,
-                                  tree::NeighbourMode::Gather, w.leaf_cand);
-          for (std::uint32_t i = t_.begin[n]; i < t_.end[n]; ++i) {
-            if (s_.type[i] != ParticleType::Gas) continue;
-            const Outcome o = solve(i, s_.h[i], R, w.h_cap[i - gb], w);
-            ++n_gas;
-            sum_it += o.iterations;
-            sum_ngb += o.neighbours;
-            n_cap += o.capped;
-            n_floor += o.floored;
-            n_rec += o.recollected;
-            max_it = std::max(max_it, o.iterations);
-            max_ngb = std::max<std::size_t>(max_ngb, o.neighbours);
-            min_ngb = std::min<std::size_t>(min_ngb, o.neighbours);
-            if (o.failed) {
+        // Each leaf's candidates (in w.leaf_cand, where solve() reads them).
+        tree::for_each_leaf_candidates(
+            t_, s_, b_, w.group_cand, l0, l1, [&](std::size_t l) { return w.leaf_R[l - l0]; },
+            tree::NeighbourMode::Gather, w.run_cand, w.leaf_cand,
+            [&](std::size_t l, const std::vector<std::uint32_t>&) {
+              const std::int32_t n = leaves[l];
+              const double R = w.leaf_R[l - l0];
+              for (std::uint32_t i = t_.begin[n]; i < t_.end[n]; ++i) {
+                if (s_.type[i] != ParticleType::Gas) continue;
+                const Outcome o = solve(i, s_.h[i], R, w.h_cap[i - gb], w);
+                ++n_gas;
+                sum_it += o.iterations;
+                sum_ngb += o.neighbours;
+                n_cap += o.capped;
+                n_floor += o.floored;
+                n_rec += o.recollected;
+                max_it = std::max(max_it, o.iterations);
+                max_ngb = std::max<std::size_t>(max_ngb, o.neighbours);
+                min_ngb = std::min<std::size_t>(min_ngb, o.neighbours);
+                if (o.failed) {
 #pragma omp critical(virial_sph_density_failure)
-              if (fail_index < 0 || i < fail_index) {
-                fail_index = i;
-                std::ostringstream msg;
-                msg << "SPH density: the h iteration of gas particle ID " << s_.id[i]
-                    << " did not converge in " << p_.h_max_iterations << " steps (h = " << s_.h[i]
-                    << ", rho = " << s_.rho[i] << ", neighbours within h = " << o.neighbours
-                    << ", target N_ngb = " << p_.n_ngb
-                    << "); raise hydro.h_max_iterations or check the particle data";
-                fail_msg = msg.str();
+                  if (fail_index < 0 || i < fail_index) {
+                    fail_index = i;
+                    std::ostringstream msg;
+                    msg << "SPH density: the h iteration of gas particle ID " << s_.id[i]
+                        << " did not converge in " << p_.h_max_iterations
+                        << " steps (h = " << s_.h[i] << ", rho = " << s_.rho[i]
+                        << ", neighbours within h = " << o.neighbours
+                        << ", target N_ngb = " << p_.n_ngb
+                        << "); raise hydro.h_max_iterations or check the particle data";
+                    fail_msg = msg.str();
+                  }
+                }
               }
-            }
-          }
-        }
+            });
       }
     }
     if (fail_index >= 0) throw RuntimeFailure(fail_msg);

@@ -41,7 +41,7 @@ void forces_impl(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Di
   };
 #pragma omp parallel
   {
-    std::vector<std::uint32_t> group_cand, cand, pair;
+    std::vector<std::uint32_t> group_cand, run_cand, cand, pair;
 #pragma omp for schedule(dynamic, 2)
     for (std::ptrdiff_t g = 0; g < ng; ++g) {
       const std::int32_t gn = groups.node[g];
@@ -50,54 +50,53 @@ void forces_impl(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Di
       group_cand.clear();
       tree::collect_candidates(t, s, box, t.bbox_lo[gn], t.bbox_hi[gn], hmax_group,
                                tree::NeighbourMode::Symmetric, group_cand);
-      for (std::size_t l = groups.first_leaf[g]; l < groups.first_leaf[g + 1]; ++l) {
-        const std::int32_t node = leaves[l];
-        const double hmax = leaf_h_max(node);
-        if (hmax <= 0) continue;
-        cand.clear();
-        tree::filter_candidates(t, s, box, group_cand, t.bbox_lo[node], t.bbox_hi[node], hmax,
-                                tree::NeighbourMode::Symmetric, cand);
-        for (std::uint32_t i = t.begin[node]; i < t.end[node]; ++i) {
-          if (s.type[i] != ParticleType::Gas) continue;
-          const HydroState& a = state[i];
-          const Vec<Dim> xi = s.pos[i];
-          const Vec<Dim> vi = s.vel[i];
-          Vec<Dim> acc = Vec<Dim>::Zero();
-          double dA = 0.0;
-          double vsig = a.c;
-          // The pairs among the (gas-only) candidates, branch-free: about a
-          // third pass, unpredictably.
-          pair.resize(cand.size());
-          std::size_t np = 0;
-          for (const std::uint32_t j : cand) {
-            const double r2 = box.separation(xi, s.pos[j]).squaredNorm();
-            const double hij = std::max(a.h, state[j].h);
-            pair[np] = j;
-            np += (r2 < hij * hij) & (r2 > 0.0) & (j != i);
-          }
-          for (std::size_t k = 0; k < np; ++k) {
-            const std::uint32_t j = pair[k];
-            const Vec<Dim> dx = box.separation(xi, s.pos[j]);
-            const double r2 = dx.squaredNorm();
-            const double rinv = 1.0 / std::sqrt(r2);
-            const double r = r2 * rinv;
-            const Vec<Dim> dv = vi - s.vel[j];
-            const double w = dv.dot(dx) * rinv;
-            const PairTerms pt = hydro_pair<K>(a, state[j], r, w, alpha);
-            const double mj = s.mass[j];
-            acc -= (mj * pt.s * rinv) * dx;
-            dA += mj * pt.visc * w;
-            vsig = std::max(vsig, pt.v_sig);
-          }
-          s.acc[i] = acc;
-          s.v_sig[i] = vsig;
-          if constexpr (Eos::evolves_entropy) {
-            s.dentropy_dt[i] = 0.5 * gm1 / std::pow(a.rho, gm1) * dA;
-          } else {
-            s.dentropy_dt[i] = 0.0;
-          }
-        }
-      }
+      tree::for_each_leaf_candidates(
+          t, s, box, group_cand, groups.first_leaf[g], groups.first_leaf[g + 1],
+          [&](std::size_t l) { return leaf_h_max(leaves[l]); }, tree::NeighbourMode::Symmetric,
+          run_cand, cand,
+          [&](std::size_t l, const std::vector<std::uint32_t>&) {
+            const std::int32_t node = leaves[l];
+            for (std::uint32_t i = t.begin[node]; i < t.end[node]; ++i) {
+              if (s.type[i] != ParticleType::Gas) continue;
+              const HydroState& a = state[i];
+              const Vec<Dim> xi = s.pos[i];
+              const Vec<Dim> vi = s.vel[i];
+              Vec<Dim> acc = Vec<Dim>::Zero();
+              double dA = 0.0;
+              double vsig = a.c;
+              // The pairs among the (gas-only) candidates, branch-free: about a
+              // third pass, unpredictably.
+              pair.resize(cand.size());
+              std::size_t np = 0;
+              for (const std::uint32_t j : cand) {
+                const double r2 = box.separation(xi, s.pos[j]).squaredNorm();
+                const double hij = std::max(a.h, state[j].h);
+                pair[np] = j;
+                np += (r2 < hij * hij) & (r2 > 0.0) & (j != i);
+              }
+              for (std::size_t k = 0; k < np; ++k) {
+                const std::uint32_t j = pair[k];
+                const Vec<Dim> dx = box.separation(xi, s.pos[j]);
+                const double r2 = dx.squaredNorm();
+                const double rinv = 1.0 / std::sqrt(r2);
+                const double r = r2 * rinv;
+                const Vec<Dim> dv = vi - s.vel[j];
+                const double w = dv.dot(dx) * rinv;
+                const PairTerms pt = hydro_pair<K>(a, state[j], r, w, alpha);
+                const double mj = s.mass[j];
+                acc -= (mj * pt.s * rinv) * dx;
+                dA += mj * pt.visc * w;
+                vsig = std::max(vsig, pt.v_sig);
+              }
+              s.acc[i] = acc;
+              s.v_sig[i] = vsig;
+              if constexpr (Eos::evolves_entropy) {
+                s.dentropy_dt[i] = 0.5 * gm1 / std::pow(a.rho, gm1) * dA;
+              } else {
+                s.dentropy_dt[i] = 0.0;
+              }
+            }
+          });
     }
   }
 }

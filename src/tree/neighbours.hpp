@@ -4,6 +4,7 @@
 //! and the O(N^2) reference. Positions in a periodic box are assumed wrapped
 //! into [0, L) (Box::wrap), so that one application of Box::separation gives
 //! the minimum image.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -56,6 +57,54 @@ void filter_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
                        const Box<Dim>& box, const std::vector<std::uint32_t>& in,
                        const Vec<Dim>& lo, const Vec<Dim>& hi, double radius, NeighbourMode mode,
                        std::vector<std::uint32_t>& out);
+
+//! Calls f(l, candidates) for the leaves tree.leaves[l], l in [l0, l1) (those
+//! of one walk group), that have radius(l) > 0, with exactly the candidates
+//! collect_candidates(tree, store, box, leaf bbox, radius(l), mode) would
+//! give, cut from `group_cand` (the group's candidates for a box and radius
+//! that cover every leaf's) in two stages: runs of adjacent leaves holding at
+//! most 16 particles, then the leaf. `run_cand` and `leaf_cand` are scratch;
+//! f receives leaf_cand.
+template <int Dim, class Radius, class F>
+void for_each_leaf_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
+                              const Box<Dim>& box, const std::vector<std::uint32_t>& group_cand,
+                              std::size_t l0, std::size_t l1, Radius&& radius, NeighbourMode mode,
+                              std::vector<std::uint32_t>& run_cand,
+                              std::vector<std::uint32_t>& leaf_cand, F&& f) {
+  constexpr std::uint32_t kRunParticles = 16;
+  std::size_t a = l0;
+  while (a < l1) {
+    // The run [a, b): adjacent leaves (curve order, so compact), <= 16 particles.
+    std::size_t b = a;
+    std::uint32_t count = 0;
+    Vec<Dim> lo = tree.bbox_lo[tree.leaves[a]], hi = tree.bbox_hi[tree.leaves[a]];
+    double r_run = 0.0;
+    while (b < l1 && (b == a || count + tree.count(tree.leaves[b]) <= kRunParticles)) {
+      const std::int32_t leaf = tree.leaves[b];
+      count += tree.count(leaf);
+      lo = lo.cwiseMin(tree.bbox_lo[leaf]);
+      hi = hi.cwiseMax(tree.bbox_hi[leaf]);
+      r_run = std::max(r_run, static_cast<double>(radius(b)));
+      ++b;
+    }
+    const std::vector<std::uint32_t>* cand = &group_cand;
+    if (r_run > 0.0 && b - a > 1) {
+      run_cand.clear();
+      filter_candidates(tree, store, box, group_cand, lo, hi, r_run, mode, run_cand);
+      cand = &run_cand;
+    }
+    for (std::size_t l = a; l < b && r_run > 0.0; ++l) {
+      const double r = radius(l);
+      if (!(r > 0.0)) continue;
+      const std::int32_t leaf = tree.leaves[l];
+      leaf_cand.clear();
+      filter_candidates(tree, store, box, *cand, tree.bbox_lo[leaf], tree.bbox_hi[leaf], r, mode,
+                        leaf_cand);
+      f(l, leaf_cand);
+    }
+    a = b;
+  }
+}
 
 //! CSR neighbour lists: the neighbours of particle i are index[offset[i] .. offset[i+1]).
 struct NeighbourLists {

@@ -216,16 +216,32 @@ void run_group_cut(bool periodic, NeighbourMode mode) {
     }
     std::vector<std::uint32_t> group_cand;
     collect_candidates<Dim>(t, s, box, t.bbox_lo[gn], t.bbox_hi[gn], rmax, mode, group_cand);
-    for (std::size_t l = g.first_leaf[k]; l < g.first_leaf[k + 1]; ++l) {
+    // Leaf radii: their max h, but none for every fifth leaf (skipped).
+    auto radius = [&](std::size_t l) {
       const std::int32_t leaf = t.leaves[l];
       double r = 0.0;
       for (std::uint32_t i = t.begin[leaf]; i < t.end[leaf]; ++i) r = std::max(r, s.h[i]);
-      std::vector<std::uint32_t> direct, cut;
-      collect_candidates<Dim>(t, s, box, t.bbox_lo[leaf], t.bbox_hi[leaf], r, mode, direct);
-      filter_candidates<Dim>(t, s, box, group_cand, t.bbox_lo[leaf], t.bbox_hi[leaf], r, mode, cut);
-      ASSERT_EQ(cut, direct) << "group " << k << " leaf " << leaf;
-      compared += direct.size();
-    }
+      return l % 5 == 0 ? 0.0 : r;
+    };
+    std::size_t leaves_seen = 0, leaves_expected = 0;
+    for (std::size_t l = g.first_leaf[k]; l < g.first_leaf[k + 1]; ++l)
+      leaves_expected += radius(l) > 0.0;
+    std::vector<std::uint32_t> run_scratch, leaf_scratch;
+    for_each_leaf_candidates(
+        t, s, box, group_cand, g.first_leaf[k], g.first_leaf[k + 1], radius, mode, run_scratch,
+        leaf_scratch, [&](std::size_t l, const std::vector<std::uint32_t>& cut) {
+          const std::int32_t leaf = t.leaves[l];
+          const double r = radius(l);
+          std::vector<std::uint32_t> direct, one_stage;
+          collect_candidates<Dim>(t, s, box, t.bbox_lo[leaf], t.bbox_hi[leaf], r, mode, direct);
+          filter_candidates<Dim>(t, s, box, group_cand, t.bbox_lo[leaf], t.bbox_hi[leaf], r, mode,
+                                 one_stage);
+          ASSERT_EQ(cut, direct) << "group " << k << " leaf " << leaf;
+          ASSERT_EQ(one_stage, direct) << "group " << k << " leaf " << leaf;
+          compared += direct.size();
+          ++leaves_seen;
+        });
+    EXPECT_EQ(leaves_seen, leaves_expected);
   }
   EXPECT_GT(compared, 1000u);
 }
