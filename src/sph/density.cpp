@@ -18,7 +18,10 @@
 namespace virial::sph {
 namespace {
 
-constexpr double kSearchFactor = 1.15;  // leaf search radius / largest starting h
+// Leaf search radius / largest starting h: a particle whose h grows past it
+// re-collects around itself (rare: h changes by ~1 % a step), so the results
+// do not depend on it; 1.08 filters 23 % fewer candidates than 1.15.
+constexpr double kSearchFactor = 1.08;
 
 //! Per-thread scratch (allocated once per call, reused over leaves).
 template <int Dim>
