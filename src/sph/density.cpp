@@ -20,7 +20,7 @@ namespace {
 
 // Leaf search radius / largest starting h: a particle whose h grows past it
 // re-collects around itself (rare: h changes by ~1 % a step), so the results
-// do not depend on it; 1.08 filters 23 % fewer candidates than 1.15.
+// do not depend on it; 1.08 filters ~15 % fewer candidates than 1.15.
 constexpr double kSearchFactor = 1.08;
 
 //! Per-thread scratch (allocated once per call, reused over leaves).
