@@ -194,7 +194,7 @@ class DensitySolver {
         const std::int32_t gn = groups.node[g];
         const std::uint32_t gb = t_.begin[gn];
         const std::size_t l0 = groups.first_leaf[g], l1 = groups.first_leaf[g + 1];
-        // Starting h and the search radius of every leaf (1.15 x its largest h).
+        // Starting h and the search radius of every leaf (kSearchFactor x its largest h).
         w.h_cap.assign(t_.count(gn), 0.0);
         w.leaf_R.assign(l1 - l0, 0.0);
         double R_group = 0.0;
