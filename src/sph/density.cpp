@@ -152,8 +152,7 @@ class DensitySolver {
     VelocitySums vs;
     const Vec<Dim> vi = s_.vel[i];
     const double hinv = 1.0 / h;
-    double dnorm = K::sigma * hinv;
-    for (int d = 0; d < Dim; ++d) dnorm *= hinv;
+    const double dnorm = K::dw_norm(hinv);
     for (std::size_t k = 0; k < w.r.size(); ++k) {
       if (w.r[k] >= h || w.r[k] == 0.0) continue;
       const std::uint32_t j = w.j[k];

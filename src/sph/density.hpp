@@ -81,10 +81,8 @@ DensitySums density_sums(std::span<const double> r, std::span<const double> m, d
     ++s.n_within;
     s.n_distinct += r[j] > 0.0;
   }
-  double norm = K::sigma;
-  for (int d = 0; d < K::dim; ++d) norm *= hinv;
-  s.rho = norm * sum_w;
-  s.drho_dh = -norm * hinv * sum_dh;
+  s.rho = K::w_norm(hinv) * sum_w;
+  s.drho_dh = -K::dw_norm(hinv) * sum_dh;
   return s;
 }
 

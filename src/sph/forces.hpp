@@ -51,8 +51,7 @@ template <Kernel K>
 HydroState make_hydro_state(double h, double rho, double p_term, double c, double balsara) {
   HydroState s{h, rho, p_term, c, balsara};
   s.hinv = 1.0 / h;
-  s.dw_norm = K::sigma * s.hinv;
-  for (int d = 0; d < K::dim; ++d) s.dw_norm *= s.hinv;
+  s.dw_norm = K::dw_norm(s.hinv);
   return s;
 }
 

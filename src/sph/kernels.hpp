@@ -32,6 +32,8 @@ concept Kernel = requires(double r, double h) {
   { K::eval(r, h) } -> std::same_as<KernelValue>;
   { K::w_q(r) } -> std::same_as<double>;
   { K::dw_q(r) } -> std::same_as<double>;
+  { K::w_norm(r) } -> std::same_as<double>;
+  { K::dw_norm(r) } -> std::same_as<double>;
   { K::sigma } -> std::convertible_to<double>;
 };
 
@@ -73,6 +75,13 @@ struct ShapeKernel {
   //! pair loops multiply by 1/h and the norm, computed once per particle.
   static double w_q(double q) { return q < 1.0 ? Shape::w(q) : 0.0; }
   static double dw_q(double q) { return q < 1.0 ? Shape::dw(q) : 0.0; }
+  //! The norms of those: sigma h^-Dim and sigma h^-(Dim+1), from hinv = 1 / h.
+  static double w_norm(double hinv) {
+    double n = sigma;
+    for (int d = 0; d < dim; ++d) n *= hinv;
+    return n;
+  }
+  static double dw_norm(double hinv) { return w_norm(hinv) * hinv; }
   //! W and dW/dr together (one division, one branch).
   static KernelValue eval(double r, double h) {
     const double hinv = 1.0 / h;
