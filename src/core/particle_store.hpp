@@ -71,6 +71,12 @@ class ParticleStore {
   //! Start and end of the particle's current step on the integer timeline
   //! (integrate/time_bins.hpp); equal when the step has ended.
   std::vector<std::uint64_t> ti_begin, ti_end;
+  //! TreePM with individual steps (GADGET-2's PM step): the long-range
+  //! acceleration [L/T^2] and potential [L^2/T^2] from the last mesh solve,
+  //! and the displacement since then [L] (zero in other runs).
+  std::vector<V> acc_long;
+  std::vector<double> potential_long;
+  std::vector<V> drift_since_pm;
   // --- gas-only fields ---
   std::vector<double> h;             //!< smoothing length = kernel support radius [L]
   std::vector<double> rho;           //!< SPH density [M/L^Dim]
@@ -175,6 +181,11 @@ class ParticleStore {
       s.ti_begin);
     f(FieldInfo{"ti_end", "", "End of the current step (integer timeline)", {0, 0, 0}, FS::All},
       s.ti_end);
+    f(FieldInfo{"acc_long", "", "Long-range (mesh) acceleration", {1, 0, -2}, FS::All}, s.acc_long);
+    f(FieldInfo{"potential_long", "", "Long-range (mesh) potential", {2, 0, -2}, FS::All},
+      s.potential_long);
+    f(FieldInfo{"drift_since_pm", "", "Displacement since the last mesh solve", {1, 0, 0}, FS::All},
+      s.drift_since_pm);
     f(FieldInfo{"h",
                 "SmoothingLength",
                 "Kernel support radius (W = 0 for r > h)",

@@ -135,6 +135,8 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     cs.segment_begin = tl.line.t_begin;
     cs.segment_end = tl.line.t_end;
     cs.tick_now = tl.ti_now;
+    cs.pm_begin = tl.pm_begin;
+    cs.pm_end = tl.pm_end;
     io::write_checkpoint(st.out_dir, sim.store(), sim.box(), cs);
     last_checkpoint = omp_get_wtime();
   };
@@ -266,7 +268,8 @@ int run_restart_dim(const std::string& dir) {
   const io::CheckpointState cs = io::read_checkpoint(dir, store, box);
   RunParams params = parse_params_text(cs.params_toml, dir + "/restart (checkpoint parameters)");
   Simulation<Dim> sim(params.simulation(), std::move(store), box, cs.time);
-  sim.set_timeline({cs.segment_open, {cs.segment_begin, cs.segment_end}, cs.tick_now});
+  sim.set_timeline(
+      {cs.segment_open, {cs.segment_begin, cs.segment_end}, cs.tick_now, cs.pm_begin, cs.pm_end});
   sim.resume();
   LoopState st;
   st.out_dir = dir;

@@ -32,6 +32,23 @@ class GravitySolver {
                              bool first) const {
     return accelerations(store, tree, first, {});
   }
+  //! True when the solver splits into a short-range part (tree) and a
+  //! long-range part (mesh, TreePM) that individual time steps update on a
+  //! step of its own (GADGET-2's PM step; docs/physics.md §18).
+  virtual bool splits_long_range() const { return false; }
+  //! The short-range part alone into store.acc_grav and store.potential (as
+  //! accelerations(), which for a solver that does not split is all of it).
+  virtual GravityStats short_range(ParticleStore<3>& store, const tree::Octree<3>& tree, bool first,
+                                   std::span<const std::uint8_t> active) const {
+    return accelerations(store, tree, first, active);
+  }
+  //! The long-range part of every particle into store.acc_long and
+  //! store.potential_long (nothing for a solver that does not split).
+  virtual void long_range(ParticleStore<3>& /*store*/) const {}
+  //! The scale r_s [L] of the short/long-range split for `n` particles (0
+  //! when the solver does not split): the PM step keeps displacements below
+  //! a fraction of it.
+  virtual double split_scale(std::size_t /*n*/) const { return 0; }
   //! The smallest gravity step sqrt(2 eta eps / |a_i|) over the particles
   //! (docs/physics.md §7; Springel 2005 eq. 34); +infinity if no particle accelerates.
   double timestep(const ParticleStore<3>& store) const;

@@ -26,6 +26,8 @@ void Simulation<Dim>::set_timeline(const TimeLineState& s) {
   segment_open_ = s.open;
   line_ = s.line;
   ti_now_ = s.ti_now;
+  pm_begin_ = s.pm_begin;
+  pm_end_ = s.pm_end;
 }
 
 template <int Dim>
@@ -36,6 +38,7 @@ void Simulation<Dim>::open_segment(double target) {
   ti_now_ = 0;
   std::fill(store_.ti_begin.begin(), store_.ti_begin.end(), Tick{0});
   std::fill(store_.ti_end.begin(), store_.ti_end.end(), Tick{0});
+  pm_begin_ = pm_end_ = 0;
   segment_open_ = true;
 }
 
@@ -86,10 +89,18 @@ double Simulation<Dim>::assign_steps() {
   if constexpr (Dim == 3) {
     if (gravity_on()) {
       const auto& g = gravity_->params();
-      for (std::size_t i = 0; i < n; ++i)
-        crit[i] = std::min(crit[i], gravity::gravity_dt(store_.acc[i].norm(), g.eta, g.softening));
+      for (std::size_t i = 0; i < n; ++i) {
+        const double a =
+            pm_split_ ? (store_.acc[i] + store_.acc_long[i]).norm() : store_.acc[i].norm();
+        crit[i] = std::min(crit[i], gravity::gravity_dt(a, g.eta, g.softening));
+      }
     }
   }
+  // TreePM: a new PM step where the last one ended (every particle is
+  // synchronised there); no particle's step is longer (pm_step.cpp).
+  const bool new_pm_step = pm_split_ && ti_now_ == pm_end_;
+  const Tick pm_len = new_pm_step ? choose_pm_step() : pm_end_ - pm_begin_;
+  if (pm_split_ && pm_len == 0) return std::max(line_.tick(), std::numeric_limits<double>::min());
   std::vector<Tick> steps(n, 0);
   double shortest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
@@ -97,8 +108,9 @@ double Simulation<Dim>::assign_steps() {
     double dt = crit[i];
     if (params_.time.dt_max > 0) dt = std::min(dt, params_.time.dt_max);
     if (limiter && store_.type[i] == ParticleType::Gas && store_.dt_neighbours[i] > 0)
-      dt = std::min(dt, kLimiterFactor * store_.dt_neighbours[i]);  // 0: no data yet
+      dt = std::min(dt, params_.time.limiter_factor * store_.dt_neighbours[i]);  // 0: no data yet
     steps[i] = choose_step(dt, tick, ti_now_);
+    if (pm_split_) steps[i] = std::min(steps[i], pm_len);
     shortest = std::min(shortest, steps[i] > 0 ? line_.span(steps[i]) : dt);
   }
   // Too short a step: report it before anything changes (the run loop
@@ -106,6 +118,10 @@ double Simulation<Dim>::assign_steps() {
   if (shortest < params_.time.dt_min) return std::max(shortest, std::numeric_limits<double>::min());
 
   ScopedTimer t(times_.integrate);
+  if (new_pm_step) {
+    pm_begin_ = ti_now_;
+    pm_end_ = ti_now_ + pm_len;
+  }
   const auto ns = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < ns; ++i) {
@@ -114,6 +130,8 @@ double Simulation<Dim>::assign_steps() {
     if (store_.ti_end[i] == ti_now_) {  // the opening half-kick of the new step
       const double half = 0.5 * line_.span(steps[i]);
       store_.vel_half[i] = store_.vel[i] + store_.acc[i] * half;
+      // The long-range kick so far belongs to the PM step, not to this one.
+      if (pm_split_) store_.vel_half[i] -= long_range_offset(i, ti_now_);
       if (is_gas) store_.entropy_half[i] = store_.entropy[i] + store_.dentropy_dt[i] * half;
       store_.ti_begin[i] = ti_now_;
       store_.ti_end[i] = ti_now_ + steps[i];
@@ -154,6 +172,10 @@ void Simulation<Dim>::drift_bins(Tick ti_next) {
     const double dtp =
         static_cast<double>(2 * static_cast<std::int64_t>(ti_next) - tb - te) * half_tick;
     store_.vel[i] = store_.vel_half[i] + store_.acc[i] * dtp;
+    if (pm_split_) {
+      store_.vel[i] += long_range_offset(i, ti_next);
+      store_.drift_since_pm[i] += store_.vel_half[i] * dt;
+    }
     if (!gas || store_.type[i] != ParticleType::Gas) continue;
     store_.entropy[i] = store_.entropy_half[i] + store_.dentropy_dt[i] * dtp;
     if (store_.ti_end[i] != ti_next) {  // stays inactive: h and rho follow div v (GADGET-2)
@@ -177,6 +199,7 @@ void Simulation<Dim>::close_kicks() {
     if (!active_[i]) continue;
     const double half = 0.5 * line_.span(store_.ti_end[i] - store_.ti_begin[i]);
     store_.vel[i] = store_.vel_half[i] + store_.acc[i] * half;
+    if (pm_split_) store_.vel[i] += long_range_offset(i, ti_now_);
     if (gas && store_.type[i] == ParticleType::Gas)
       store_.entropy[i] = store_.entropy_half[i] + store_.dentropy_dt[i] * half;
   }

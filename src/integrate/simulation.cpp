@@ -34,6 +34,7 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   }
   if constexpr (Dim == 3) {
     if (params_.gravity.enabled) gravity_ = gravity::make_gravity_solver(params_.gravity, box_);
+    pm_split_ = params_.time.block_steps && gravity_ && gravity_->splits_long_range();
   }
   // The integrator's per-particle state (stores made by hand may lack it;
   // a checkpoint brings its own).
@@ -44,6 +45,9 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   if (store_.potential_step.size() != n) store_.potential_step.assign(n, 0.0);
   if (store_.ti_begin.size() != n) store_.ti_begin.assign(n, 0);
   if (store_.ti_end.size() != n) store_.ti_end.assign(n, 0);
+  if (store_.acc_long.size() != n) store_.acc_long.assign(n, Vec<Dim>::Zero());
+  if (store_.potential_long.size() != n) store_.potential_long.assign(n, 0.0);
+  if (store_.drift_since_pm.size() != n) store_.drift_since_pm.assign(n, Vec<Dim>::Zero());
   if (store_.has_gas_fields() && store_.entropy_half.size() != n)
     store_.entropy_half = store_.entropy;
   const double inf = std::numeric_limits<double>::infinity();
@@ -90,6 +94,12 @@ double Simulation<Dim>::timestep() const {
 template <int Dim>
 void Simulation<Dim>::step(double dt) {
   if (!started_) throw RuntimeFailure("Simulation::step called before start() or resume()");
+  if (pm_split_) {
+    // Global steps solve the mesh at every step: the long-range field joins
+    // the rest (a run that started for the time bins, as tests do).
+    for (std::size_t i = 0; i < store_.size(); ++i) store_.acc[i] += store_.acc_long[i];
+    pm_split_ = false;
+  }
   kick(0.5 * dt);
   drift(dt);
   time_ += dt;
@@ -237,7 +247,8 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
           len[i] = line_.span(store_.ti_end[i] - store_.ti_begin[i]);
         std::fill(store_.dt_wake.begin(), store_.dt_wake.end(),
                   std::numeric_limits<double>::infinity());
-        const sph::StepLimiterData lim{len, kLimiterFactor, store_.dt_neighbours, store_.dt_wake};
+        const sph::StepLimiterData lim{len, params_.time.limiter_factor, store_.dt_neighbours,
+                                       store_.dt_wake};
         hydro_->forces(store_, tree_, box_, active, &lim);
       }
     }
@@ -248,11 +259,23 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
       // The potential's history over the last two steps predicts E_pot of
       // particles in mid-step (conserved()).
       const std::vector<double> phi_old = active.empty() ? std::vector<double>{} : store_.potential;
-      gravity_->accelerations(store_, tree_, first, active);
+      if (pm_split_) {
+        // TreePM on its own PM step (integrate/pm_step.cpp): the mesh at its
+        // ends, where every particle is active; the tree's short range now.
+        if (active.empty() || ti_now_ == pm_end_) long_range_forces();
+        gravity_->short_range(store_, tree_, first, active);
+      } else {
+        gravity_->accelerations(store_, tree_, first, active);
+      }
 #pragma omp parallel for schedule(static)
       for (std::int64_t i = 0; i < n; ++i) {
         if (!is_active(i)) continue;
         store_.acc[i] += store_.acc_grav[i];
+        // The mesh potential of the last PM step, carried to here along the
+        // constant long-range field.
+        if (pm_split_)
+          store_.potential[i] +=
+              store_.potential_long[i] - store_.acc_long[i].dot(store_.drift_since_pm[i]);
         if (active.empty()) continue;
         const double len = line_.span(store_.ti_end[i] - store_.ti_begin[i]);
         if (!(len > 0)) continue;
@@ -277,8 +300,12 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
     // (dE_pot/dt = -sum m g.v; the second derivative without the dg/dt
     // term).
     for (std::int64_t i = 0; i < n; ++i) {
-      store_.potential_rate[i] = -2 * store_.acc_grav[i].dot(store_.vel[i]);
-      store_.potential_curvature[i] = -2 * store_.acc_grav[i].dot(store_.acc[i]);
+      const Vec<Dim> g = pm_split_ ? Vec<Dim>(store_.acc_grav[i] + store_.acc_long[i])
+                                   : Vec<Dim>(store_.acc_grav[i]);
+      const Vec<Dim> a =
+          pm_split_ ? Vec<Dim>(store_.acc[i] + store_.acc_long[i]) : Vec<Dim>(store_.acc[i]);
+      store_.potential_rate[i] = -2 * g.dot(store_.vel[i]);
+      store_.potential_curvature[i] = -2 * g.dot(a);
       store_.potential_step[i] = 0;
     }
   }

@@ -38,6 +38,8 @@ struct TimeLineState {
   bool open = false;  //!< a segment is in progress (not every particle synchronised)
   TimeLine line;      //!< the segment
   Tick ti_now = 0;    //!< the current tick
+  //! TreePM's PM step [pm_begin, pm_end] (ticks; equal before the first one).
+  Tick pm_begin = 0, pm_end = 0;
 };
 
 template <int Dim>
@@ -72,13 +74,15 @@ class Simulation {
   //! True when the run uses individual time steps.
   bool block_steps() const { return params_.time.block_steps; }
   //! The timeline (checkpoints) and its restoration on resume.
-  TimeLineState timeline() const { return {segment_open_, line_, ti_now_}; }
+  TimeLineState timeline() const { return {segment_open_, line_, ti_now_, pm_begin_, pm_end_}; }
   void set_timeline(const TimeLineState& s);
   //! Energies and momenta of the whole system now: particles in mid-step with
   //! their predicted velocities, entropies and potentials.
   Conserved conserved() const;
   //! Particles whose forces were computed, summed over all force computations.
   std::uint64_t force_evaluations() const { return force_evaluations_; }
+  //! Long-range (mesh) solves of TreePM on its own PM step (0 otherwise).
+  std::uint64_t pm_steps() const { return pm_steps_; }
 
   //! Simulated time.
   double time() const { return time_; }
@@ -115,6 +119,11 @@ class Simulation {
   double assign_steps();
   void drift_bins(Tick ti_next);
   void close_kicks();
+  // TreePM's PM step with individual steps (integrate/pm_step.cpp).
+  bool splits_long_range() const { return pm_split_; }
+  Tick choose_pm_step() const;
+  Vec<Dim> long_range_offset(std::size_t i, Tick ti) const;
+  void long_range_forces();
 
   SimulationParams params_;
   // The physics bundle: null where that physics is off (or has no gas).
@@ -135,6 +144,10 @@ class Simulation {
   TimeLine line_;
   Tick ti_now_ = 0;
   std::vector<std::uint8_t> active_;
+  // TreePM with individual steps: the long-range force on its own step.
+  bool pm_split_ = false;
+  Tick pm_begin_ = 0, pm_end_ = 0;
+  std::uint64_t pm_steps_ = 0;
 };
 
 extern template class Simulation<1>;

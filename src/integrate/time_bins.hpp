@@ -19,10 +19,6 @@ inline constexpr int kMaxBin = 56;
 //! Ticks in one segment.
 inline constexpr Tick kSegmentTicks = Tick{1} << kMaxBin;
 
-//! The limiter's factor: no step longer than 4x a neighbour's (Saitoh &
-//! Makino 2009, sec. 3).
-inline constexpr double kLimiterFactor = 4;
-
 //! One segment [t_begin, t_end] of the run (between two output times).
 struct TimeLine {
   double t_begin = 0;  //!< simulated time of tick 0 [T]

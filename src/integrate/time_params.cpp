@@ -20,6 +20,9 @@ const std::array kRows{
                                "global step"),
     param_row<&P::limiter>("limiter", any_value(),
                            "Saitoh & Makino (2009) neighbour limiter (factor 4) with wake-up"),
+    param_row<&P::limiter_factor>("limiter_factor", closed(2, 64),
+                                  "the limiter's factor: no step longer than this times a "
+                                  "neighbour's, and a particle whose step is is woken up"),
 };
 
 }  // namespace

@@ -17,6 +17,9 @@ struct TimeParams {
   bool block_steps = true;
   //! Saitoh & Makino (2009) neighbour limiter (factor 4) with wake-up (block steps only).
   bool limiter = true;
+  //! The limiter's factor: no step longer than this times any neighbour's
+  //! (Saitoh & Makino 2009 recommend 4).
+  double limiter_factor = 4;
 
   //! The rows of [time].
   static std::span<const ParamRow<TimeParams>> rows();

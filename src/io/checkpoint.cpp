@@ -19,7 +19,7 @@ namespace virial::io {
 namespace {
 
 using h5::Handle;
-constexpr std::int64_t kFormatVersion = 2;  // 2: the time bins' state
+constexpr std::int64_t kFormatVersion = 3;  // 2: the time bins' state; 3: the PM step
 
 std::string restart_dir(const std::string& dir) {
   return (std::filesystem::path(dir) / "restart").string();
@@ -62,6 +62,8 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
   h5::write_attr(g, "SegmentBegin", st.segment_begin);
   h5::write_attr(g, "SegmentEnd", st.segment_end);
   h5::write_attr(g, "TickNow", static_cast<std::int64_t>(st.tick_now));
+  h5::write_attr(g, "PmBegin", static_cast<std::int64_t>(st.pm_begin));
+  h5::write_attr(g, "PmEnd", static_cast<std::int64_t>(st.pm_end));
   const std::vector<std::uint8_t> text(st.params_toml.begin(), st.params_toml.end());
   h5::write_dataset(file, "ParamsToml", H5T_STD_U8LE, H5T_NATIVE_UINT8, {text.size()}, text.data());
   Handle grp = h5::create_group(file, "Store");
@@ -136,6 +138,8 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
     st.segment_begin = one_double("SegmentBegin");
     st.segment_end = one_double("SegmentEnd");
     st.tick_now = static_cast<std::uint64_t>(one_int("TickNow"));
+    st.pm_begin = static_cast<std::uint64_t>(one_int("PmBegin"));
+    st.pm_end = static_cast<std::uint64_t>(one_int("PmEnd"));
     auto ti = h5::dataset_info(file.get(), "ParamsToml");
     if (ti.dims.size() != 1) throw std::runtime_error("bad ParamsToml");
     std::vector<std::uint8_t> text(ti.dims[0]);

@@ -28,6 +28,8 @@ struct CheckpointState {
   double segment_begin = 0;    //!< simulated time of tick 0 [T]
   double segment_end = 0;      //!< simulated time of the segment's last tick [T]
   std::uint64_t tick_now = 0;  //!< the current tick
+  //! TreePM's PM step on that timeline [pm_begin, pm_end] (GADGET-2).
+  std::uint64_t pm_begin = 0, pm_end = 0;
 };
 
 //! Writes DIR/restart/checkpoint.h5 atomically (creates DIR/restart/ if needed).

@@ -85,6 +85,40 @@ TEST(Jeans, UnstableModeGrowsAtTheLinearRate) {
   EXPECT_NEAR(gamma_meas / gamma, 1.0, 0.05);
 }
 
+TEST(Jeans, UnstableModeGrowsAtTheLinearRateWithTimeBinsAndPmStep) {
+  // As above through the time bins: the mesh on its own PM step, the
+  // short-range tree and the SPH forces per bin (integrate/pm_step.cpp).
+  const double ratio = 4.0, k = 2 * kPi;
+  const double gamma = std::sqrt(ratio - 1.0) * k;
+  auto p = jeans_params(ratio);
+  p.time.dt_max = 0;  // the PM step's own rule and the criteria choose
+  integrate::Simulation<3> sim(p, jeans_box(kDelta), Box<3>::cubic(1.0), 0.0);
+  sim.start();
+  const double a0 = amplitude(sim.store());
+  const double t_end = 0.25;
+  std::size_t steps = 0;
+  for (double target = 0.05; sim.time() < t_end - 1e-12; target += 0.05) {
+    for (bool done = false; !done; ++steps) {
+      const integrate::BinStep r = sim.step_bins(std::min(target, t_end));
+      ASSERT_EQ(r.too_short, 0.0);
+      done = r.synchronised;
+    }
+  }
+  const double ratio_a = amplitude(sim.store()) / a0;
+  const double gamma_meas = std::acosh(ratio_a) / t_end;
+  std::printf(
+      "Jeans unstable, time bins: gamma = %.4f (theory %.4f), %zu steps, %llu mesh solves\n",
+      gamma_meas, gamma, steps, static_cast<unsigned long long>(sim.pm_steps()));
+  // Measured gamma = 10.650 (-2.1 %) with 6 mesh solves in 40 steps: the
+  // gas starts at rest, so GADGET-2's displacement rule gives the PM step
+  // the whole output interval of 0.05, half an e-folding, and the
+  // leapfrog's error (gamma Delta)^2 / 12 = 2.5 % is that step's; with
+  // time.dt_max = 0.0125 (25 solves) it is 10.839 (-0.4 %, the global
+  // step's -0.3 %). A long-range kick out of place misses by far more.
+  EXPECT_NEAR(gamma_meas / gamma, 1.0, 0.05);
+  EXPECT_GT(sim.pm_steps(), 0u);
+}
+
 //! The first zero of the mode amplitude from rest (delta0 cos(omega t) has
 //! it at pi / (2 omega)), as an angular frequency.
 double first_zero_frequency(double ratio, double alpha) {

@@ -36,31 +36,39 @@ class TreePmSolver final : public GravitySolver {
   TreePmSolver(const GravityParams& p, double box) : params_(p), opening_(O::from(p)), box_(box) {}
   const GravityParams& params() const override { return params_; }
 
-  // With individual time steps the mesh is solved at every force computation
-  // and its field applied to the active particles (GADGET-2's separate PM
-  // step is not built yet: docs/notes/time_bins.md).
+  // One force computation: the tree's short-range sum plus the mesh.
   GravityStats accelerations(ParticleStore<3>& store, const tree::Octree<3>& tree, bool first,
                              std::span<const std::uint8_t> active) const override {
-    const std::size_t n = store.size();
-    if (!pm_ || n != n_) {  // the mesh size may depend on N
-      PmOptions o;
-      o.grid = resolve_pm_grid(params_.pm_grid, n, "gravity.pm_grid");
-      pm_ = std::make_unique<PmSolver>(box_, o);
-      n_ = n;
-    }
-    const double rs = pm_->split_scale();
-    const GravityStats stats = walk(store, tree, params_, opening_, first,
-                                    ShortRangeLaw::make(box_, rs, kCutOverSplit * rs), active);
-    pm_->long_range(store.pos, store.mass, params_.G, acc_, pot_);
-    // The own short-range term's regular part, lim (erfc(r / 2 r_s) - 1) / r.
-    const double self = params_.G / (std::sqrt(3.14159265358979323846) * rs);
-    for (std::size_t i = 0; i < n; ++i) {
+    const GravityStats stats = walk_short(store, tree, first, active);
+    mesh_for(store.size()).long_range(store.pos, store.mass, params_.G, acc_, pot_);
+    const double self = self_term();
+    for (std::size_t i = 0; i < store.size(); ++i) {
       if (!active.empty() && !active[i]) continue;
       store.acc_grav[i] += acc_[i];
       store.potential[i] += pot_[i] + self * store.mass[i];
     }
     return stats;
   }
+
+  bool splits_long_range() const override { return true; }
+
+  GravityStats short_range(ParticleStore<3>& store, const tree::Octree<3>& tree, bool first,
+                           std::span<const std::uint8_t> active) const override {
+    const GravityStats stats = walk_short(store, tree, first, active);
+    const double self = self_term();
+    for (std::size_t i = 0; i < store.size(); ++i) {
+      if (!active.empty() && !active[i]) continue;
+      store.potential[i] += self * store.mass[i];
+    }
+    return stats;
+  }
+
+  void long_range(ParticleStore<3>& store) const override {
+    mesh_for(store.size())
+        .long_range(store.pos, store.mass, params_.G, store.acc_long, store.potential_long);
+  }
+
+  double split_scale(std::size_t n) const override { return mesh_for(n).split_scale(); }
 
   //! The mesh in use (null before the first force computation).
   const PmSolver* mesh() const { return pm_.get(); }
@@ -69,6 +77,28 @@ class TreePmSolver final : public GravitySolver {
   GravityParams params_;
   O opening_;
   double box_;
+  GravityStats walk_short(ParticleStore<3>& store, const tree::Octree<3>& tree, bool first,
+                          std::span<const std::uint8_t> active) const {
+    const double rs = mesh_for(store.size()).split_scale();
+    return walk(store, tree, params_, opening_, first,
+                ShortRangeLaw::make(box_, rs, kCutOverSplit * rs), active);
+  }
+  //! The own short-range term's regular part per unit mass, lim (erfc(r / 2
+  //! r_s) - 1) / r (mesh_for() has been called).
+  double self_term() const {
+    return params_.G / (std::sqrt(3.14159265358979323846) * pm_->split_scale());
+  }
+  //! The mesh for n particles (its size may depend on N: made anew when N changes).
+  PmSolver& mesh_for(std::size_t n) const {
+    if (!pm_ || n != n_) {
+      PmOptions o;
+      o.grid = resolve_pm_grid(params_.pm_grid, n, "gravity.pm_grid");
+      pm_ = std::make_unique<PmSolver>(box_, o);
+      n_ = n;
+    }
+    return *pm_;
+  }
+
   mutable std::unique_ptr<PmSolver> pm_;
   mutable std::size_t n_ = 0;
   mutable std::vector<Vec<3>> acc_;

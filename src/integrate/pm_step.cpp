@@ -1,0 +1,82 @@
+//! TreePM with individual time steps: the long-range (mesh) force on a PM
+//! step of its own, the short-range force per bin (Springel 2005, MNRAS 364,
+//! 1105, sec. 4; docs/physics.md §18).
+//!
+//! The PM step is a power-of-two step of the timeline like the particles'
+//! ones, and no particle's step is longer: its ends are times at which every
+//! particle is synchronised. There the mesh is solved for all particles and
+//! the long-range field gives a closing and an opening half-kick; in between
+//! it is a constant acceleration, which the velocities of particles in
+//! mid-step (prediction, closing kicks) include through
+//! long_range_offset().
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "integrate/simulation.hpp"
+
+namespace virial::integrate {
+namespace {
+
+//! No particle moves more than this fraction of min(r_s, mean spacing) at its
+//! type's rms speed in one PM step (GADGET-2's MaxRMSDisplacementFac).
+constexpr double kMaxRmsDisplacement = 0.2;
+
+}  // namespace
+
+template <int Dim>
+Tick Simulation<Dim>::choose_pm_step() const {
+  double dt = std::numeric_limits<double>::infinity();
+  if constexpr (Dim == 3) {
+    const std::size_t n = store_.size();
+    const double rs = gravity_->split_scale(n);
+    const double volume = box_.size.prod();
+    constexpr int kTypes = 6;  // GADGET's particle types
+    double v2[kTypes] = {};
+    std::size_t count[kTypes] = {};
+    for (std::size_t i = 0; i < n; ++i) {
+      const int t = static_cast<int>(store_.type[i]);
+      if (t >= kTypes) continue;
+      v2[t] += store_.vel[i].squaredNorm();
+      ++count[t];
+    }
+    // Per type, as GADGET-2: the rms speed against the smaller of the split
+    // scale and the type's mean particle spacing.
+    for (int t = 0; t < kTypes; ++t) {
+      if (count[t] == 0 || !(v2[t] > 0)) continue;
+      const double spacing = std::cbrt(volume / static_cast<double>(count[t]));
+      const double v_rms = std::sqrt(v2[t] / static_cast<double>(count[t]));
+      dt = std::min(dt, kMaxRmsDisplacement * std::min(rs, spacing) / v_rms);
+    }
+  }
+  if (params_.time.dt_max > 0) dt = std::min(dt, params_.time.dt_max);
+  return choose_step(dt, line_.tick(), ti_now_);
+}
+
+template <int Dim>
+Vec<Dim> Simulation<Dim>::long_range_offset(std::size_t i, Tick ti) const {
+  // a_long (t - t_mid) of the PM step: the long-range kick since its middle.
+  const auto t2 = 2 * static_cast<std::int64_t>(ti) - static_cast<std::int64_t>(pm_begin_) -
+                  static_cast<std::int64_t>(pm_end_);
+  return store_.acc_long[i] * (static_cast<double>(t2) * 0.5 * line_.tick());
+}
+
+template <int Dim>
+void Simulation<Dim>::long_range_forces() {
+  if constexpr (Dim == 3) {
+    gravity_->long_range(store_);
+    ++pm_steps_;
+    std::fill(store_.drift_since_pm.begin(), store_.drift_since_pm.end(), Vec<Dim>::Zero());
+  }
+}
+
+#define VIRIAL_INSTANTIATE(Dim)                                                  \
+  template Tick Simulation<Dim>::choose_pm_step() const;                         \
+  template Vec<Dim> Simulation<Dim>::long_range_offset(std::size_t, Tick) const; \
+  template void Simulation<Dim>::long_range_forces();
+VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
+#undef VIRIAL_INSTANTIATE
+
+}  // namespace virial::integrate
