@@ -80,7 +80,9 @@ virial_module(io src/io virial_core hdf5::hdf5)
 virial_module(ics ics virial_core virial_tree virial_sph PkgConfig::FFTW3)
 # integrate: the physics of a step (no files); driver: the run loop and its
 # files around it (docs/architecture.md).
-virial_module(integrate src/integrate virial_gravity virial_sph)
+# cosmology: the Friedmann background and the comoving drift/kick integrals.
+virial_module(cosmology src/cosmology virial_core)
+virial_module(integrate src/integrate virial_gravity virial_sph virial_cosmology)
 virial_module(driver src/driver virial_integrate virial_io tomlplusplus::tomlplusplus)
 # Pictures (`virial render`): SPH projections and slices, PNG through Cairo.
 virial_module(render src/render virial_sph virial_io PkgConfig::CAIRO)

@@ -33,11 +33,15 @@ OutputSchedule::OutputSchedule(double t_begin, double t_end, double interval,
   times_ = std::move(merged);
 }
 
+std::size_t OutputSchedule::next_index(double t) const {
+  std::size_t k = 0;
+  while (k < times_.size() && !(times_[k] > t && !same_time(times_[k], t))) ++k;
+  return k;
+}
+
 double OutputSchedule::next_after(double t) const {
-  for (double x : times_) {
-    if (x > t && !same_time(x, t)) return x;
-  }
-  return -1;
+  const std::size_t k = next_index(t);
+  return k < times_.size() ? times_[k] : -1;
 }
 
 double step_towards(double dt, double time, double target, bool& lands) {

@@ -12,10 +12,13 @@ class OutputSchedule {
   OutputSchedule(double t_begin, double t_end, double interval, std::vector<double> extra);
   //! The first output time strictly after t, or a negative value when none.
   double next_after(double t) const;
+  //! True when an output time follows t (times may be negative: ln a).
+  bool has_next_after(double t) const { return !times_.empty() && next_index(t) < times_.size(); }
   //! The time-ordered list.
   const std::vector<double>& times() const { return times_; }
 
  private:
+  std::size_t next_index(double t) const;
   std::vector<double> times_;
 };
 

@@ -122,7 +122,7 @@ void check_all(const RunParams& p, const std::string& where) {
 }
 
 void apply_override(const std::string& ov, const std::vector<BoundParam>& all,
-                    bool& ic_file_overridden) {
+                    bool& ic_file_overridden, std::vector<std::string>& given) {
   const std::string where = "--set " + ov;
   const auto eq = ov.find('=');
   if (eq == std::string::npos)
@@ -140,6 +140,7 @@ void apply_override(const std::string& ov, const std::vector<BoundParam>& all,
                                    : " (keys of [" + section + "]: " + keys + ")"));
   }
   if (section == "ic" && k == "file") ic_file_overridden = true;
+  given.push_back(s->name());
   toml::table t;
   bool parsed = true;
   try {
@@ -155,6 +156,20 @@ void apply_override(const std::string& ov, const std::vector<BoundParam>& all,
   if (!parsed || !t.contains("v"))
     throw InputError(where + ": value '" + value + "' is not " + type_word(s->info->kind));
   apply(*s, *t.get("v"), where);
+}
+
+//! Keys that a run derives or does not use and that are errors to give:
+//! gravity.G with [units]; time.t_end and output.interval in cosmological runs.
+bool applies(const RunParams& p, const BoundParam& b) {
+  const std::string n = b.name();
+  if (p.units.given() && n == "gravity.G") return false;
+  return !(p.cosmology.enabled && (n == "time.t_end" || n == "output.interval"));
+}
+
+std::string not_applicable_reason(const BoundParam& b) {
+  return b.name() == "gravity.G"
+             ? "Newton's constant in the [units]"
+             : "cosmological runs end at time.z_end, snapshots at output.redshifts";
 }
 
 }  // namespace
@@ -189,11 +204,13 @@ RunParams parse_params_text(const std::string& text, const std::string& origin,
         throw InputError(where + ": unknown key " + section + "." + k + " (keys of [" + section +
                          "]: " + keys + ")");
       apply(*s, val, where);
+      p.given.push_back(s->name());
     }
   }
   bool ic_overridden = false;
-  for (const auto& ov : overrides) apply_override(ov, all, ic_overridden);
+  for (const auto& ov : overrides) apply_override(ov, all, ic_overridden, p.given);
   check_all(p, overrides.empty() ? where : where + " with --set");
+  p.resolve_units();
   if (!ic_overridden && !base_dir.empty()) {
     std::filesystem::path f(p.ic.file);
     if (f.is_relative()) f = std::filesystem::path(base_dir) / f;
@@ -223,6 +240,11 @@ std::string to_toml(const RunParams& cp) {
     if (b.section != section) {
       section = b.section;
       o << "\n[" << section << "]\n";
+    }
+    if (!applies(p, b)) {
+      o << "# " << b.info->key << " = " << param_value_text(*b.info, b.ref)
+        << "  (not given: " << not_applicable_reason(b) << ")\n";
+      continue;
     }
     o << b.info->key << " = " << param_value_text(*b.info, b.ref) << "  # " << b.info->meaning
       << "\n";

@@ -12,6 +12,8 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "core/units_params.hpp"
+#include "driver/cosmological_run.hpp"
 #include "driver/output_schedule.hpp"
 #include "driver/params_file.hpp"
 #include "driver/progress.hpp"
@@ -100,14 +102,26 @@ class ClampReport {
 
 template <int Dim>
 int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appending) {
-  const OutputSchedule schedule(st.t_begin, p.time.t_end, p.output.interval, p.output.extra_times);
-  StatisticsLog stats((fs::path(st.out_dir) / "statistics.txt").string(), appending);
-  ProgressLine progress(sim.time(), p.time.t_end);
+  // Cosmological runs: the variable is ln a, outputs at the redshifts and z_end.
+  const RunClock clock = make_clock(p);
+  const bool cosmo = clock.cosmological();
+  const double end = cosmo ? std::log(clock.a_end) : p.time.t_end;
+  const OutputSchedule schedule =
+      cosmo ? OutputSchedule(st.t_begin, end, 0, clock.output_taus())
+            : OutputSchedule(st.t_begin, p.time.t_end, p.output.interval, p.output.extra_times);
+  StatisticsLog stats((fs::path(st.out_dir) / "statistics.txt").string(), appending, cosmo);
+  ProgressLine progress(sim.time(), end);
   const double wall0 = omp_get_wtime();
   double last_checkpoint = wall0;
   io::SnapshotMeta meta{0, 0, p.gravity.enabled ? p.gravity.softening : 0, {}, {}};
   meta.parameters = parameter_attributes(p);
   meta.gamma = p.hydro.gamma;  // the units of the Entropy field depend on it
+  if (p.units.given()) meta.units = p.units.system();
+  if (cosmo) {
+    meta.omega0 = p.cosmology.omega_m;
+    meta.omega_lambda = p.cosmology.omega_lambda;
+    meta.hubble_param = p.cosmology.h;
+  }
   ClampReport clamps;
 
   auto write_snapshot = [&] {
@@ -115,7 +129,13 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     io::SnapshotMeta m = meta;
     m.time = sim.time();
     const std::string path = snapshot_name(st.out_dir, st.next_snapshot);
-    io::write_snapshot(path, sim.store(), sim.box(), m);
+    if (cosmo) {  // header Time = a, velocities sqrt(a) dx/dt
+      m.time = clock.scale_factor(sim.time());
+      m.redshift = 1.0 / m.time - 1.0;
+      io::write_snapshot(path, snapshot_store(sim.store(), m.time), sim.box(), m);
+    } else {
+      io::write_snapshot(path, sim.store(), sim.box(), m);
+    }
     ++st.next_snapshot;
     return path;
   };
@@ -145,7 +165,8 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   if (!appending) {
     const Conserved c0 = sim.conserved();
     st.E_tot0 = c0.E_tot();
-    stats.write(st.step, sim.time(), 0.0, c0, 0.0, sim.store().size());
+    stats.write(st.step, clock.time(sim.time()), 0.0, c0, 0.0, sim.store().size(),
+                clock.scale_factor(sim.time()));
     const std::string path = write_snapshot();
     progress.message("virial: " + path + " at t = " + std::to_string(sim.time()) +
                      ", E_tot = " + std::to_string(st.E_tot0));
@@ -160,7 +181,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   };
   double dt = 0;
   std::uint64_t updates = 0;  // particles whose forces were computed, this run
-  for (double target = schedule.next_after(sim.time()); target >= 0;
+  for (double target = schedule.next_after(sim.time()); schedule.has_next_after(sim.time());
        target = schedule.next_after(sim.time())) {
     bool lands = false;
     std::size_t n_active = sim.store().size();
@@ -181,7 +202,13 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     ++st.step;
     const double wall = omp_get_wtime() - wall0;
     const Conserved c = sim.conserved();
-    stats.write(st.step, sim.time(), dt, c, wall, n_active);
+    if (cosmo) {
+      const double t = clock.time(sim.time());
+      stats.write(st.step, t, t - clock.time(sim.time() - dt), c, wall, n_active,
+                  clock.scale_factor(sim.time()));
+    } else {
+      stats.write(st.step, sim.time(), dt, c, wall, n_active);
+    }
     clamps.check(sim.density_stats().n_grad_h_clamped, sim.time(), progress);
     if (lands) {
       const std::string path = write_snapshot();
@@ -221,20 +248,52 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   return 0;
 }
 
+std::string units_text(const UnitSystem& u) {
+  return "length " + format_double(u.length_in_cm) + " cm, mass " + format_double(u.mass_in_g) +
+         " g, velocity " + format_double(u.velocity_in_cm_per_s) + " cm/s";
+}
+
+//! [units] against the IC file's /Units (docs/interface.md "Units"): physical
+//! /Units must agree with [units], or are adopted when there is no [units]
+//! (G then becomes Newton's constant in them).
+void resolve_ic_units(RunParams& p, const UnitSystem& file) {
+  if (file.is_code_units()) return;
+  const std::string what = "IC file '" + p.ic.file + "'";
+  if (p.units.given()) {
+    check_units_agree(p.units, file, what);
+    return;
+  }
+  if (p.was_given("gravity.G"))
+    throw InputError(what + " has physical /Units (" + units_text(file) +
+                     "), which the run adopts, so G is Newton's constant in them (" +
+                     format_double(file.gravitational_constant()) +
+                     "), but gravity.G = " + format_double(p.gravity.G) +
+                     " is given too: remove gravity.G (or give [units] to say which units)");
+  p.units.length_in_cm = file.length_in_cm;
+  p.units.mass_in_g = file.mass_in_g;
+  p.units.velocity_in_cm_per_s = file.velocity_in_cm_per_s;
+  p.resolve_units();
+}
+
 template <int Dim>
 int run_new_dim(const RunParams& params_in, const std::string& out_dir) {
   io::Loaded<Dim> ic = io::read_particles<Dim>(params_in.ic.file);
-  // Defaults that depend on the dimension are resolved here, so that
-  // params-used.toml and the checkpoint say what was used.
+  // Defaults that depend on the dimension or the IC file are resolved here, so
+  // that params-used.toml and the checkpoint say what was used.
   RunParams params = params_in;
+  resolve_ic_units(params, ic.meta.units);
   params.hydro.n_ngb = params.hydro.neighbours(Dim);
-  Simulation<Dim> sim(params.simulation(), std::move(ic.store), ic.box, ic.meta.time);
+  const RunClock clock = make_clock(params);
+  // Cosmological runs integrate in ln a from the IC file's Time = a.
+  const double start =
+      clock.cosmological() ? prepare_cosmological_ic(params, clock, ic) : ic.meta.time;
+  Simulation<Dim> sim(params.simulation(), std::move(ic.store), ic.box, start);
   make_output_dir(out_dir);
   write_text_atomically((fs::path(out_dir) / "params-used.toml").string(), to_toml(params));
   LoopState st;
   st.out_dir = out_dir;
-  st.t_begin = ic.meta.time;
-  if (params.time.t_end < st.t_begin) {
+  st.t_begin = start;
+  if (!clock.cosmological() && params.time.t_end < st.t_begin) {
     throw InputError("[time] t_end = " + std::to_string(params.time.t_end) +
                      " is before the IC file's Time = " + std::to_string(st.t_begin) +
                      " (t_end = Time writes only snapshot_0000 with densities and forces)");

@@ -5,6 +5,8 @@
 #include <array>
 #include <sstream>
 
+#include "core/errors.hpp"
+
 namespace virial::driver {
 namespace {
 
@@ -22,6 +24,8 @@ const std::array kOutputRows{
       "wall-clock seconds between checkpoints in DIR/restart/"),
   param_row<&OutputParams::extra_times>("extra_times", at_least(0),
       "additional simulated times at which to write snapshots (e.g. a reference solution's)"),
+  param_row<&OutputParams::redshifts>("redshifts", at_least(0),
+      "cosmological runs: snapshot redshifts, besides the start and time.z_end (interval not used)"),
 };
 // clang-format on
 
@@ -34,13 +38,38 @@ std::span<const ParamRow<OutputParams>> OutputParams::rows() {
   return kOutputRows;
 }
 
+bool RunParams::was_given(std::string_view name) const {
+  for (const std::string& g : given)
+    if (g == name) return true;
+  return false;
+}
+
+void RunParams::resolve_units() {
+  if (units.given()) gravity.G = units.system().gravitational_constant();
+}
+
 void RunParams::validate() const {
   ic.validate();
+  units.validate();
   time.validate();
   output.validate();
   hydro.validate();
   gravity.validate();
   tree.validate();
+  cosmology.validate();
+  if (cosmology.enabled)
+    for (const char* key : {"time.t_end", "output.interval"})
+      if (was_given(key))
+        throw InputError(std::string(key) +
+                         " is given, but cosmological runs (cosmology.enabled = true) run to "
+                         "time.z_end with snapshots at output.redshifts: remove " +
+                         key);
+  if (units.given() && was_given("gravity.G"))
+    throw InputError(
+        "gravity.G = " + format_double(gravity.G) +
+        " is given together with [units]: G is then Newton's constant in those units (" +
+        format_double(units.system().gravitational_constant()) +
+        "); remove gravity.G or the [units] section");
 }
 
 std::vector<BoundParam> bind(RunParams& p) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/param_rows.hpp"
+#include "core/units_params.hpp"
 #include "integrate/simulation_params.hpp"
 
 namespace virial::driver {
@@ -28,6 +29,7 @@ struct OutputParams {
   double interval = 0.1;            //!< simulated time between snapshots
   double restart_interval = 3600;   //!< wall-clock seconds between checkpoints
   std::vector<double> extra_times;  //!< additional snapshot times (e.g. a reference profile's)
+  std::vector<double> redshifts;    //!< cosmological runs: snapshot redshifts (interval not used)
   static std::span<const ParamRow<OutputParams>> rows();
   void validate() const { check_rows(*this); }
 };
@@ -35,19 +37,29 @@ struct OutputParams {
 //! The whole parameter file.
 struct RunParams {
   IcParams ic;
+  UnitsParams units;
   integrate::TimeParams time;
   OutputParams output;
   sph::HydroParams hydro;
   gravity::GravityParams gravity;
   tree::TreeRunParams tree;
+  cosmology::CosmologyParams cosmology;
 
   //! Calls f(section) for every section, in file order.
   template <class F>
   void for_each_section(F&& f) {
-    f(ic), f(time), f(output), f(hydro), f(gravity), f(tree);
+    f(ic), f(units), f(time), f(output), f(hydro), f(gravity), f(tree), f(cosmology);
   }
+  //! The keys the parameter file or a --set gave ("section.key"; not a row).
+  std::vector<std::string> given;
+  //! True when the file or a --set gave `name` ("section.key").
+  bool was_given(std::string_view name) const;
+  //! With [units]: gravity.G becomes Newton's constant in those units.
+  void resolve_units();
   //! The sections the physics reads.
-  integrate::SimulationParams simulation() const { return {time, hydro, gravity, tree}; }
+  integrate::SimulationParams simulation() const {
+    return {time, hydro, gravity, tree, cosmology, units.given() ? units.system().hubble_100() : 0};
+  }
   //! Checks every row of every section once, and the cross-key rules.
   void validate() const;
 };

@@ -8,7 +8,8 @@
 
 namespace virial::driver {
 
-StatisticsLog::StatisticsLog(const std::string& path, bool append) : path_(path) {
+StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmological)
+    : cosmological_(cosmological), path_(path) {
   file_ = std::fopen(path.c_str(), append ? "a" : "w");
   if (!file_) {
     throw RuntimeFailure("cannot open '" + path + "' for writing: " + std::strerror(errno) +
@@ -16,7 +17,8 @@ StatisticsLog::StatisticsLog(const std::string& path, bool append) : path_(path)
   }
   if (!append) {
     std::fprintf(file_,
-                 "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active\n");
+                 "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active%s\n",
+                 cosmological ? " a z" : "");
     std::fflush(file_);
   }
 }
@@ -26,12 +28,15 @@ StatisticsLog::~StatisticsLog() {
 }
 
 void StatisticsLog::write(std::uint64_t step, double time, double dt, const Conserved& c,
-                          double wall, std::size_t n_active) {
-  const int n = std::fprintf(
+                          double wall, std::size_t n_active, double a) {
+  int n = std::fprintf(
       file_,
-      "%llu %.17g %.17g %.17g %.17g %.17g %.17g %.10e %.10e %.10e %.10e %.10e %.10e %.3f %zu\n",
+      "%llu %.17g %.17g %.17g %.17g %.17g %.17g %.10e %.10e %.10e %.10e %.10e %.10e %.3f %zu",
       static_cast<unsigned long long>(step), time, dt, c.E_kin, c.E_int, c.E_pot, c.E_tot(), c.p[0],
       c.p[1], c.p[2], c.L[0], c.L[1], c.L[2], wall, n_active);
+  if (n >= 0)
+    n = cosmological_ ? std::fprintf(file_, " %.17g %.17g\n", a, 1.0 / a - 1.0)
+                      : std::fprintf(file_, "\n");
   if (n < 0 || std::fflush(file_) != 0) {
     throw RuntimeFailure("writing '" + path_ + "' failed: " + std::strerror(errno) +
                          " (is the disk full?)");

@@ -32,6 +32,9 @@ const std::array kRows{
   param_row<&P::pm_grid>("pm_grid", at_least(0),
       "TreePM mesh cells per side (>= 12); 0 = chosen from N: the smallest power of two >= "
       "2 N^(1/3), 16 to 512"),
+  param_row<&P::max_physical_softening>("max_physical_softening", at_least(0),
+      "cosmological runs: the comoving softening is capped at this physical length divided by a "
+      "(GADGET-2's SofteningMaxPhys); 0 = no cap"),
 };
 // clang-format on
 

@@ -23,6 +23,8 @@ struct GravityParams {
   //! Periodic boxes: one of gravity::kPeriodicMethods (treepm | ewald).
   std::string periodic_method = "treepm";
   int pm_grid = 0;  //!< TreePM mesh cells per side; 0 = from N (gravity/periodic/pm_grid.hpp)
+  //! Comoving runs: upper limit on a x softening (GADGET-2's SofteningMaxPhys) [L]; 0 = none.
+  double max_physical_softening = 0;
 
   //! The rows of [gravity].
   static std::span<const ParamRow<GravityParams>> rows();

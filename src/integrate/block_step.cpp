@@ -82,9 +82,13 @@ double Simulation<Dim>::assign_steps() {
   // dt_max, and the limiter's 4x the smallest neighbour step (gathered by the
   // last force computation).
   std::vector<double> crit(n, std::numeric_limits<double>::infinity());
-  if (gas) hydro_->timesteps(store_, std::span<double>(crit));
+  if (coord_.comoving()) {
+    comoving_criteria(std::span<double>(crit));  // in ln a
+  } else if (gas) {
+    hydro_->timesteps(store_, std::span<double>(crit));
+  }
   if constexpr (Dim == 3) {
-    if (gravity_on()) {
+    if (gravity_on() && !coord_.comoving()) {
       const auto& g = gravity_->params();
       for (std::size_t i = 0; i < n; ++i)
         crit[i] = std::min(crit[i], gravity::gravity_dt(store_.acc[i].norm(), g.eta, g.softening));
@@ -107,11 +111,23 @@ double Simulation<Dim>::assign_steps() {
 
   ScopedTimer t(times_.integrate);
   const auto ns = static_cast<std::int64_t>(n);
+  // Comoving runs: the opening kicks' factors per bin (docs/physics.md §22).
+  std::vector<StepFactors> open_f(coord_.comoving() ? kMaxBin + 1 : 0);
+  for (std::size_t b = 0; b < open_f.size(); ++b) {
+    const double t0 = line_.time(ti_now_);
+    open_f[b] = coord_.factors(t0, t0 + 0.5 * line_.span(Tick{1} << (kMaxBin - b)));
+  }
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < ns; ++i) {
     const bool is_gas = gas && store_.type[i] == ParticleType::Gas;
     const Tick len = store_.ti_end[i] - store_.ti_begin[i];
-    if (store_.ti_end[i] == ti_now_) {  // the opening half-kick of the new step
+    if (store_.ti_end[i] == ti_now_ && coord_.comoving()) {
+      const StepFactors& f = open_f[bin_of(steps[i])];
+      store_.vel_half[i] = kicked(i, store_.vel[i], f);
+      if (is_gas) store_.entropy_half[i] = store_.entropy[i] + store_.dentropy_dt[i] * f.kick_hydro;
+      store_.ti_begin[i] = ti_now_;
+      store_.ti_end[i] = ti_now_ + steps[i];
+    } else if (store_.ti_end[i] == ti_now_) {  // the opening half-kick of the new step
       const double half = 0.5 * line_.span(steps[i]);
       store_.vel_half[i] = store_.vel[i] + store_.acc[i] * half;
       if (is_gas) store_.entropy_half[i] = store_.entropy[i] + store_.dentropy_dt[i] * half;
@@ -125,8 +141,16 @@ double Simulation<Dim>::assign_steps() {
       const Tick w = std::max<Tick>(1, choose_step(store_.dt_wake[i], tick, 0));
       const Tick end = std::min(store_.ti_end[i], (ti_now_ / w + 1) * w);
       const double cut = 0.5 * line_.span(store_.ti_end[i] - end);
-      store_.vel_half[i] -= store_.acc[i] * cut;
-      store_.entropy_half[i] -= store_.dentropy_dt[i] * cut;
+      if (coord_.comoving()) {  // the kick from the new mid-step to the old one, undone
+        const double mid_new =
+            line_.time(store_.ti_begin[i]) + 0.5 * line_.span(end - store_.ti_begin[i]);
+        const StepFactors f = coord_.factors(mid_new, mid_new + cut);
+        store_.vel_half[i] = kicked(i, store_.vel_half[i], {0, -f.kick_grav, -f.kick_hydro});
+        store_.entropy_half[i] -= store_.dentropy_dt[i] * f.kick_hydro;
+      } else {
+        store_.vel_half[i] -= store_.acc[i] * cut;
+        store_.entropy_half[i] -= store_.dentropy_dt[i] * cut;
+      }
       store_.ti_end[i] = end;
     }
   }
@@ -136,7 +160,13 @@ double Simulation<Dim>::assign_steps() {
 template <int Dim>
 void Simulation<Dim>::drift_bins(Tick ti_next) {
   ScopedTimer t(times_.integrate);
-  const double dt = line_.span(ti_next - ti_now_);
+  const bool comoving = coord_.comoving();
+  // Comoving runs: the drift factor, and each particle's kick factors from
+  // the middle of its step to ti_next for the prediction.
+  const double dt = comoving ? coord_.factors(line_.time(ti_now_), line_.time(ti_next)).drift
+                             : line_.span(ti_next - ti_now_);
+  const std::vector<StepFactors> pf =
+      comoving ? mid_step_factors(ti_next) : std::vector<StepFactors>{};
   const double half_tick = 0.5 * line_.tick();
   const auto n = static_cast<std::int64_t>(store_.size());
   const bool gas = hydro_on();
@@ -153,9 +183,13 @@ void Simulation<Dim>::drift_bins(Tick ti_next) {
     const auto te = static_cast<std::int64_t>(store_.ti_end[i]);
     const double dtp =
         static_cast<double>(2 * static_cast<std::int64_t>(ti_next) - tb - te) * half_tick;
-    store_.vel[i] = store_.vel_half[i] + store_.acc[i] * dtp;
+    if (comoving)
+      store_.vel[i] = kicked(i, store_.vel_half[i], pf[i]);
+    else
+      store_.vel[i] = store_.vel_half[i] + store_.acc[i] * dtp;
     if (!gas || store_.type[i] != ParticleType::Gas) continue;
-    store_.entropy[i] = store_.entropy_half[i] + store_.dentropy_dt[i] * dtp;
+    store_.entropy[i] =
+        store_.entropy_half[i] + store_.dentropy_dt[i] * (comoving ? pf[i].kick_hydro : dtp);
     if (store_.ti_end[i] != ti_next) {  // stays inactive: h and rho follow div v (GADGET-2)
       const double dv = store_.div_v[i] * dt;
       store_.h[i] = std::min(h_cap, store_.h[i] * std::exp(dv / Dim));
@@ -172,6 +206,17 @@ void Simulation<Dim>::close_kicks() {
   ScopedTimer t(times_.integrate);
   const auto n = static_cast<std::int64_t>(store_.size());
   const bool gas = hydro_on();
+  if (coord_.comoving()) {
+    const std::vector<StepFactors> f = mid_step_factors(ti_now_);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      if (!active_[i]) continue;
+      store_.vel[i] = kicked(i, store_.vel_half[i], f[i]);
+      if (gas && store_.type[i] == ParticleType::Gas)
+        store_.entropy[i] = store_.entropy_half[i] + store_.dentropy_dt[i] * f[i].kick_hydro;
+    }
+    return;
+  }
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (!active_[i]) continue;

@@ -50,6 +50,7 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   if (store_.has_gas_fields() && store_.dt_neighbours.size() != n)
     store_.dt_neighbours.assign(n, inf);
   if (store_.has_gas_fields() && store_.dt_wake.size() != n) store_.dt_wake.assign(n, inf);
+  if (params_.cosmology.enabled) setup_comoving();
 }
 
 template <int Dim>
@@ -58,6 +59,11 @@ void Simulation<Dim>::start() {
   // The ICs' u is what the user gave: A is derived from it, and u is kept as
   // read (recomputing it from A would change it by round-off).
   const std::vector<double> u_ic = store_.u;
+  if (coord_.comoving()) {  // the ICs' u is physical; A from the comoving density needs a^(3 (gamma
+                            // - 1)) u
+    const double s = std::pow(coord_.scale_factor(time_), 3 * (coord_.gamma() - 1));
+    for (double& u : store_.u) u *= s;
+  }
   compute_forces(/*first=*/true);
   store_.u = u_ic;
   started_ = true;
@@ -206,6 +212,7 @@ template <int Dim>
 void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> active) {
   const auto n = static_cast<std::int64_t>(store_.size());
   auto is_active = [&](std::int64_t i) { return active.empty() || active[i] != 0; };
+  if (coord_.comoving()) prepare_comoving_forces();
   std::uint64_t n_active = 0;
   for (std::int64_t i = 0; i < n; ++i) {
     if (!is_active(i)) continue;
@@ -287,6 +294,13 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
 template <int Dim>
 Conserved Simulation<Dim>::conserved() const {
   if (!block_steps()) return measure(store_);
+  Conserved c = measure(store_, std::span<const double>(predicted_potentials()));
+  if (coord_.comoving()) comoving_scale(c);
+  return c;
+}
+
+template <int Dim>
+std::vector<double> Simulation<Dim>::predicted_potentials() const {
   // Mid-step potentials are extrapolated from the last force computation, at
   // the start of the current step (or now, for particles just kicked), by the
   // parabola through the last three values: the mean rate over the last step
@@ -300,7 +314,7 @@ Conserved Simulation<Dim>::conserved() const {
     const double slope = store_.potential_rate[i] + 0.5 * c * store_.potential_step[i];
     phi[i] = store_.potential[i] + (slope + 0.5 * c * tau) * tau;
   }
-  return measure(store_, std::span<const double>(phi));
+  return phi;
 }
 
 template <int Dim>
@@ -308,6 +322,11 @@ void Simulation<Dim>::update_internal_energy() {
   if (!hydro_on()) return;
   ScopedTimer t(times_.integrate);
   hydro_->update_eos(store_);
+  if (coord_.comoving()) {  // the EOS gives a^(3 (gamma - 1)) u from the comoving density
+    const double s = std::pow(coord_.scale_factor(time_), -3 * (coord_.gamma() - 1));
+    for (std::size_t i = 0; i < store_.size(); ++i)
+      if (store_.type[i] == ParticleType::Gas) store_.u[i] *= s;
+  }
 }
 
 #define VIRIAL_INSTANTIATE(Dim) template class Simulation<Dim>;

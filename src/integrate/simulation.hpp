@@ -17,6 +17,7 @@
 #include "integrate/diagnostics.hpp"
 #include "integrate/simulation_params.hpp"
 #include "integrate/time_bins.hpp"
+#include "integrate/time_coordinate.hpp"
 #include "integrate/timers.hpp"
 #include "sph/hydro_solver.hpp"
 #include "tree/octree.hpp"
@@ -80,8 +81,10 @@ class Simulation {
   //! Particles whose forces were computed, summed over all force computations.
   std::uint64_t force_evaluations() const { return force_evaluations_; }
 
-  //! Simulated time.
+  //! The integration variable: simulated time, or ln a in comoving runs.
   double time() const { return time_; }
+  //! The integration variable's drift/kick factors (identity for Newtonian runs).
+  const TimeCoordinate& coordinate() const { return coord_; }
   //! Overrides the simulated time (to land exactly on an output time).
   void set_time(double t) { time_ = t; }
   const ParticleStore<Dim>& store() const { return store_; }
@@ -110,6 +113,19 @@ class Simulation {
   //! Forces of the particles with active[i] != 0 (all when empty).
   void compute_forces(bool first, std::span<const std::uint8_t> active = {});
   void update_internal_energy();
+  // Comoving runs (integrate/comoving.cpp).
+  void setup_comoving();
+  void prepare_comoving_forces();
+  void comoving_criteria(std::span<double> crit) const;
+  void comoving_scale(Conserved& c) const;
+  std::vector<double> predicted_potentials() const;
+  //! v0 plus the kick with factors f of particle i's gravity and SPH accelerations.
+  Vec<Dim> kicked(std::size_t i, const Vec<Dim>& v0, const StepFactors& f) const {
+    return v0 + store_.acc_grav[i] * f.kick_grav +
+           (store_.acc[i] - store_.acc_grav[i]) * f.kick_hydro;
+  }
+  //! Per particle: the factors from the middle of its step to tick `to`.
+  std::vector<StepFactors> mid_step_factors(Tick to) const;
   // Time bins (integrate/block_step.cpp).
   void open_segment(double target);
   double assign_steps();
@@ -135,6 +151,7 @@ class Simulation {
   TimeLine line_;
   Tick ti_now_ = 0;
   std::vector<std::uint8_t> active_;
+  TimeCoordinate coord_;
 };
 
 extern template class Simulation<1>;

@@ -1,6 +1,7 @@
 #pragma once
 //! The parameters of the physics of a step: the sections a Simulation reads.
 //! (The run's parameter file adds [ic] and [output]: driver/run_params.hpp.)
+#include "cosmology/cosmology_params.hpp"
 #include "gravity/gravity_params.hpp"
 #include "integrate/time_params.hpp"
 #include "sph/hydro_params.hpp"
@@ -13,6 +14,9 @@ struct SimulationParams {
   sph::HydroParams hydro;
   gravity::GravityParams gravity;
   tree::TreeRunParams tree;
+  cosmology::CosmologyParams cosmology;
+  //! H0 in code units (comoving runs; from [units]: 100 km/s/Mpc with lengths in L/h).
+  double hubble0 = 0;
 };
 
 }  // namespace virial::integrate

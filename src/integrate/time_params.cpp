@@ -11,8 +11,11 @@ namespace {
 using P = TimeParams;
 const std::array kRows{
     param_row<&P::t_end>("t_end", at_least(0), "simulated time to stop at"),
+    param_row<&P::z_end>("z_end", at_least(0),
+                         "cosmological runs end at this redshift (t_end is then not allowed)"),
     param_row<&P::dt_max>("dt_max", at_least(0),
-                          "upper limit on the time step; 0 = no limit beyond the output interval"),
+                          "upper limit on the time step (cosmological runs: in ln a); 0 = no limit "
+                          "beyond the output interval (cosmological runs: 0.025 in ln a)"),
     param_row<&P::dt_min>("dt_min", greater_than(0),
                           "a step below this aborts the run (something has gone wrong)"),
     param_row<&P::block_steps>("block_steps", any_value(),

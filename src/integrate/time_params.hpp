@@ -11,6 +11,7 @@ namespace virial::integrate {
 struct TimeParams {
   static constexpr std::string_view section = "time";
   double t_end = 3.0;     //!< simulated time to stop at
+  double z_end = 0.0;     //!< cosmological runs end at this redshift (t_end is then not allowed)
   double dt_max = 0.0;    //!< upper limit on the step; 0 = no limit beyond the output interval
   double dt_min = 1e-12;  //!< a step below this aborts the run (something has gone wrong)
   //! Power-of-two individual time bins (GADGET-2/4, SWIFT); false: one global step.

@@ -44,7 +44,8 @@ template <Kernel K, Viscosity V>
 void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& t,
                           const Box<K::dim>& box, const V& viscosity,
                           std::span<const double> sound_speed, bool evolves_entropy, double gamma,
-                          std::span<const std::uint8_t> active, const StepLimiterData* limiter) {
+                          std::span<const std::uint8_t> active, const StepLimiterData* limiter,
+                          double hubble_flow) {
   constexpr int Dim = K::dim;
   auto is_target = [&](std::uint32_t i) {
     return s.type[i] == ParticleType::Gas && (active.empty() || active[i]);
@@ -113,7 +114,9 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
                 const double r2 = dx.squaredNorm();
                 const double rinv = 1.0 / std::sqrt(r2);
                 const double r = r2 * rinv;
-                const Vec<Dim> dv = vi - s.vel[j];
+                // Comoving runs: plus the Hubble flow (docs/physics.md §22).
+                const Vec<Dim> dv = hubble_flow == 0 ? Vec<Dim>(vi - s.vel[j])
+                                                     : Vec<Dim>(vi - s.vel[j] + hubble_flow * dx);
                 const double w = dv.dot(dx) * rinv;
                 const PairTerms pt = hydro_pair<K>(a, state[j], r, w, viscosity);
                 const double mj = s.mass[j];

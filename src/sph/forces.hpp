@@ -56,7 +56,7 @@ void compute_hydro_forces(ParticleStore<K::dim>& store, const tree::Octree<K::di
                           const Box<K::dim>& box, const V& viscosity,
                           std::span<const double> sound_speed, bool evolves_entropy, double gamma,
                           std::span<const std::uint8_t> active = {},
-                          const StepLimiterData* limiter = nullptr);
+                          const StepLimiterData* limiter = nullptr, double hubble_flow = 0);
 
 // --- per-particle and pair kernels (pure) ---
 

@@ -50,6 +50,12 @@ class HydroSolver {
   virtual void timesteps(const ParticleStore<Dim>& store, std::span<double> dt) const = 0;
   //! The smallest Courant step (+infinity without gas).
   double timestep(const ParticleStore<Dim>& store) const;
+  //! Comoving runs: the viscosity's pair velocities become v_ij + hubble_flow
+  //! x_ij (a^2 H with p = a^2 dx/dt; docs/physics.md §22). 0 otherwise.
+  void set_hubble_flow(double hubble_flow) { hubble_flow_ = hubble_flow; }
+
+ protected:
+  double hubble_flow_ = 0;
 };
 
 //! The solver for `params` (kernel, eos and viscosity resolved to types; n_ngb

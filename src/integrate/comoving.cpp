@@ -1,0 +1,119 @@
+//! Comoving integration (Springel 2005, MNRAS 364, 1105, sec. 3-4;
+//! docs/physics.md §22): the checks of a cosmological Simulation, the Hubble
+//! flow of the SPH viscosity and the capped comoving softening before each
+//! force computation, the time-step criteria in ln a, and the energies of
+//! statistics.txt in physical peculiar terms.
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "core/dims.hpp"
+#include "core/errors.hpp"
+#include "gravity/timestep.hpp"
+#include "integrate/simulation.hpp"
+
+namespace virial::integrate {
+
+//! The longest step in ln a when time.dt_max = 0 (GADGET-2's usual MaxSizeTimestep).
+inline constexpr double kDefaultMaxStepLnA = 0.025;
+
+template <int Dim>
+void Simulation<Dim>::setup_comoving() {
+  if (Dim != 3)
+    throw InputError("[cosmology] enabled = true needs a 3D IC file (this one has Dimension = " +
+                     std::to_string(Dim) + ")");
+  if (!box_.periodic)
+    throw InputError("[cosmology] enabled = true needs a periodic box (the IC file's BoxSize > 0)");
+  if (!gravity_on()) throw InputError("[cosmology] enabled = true needs gravity.enabled = true");
+  if (!params_.time.block_steps)
+    throw InputError(
+        "[cosmology] enabled = true needs time.block_steps = true (comoving "
+        "integration runs on the time bins' timeline in ln a)");
+  coord_ = TimeCoordinate(cosmology::Background(params_.cosmology, params_.hubble0),
+                          params_.hydro.gamma);
+}
+
+template <int Dim>
+void Simulation<Dim>::prepare_comoving_forces() {
+  const double a = coord_.scale_factor(time_);
+  // Relative velocities of the viscosity are physical ones times a: p_ij + a^2 H x_ij.
+  if (hydro_on()) hydro_->set_hubble_flow(a * a * coord_.background().hubble(a));
+  if constexpr (Dim == 3) {
+    const double cap = params_.gravity.max_physical_softening;
+    double eps = params_.gravity.softening;
+    if (cap > 0 && eps * a > cap) eps = cap / a;
+    if (gravity_->params().softening != eps) {
+      gravity::GravityParams g = params_.gravity;
+      g.softening = eps;
+      gravity_ = gravity::make_gravity_solver(g, box_);
+    }
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::comoving_criteria(std::span<double> crit) const {
+  const double a = coord_.scale_factor(time_);
+  const double H = coord_.background().hubble(a);
+  const double gamma = coord_.gamma();
+  const std::size_t n = store_.size();
+  // Courant: C h / v_sig of the comoving quantities is a^-(1 + 3 (gamma - 1) / 2)
+  // times the physical one (exact for gamma = 5/3, where p/a and the comoving
+  // sound speed over a are the physical ones).
+  if (hydro_on()) {
+    hydro_->timesteps(store_, crit);
+    const double s = H * std::pow(a, 1 + 1.5 * (gamma - 1));
+    for (double& c : crit) c *= s;
+  }
+  if constexpr (Dim == 3) {
+    // Gravity: sqrt(2 eta eps_phys / |a_phys|) with the physical peculiar
+    // acceleration g / a^2 + f_sph a^(2 - 3 gamma).
+    const auto& g = gravity_->params();
+    const double hfac = std::pow(a, 2 - 3 * gamma);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec<Dim> acc =
+          store_.acc_grav[i] / (a * a) + (store_.acc[i] - store_.acc_grav[i]) * hfac;
+      crit[i] = std::min(crit[i], H * gravity::gravity_dt(acc.norm(), g.eta, g.softening * a));
+    }
+  }
+  if (params_.time.dt_max == 0)
+    for (double& c : crit) c = std::min(c, kDefaultMaxStepLnA);
+}
+
+template <int Dim>
+void Simulation<Dim>::comoving_scale(Conserved& c) const {
+  // p = a^2 dx/dt = a v_pec; Phi_pec = phi / a; L = (a x) x (m v_pec) = x x m p.
+  const double a = coord_.scale_factor(time_);
+  c.E_kin /= a * a;
+  c.E_pot /= a;
+  for (double& p : c.p) p /= a;
+}
+
+template <int Dim>
+std::vector<StepFactors> Simulation<Dim>::mid_step_factors(Tick to) const {
+  const std::size_t n = store_.size();
+  std::vector<StepFactors> out(n);
+  std::unordered_map<Tick, StepFactors> seen;
+  const double half_tick = 0.5 * line_.tick();
+  const double t_to = line_.time(to);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Tick key = store_.ti_begin[i] + store_.ti_end[i];  // twice the middle tick
+    auto it = seen.find(key);
+    if (it == seen.end()) {
+      const double mid = line_.t_begin + static_cast<double>(key) * half_tick;
+      it = seen.emplace(key, coord_.factors(mid, t_to)).first;
+    }
+    out[i] = it->second;
+  }
+  return out;
+}
+
+#define VIRIAL_INSTANTIATE(Dim)                                              \
+  template void Simulation<Dim>::setup_comoving();                           \
+  template void Simulation<Dim>::prepare_comoving_forces();                  \
+  template void Simulation<Dim>::comoving_criteria(std::span<double>) const; \
+  template void Simulation<Dim>::comoving_scale(Conserved&) const;           \
+  template std::vector<StepFactors> Simulation<Dim>::mid_step_factors(Tick) const;
+VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
+#undef VIRIAL_INSTANTIATE
+
+}  // namespace virial::integrate

@@ -1,0 +1,61 @@
+#pragma once
+//! The integration variable of a run and its drift and kick factors between
+//! two values of it (docs/physics.md §22). Newtonian runs: the time t, every
+//! factor is the interval itself (the callers keep their plain arithmetic, so
+//! those runs are unchanged bit for bit). Comoving runs (Springel 2005, MNRAS
+//! 364, 1105, sec. 3-4): the variable is tau = ln a, the velocity variable is
+//! p = a^2 dx/dt (x comoving), and over [tau0, tau1]
+//!   x += p int dt / a^2,  p += g int dt / a,  p += f_sph int dt / a^(3 (gamma - 1)),
+//! with g the comoving gravity (-grad_x phi, phi from comoving positions with
+//! the mean density removed) and f_sph the SPH force of comoving density,
+//! pressure P = A rho^gamma and smoothing lengths; the entropy A is kicked
+//! with the hydro factor.
+#include <cmath>
+#include <optional>
+
+#include "cosmology/background.hpp"
+
+namespace virial::integrate {
+
+//! Drift and kick factors of one interval of the integration variable [T].
+struct StepFactors {
+  double drift = 0;       //!< multiplies the velocity variable in x += v * drift
+  double kick_grav = 0;   //!< multiplies the gravity acceleration in v += g * kick_grav
+  double kick_hydro = 0;  //!< multiplies the SPH acceleration and dA/dt
+};
+
+class TimeCoordinate {
+ public:
+  //! Newtonian: the variable is the time.
+  TimeCoordinate() = default;
+  //! Comoving: the variable is ln a in `bg`, gas with adiabatic index `gamma`.
+  TimeCoordinate(const cosmology::Background& bg, double gamma) : bg_(bg), gamma_(gamma) {}
+
+  //! True for a comoving run.
+  bool comoving() const { return bg_.has_value(); }
+  //! The background (comoving runs only).
+  const cosmology::Background& background() const { return *bg_; }
+  //! Scale factor at variable tau (1 for Newtonian runs).
+  double scale_factor(double tau) const { return comoving() ? std::exp(tau) : 1.0; }
+  //! The factors of [tau0, tau1] (Newtonian: tau1 - tau0 each; may be negative).
+  StepFactors factors(double tau0, double tau1) const {
+    if (!comoving()) return {tau1 - tau0, tau1 - tau0, tau1 - tau0};
+    const double a0 = std::exp(tau0), a1 = std::exp(tau1);
+    return {bg_->drift_factor(a0, a1), bg_->gravity_kick_factor(a0, a1),
+            bg_->hydro_kick_factor(a0, a1, gamma_)};
+  }
+  //! A step of physical (cosmic) time dt at tau in the variable: H(a) dt for comoving runs.
+  double variable_step(double dt, double tau) const {
+    return comoving() ? bg_->hubble(std::exp(tau)) * dt : dt;
+  }
+  //! The simulated time at tau: cosmic time since a = 0 for comoving runs.
+  double time(double tau) const { return comoving() ? bg_->cosmic_time(std::exp(tau)) : tau; }
+  //! Adiabatic index of the gas.
+  double gamma() const { return gamma_; }
+
+ private:
+  std::optional<cosmology::Background> bg_;
+  double gamma_ = 5.0 / 3.0;
+};
+
+}  // namespace virial::integrate

@@ -1,0 +1,129 @@
+//! Zel'dovich (1970) pancake as set up by Bryan et al. (1995, Comput. Phys.
+//! Commun. 89, 149): one plane wave in an Einstein-de Sitter box of side
+//! 64 Mpc/h (h = 0.5, Omega_b = 0.1), caustic at z_c = 1, dark matter and
+//! gas from z = 20; `virial run` with [cosmology] to a = 0.8 a_c (z = 1.5),
+//! where the dark matter must lie within 5e-3 of the box of the analytic
+//! positions x(q, a) = q - (a / a_c) sin(k q) / k and the gas velocities be
+//! within 5 % rms of v_pec = a H(a) (x - q) (docs/physics.md §22).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "core/units.hpp"
+#include "io/snapshot.hpp"
+#include "run_util.hpp"
+
+namespace virial::validation {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kGrid = 16;         // particles per side and type
+constexpr double kBox = 64000.0;  // kpc/h
+constexpr double kZStart = 20.0, kZCaustic = 1.0, kZCheck = 1.5;
+constexpr double kOmegaB = 0.1;
+constexpr double kH0 = 0.1;  // km/s per kpc/h
+
+double analytic_x(double q, double a) {
+  const double k = 2 * kPi / kBox;
+  return q - (a * (1 + kZCaustic)) * std::sin(k * q) / k;
+}
+
+//! Peculiar velocity of the Zel'dovich solution in EdS: a H(a) times the displacement.
+double analytic_v(double q, double a) {
+  return a * kH0 * std::pow(a, -1.5) * (analytic_x(q, a) - q);
+}
+
+std::string write_ics(const std::string& dir) {
+  const UnitSystem units{3.085678e21, 1.989e43, 1e5};
+  const double G = units.gravitational_constant();
+  const double rho_crit = 3 * kH0 * kH0 / (8 * kPi * G);
+  const std::size_t n1 = static_cast<std::size_t>(kGrid) * kGrid * kGrid;
+  const double m_total = rho_crit * kBox * kBox * kBox;  // Omega_m = 1
+  const double a = 1 / (1 + kZStart);
+  const double d = kBox / kGrid;
+  // u of gas at 100 K: k T / ((gamma - 1) mu m_p) with mu = 1.22, in (km/s)^2.
+  const double u = 1.380649e-16 * 100 / (2.0 / 3.0 * 1.22 * 1.67262e-24) / 1e10;
+  ParticleStore<3> s;
+  s.resize(2 * n1, true);
+  for (std::size_t t = 0; t < 2; ++t) {
+    const bool gas = t == 0;
+    const double off = gas ? 0.5 * d : 0.0;
+    for (std::size_t i = 0; i < n1; ++i) {
+      const std::size_t k = t * n1 + i;
+      const double q[3] = {(i % kGrid) * d + off, ((i / kGrid) % kGrid) * d + off,
+                           (i / (kGrid * kGrid)) * d + off};
+      double x = analytic_x(q[0], a);
+      x = x < 0 ? x + kBox : (x >= kBox ? x - kBox : x);
+      s.pos[k] = Vec<3>(x, q[1], q[2]);
+      s.vel[k] = Vec<3>(analytic_v(q[0], a) / std::sqrt(a), 0, 0);  // sqrt(a) dx/dt
+      s.mass[k] = m_total / n1 * (gas ? kOmegaB : 1 - kOmegaB);
+      s.id[k] = k + 1;
+      s.type[k] = gas ? ParticleType::Gas : ParticleType::Collisionless;
+      s.u[k] = gas ? u : 0.0;
+      s.h[k] = gas ? 2.0 * d : 0.0;
+    }
+  }
+  Box<3> box;
+  box.periodic = true;
+  box.size = Vec<3>::Constant(kBox);
+  io::SnapshotMeta meta;
+  meta.time = a;
+  meta.redshift = kZStart;
+  meta.units = units;
+  meta.omega0 = 1.0, meta.omega_lambda = 0.0, meta.hubble_param = 0.5;
+  const std::string path = dir + "/ic.h5";
+  io::write_snapshot<3>(path, s, box, meta);
+  return path;
+}
+
+TEST(ZeldovichPancake, BeforeTheCausticOnTheAnalyticSolution) {
+  const std::string dir = fresh_dir("zeldovich_pancake");
+  const std::string ic = write_ics(dir);
+  std::ofstream(dir + "/params.toml")
+      << "[ic]\nfile = \"" << ic << "\"\n"
+      << "[time]\nz_end = " << kZCheck << "\n"
+      << "[output]\ndir = \"" << dir << "/out\"\n"
+      << "[hydro]\nenabled = true\n"
+      << "[gravity]\nsoftening = " << 0.05 * kBox / kGrid << "\n"
+      << "[cosmology]\nenabled = true\nomega_m = 1.0\n"
+      << "omega_lambda = 0.0\nomega_b = " << kOmegaB << "\nh = 0.5\n";
+  ASSERT_EQ(virial("run " + dir + "/params.toml --threads 1"), 0);
+  const auto out = io::read_particles<3>(dir + "/out/snapshot_0001.h5");
+  const double a = out.meta.time;
+  EXPECT_DOUBLE_EQ(a, 1 / (1 + kZCheck));
+  const std::size_t n1 = static_cast<std::size_t>(kGrid) * kGrid * kGrid;
+  const double d = kBox / kGrid;
+  double max_dm = 0, sum_dv2 = 0, sum_v2 = 0;
+  for (std::size_t k = 0; k < out.store.size(); ++k) {
+    const std::size_t idx = out.store.id[k] - 1;
+    const bool gas = idx < n1;
+    const std::size_t i = idx % n1;
+    const double off = gas ? 0.5 * d : 0.0;
+    const Vec<3> q((i % kGrid) * d + off, ((i / kGrid) % kGrid) * d + off,
+                   (i / (kGrid * kGrid)) * d + off);
+    Vec<3> x_ana(analytic_x(q[0], a), q[1], q[2]);
+    Vec<3> dx = out.store.pos[k] - x_ana;
+    for (int c = 0; c < 3; ++c) dx[c] -= kBox * std::round(dx[c] / kBox);
+    const double v_pec = out.store.vel[k][0] * std::sqrt(a);
+    if (!gas) {
+      max_dm = std::max(max_dm, dx.norm() / kBox);
+    } else {
+      const double v = analytic_v(q[0], a);
+      sum_dv2 += (v_pec - v) * (v_pec - v);
+      sum_v2 += v * v;
+    }
+  }
+  const double rms_v = std::sqrt(sum_dv2 / sum_v2);
+  std::printf(
+      "pancake at a = %.4f (0.8 a_c): max |x - x_ana| / L of the dark matter %.3e, "
+      "gas rms velocity error %.3e\n",
+      a, max_dm, rms_v);
+  EXPECT_LT(max_dm, 5e-3);  // measured: see the print
+  EXPECT_LT(rms_v, 0.05);   // measured: see the print
+}
+
+}  // namespace
+}  // namespace virial::validation
