@@ -1,0 +1,123 @@
+//! `virial run` with [cosmology] (docs/interface.md "Cosmology"): the keys
+//! that are errors there, the IC header's cosmology and total mass checked
+//! against [cosmology], and a short run's outputs: header Time = a exactly at
+//! the requested redshifts, Redshift, Omega0 / OmegaLambda / HubbleParam,
+//! GADGET's sqrt(a) dx/dt velocities, the a and z columns of statistics.txt.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "../cli_fixture.hpp"
+#include "core/errors.hpp"
+#include "driver/params_file.hpp"
+#include "io/snapshot.hpp"
+
+namespace virial::driver {
+namespace {
+
+#define EXPECT_HAS(msg, part) EXPECT_NE((msg).find(part), std::string::npos) << (msg)
+
+TEST(CosmologyParams, TimeEndAndIntervalAreErrors) {
+  for (const char* key : {"[time]\nt_end = 1.0\n", "[output]\ninterval = 0.1\n"}) {
+    try {
+      parse_params_text(std::string("[cosmology]\nenabled = true\n") + key, "p.toml", "");
+      ADD_FAILURE() << key << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_HAS(std::string(e.what()), "cosmological runs");
+    }
+  }
+  // Without cosmology they are fine; with it the round trip does not give them.
+  EXPECT_NO_THROW(parse_params_text("[time]\nt_end = 1.0\n", "p.toml", ""));
+  const RunParams p = parse_params_text("[cosmology]\nenabled = true\n", "p.toml", "");
+  EXPECT_NO_THROW(parse_params_text(to_toml(p), "round trip", ""));
+}
+
+class CosmoRun : public cli_test::CliTest {
+ protected:
+  CosmoRun() : CliTest("") {}
+  void SetUp() override {
+    CliTest::SetUp();
+    if (IsSkipped()) return;
+    std::string out;
+    ASSERT_EQ(run("ic cosmo --grid 8 --box 16 --z-start 19 --omega-m 0.3 --omega-lambda 0.7 "
+                  "--h 0.7 -o " +
+                      path("ic.h5"),
+                  out),
+              0)
+        << out;
+  }
+  int run_with(const std::string& cosmology, std::string& out, const std::string& ic = "ic.h5") {
+    std::ofstream(path("p.toml")) << "[ic]\nfile = \"" << ic << "\"\n[time]\nz_end = 9.0\n"
+                                  << "[output]\nredshifts = [14.0]\n[hydro]\nenabled = false\n"
+                                  << "[gravity]\nsoftening = 50.0\n[cosmology]\nenabled = true\n"
+                                  << cosmology;
+    return run("run " + path("p.toml") + " --out " + path("out"), out);
+  }
+};
+
+TEST_F(CosmoRun, HeaderMismatchIsAnError) {
+  std::string out;
+  EXPECT_EQ(run_with("omega_m = 0.25\nomega_lambda = 0.7\nh = 0.7\n", out), 2) << out;
+  EXPECT_HAS(out, "Omega0 = 0.3");
+  EXPECT_HAS(out, "omega_m = 0.25");
+  EXPECT_EQ(run_with("omega_m = 0.3\nomega_lambda = 0.7\nh = 0.5\n", out), 2) << out;
+  EXPECT_HAS(out, "HubbleParam = 0.7");
+}
+
+TEST_F(CosmoRun, MassMismatchIsAnError) {
+  // The IC's mass is Omega_m = 0.3's; a file without header cosmology and a
+  // different omega_m is caught by the mass check.
+  std::string out;
+  auto ic = io::read_particles<3>(path("ic.h5"));
+  ic.meta.omega0 = 0;
+  io::write_snapshot<3>(path("bare.h5"), ic.store, ic.box, ic.meta);
+  EXPECT_EQ(run_with("omega_m = 0.5\nomega_lambda = 0.5\nh = 0.7\n", out, "bare.h5"), 2) << out;
+  EXPECT_HAS(out, "total mass");
+  EXPECT_HAS(out, "cosmology.omega_m = 0.5");
+}
+
+TEST_F(CosmoRun, OutputsAtTheRedshiftsInGadgetConventions) {
+  std::string out;
+  ASSERT_EQ(run_with("omega_m = 0.3\nomega_lambda = 0.7\nh = 0.7\n", out), 0) << out;
+  const auto ic = io::read_particles<3>(path("ic.h5"));
+  const auto s0 = io::read_particles<3>(path("out/snapshot_0000.h5"));
+  const auto s1 = io::read_particles<3>(path("out/snapshot_0001.h5"));
+  const auto s2 = io::read_particles<3>(path("out/snapshot_0002.h5"));
+  EXPECT_DOUBLE_EQ(s1.meta.time, 1.0 / 15.0);
+  EXPECT_DOUBLE_EQ(s2.meta.time, 0.1);
+  EXPECT_NEAR(s2.meta.redshift, 9.0, 1e-12);
+  EXPECT_EQ(s2.meta.omega0, 0.3);
+  EXPECT_EQ(s2.meta.omega_lambda, 0.7);
+  EXPECT_EQ(s2.meta.hubble_param, 0.7);
+  EXPECT_DOUBLE_EQ(s2.meta.units.length_in_cm, 3.085678e21);
+  // Snapshot 0 has the IC's velocities back in sqrt(a) dx/dt (converted to
+  // p = a^2 dx/dt and back: round-off only).
+  double max_dv = 0, max_v = 0;
+  for (std::size_t i = 0; i < s0.store.size(); ++i)
+    for (std::size_t j = 0; j < ic.store.size(); ++j)
+      if (ic.store.id[j] == s0.store.id[i]) {
+        max_dv = std::max(max_dv, (s0.store.vel[i] - ic.store.vel[j]).norm());
+        max_v = std::max(max_v, ic.store.vel[j].norm());
+      }
+  EXPECT_LT(max_dv, 1e-12 * max_v);
+  std::ifstream st(path("out/statistics.txt"));
+  std::string header, last, line;
+  std::getline(st, header);
+  while (std::getline(st, line)) last = line;
+  EXPECT_HAS(header, " a z");
+  std::istringstream row(last);
+  std::vector<double> v;
+  for (double x; row >> x;) v.push_back(x);
+  ASSERT_GE(v.size(), 2u);
+  EXPECT_DOUBLE_EQ(v[v.size() - 2], 0.1);
+  EXPECT_NEAR(v.back(), 9.0, 1e-12);
+  // time is cosmic time: 2 / (3 H0 sqrt(OL)) asinh(sqrt(OL / Om) a^1.5) with H0 = 0.1.
+  const double t =
+      2.0 / (3.0 * 0.1 * std::sqrt(0.7)) * std::asinh(std::sqrt(0.7 / 0.3) * std::pow(0.1, 1.5));
+  EXPECT_NEAR(v[1], t, 1e-9 * t);
+}
+
+}  // namespace
+}  // namespace virial::driver
