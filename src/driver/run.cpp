@@ -162,13 +162,23 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     return st.E_tot0 != 0 ? std::abs(c.E_tot() - st.E_tot0) / std::abs(st.E_tot0) : 0.0;
   };
 
+  // "t = ..." or, in cosmological runs, "z = ..." for the messages.
+  auto when = [&] {
+    char w[64];
+    if (cosmo)
+      std::snprintf(w, sizeof w, "z = %.6g", 1.0 / clock.scale_factor(sim.time()) - 1.0);
+    else
+      std::snprintf(w, sizeof w, "t = %.6g", sim.time());
+    return std::string(w);
+  };
   if (!appending) {
     const Conserved c0 = sim.conserved();
     st.E_tot0 = c0.E_tot();
     stats.write(st.step, clock.time(sim.time()), 0.0, c0, 0.0, sim.store().size(),
                 clock.scale_factor(sim.time()));
     const std::string path = write_snapshot();
-    progress.message("virial: " + path + " at t = " + std::to_string(sim.time()) +
+    progress.message("virial: " + path + " at " +
+                     (cosmo ? when() : "t = " + std::to_string(sim.time())) +
                      ", E_tot = " + std::to_string(st.E_tot0));
   }
 
@@ -213,9 +223,8 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     if (lands) {
       const std::string path = write_snapshot();
       char line[256];
-      std::snprintf(line, sizeof line, "virial: %s at t = %.6g (step %llu, |dE/E| = %.3e)",
-                    path.c_str(), sim.time(), static_cast<unsigned long long>(st.step),
-                    rel_error(c));
+      std::snprintf(line, sizeof line, "virial: %s at %s (step %llu, |dE/E| = %.3e)", path.c_str(),
+                    when().c_str(), static_cast<unsigned long long>(st.step), rel_error(c));
       progress.message(line);
     }
     progress.update(sim.time(), st.step, dt, rel_error(c), wall, n_active);
@@ -232,15 +241,15 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   const PhaseTimes& tm = sim.times();
   const double wall = omp_get_wtime() - wall0;
   char line[512];
-  std::snprintf(
-      line, sizeof line,
-      "virial: reached t = %g in %llu steps, %.1f s (tree %.1f, density %.1f, hydro %.1f, "
-      "gravity %.1f, integrate %.1f, I/O %.1f s); %.3g particle updates/s (%.3g force "
-      "evaluations per particle)",
-      sim.time(), static_cast<unsigned long long>(st.step), wall, tm.tree, tm.density, tm.hydro,
-      tm.gravity, tm.integrate, tm.io, wall > 0 ? static_cast<double>(updates) / wall : 0.0,
-      static_cast<double>(updates) /
-          static_cast<double>(std::max<std::size_t>(1, sim.store().size())));
+  std::snprintf(line, sizeof line,
+                "virial: reached %s in %llu steps, %.1f s (tree %.1f, density %.1f, hydro %.1f, "
+                "gravity %.1f, integrate %.1f, I/O %.1f s); %.3g particle updates/s (%.3g force "
+                "evaluations per particle)",
+                when().c_str(), static_cast<unsigned long long>(st.step), wall, tm.tree, tm.density,
+                tm.hydro, tm.gravity, tm.integrate, tm.io,
+                wall > 0 ? static_cast<double>(updates) / wall : 0.0,
+                static_cast<double>(updates) /
+                    static_cast<double>(std::max<std::size_t>(1, sim.store().size())));
   progress.message(line);
   if (clamps.max() > 0)
     progress.message("virial: the grad-h factor was clamped for up to " +
