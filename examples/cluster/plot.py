@@ -77,7 +77,7 @@ def main(run_dir):
     prof = {k: np.full(len(mid), np.nan) for k in ("rho", "T", "S")}
     for b in range(len(mid)):
         sel = which == b
-        if sel.sum() < 5:
+        if sel.sum() < 3:
             continue
         shell = 4 / 3 * np.pi * (edges[b + 1] ** 3 - edges[b] ** 3) * a**3 / h**3 * KPC**3
         prof["rho"][b] = mg[sel].sum() * 1e10 * MSUN / h / shell
@@ -101,6 +101,7 @@ def main(run_dir):
     ax[1, 1].legend(loc="lower right", fontsize=8)
     for x in ax.flat:
         x.set_xlabel("r / R200")
+        x.set_xlim(0.02, 3 if x is not ax[1, 1] else 10)
     fig.suptitle(f"most massive halo at z = {1 / a - 1:.2f}: M200 = {m200 * 1e10:.2e} Msun/h, "
                  f"f_b(<R200) / cosmic = {fb:.3f}")
     fig.tight_layout()

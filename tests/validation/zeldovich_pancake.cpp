@@ -4,7 +4,10 @@
 //! gas from z = 20; `virial run` with [cosmology] to a = 0.8 a_c (z = 1.5),
 //! where the dark matter must lie within 5e-3 of the box of the analytic
 //! positions x(q, a) = q - (a / a_c) sin(k q) / k and the gas velocities be
-//! within 5 % rms of v_pec = a H(a) (x - q) (docs/physics.md §22).
+//! within 5 % rms of v_pec = a H(a) (x - q) (docs/physics.md §22). The run
+//! continues to z = 0 (a = 2 a_c): by then the gas has shocked, and the test
+//! describes the shock: a hot slab centred on the pancake plane x = 0, cold
+//! gas far from it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,13 +82,13 @@ std::string write_ics(const std::string& dir) {
   return path;
 }
 
-TEST(ZeldovichPancake, BeforeTheCausticOnTheAnalyticSolution) {
+TEST(ZeldovichPancake, AnalyticBeforeTheCausticShockAfter) {
   const std::string dir = fresh_dir("zeldovich_pancake");
   const std::string ic = write_ics(dir);
   std::ofstream(dir + "/params.toml")
       << "[ic]\nfile = \"" << ic << "\"\n"
-      << "[time]\nz_end = " << kZCheck << "\n"
-      << "[output]\ndir = \"" << dir << "/out\"\n"
+      << "[time]\nz_end = 0.0\n"
+      << "[output]\ndir = \"" << dir << "/out\"\nredshifts = [" << kZCheck << "]\n"
       << "[hydro]\nenabled = true\n"
       << "[gravity]\nsoftening = " << 0.05 * kBox / kGrid << "\n"
       << "[cosmology]\nenabled = true\nomega_m = 1.0\n"
@@ -123,6 +126,34 @@ TEST(ZeldovichPancake, BeforeTheCausticOnTheAnalyticSolution) {
       a, max_dm, rms_v);
   EXPECT_LT(max_dm, 5e-3);  // measured: see the print
   EXPECT_LT(rms_v, 0.05);   // measured: see the print
+
+  // After the caustic (z = 0, a = 2 a_c): temperatures T = (2/3) u mu m_p / k
+  // (mu = 1.22 as the ICs) against the distance from the pancake plane.
+  const auto end = io::read_particles<3>(dir + "/out/snapshot_0002.h5");
+  EXPECT_DOUBLE_EQ(end.meta.time, 1.0);
+  const double to_kelvin = 2.0 / 3.0 * 1.22 * 1.67262e-24 / 1.380649e-16 * 1e10;
+  double t_max = 0, hot_sum = 0, hot_abs = 0, hot_n = 0, cold_far_max = 0;
+  for (std::size_t k = 0; k < end.store.size(); ++k) {
+    if (end.store.type[k] != ParticleType::Gas) continue;
+    double x = end.store.pos[k][0];
+    x -= kBox * std::round(x / kBox);  // signed distance from the plane x = 0 (= L)
+    const double T = end.store.u[k] * to_kelvin;
+    t_max = std::max(t_max, T);
+    if (T > 1e6) {
+      hot_sum += x, hot_abs += std::abs(x), ++hot_n;
+    }
+    if (std::abs(x) > 0.35 * kBox) cold_far_max = std::max(cold_far_max, T);
+  }
+  const double centre = hot_sum / hot_n / kBox, half_width = hot_abs / hot_n / kBox;
+  std::printf(
+      "after the caustic (z = 0): T_max = %.3e K, %g gas particles above 1e6 K, their "
+      "mean x %.2e L and mean |x| %.3f L; T_max beyond 0.35 L %.3e K\n",
+      t_max, hot_n, centre, half_width, cold_far_max);
+  EXPECT_GT(t_max, 1e7);              // infall at ~2000 km/s: T ~ 5e7 K
+  EXPECT_LT(std::abs(centre), 0.01);  // the slab is symmetric about the plane
+  EXPECT_GT(half_width, 0.005);       // a slab, not a sheet of particles
+  EXPECT_LT(half_width, 0.25);        // and not the whole box
+  EXPECT_LT(cold_far_max, 1e4);       // the gas far from the plane is still cold
 }
 
 }  // namespace
