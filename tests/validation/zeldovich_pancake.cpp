@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -23,7 +24,10 @@ namespace virial::validation {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kGrid = 16;         // particles per side and type
+// Particles per side and type: 16 (2 x 32^3, Bryan et al.'s size, takes ~8x
+// longer; VIRIAL_PANCAKE_GRID=32 runs it).
+const int kGrid =
+    std::getenv("VIRIAL_PANCAKE_GRID") ? std::atoi(std::getenv("VIRIAL_PANCAKE_GRID")) : 16;
 constexpr double kBox = 64000.0;  // kpc/h
 constexpr double kZStart = 20.0, kZCaustic = 1.0, kZCheck = 1.5;
 constexpr double kOmegaB = 0.1;
