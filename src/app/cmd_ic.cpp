@@ -25,11 +25,13 @@
 #include "app/commands.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
+#include "ics/boss_bodenheimer.hpp"
 #include "ics/cosmo/cosmo_ic.hpp"
 #include "ics/evrard.hpp"
 #include "ics/plummer.hpp"
 #include "ics/sedov.hpp"
 #include "ics/sod.hpp"
+#include "ics/turbulent_sphere.hpp"
 #include "ics/uniform.hpp"
 #include "io/snapshot.hpp"
 
@@ -79,6 +81,8 @@ struct Sets {
   Member<ics::EvrardOptions> evrard = {};
   Member<PlummerCli> plummer = {};
   Member<ics::cosmo::CosmoOptions> cosmo = {};
+  Member<ics::TurbulentSphereOptions> turbulent = {};
+  Member<ics::BossBodenheimerOptions> bb = {};
 };
 
 //! One option: declared once for every problem that takes it. Its default in
@@ -100,6 +104,8 @@ const std::vector<Option>& options() {
   using E = ics::EvrardOptions;
   using P = PlummerCli;
   using C = ics::cosmo::CosmoOptions;
+  using T = ics::TurbulentSphereOptions;
+  using B = ics::BossBodenheimerOptions;
   static const std::vector<Option> table = {
       {"--dim", "dimension 1, 2 or 3 (sod: 1 or 3)", {.uniform = &U::dim, .sod = &S::dim}},
       {"--glass",
@@ -108,32 +114,63 @@ const std::vector<Option>& options() {
         .sod = &S::glass,
         .sedov = &X::glass,
         .evrard = &E::glass,
-        .cosmo = &C::glass}},
+        .cosmo = &C::glass,
+        .turbulent = &T::glass,
+        .bb = &B::glass}},
       {"--box",
        "box side L (cosmo: Mpc/h)",
        {.uniform = &U::box, .sedov = &X::box, .cosmo = &C::box},
        "required"},
       {"--rho", "density", {.uniform = &U::rho, .sedov = &X::rho}},
-      {"--u", "specific internal energy", {.uniform = &U::u, .evrard = &E::u}},
+      {"--u",
+       "specific internal energy (evrard, turbulent-sphere: in G M / R)",
+       {.uniform = &U::u, .evrard = &E::u, .turbulent = &T::u}},
       {"--energy", "blast energy E", {.sedov = &X::energy}},
       {"--p-background", "background pressure", {.sedov = &X::p_background}},
       {"--gamma",
        "adiabatic index",
-       {.uniform = &U::gamma, .sod = &S::gamma, .sedov = &X::gamma, .evrard = &E::gamma}},
+       {.uniform = &U::gamma,
+        .sod = &S::gamma,
+        .sedov = &X::gamma,
+        .evrard = &E::gamma,
+        .turbulent = &T::gamma,
+        .bb = &B::gamma}},
       {"--n-ngb",
        "neighbour number for h",
-       {.uniform = &U::n_ngb, .sod = &S::n_ngb, .sedov = &X::n_ngb, .evrard = &E::n_ngb},
+       {.uniform = &U::n_ngb,
+        .sod = &S::n_ngb,
+        .sedov = &X::n_ngb,
+        .evrard = &E::n_ngb,
+        .turbulent = &T::n_ngb,
+        .bb = &B::n_ngb},
        "5, 20, 50 in 1D, 2D, 3D"},
       {"--width", "3D: target tube width", {.sod = &S::width}},
       {"--softening",
        "softening stored in the header",
-       {.evrard = &E::softening, .plummer = &P::softening},
+       {.evrard = &E::softening,
+        .plummer = &P::softening,
+        .turbulent = &T::softening,
+        .bb = &B::softening},
        "none"},
       {"--G", "gravitational constant", {.plummer = &P::G}},
-      {"--mass", "total mass M", {.plummer = &P::mass}},
+      {"--mass", "total mass M", {.plummer = &P::mass, .turbulent = &T::mass}},
+      {"--radius", "sphere radius R", {.turbulent = &T::radius}},
+      {"--power-index",
+       "n of the velocity power spectrum |v_k|^2 ~ k^-n",
+       {.turbulent = &T::power_index}},
+      {"--virial-ratio",
+       "2 E_kin / |E_pot| (thermal not counted)",
+       {.turbulent = &T::virial_ratio}},
+      {"--mode",
+       "velocity field: mixed | solenoidal (div v = 0) | compressive (curl v = 0)",
+       {.turbulent = &T::mode}},
+      {"--amplitude", "m = 2 perturbation A: rho0 (1 + A cos 2 phi)", {.bb = &B::amplitude}},
       {"--scale", "scale radius a", {.plummer = &P::scale}},
       {"--r-max", "truncation radius in units of a", {.plummer = &P::r_max}},
-      {"--grid", "N: N^3 particles per type, FFT grid N^3", {.cosmo = &C::grid}, "required"},
+      {"--grid",
+       "cosmo: N^3 particles per type, FFT grid N^3; turbulent-sphere: FFT grid N^3 over [-R,R)^3",
+       {.cosmo = &C::grid, .turbulent = &T::grid},
+       "required"},
       {"--z-start", "starting redshift", {.cosmo = &C::z_start}},
       {"--omega-m", "Omega_m (dark matter + baryons)", {.cosmo = &C::omega_m}},
       {"--omega-lambda", "Omega_Lambda", {.cosmo = &C::omega_lambda}},
@@ -257,9 +294,10 @@ Problem make_problem(std::string_view name, Member<O> Sets::*which,
 // --- running a generator ---
 
 template <int Dim>
-void write(const std::string& output, std::size_t requested,
-           const ics::InitialConditions<Dim>& ic) {
+void write(const std::string& output, std::size_t requested, const ics::InitialConditions<Dim>& ic,
+           const UnitSystem& units = {}) {
   io::SnapshotMeta meta;
+  meta.units = units;
   meta.softening = ic.softening;
   meta.gamma = ic.gamma;  // the units of the Entropy field depend on it
   io::write_snapshot<Dim>(output, ic.store, ic.box, meta);
@@ -334,11 +372,17 @@ void generate_cosmo(const ics::cosmo::CosmoOptions& o, const std::string& output
             << c.ic.description << "\nwrote " << output << "\n";
 }
 
+//! Writes `virial ic boss-bodenheimer` with its physical /Units.
+void generate_boss_bodenheimer(const ics::BossBodenheimerOptions& o, const std::string& out) {
+  write<3>(out, o.n, ics::boss_bodenheimer(o), ics::kBossBodenheimerUnits);
+}
+
 // --- the problems ---
 
 const std::vector<Problem>& problems() {
   using E = ics::EvrardOptions;
   using X = ics::SedovOptions;
+  using T = ics::TurbulentSphereOptions;
   static const std::vector<Problem> list = {
       make_problem<E>("evrard", &Sets::evrard, generate_3d<E, ics::evrard>, R"(
 Evrard collapse: M = R = G = 1, rho = 1/(2 pi r), v = 0 (u in G M / R); lattice
@@ -366,6 +410,19 @@ matter particles (and as many gas particles, offset by half a cell, when
 2LPT from a Gaussian field (FFTW) of the Eisenstein & Hu (1998) no-wiggle
 spectrum or a --power table; velocities from the growth rates. --seed sets the
 field (the same for any thread count).)"),
+      make_problem<T>("turbulent-sphere", &Sets::turbulent, generate_3d<T, ics::turbulent_sphere>,
+                      R"(
+Uniform gas sphere (G = 1, lattice or --glass cut to r < R) with a Gaussian
+random velocity field: |v_k|^2 ~ k^-n (3D power spectrum) on an FFT grid over
+[-R,R)^3, --mode mixed (no projection) | solenoidal | compressive, interpolated
+to the particles (CIC), zero net momentum, scaled to 2 E_kin / |E_pot| =
+--virial-ratio with E_pot = -3/5 G M^2 / R. Open box. --seed sets the field.)"),
+      make_problem<ics::BossBodenheimerOptions>("boss-bodenheimer", &Sets::bb,
+                                                generate_boss_bodenheimer, R"(
+Boss-Bodenheimer test (Burkert & Bodenheimer 1993): 1 Msun, R = 5e16 cm, solid
+rotation 7.2e-13 rad/s about z, rho = rho0 (1 + A cos 2 phi) by azimuthal
+displacement, isothermal c_s = 1.66e4 cm/s (u = c_s^2 / (gamma - 1)). Units
+(/Units): length 1e16 cm, mass 1.989e33 g, velocity 1e5 cm/s; t_ff = 10.77.)"),
   };
   return list;
 }
@@ -406,13 +463,15 @@ Kind kind_of(const Option& opt) {
   look(s.evrard);
   look(s.plummer);
   look(s.cosmo);
+  look(s.turbulent);
+  look(s.bb);
   return k;
 }
 
 //! The --help text below the option list: each problem with its options and defaults.
 std::string problems_help() {
   std::ostringstream o;
-  o << "Problems (defaults in brackets; --seed [1] only matters with --glass, plummer or cosmo):\n";
+  o << "Problems (defaults in brackets; --seed [1] only matters with --glass, plummer, cosmo or turbulent-sphere):\n";
   const auto option_line = [&](std::string_view name, std::string_view meaning,
                                const std::string& value) {
     std::string left(name);
@@ -424,8 +483,9 @@ std::string problems_help() {
     std::istringstream lines{std::string(p.summary)};
     std::string line;
     for (bool first = true; std::getline(lines, line); first = false)
-      o << (first ? "  " + std::string(p.name) + std::string(9 - p.name.size(), ' ')
-                  : std::string(11, ' '))
+      o << (!first              ? std::string(11, ' ')
+            : p.name.size() < 9 ? "  " + std::string(p.name) + std::string(9 - p.name.size(), ' ')
+                                : "  " + std::string(p.name) + "\n" + std::string(11, ' '))
         << line << "\n";
     if (p.default_n > 0) option_line("--n", "total particle count", std::to_string(p.default_n));
     for (const Option& opt : options())
