@@ -80,7 +80,10 @@ virial_module(io src/io virial_core hdf5::hdf5)
 virial_module(ics ics virial_core virial_tree virial_sph PkgConfig::FFTW3)
 # integrate: the physics of a step (no files); driver: the run loop and its
 # files around it (docs/architecture.md).
-virial_module(integrate src/integrate virial_gravity virial_sph)
+# Sink particles (creation, accretion): gas neighbours from the tree, the
+# softened pair potential from gravity.
+virial_module(sinks src/sinks virial_gravity virial_tree)
+virial_module(integrate src/integrate virial_gravity virial_sph virial_sinks)
 virial_module(driver src/driver virial_integrate virial_io tomlplusplus::tomlplusplus)
 # Pictures (`virial render`): SPH projections and slices, PNG through Cairo.
 virial_module(render src/render virial_sph virial_io PkgConfig::CAIRO)

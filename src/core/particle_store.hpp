@@ -20,6 +20,7 @@ namespace virial {
 enum class FieldScope : std::uint8_t {
   All,      //!< every particle type
   GasOnly,  //!< only gas (allocated only when the store holds gas)
+  SinkOnly,  //!< only sinks in files (PartType3); allocated for every particle, 0 for others
 };
 
 //! Static description of one field of the store.
@@ -59,7 +60,7 @@ class ParticleStore {
   std::vector<double> mass;        //!< mass [M]
   std::vector<double> potential;   //!< specific gravitational potential [L^2/T^2]
   std::vector<std::uint64_t> id;   //!< unique particle ID
-  std::vector<ParticleType> type;  //!< gas or collisionless
+  std::vector<ParticleType> type;  //!< gas, collisionless or sink
   std::vector<V>
       pos_at_build;  //!< position when the tree was last built [L] (rebuild test, restarts)
   // --- integrator state (not in snapshots; in checkpoints) ---
@@ -87,6 +88,9 @@ class ParticleStore {
   //! computation: the smallest neighbour step, and the time within which a
   //! shorter-stepped neighbour wants the particle's step to end [T].
   std::vector<double> dt_neighbours, dt_wake;
+  // --- sink fields (src/sinks; meaningful for ParticleType::Sink only) ---
+  std::vector<double> accretion_radius;  //!< sink accretion radius [L]
+  std::vector<V> spin;  //!< sink spin: angular momentum of the accreted gas about the sink [M L^2/T]
 
   //! Calls f(info, field_vector) for every field, in declaration order. This is
   //! the one list of fields; everything generic over fields goes through it.
@@ -219,6 +223,18 @@ class ParticleStore {
       s.dt_neighbours);
     f(FieldInfo{"dt_wake", "", "Time-step limiter's wake-up time", {0, 0, 1}, FS::GasOnly},
       s.dt_wake);
+    f(FieldInfo{"accretion_radius",
+                "AccretionRadius",
+                "Sink accretion radius",
+                {1, 0, 0},
+                FS::SinkOnly},
+      s.accretion_radius);
+    f(FieldInfo{"spin",
+                "AngularMomentum",
+                "Sink spin: angular momentum of the accreted gas about the sink",
+                {2, 1, -1},
+                FS::SinkOnly},
+      s.spin);
   }
 };
 

@@ -12,8 +12,9 @@ using Vec = Eigen::Matrix<double, Dim, 1>;
 //! A vector padded to 3 components, as snapshots store them (unused components 0).
 using Vec3 = Eigen::Matrix<double, 3, 1>;
 
-//! Particle types as in GADGET/SWIFT: 0 gas, 1 collisionless (dark matter, stars).
-enum class ParticleType : std::uint8_t { Gas = 0, Collisionless = 1 };
+//! Particle types as in GADGET/SWIFT: 0 gas, 1 collisionless (dark matter,
+//! stars), 3 sink particles (SWIFT's slot; src/sinks).
+enum class ParticleType : std::uint8_t { Gas = 0, Collisionless = 1, Sink = 3 };
 
 //! Number of GADGET particle types in a snapshot header.
 inline constexpr int kNumGadgetTypes = 6;

@@ -167,7 +167,7 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
       }
     });
     for (auto t : s.type)
-      if (t != ParticleType::Gas && t != ParticleType::Collisionless)
+      if (t != ParticleType::Gas && t != ParticleType::Collisionless && t != ParticleType::Sink)
         fail("holds an invalid particle type");
     store = std::move(s);
   } catch (const InputError&) {

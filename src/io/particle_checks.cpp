@@ -39,7 +39,11 @@ void validate_particles(const ParticleStore<Dim>& s, const std::string& what) {
     if (v.empty() || info.dataset.empty()) return;
     const std::string name(info.dataset);
     const bool gas_only = info.scope == FieldScope::GasOnly;
-    auto applies = [&](std::size_t i) { return !gas_only || s.type[i] == ParticleType::Gas; };
+    const bool sink_only = info.scope == FieldScope::SinkOnly;
+    auto applies = [&](std::size_t i) {
+      return (!gas_only || s.type[i] == ParticleType::Gas) &&
+             (!sink_only || s.type[i] == ParticleType::Sink);
+    };
     if constexpr (detail::is_vec_v<T>) {
       std::size_t bad = 0, first = 0;
       for (std::size_t i = 0; i < n; ++i)

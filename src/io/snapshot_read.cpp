@@ -364,11 +364,16 @@ Loaded<Dim> read_hdf5(const std::string& path) {
                      " particles of type " + std::to_string(t));
     Handle grp(H5Gopen2(file.get(), gname.c_str(), H5P_DEFAULT));
     if (!grp.valid()) fail(path, "/" + gname + " cannot be opened (damaged file?)");
-    const auto ptype = t == 0 ? ParticleType::Gas : ParticleType::Collisionless;
+    // PartType3 with AccretionRadius: our sinks; other types 1..5: collisionless.
+    const bool sinks = t == 3 && h5::exists(grp.get(), "AccretionRadius");
+    const auto ptype = t == 0 ? ParticleType::Gas
+                       : sinks ? ParticleType::Sink
+                               : ParticleType::Collisionless;
     for (std::size_t k = 0; k < n; ++k) s.type[offset + k] = ptype;
     s.for_each_field([&](const FieldInfo& info, auto& v) {
       if (info.dataset.empty()) return;
       if (info.scope == FieldScope::GasOnly && t != 0) return;
+      if (info.scope == FieldScope::SinkOnly && !sinks) return;
       const std::string name(info.dataset);
       if (!h5::exists(grp.get(), name)) {
         if (info.member == "mass" && h.mass_table[t] > 0) {

@@ -51,6 +51,7 @@ void write_header(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& b
   std::vector<std::uint64_t> n(6, 0);
   n[0] = store.count(ParticleType::Gas);
   n[1] = store.count(ParticleType::Collisionless);
+  n[3] = store.count(ParticleType::Sink);
   h5::write_attr(hdr.get(), "NumPart_ThisFile", n);
   h5::write_attr(hdr.get(), "NumPart_Total", n);
   h5::write_attr(hdr.get(), "NumPart_Total_HighWord", std::vector<std::uint64_t>(6, 0), true);
@@ -105,6 +106,7 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
     using T = detail::elem_t<decltype(v)>;
     if (info.dataset.empty()) return;
     if (info.scope == FieldScope::GasOnly && t != 0) return;
+    if (info.scope == FieldScope::SinkOnly && t != 3) return;
     if (v.size() != store.size())
       throw std::runtime_error("store field " + std::string(info.member) + " has " +
                                std::to_string(v.size()) + " entries for " +
@@ -138,8 +140,8 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
   write_header(file, store, box, meta);
   write_units(file, meta.units);
   write_parameters(file, meta);
-  for (int t = 0; t < 2; ++t) {
-    const auto want = t == 0 ? ParticleType::Gas : ParticleType::Collisionless;
+  for (int t : {0, 1, 3}) {
+    const auto want = static_cast<ParticleType>(t);
     std::vector<std::size_t> idx;
     for (std::size_t i = 0; i < store.size(); ++i)
       if (store.type[i] == want) idx.push_back(i);

@@ -62,7 +62,10 @@ void check_round_trip(std::size_t n_gas, std::size_t n_dm, bool gas_first) {
     if (info.dataset.empty() || orig.empty()) return;
     ++n_fields_checked;
     for (std::size_t k = 0; k < order.size(); ++k) {
-      const bool applies = info.scope == FieldScope::All || in.store.type[k] == ParticleType::Gas;
+      const ParticleType t = in.store.type[k];
+      const bool applies = info.scope == FieldScope::All ||
+                           (info.scope == FieldScope::GasOnly && t == ParticleType::Gas) ||
+                           (info.scope == FieldScope::SinkOnly && t == ParticleType::Sink);
       using T = typename Vt::value_type;
       if constexpr (std::is_same_v<T, double>) {
         if (applies)
@@ -73,7 +76,10 @@ void check_round_trip(std::size_t n_gas, std::size_t n_dm, bool gas_first) {
         ASSERT_EQ((*got)[k], orig[order[k]]) << info.member;
       } else if constexpr (!std::is_same_v<T, ParticleType>) {
         for (int d = 0; d < Dim; ++d)
-          ASSERT_TRUE(same_bits((*got)[k][d], orig[order[k]][d])) << info.member << " at " << k;
+          if (applies)
+            ASSERT_TRUE(same_bits((*got)[k][d], orig[order[k]][d])) << info.member << " at " << k;
+          else
+            ASSERT_EQ((*got)[k][d], 0.0) << info.member;
       }
     }
   });
@@ -94,6 +100,33 @@ TEST(Snapshot, RoundTripGasOnly3D) {
 }
 TEST(Snapshot, RoundTripCollisionlessOnly3D) {
   check_round_trip<3>(0, 64, true);
+}
+
+TEST(Snapshot, SinksArePartType3WithTheirFields) {
+  // Gas, collisionless and two sinks: sinks go to /PartType3 with
+  // AccretionRadius and AngularMomentum, and come back as sinks, after the
+  // collisionless particles; the sink-only fields are not written elsewhere.
+  TempDir dir;
+  auto s = random_store<3>(5, 4, 99);
+  s.type[5] = ParticleType::Sink;
+  s.type[7] = ParticleType::Sink;
+  const std::string path = dir.file("sinks.h5");
+  write_snapshot(path, s, Box<3>::open(), SnapshotMeta{});
+  const FileSummary f = inspect(path);
+  EXPECT_EQ(f.count[3], 2u);
+  EXPECT_EQ(f.count[1], 2u);
+  const auto in = read_particles<3>(path);
+  ASSERT_EQ(in.store.size(), 9u);
+  const std::size_t order[9] = {0, 1, 2, 3, 4, 6, 8, 5, 7};
+  for (std::size_t k = 0; k < 9; ++k) {
+    const std::size_t i = order[k];
+    EXPECT_EQ(in.store.type[k], s.type[i]);
+    EXPECT_EQ(in.store.id[k], s.id[i]);
+    const bool sink = s.type[i] == ParticleType::Sink;
+    EXPECT_EQ(in.store.accretion_radius[k], sink ? s.accretion_radius[i] : 0.0);
+    EXPECT_EQ(in.store.spin[k], sink ? s.spin[i] : Vec<3>::Zero());
+    EXPECT_EQ(in.store.mass[k], s.mass[i]);
+  }
 }
 
 TEST(Snapshot, PeriodicBoxCubicAndNonCubic) {

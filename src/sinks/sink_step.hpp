@@ -1,0 +1,38 @@
+#pragma once
+//! What the run does with sinks at a synchronisation point, after the forces
+//! and the closing kicks (docs/physics.md §22): sinks form, then accrete, then
+//! the absorbed gas leaves the store; and the sinks' own time-step criterion.
+#include <cstdint>
+#include <span>
+
+#include "core/box.hpp"
+#include "core/particle_store.hpp"
+#include "sinks/creation.hpp"
+#include "sinks/sink_params.hpp"
+#include "tree/octree.hpp"
+
+namespace virial::sinks {
+
+//! What one pass did.
+struct SinkPass {
+  std::size_t formed = 0;    //!< new sinks
+  std::size_t accreted = 0;  //!< gas particles absorbed by existing sinks
+  std::size_t removed = 0;   //!< particles taken out of the store (the tree must be rebuilt)
+};
+
+//! Creation and accretion for the particles with active[i] != 0 (all when
+//! empty); the store shrinks by SinkPass::removed particles.
+SinkPass form_and_accrete(ParticleStore<3>& s, const tree::Octree<3>& tree, const Box<3>& box,
+                          const SinkParams& p, const Gravity& g,
+                          std::span<const std::uint8_t> active);
+
+//! Lowers dt[i] of every sink to a fraction (kOrbitFraction) of the shortest
+//! two-body orbital time 2 pi sqrt(r^3 / (G (m_a + m_b))) to another sink, r
+//! no less than the softening's spline radius (the sinks' orbits in the time
+//! bins).
+void sink_timesteps(const ParticleStore<3>& s, const Gravity& g, std::span<double> dt);
+
+//! Steps per two-body orbit of the closest sink pair: 1 / 50.
+inline constexpr double kOrbitFraction = 0.02;
+
+}  // namespace virial::sinks

@@ -1,0 +1,110 @@
+// Absorption and accretion: what goes in, and mass, momentum and angular
+// momentum (orbital + spin) conserved to round-off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "sink_test_util.hpp"
+#include "sinks/accretion.hpp"
+#include "sinks/merge.hpp"
+
+using namespace virial;
+using namespace virial::sinks;
+using namespace virial::sinks::testing;
+
+TEST(Absorb, ConservesMassMomentumAngularMomentum) {
+  // 200 random particles absorbed one by one into particle 0 (a sink).
+  ParticleStore<3> s = gas_store(201);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.pos[i] = Vec<3>(U(rng), U(rng), U(rng)) + Vec<3>(3, -2, 1);
+    s.vel[i] = Vec<3>(U(rng), U(rng), U(rng));
+    s.mass[i] = 1 + U(rng) * 0.5;
+  }
+  s.type[0] = ParticleType::Sink;
+  s.spin[0] = Vec<3>(0.1, 0.2, -0.3);
+  const Totals before = totals(s);
+  std::vector<std::uint8_t> removed(s.size(), 0);
+  for (std::size_t g = 1; g < s.size(); ++g) {
+    absorb(s, 0, g);
+    removed[g] = 1;
+  }
+  EXPECT_EQ(remove_particles(s, removed), 200u);
+  ASSERT_EQ(s.size(), 1u);
+  const Totals after = totals(s);
+  // Measured |dp| = 3.7e-15 and |dL| = 4.0e-14 for M ~ 200, |p| ~ 100, |L| ~ 400
+  // (relative 1e-16 to 1e-17); the bounds allow 50-200 times that, round-off only.
+  EXPECT_NEAR(after.mass, before.mass, 1e-14 * before.mass);
+  EXPECT_LT((after.p - before.p).norm(), 1e-14 * before.mass * 1.0);
+  EXPECT_LT((after.L - before.L).norm(), 1e-14 * before.mass * 4.0);
+  EXPECT_GT(s.spin[0].norm(), 1.0);  // the orbital part of the absorbed gas went into spin
+}
+
+TEST(RemoveParticles, KeepsTheOthersInOrder) {
+  ParticleStore<3> s = gas_store(6);
+  const std::vector<std::uint8_t> rm{0, 1, 0, 1, 1, 0};
+  EXPECT_EQ(remove_particles(s, rm), 3u);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s.id[0], 1u);
+  EXPECT_EQ(s.id[1], 3u);
+  EXPECT_EQ(s.id[2], 6u);
+  EXPECT_EQ(s.rho.size(), 3u);
+  EXPECT_EQ(s.spin.size(), 3u);
+}
+
+TEST(Accretion, OnlyBoundGasInsideTheRadius) {
+  // Sink of mass 1 at the origin, r_acc = 0.1, G = 1.
+  ParticleStore<3> s = gas_store(6);
+  s.type[0] = ParticleType::Sink;
+  s.mass[0] = 1;
+  s.accretion_radius[0] = 0.1;
+  for (std::size_t i = 1; i < 6; ++i) s.mass[i] = 1e-3;
+  const double v_circ = std::sqrt(1.0 / 0.05);                           // at r = 0.05
+  s.pos[1] = Vec<3>(0.05, 0, 0), s.vel[1] = Vec<3>(0, 0.5 * v_circ, 0);  // bound: in
+  s.pos[2] = Vec<3>(0, 0.05, 0), s.vel[2] = Vec<3>(3 * v_circ, 0, 0);    // unbound: out
+  s.pos[3] = Vec<3>(0.2, 0, 0), s.vel[3] = Vec<3>(0, 0, 0);              // outside r_acc
+  // Bound (e < 0) but with more angular momentum than a circular orbit at r_acc:
+  // j = 0.09 * 3.6 = 0.324 > sqrt(G m r_acc) = 0.316, e = 6.5 - 11.1 < 0.
+  s.pos[4] = Vec<3>(0, 0, 0.09), s.vel[4] = Vec<3>(3.6, 0, 0);
+  s.pos[5] = Vec<3>(-0.02, 0.01, 0), s.vel[5] = Vec<3>(0.3, 0.1, -0.2);  // bound: in
+  const Totals before = totals(s);
+  std::vector<std::uint8_t> removed;
+  EXPECT_EQ(accrete(s, 1.0, {}, removed), 2u);
+  EXPECT_EQ(removed, (std::vector<std::uint8_t>{0, 1, 0, 0, 0, 1}));
+  remove_particles(s, removed);
+  const Totals after = totals(s);
+  // Measured |dp| = 3.5e-18, |dL| = 0 (round-off of sums of ~1e-3).
+  EXPECT_NEAR(after.mass, before.mass, 1e-15);
+  EXPECT_LT((after.p - before.p).norm(), 1e-16);
+  EXPECT_LT((after.L - before.L).norm(), 1e-17);
+  EXPECT_NEAR(s.mass[0], 1.002, 1e-15);
+}
+
+TEST(Accretion, InactiveGasOrSinksWait) {
+  ParticleStore<3> s = gas_store(2);
+  s.type[0] = ParticleType::Sink;
+  s.mass[0] = 1;
+  s.accretion_radius[0] = 0.1;
+  s.pos[1] = Vec<3>(0.05, 0, 0);
+  std::vector<std::uint8_t> removed;
+  EXPECT_EQ(accrete(s, 1.0, std::vector<std::uint8_t>{1, 0}, removed), 0u);
+  removed.clear();
+  EXPECT_EQ(accrete(s, 1.0, std::vector<std::uint8_t>{0, 1}, removed), 0u);
+  removed.clear();
+  EXPECT_EQ(accrete(s, 1.0, std::vector<std::uint8_t>{1, 1}, removed), 1u);
+}
+
+TEST(Accretion, GoesToTheSinkItIsMostBoundTo) {
+  ParticleStore<3> s = gas_store(3);
+  for (int k : {0, 1}) {
+    s.type[k] = ParticleType::Sink;
+    s.accretion_radius[k] = 0.1;
+  }
+  s.mass[0] = 1, s.mass[1] = 3;
+  s.pos[0] = Vec<3>(-0.04, 0, 0), s.pos[1] = Vec<3>(0.05, 0, 0);
+  s.mass[2] = 1e-3;
+  const auto t = accretion_targets(s, 1.0, {}, {});
+  EXPECT_EQ(t[2], 1);  // -3.001/0.05 < -1.001/0.04
+}
