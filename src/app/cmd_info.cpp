@@ -62,6 +62,7 @@ void info(const std::string& path) {
       std::cout << " type " << t
                 << (t == 0   ? " (gas)"
                     : t == 1 ? " (collisionless)"
+                    : t == 3 ? " (sinks, if AccretionRadius)"
                              : "")
                 << ": " << f.count[t]
                 << (f.mass_table[t] > 0 ? " [MassTable " + fmt(f.mass_table[t]) + "]" : "") << ";";

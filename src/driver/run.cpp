@@ -215,6 +215,9 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
       static_cast<double>(updates) /
           static_cast<double>(std::max<std::size_t>(1, sim.store().size())));
   progress.message(line);
+  if (sim.sinks_formed() > 0 || sim.sink_accretions() > 0)
+    progress.message("virial: " + std::to_string(sim.sinks_formed()) + " sinks formed, " +
+                     std::to_string(sim.sink_accretions()) + " gas particles accreted");
   if (clamps.max() > 0)
     progress.message("virial: the grad-h factor was clamped for up to " +
                      std::to_string(clamps.max()) + " gas particles in a step");

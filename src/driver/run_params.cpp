@@ -41,6 +41,7 @@ void RunParams::validate() const {
   hydro.validate();
   gravity.validate();
   tree.validate();
+  sinks.validate();
 }
 
 std::vector<BoundParam> bind(RunParams& p) {

@@ -40,14 +40,15 @@ struct RunParams {
   sph::HydroParams hydro;
   gravity::GravityParams gravity;
   tree::TreeRunParams tree;
+  sinks::SinkParams sinks;
 
   //! Calls f(section) for every section, in file order.
   template <class F>
   void for_each_section(F&& f) {
-    f(ic), f(time), f(output), f(hydro), f(gravity), f(tree);
+    f(ic), f(time), f(output), f(hydro), f(gravity), f(tree), f(sinks);
   }
   //! The sections the physics reads.
-  integrate::SimulationParams simulation() const { return {time, hydro, gravity, tree}; }
+  integrate::SimulationParams simulation() const { return {time, hydro, gravity, tree, sinks}; }
   //! Checks every row of every section once, and the cross-key rules.
   void validate() const;
 };

@@ -63,6 +63,7 @@ BinStep Simulation<Dim>::step_bins(double target) {
   }
   compute_forces(/*first=*/false, active_);
   close_kicks();
+  sink_pass(active_);
   update_internal_energy();
   r.dt = time_ - t_before;
   if (ti_now_ == kSegmentTicks) {
@@ -90,6 +91,7 @@ double Simulation<Dim>::assign_steps() {
         crit[i] = std::min(crit[i], gravity::gravity_dt(store_.acc[i].norm(), g.eta, g.softening));
     }
   }
+  sink_timesteps(crit);
   std::vector<Tick> steps(n, 0);
   double shortest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {

@@ -24,7 +24,9 @@ Conserved measure(const ParticleStore<Dim>& s, std::span<const double> potential
     c.E_pot += 0.5 * m * potential[i];
     if (gas && s.type[i] == ParticleType::Gas) c.E_int += m * s.u[i];
     const Vec3 mom = m * v;
-    const Vec3 ang = x.cross(mom);
+    // Sinks carry the angular momentum of their accreted gas as spin.
+    const Vec3 ang =
+        x.cross(mom) + (s.spin.size() == s.size() ? to_vec3<Dim>(s.spin[i]) : Vec3::Zero());
     for (int k = 0; k < 3; ++k) {
       c.p[k] += mom[k];
       c.L[k] += ang[k];

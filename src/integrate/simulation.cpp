@@ -35,6 +35,8 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   if constexpr (Dim == 3) {
     if (params_.gravity.enabled) gravity_ = gravity::make_gravity_solver(params_.gravity, box_);
   }
+  params_.sinks.validate();
+  params_.sinks.check_run(params_.gravity.softening, gravity_on(), hydro_on());
   // The integrator's per-particle state (stores made by hand may lack it;
   // a checkpoint brings its own).
   const std::size_t n = store_.size();
@@ -50,6 +52,8 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   if (store_.has_gas_fields() && store_.dt_neighbours.size() != n)
     store_.dt_neighbours.assign(n, inf);
   if (store_.has_gas_fields() && store_.dt_wake.size() != n) store_.dt_wake.assign(n, inf);
+  if (store_.accretion_radius.size() != n) store_.accretion_radius.assign(n, 0.0);
+  if (store_.spin.size() != n) store_.spin.assign(n, Vec<Dim>::Zero());
 }
 
 template <int Dim>
@@ -60,6 +64,12 @@ void Simulation<Dim>::start() {
   const std::vector<double> u_ic = store_.u;
   compute_forces(/*first=*/true);
   store_.u = u_ic;
+  if (params_.sinks.enabled) {
+    double rho_max = 0;
+    for (std::size_t i = 0; i < store_.size(); ++i)
+      if (store_.type[i] == ParticleType::Gas) rho_max = std::max(rho_max, store_.rho[i]);
+    params_.sinks.check_initial_density(rho_max);
+  }
   started_ = true;
 }
 
@@ -84,6 +94,11 @@ double Simulation<Dim>::timestep() const {
     if (gravity_on()) dt = std::min(dt, gravity_->timestep(store_));
   }
   if (params_.time.dt_max > 0) dt = std::min(dt, params_.time.dt_max);
+  if (params_.sinks.enabled) {
+    std::vector<double> dts(store_.size(), dt);
+    sink_timesteps(dts);
+    for (const double d : dts) dt = std::min(dt, d);
+  }
   return dt;
 }
 
@@ -97,6 +112,7 @@ void Simulation<Dim>::step(double dt) {
   predict(0.5 * dt);
   compute_forces(/*first=*/false);
   correct(0.5 * dt);
+  sink_pass({});
   update_internal_energy();
 }
 

@@ -97,6 +97,9 @@ class Simulation {
   PhaseTimes& times() { return times_; }
   //! Number of tree rebuilds (the rest of the steps refit).
   std::uint64_t rebuilds() const { return rebuilds_; }
+  //! Sinks formed and gas particles accreted by sinks since the start (src/sinks).
+  std::uint64_t sinks_formed() const { return sinks_formed_; }
+  std::uint64_t sink_accretions() const { return sink_accretions_; }
 
  private:
   bool hydro_on() const { return hydro_ != nullptr; }
@@ -110,6 +113,11 @@ class Simulation {
   //! Forces of the particles with active[i] != 0 (all when empty).
   void compute_forces(bool first, std::span<const std::uint8_t> active = {});
   void update_internal_energy();
+  //! Sink creation and accretion for the active particles (all when empty),
+  //! after the closing kicks (integrate/sink_hooks.cpp).
+  void sink_pass(std::span<const std::uint8_t> active);
+  //! Lowers the sinks' entries of `dt` to their orbital criterion.
+  void sink_timesteps(std::span<double> dt) const;
   // Time bins (integrate/block_step.cpp).
   void open_segment(double target);
   double assign_steps();
@@ -130,6 +138,7 @@ class Simulation {
   std::uint64_t rebuilds_ = 0;
   PhaseTimes times_;
   std::uint64_t force_evaluations_ = 0;
+  std::uint64_t sinks_formed_ = 0, sink_accretions_ = 0;
   // Time bins: the segment, the current tick and who is active at it.
   bool segment_open_ = false;
   TimeLine line_;

@@ -3,6 +3,7 @@
 //! (The run's parameter file adds [ic] and [output]: driver/run_params.hpp.)
 #include "gravity/gravity_params.hpp"
 #include "integrate/time_params.hpp"
+#include "sinks/sink_params.hpp"
 #include "sph/hydro_params.hpp"
 #include "tree/tree_run_params.hpp"
 
@@ -13,6 +14,7 @@ struct SimulationParams {
   sph::HydroParams hydro;
   gravity::GravityParams gravity;
   tree::TreeRunParams tree;
+  sinks::SinkParams sinks;
 };
 
 }  // namespace virial::integrate

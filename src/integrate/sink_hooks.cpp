@@ -1,0 +1,43 @@
+//! The Simulation's hooks into the sink module (src/sinks; docs/physics.md
+//! §22): creation and accretion at the end of a step, for the particles whose
+//! step ended (Bate, Bonnell & Price 1995), and the sinks' time steps.
+#include "core/dims.hpp"
+#include "integrate/simulation.hpp"
+#include "sinks/sink_step.hpp"
+
+namespace virial::integrate {
+
+template <int Dim>
+void Simulation<Dim>::sink_pass(std::span<const std::uint8_t> active) {
+  if constexpr (Dim == 3) {
+    if (!params_.sinks.enabled) return;
+    ScopedTimer t(times_.integrate);
+    const sinks::Gravity g{params_.gravity.G, params_.gravity.softening};
+    const sinks::SinkPass r =
+        sinks::form_and_accrete(store_, tree_, box_, params_.sinks, g, active);
+    sinks_formed_ += r.formed;
+    sink_accretions_ += r.accreted;
+    // The store shrank: the tree's particle ranges no longer hold.
+    if (r.removed > 0) rebuild_tree();
+  } else {
+    (void)active;
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::sink_timesteps(std::span<double> dt) const {
+  if constexpr (Dim == 3) {
+    if (!params_.sinks.enabled) return;
+    sinks::sink_timesteps(store_, sinks::Gravity{params_.gravity.G, params_.gravity.softening}, dt);
+  } else {
+    (void)dt;
+  }
+}
+
+#define VIRIAL_INSTANTIATE(Dim)                                            \
+  template void Simulation<Dim>::sink_pass(std::span<const std::uint8_t>); \
+  template void Simulation<Dim>::sink_timesteps(std::span<double>) const;
+VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
+#undef VIRIAL_INSTANTIATE
+
+}  // namespace virial::integrate
