@@ -52,8 +52,15 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   if (store_.has_gas_fields() && store_.dt_neighbours.size() != n)
     store_.dt_neighbours.assign(n, inf);
   if (store_.has_gas_fields() && store_.dt_wake.size() != n) store_.dt_wake.assign(n, inf);
+  // Sink fields: zero for every other particle (a store made by hand may
+  // leave them unset).
   if (store_.accretion_radius.size() != n) store_.accretion_radius.assign(n, 0.0);
   if (store_.spin.size() != n) store_.spin.assign(n, Vec<Dim>::Zero());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (store_.type[i] == ParticleType::Sink) continue;
+    store_.accretion_radius[i] = 0;
+    store_.spin[i].setZero();
+  }
 }
 
 template <int Dim>

@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""Plots a Boss-Bodenheimer run: the sink masses and the separation of the two
+most massive sinks against t / t_ff, and (with `virial render`) the column
+density of the last snapshot with the sinks marked. Prints the final sink
+masses, their ratio and the conservation of mass and angular momentum.
+
+usage: plot.py RUN_DIR   (writes RUN_DIR/sinks.png and RUN_DIR/column_density.png)
+"""
+import glob
+import os
+import subprocess
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+T_FF = 10.77  # sqrt(3 pi / (32 G rho0)) in units of 1e11 s
+M_SUN = 1.0   # mass unit
+
+
+def read_statistics(path):
+    with open(path) as f:
+        names = f.readline().lstrip("#").split()
+    data = np.loadtxt(path, ndmin=2)
+    return {n: data[:, i] for i, n in enumerate(names)}
+
+
+def main(run_dir):
+    snaps = sorted(glob.glob(os.path.join(run_dir, "snapshot_*.h5")))
+    if not snaps:
+        sys.exit("plot.py: no snapshots in " + run_dir)
+    times, masses, separations, totals = [], [], [], []
+    for p in snaps:
+        with h5py.File(p, "r") as f:
+            t = f["Header"].attrs["Time"]
+            m_tot = sum(f[g]["Masses"][:].sum() for g in f if g.startswith("PartType"))
+            ms = np.array([])
+            sep = np.nan
+            if "PartType3" in f:
+                ms = f["PartType3/Masses"][:]
+                x = f["PartType3/Coordinates"][:]
+                order = np.argsort(ms)[::-1]
+                if len(ms) >= 2:
+                    sep = np.linalg.norm(x[order[0]] - x[order[1]]) * 1e16
+                ms = ms[order]
+        times.append(t / T_FF)
+        masses.append(ms)
+        separations.append(sep)
+        totals.append(m_tot)
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
+    n_max = max(len(m) for m in masses)
+    for k in range(min(n_max, 6)):
+        a1.plot(times, [m[k] if len(m) > k else np.nan for m in masses], "o-", ms=3,
+                label=f"sink {k + 1}")
+    a1.set_ylabel("sink mass [Msun]")
+    if n_max:
+        a1.legend()
+    a2.plot(times, separations, "o-", ms=3)
+    a2.set_ylabel("separation of the two most massive sinks [cm]")
+    a2.set_xlabel("t / t_ff")
+    fig.tight_layout()
+    fig.savefig(os.path.join(run_dir, "sinks.png"), dpi=120)
+    last = masses[-1]
+    print(f"t = {times[-1]:.3f} t_ff: {len(last)} sinks, masses {np.round(last, 4).tolist()} Msun")
+    if len(last) >= 2:
+        print(f"mass ratio of the two most massive: {last[1] / last[0]:.3f}, "
+              f"separation {separations[-1]:.3e} cm")
+    print(f"total mass: first {totals[0]:.12f}, last {totals[-1]:.12f} "
+          f"(relative change {totals[-1] / totals[0] - 1:.2e})")
+    stats = os.path.join(run_dir, "statistics.txt")
+    if os.path.exists(stats):
+        s = read_statistics(stats)
+        print(f"L_z: first {s['L_z'][0]:.6e}, last {s['L_z'][-1]:.6e} "
+              f"(relative change {s['L_z'][-1] / s['L_z'][0] - 1:.2e})")
+    virial = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build",
+                          "virial")
+    png = os.path.join(run_dir, "column_density.png")
+    if os.path.exists(virial):
+        subprocess.run([virial, "render", snaps[-1], "-o", png, "--log", "--width", "1.5",
+                        "--center=0,0,0"], check=False)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
