@@ -50,8 +50,13 @@ Verdict judge(const ParticleStore<3>& s, std::size_t i, std::span<const std::uin
     if (s.type[k] == ParticleType::Sink &&
         (s.pos[k] - s.pos[i]).squaredNorm() < s.accretion_radius[k] * s.accretion_radius[k])
       return Verdict::InsideSink;
+  // The potential minimum among the group's dense members: a denser-than-
+  // threshold member deeper in the potential is a candidate of its own
+  // (tried in turn), a thin one is not (SPH noise puts the densest particle
+  // a little off the minimum).
   for (const auto j : members)
-    if (s.potential[j] < s.potential[i]) return Verdict::NotMinimum;
+    if (s.potential[j] < s.potential[i] && s.rho[j] > p.density_threshold)
+      return Verdict::NotMinimum;
   const GroupEnergies e = group_energies(s, members, g.G, g.softening);
   if (!(e.grav < 0) || e.alpha() > 0.5) return Verdict::Hot;
   if (e.alpha() + e.beta() > 1) return Verdict::Rotating;

@@ -7,7 +7,8 @@
 //!   - is thermally bound enough: alpha = E_therm / |E_grav| <= 1/2;
 //!   - with rotation: alpha + beta <= 1, beta = E_rot / |E_grav|;
 //!   - is bound: E_kin + E_therm + E_grav < 0 (kinetic about its centre of mass);
-//!   - has the candidate at its potential minimum (no member has a lower Phi);
+//!   - has the candidate at its potential minimum (no member denser than the
+//!     threshold has a lower Phi);
 //!   - lies outside every existing sink's accretion radius.
 //! E_grav is the group's own softened pair energy (gravity/softening.hpp),
 //! E_rot = sum 1/2 m |dx x dv|^2 / |dx|^2 about the centre of mass.
