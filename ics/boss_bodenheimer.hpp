@@ -32,7 +32,7 @@ struct BossBodenheimerOptions {
   double amplitude = 0.1;   //!< A of rho = rho0 (1 + A cos 2 phi)
   double gamma = 1.4;       //!< adiabatic index (u = c_s^2 / (gamma - 1): P = c_s^2 rho)
   double n_ngb = 50;        //!< neighbours for h
-  double softening = 0.02;  //!< suggested gravitational softening [1e16 cm]
+  double softening = 0.005;  //!< suggested gravitational softening [1e16 cm] (5e13 cm)
   bool glass = false;       //!< a glass cube cut to the sphere instead of the lattice
   std::uint64_t seed = 1;   //!< seed of the glass
 };
