@@ -96,6 +96,19 @@ TEST(Checkpoint, RoundTripEveryMember2D) {
 TEST(Checkpoint, RoundTripEveryMember3D) {
   check_round_trip<3>(40, 60);
 }
+TEST(Checkpoint, RoundTripWithSinks) {
+  // Sinks keep their type, accretion radius and spin bit for bit.
+  TempDir dir;
+  auto s = test::random_store<3>(20, 10, 7, false);
+  for (std::size_t i = 0; i < s.size(); i += 7) s.type[i] = ParticleType::Sink;
+  write_checkpoint(dir.str(), s, Box<3>::open(), state(1.0, 3));
+  ParticleStore<3> r;
+  Box<3> rb;
+  read_checkpoint(dir.str(), r, rb);
+  std::string which;
+  EXPECT_TRUE(same_store(s, r, which)) << "field " << which;
+  EXPECT_EQ(r.count(ParticleType::Sink), 5u);
+}
 TEST(Checkpoint, RoundTripWithoutGas) {
   check_round_trip<3>(0, 50);
 }
