@@ -16,7 +16,8 @@ StatisticsLog::StatisticsLog(const std::string& path, bool append) : path_(path)
   }
   if (!append) {
     std::fprintf(file_,
-                 "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active\n");
+                 "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active "
+                 "mass n_sinks\n");
     std::fflush(file_);
   }
 }
@@ -29,9 +30,10 @@ void StatisticsLog::write(std::uint64_t step, double time, double dt, const Cons
                           double wall, std::size_t n_active) {
   const int n = std::fprintf(
       file_,
-      "%llu %.17g %.17g %.17g %.17g %.17g %.17g %.10e %.10e %.10e %.10e %.10e %.10e %.3f %zu\n",
+      "%llu %.17g %.17g %.17g %.17g %.17g %.17g %.10e %.10e %.10e %.10e %.10e %.10e %.3f %zu "
+      "%.17g %zu\n",
       static_cast<unsigned long long>(step), time, dt, c.E_kin, c.E_int, c.E_pot, c.E_tot(), c.p[0],
-      c.p[1], c.p[2], c.L[0], c.L[1], c.L[2], wall, n_active);
+      c.p[1], c.p[2], c.L[0], c.L[1], c.L[2], wall, n_active, c.mass, c.n_sinks);
   if (n < 0 || std::fflush(file_) != 0) {
     throw RuntimeFailure("writing '" + path_ + "' failed: " + std::strerror(errno) +
                          " (is the disk full?)");

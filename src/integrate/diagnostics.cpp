@@ -21,6 +21,8 @@ Conserved measure(const ParticleStore<Dim>& s, std::span<const double> potential
     const Vec3 x = to_vec3<Dim>(s.pos[i]);
     const Vec3 v = to_vec3<Dim>(s.vel[i]);
     c.E_kin += 0.5 * m * v.squaredNorm();
+    c.mass += m;
+    c.n_sinks += s.type[i] == ParticleType::Sink;
     c.E_pot += 0.5 * m * potential[i];
     if (gas && s.type[i] == ParticleType::Gas) c.E_int += m * s.u[i];
     const Vec3 mom = m * v;

@@ -12,7 +12,9 @@ namespace virial::integrate {
 struct Conserved {
   double E_kin = 0, E_int = 0, E_pot = 0;
   double p[3] = {0, 0, 0};
-  double L[3] = {0, 0, 0};
+  double L[3] = {0, 0, 0};  //!< orbital, plus the spins of sinks
+  double mass = 0;          //!< total mass (sinks included)
+  std::size_t n_sinks = 0;  //!< sink particles
   //! E_kin + E_int + E_pot.
   double E_tot() const { return E_kin + E_int + E_pot; }
 };
