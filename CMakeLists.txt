@@ -82,7 +82,10 @@ virial_module(ics ics virial_core virial_tree virial_sph PkgConfig::FFTW3)
 # files around it (docs/architecture.md).
 # cosmology: the Friedmann background and the comoving drift/kick integrals.
 virial_module(cosmology src/cosmology virial_core)
-virial_module(integrate src/integrate virial_gravity virial_sph virial_cosmology)
+# Sink particles (creation, accretion): gas neighbours from the tree, the
+# softened pair potential from gravity.
+virial_module(sinks src/sinks virial_gravity virial_tree)
+virial_module(integrate src/integrate virial_gravity virial_sph virial_cosmology virial_sinks)
 virial_module(driver src/driver virial_integrate virial_io tomlplusplus::tomlplusplus)
 # Pictures (`virial render`): SPH projections and slices, PNG through Cairo.
 virial_module(render src/render virial_sph virial_io PkgConfig::CAIRO)

@@ -109,7 +109,8 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   const OutputSchedule schedule =
       cosmo ? OutputSchedule(st.t_begin, end, 0, clock.output_taus())
             : OutputSchedule(st.t_begin, p.time.t_end, p.output.interval, p.output.extra_times);
-  StatisticsLog stats((fs::path(st.out_dir) / "statistics.txt").string(), appending, cosmo);
+  StatisticsLog stats((fs::path(st.out_dir) / "statistics.txt").string(), appending, cosmo,
+                      p.sinks.enabled);
   ProgressLine progress(sim.time(), end);
   const double wall0 = omp_get_wtime();
   double last_checkpoint = wall0;
@@ -253,6 +254,9 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
                 static_cast<double>(updates) /
                     static_cast<double>(std::max<std::size_t>(1, sim.store().size())));
   progress.message(line);
+  if (sim.sinks_formed() > 0 || sim.sink_accretions() > 0)
+    progress.message("virial: " + std::to_string(sim.sinks_formed()) + " sinks formed, " +
+                     std::to_string(sim.sink_accretions()) + " gas particles accreted");
   if (clamps.max() > 0)
     progress.message("virial: the grad-h factor was clamped for up to " +
                      std::to_string(clamps.max()) + " gas particles in a step");

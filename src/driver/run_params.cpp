@@ -70,6 +70,7 @@ void RunParams::validate() const {
         " is given together with [units]: G is then Newton's constant in those units (" +
         format_double(units.system().gravitational_constant()) +
         "); remove gravity.G or the [units] section");
+  sinks.validate();
 }
 
 std::vector<BoundParam> bind(RunParams& p) {

@@ -44,11 +44,12 @@ struct RunParams {
   gravity::GravityParams gravity;
   tree::TreeRunParams tree;
   cosmology::CosmologyParams cosmology;
+  sinks::SinkParams sinks;
 
   //! Calls f(section) for every section, in file order.
   template <class F>
   void for_each_section(F&& f) {
-    f(ic), f(units), f(time), f(output), f(hydro), f(gravity), f(tree), f(cosmology);
+    f(ic), f(units), f(time), f(output), f(hydro), f(gravity), f(tree), f(cosmology), f(sinks);
   }
   //! The keys the parameter file or a --set gave ("section.key"; not a row).
   std::vector<std::string> given;
@@ -58,7 +59,8 @@ struct RunParams {
   void resolve_units();
   //! The sections the physics reads.
   integrate::SimulationParams simulation() const {
-    return {time, hydro, gravity, tree, cosmology, units.given() ? units.system().hubble_100() : 0};
+    return {time,      hydro, gravity, tree,
+            cosmology, units.given() ? units.system().hubble_100() : 0, sinks};
   }
   //! Checks every row of every section once, and the cross-key rules.
   void validate() const;

@@ -66,6 +66,7 @@ BinStep Simulation<Dim>::step_bins(double target) {
   }
   compute_forces(/*first=*/false, active_);
   close_kicks();
+  sink_pass(active_);
   update_internal_energy();
   r.dt = time_ - t_before;
   if (ti_now_ == kSegmentTicks) {
@@ -100,6 +101,7 @@ double Simulation<Dim>::assign_steps() {
       }
     }
   }
+  sink_timesteps(crit);
   // TreePM: a new PM step where the last one ended (every particle is
   // synchronised there); no particle's step is longer (pm_step.cpp).
   const bool new_pm_step = pm_split_ && ti_now_ == pm_end_;

@@ -36,6 +36,8 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
     if (params_.gravity.enabled) gravity_ = gravity::make_gravity_solver(params_.gravity, box_);
     pm_split_ = params_.time.block_steps && gravity_ && gravity_->splits_long_range();
   }
+  params_.sinks.validate();
+  params_.sinks.check_run(params_.gravity.softening, gravity_on(), hydro_on());
   // The integrator's per-particle state (stores made by hand may lack it;
   // a checkpoint brings its own).
   const std::size_t n = store_.size();
@@ -54,6 +56,15 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   if (store_.has_gas_fields() && store_.dt_neighbours.size() != n)
     store_.dt_neighbours.assign(n, inf);
   if (store_.has_gas_fields() && store_.dt_wake.size() != n) store_.dt_wake.assign(n, inf);
+  // Sink fields: zero for every other particle (a store made by hand may
+  // leave them unset).
+  if (store_.accretion_radius.size() != n) store_.accretion_radius.assign(n, 0.0);
+  if (store_.spin.size() != n) store_.spin.assign(n, Vec<Dim>::Zero());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (store_.type[i] == ParticleType::Sink) continue;
+    store_.accretion_radius[i] = 0;
+    store_.spin[i].setZero();
+  }
   if (params_.cosmology.enabled) setup_comoving();
   // Comoving runs solve the mesh at every sync point: the PM step's
   // long-range kicks with the comoving kick factors are not built yet.
@@ -73,6 +84,12 @@ void Simulation<Dim>::start() {
   }
   compute_forces(/*first=*/true);
   store_.u = u_ic;
+  if (params_.sinks.enabled) {
+    double rho_max = 0;
+    for (std::size_t i = 0; i < store_.size(); ++i)
+      if (store_.type[i] == ParticleType::Gas) rho_max = std::max(rho_max, store_.rho[i]);
+    params_.sinks.check_initial_density(rho_max);
+  }
   started_ = true;
 }
 
@@ -97,6 +114,11 @@ double Simulation<Dim>::timestep() const {
     if (gravity_on()) dt = std::min(dt, gravity_->timestep(store_));
   }
   if (params_.time.dt_max > 0) dt = std::min(dt, params_.time.dt_max);
+  if (params_.sinks.enabled) {
+    std::vector<double> dts(store_.size(), dt);
+    sink_timesteps(dts);
+    for (const double d : dts) dt = std::min(dt, d);
+  }
   return dt;
 }
 
@@ -116,6 +138,7 @@ void Simulation<Dim>::step(double dt) {
   predict(0.5 * dt);
   compute_forces(/*first=*/false);
   correct(0.5 * dt);
+  sink_pass({});
   update_internal_energy();
 }
 

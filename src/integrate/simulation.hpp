@@ -104,6 +104,9 @@ class Simulation {
   PhaseTimes& times() { return times_; }
   //! Number of tree rebuilds (the rest of the steps refit).
   std::uint64_t rebuilds() const { return rebuilds_; }
+  //! Sinks formed and gas particles accreted by sinks since the start (src/sinks).
+  std::uint64_t sinks_formed() const { return sinks_formed_; }
+  std::uint64_t sink_accretions() const { return sink_accretions_; }
 
  private:
   bool hydro_on() const { return hydro_ != nullptr; }
@@ -130,6 +133,11 @@ class Simulation {
   }
   //! Per particle: the factors from the middle of its step to tick `to`.
   std::vector<StepFactors> mid_step_factors(Tick to) const;
+  //! Sink creation and accretion for the active particles (all when empty),
+  //! after the closing kicks (integrate/sink_hooks.cpp).
+  void sink_pass(std::span<const std::uint8_t> active);
+  //! Lowers the sinks' entries of `dt` to their orbital criterion.
+  void sink_timesteps(std::span<double> dt) const;
   // Time bins (integrate/block_step.cpp).
   void open_segment(double target);
   double assign_steps();
@@ -155,6 +163,7 @@ class Simulation {
   std::uint64_t rebuilds_ = 0;
   PhaseTimes times_;
   std::uint64_t force_evaluations_ = 0;
+  std::uint64_t sinks_formed_ = 0, sink_accretions_ = 0;
   // Time bins: the segment, the current tick and who is active at it.
   bool segment_open_ = false;
   TimeLine line_;

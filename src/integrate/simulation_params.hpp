@@ -4,6 +4,7 @@
 #include "cosmology/cosmology_params.hpp"
 #include "gravity/gravity_params.hpp"
 #include "integrate/time_params.hpp"
+#include "sinks/sink_params.hpp"
 #include "sph/hydro_params.hpp"
 #include "tree/tree_run_params.hpp"
 
@@ -17,6 +18,7 @@ struct SimulationParams {
   cosmology::CosmologyParams cosmology;
   //! H0 in code units (comoving runs; from [units]: 100 km/s/Mpc with lengths in L/h).
   double hubble0 = 0;
+  sinks::SinkParams sinks;
 };
 
 }  // namespace virial::integrate
