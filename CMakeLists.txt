@@ -37,6 +37,21 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # ships fftw3_omp without a .pc file).
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_library(FFTW3_OMP_LIBRARY fftw3_omp REQUIRED)
+# MPI for runs on many processes (docs/notes/parallel.md). AUTO: used when
+# found; without it src/parallel links its one-process backend instead.
+set(VIRIAL_MPI AUTO CACHE STRING "Build with MPI: AUTO (when found), ON (required) or OFF")
+set_property(CACHE VIRIAL_MPI PROPERTY STRINGS AUTO ON OFF)
+set(VIRIAL_HAVE_MPI OFF)
+if(VIRIAL_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS C)
+  set(VIRIAL_HAVE_MPI ON)
+elseif(VIRIAL_MPI STREQUAL "AUTO")
+  find_package(MPI COMPONENTS C)
+  set(VIRIAL_HAVE_MPI ${MPI_C_FOUND})
+elseif(NOT VIRIAL_MPI STREQUAL "OFF")
+  message(FATAL_ERROR "VIRIAL_MPI must be AUTO, ON or OFF (got '${VIRIAL_MPI}')")
+endif()
+message(STATUS "virial: MPI ${VIRIAL_HAVE_MPI}")
 
 add_library(virial_warnings INTERFACE)
 target_compile_options(virial_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unknown-pragmas)
@@ -66,13 +81,26 @@ endfunction()
 
 virial_module(core src/core Eigen3::Eigen OpenMP::OpenMP_CXX)
 virial_module(tree src/tree virial_core)
+# parallel: the communicator, the domain decomposition and the particle
+# exchange. Exactly one backend of the communicator is compiled in.
+file(GLOB parallel_srcs CONFIGURE_DEPENDS src/parallel/*.cpp)
+if(VIRIAL_HAVE_MPI)
+  add_library(virial_parallel STATIC ${parallel_srcs} src/parallel/backend/communicator_mpi.cpp)
+  target_link_libraries(virial_parallel PUBLIC MPI::MPI_C)
+  # The C API only (mpi.h would otherwise pull in the removed C++ bindings).
+  target_compile_definitions(virial_parallel PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+else()
+  add_library(virial_parallel STATIC ${parallel_srcs} src/parallel/backend/communicator_serial.cpp)
+endif()
+target_include_directories(virial_parallel PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+target_link_libraries(virial_parallel PUBLIC virial_tree virial_warnings)
 virial_module(gravity src/gravity virial_tree ${FFTW3_OMP_LIBRARY} PkgConfig::FFTW3)
 # sqrt without errno (results unchanged) lets the gravity interaction loops
 # vectorise; 512-bit vectors in the AVX-512 clones (core/simd_clones.hpp; GCC
 # uses 256 by default even there). Neither changes the generic code path.
 target_compile_options(virial_gravity PRIVATE -fno-math-errno -mprefer-vector-width=512)
 virial_module(sph src/sph virial_tree)
-virial_module(io src/io virial_core hdf5::hdf5)
+virial_module(io src/io virial_core virial_parallel hdf5::hdf5)
 # The generators include core/, sph/ (kernels, EOS helpers, the n_ngb
 # default) and tree/ (the glass's neighbour search) and nothing else; writing
 # files is the caller's. ics/cosmo uses FFTW (single-threaded plans run from

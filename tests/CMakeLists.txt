@@ -34,6 +34,31 @@ foreach(src ${val_srcs})
   set_tests_properties(validation.${name} PROPERTIES LABELS validation TIMEOUT 1800)
 endforeach()
 
+# Multi-process tests (tests/mpi): one executable with its own main (a
+# parallel::Session), run under mpirun with 1, 2 and 3 processes when MPI is
+# found (oversubscribed: the test machine may have fewer cores); without MPI
+# it runs once, as the one process of the serial backend.
+file(GLOB mpi_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
+if(mpi_srcs)
+  add_executable(test_mpi ${mpi_srcs})
+  target_link_libraries(test_mpi PRIVATE virial_parallel virial_io GTest::gtest virial_warnings)
+  if(VIRIAL_HAVE_MPI)
+    set(mpi_flags ${MPIEXEC_PREFLAGS})
+    if(MPI_C_LIBRARY_VERSION_STRING MATCHES "Open MPI")
+      list(APPEND mpi_flags --oversubscribe --allow-run-as-root)
+    endif()
+    foreach(np 1 2 3)
+      add_test(NAME mpi.np${np} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np}
+                                        ${mpi_flags} $<TARGET_FILE:test_mpi>)
+      set_tests_properties(mpi.np${np} PROPERTIES LABELS mpi TIMEOUT 600
+                           ENVIRONMENT OMP_NUM_THREADS=1)
+    endforeach()
+  else()
+    add_test(NAME mpi.serial COMMAND test_mpi)
+    set_tests_properties(mpi.serial PROPERTIES LABELS mpi TIMEOUT 600)
+  endif()
+endif()
+
 # Script-level tests (Python checks with Debian's h5py, CLI behaviour).
 file(GLOB py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_*.py)
 foreach(py ${py_tests})

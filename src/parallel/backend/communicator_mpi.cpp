@@ -1,0 +1,169 @@
+//! The MPI implementation of parallel::Communicator and Session (linked when
+//! CMake finds MPI; backend/communicator_serial.cpp otherwise).
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "parallel/communicator.hpp"
+
+namespace virial::parallel {
+
+namespace {
+
+static_assert(sizeof(MPI_Comm) <= sizeof(std::uintptr_t));
+
+MPI_Comm native(std::uintptr_t h) {
+  MPI_Comm c;
+  std::memcpy(&c, &h, sizeof c);
+  return c;
+}
+
+std::uintptr_t opaque(MPI_Comm c) {
+  std::uintptr_t h = 0;
+  std::memcpy(&h, &c, sizeof c);
+  return h;
+}
+
+void check(int rc, const char* what) {
+  if (rc == MPI_SUCCESS) return;
+  char msg[MPI_MAX_ERROR_STRING] = {};
+  int len = 0;
+  MPI_Error_string(rc, msg, &len);
+  throw std::runtime_error(std::string("MPI ") + what + " failed: " + msg);
+}
+
+MPI_Op native(Op op) {
+  switch (op) {
+    case Op::Sum:
+      return MPI_SUM;
+    case Op::Min:
+      return MPI_MIN;
+    case Op::Max:
+      return MPI_MAX;
+  }
+  return MPI_SUM;
+}
+
+template <class T>
+void reduce(std::uintptr_t h, std::span<T> v, Op op, MPI_Datatype type) {
+  if (v.empty()) return;
+  if (v.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::invalid_argument("Communicator::allreduce: more than 2^31 values");
+  check(MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), type, native(op),
+                      native(h)),
+        "Allreduce");
+}
+
+// Messages are cut into pieces below MPI's int count limit.
+constexpr std::size_t kChunk = std::size_t{1} << 30;
+
+}  // namespace
+
+void Communicator::barrier() const {
+  check(MPI_Barrier(native(handle_)), "Barrier");
+}
+
+void Communicator::allreduce(std::span<double> v, Op op) const {
+  reduce(handle_, v, op, MPI_DOUBLE);
+}
+void Communicator::allreduce(std::span<std::uint64_t> v, Op op) const {
+  reduce(handle_, v, op, MPI_UINT64_T);
+}
+void Communicator::allreduce(std::span<std::int64_t> v, Op op) const {
+  reduce(handle_, v, op, MPI_INT64_T);
+}
+
+void Communicator::allgather_bytes(const void* send, std::size_t bytes, void* recv) const {
+  if (bytes > kChunk) throw std::invalid_argument("Communicator::allgather_bytes: > 1 GiB each");
+  check(MPI_Allgather(send, static_cast<int>(bytes), MPI_BYTE, recv, static_cast<int>(bytes),
+                      MPI_BYTE, native(handle_)),
+        "Allgather");
+}
+
+void Communicator::broadcast_bytes(void* data, std::size_t bytes, int root) const {
+  auto* p = static_cast<char*>(data);
+  for (std::size_t off = 0; off < bytes; off += kChunk) {
+    const int n = static_cast<int>(std::min(kChunk, bytes - off));
+    check(MPI_Bcast(p + off, n, MPI_BYTE, root, native(handle_)), "Bcast");
+  }
+}
+
+std::vector<std::byte> Communicator::alltoallv_bytes(std::span<const std::byte> send,
+                                                     std::span<const std::size_t> send_counts,
+                                                     std::vector<std::size_t>& recv_counts) const {
+  const auto P = static_cast<std::size_t>(size_);
+  if (send_counts.size() != P)
+    throw std::invalid_argument("Communicator::alltoallv_bytes: one count per process needed");
+  std::vector<std::size_t> send_off(P + 1, 0);
+  for (std::size_t r = 0; r < P; ++r) send_off[r + 1] = send_off[r] + send_counts[r];
+  if (send_off[P] != send.size())
+    throw std::invalid_argument("Communicator::alltoallv_bytes: counts do not sum to the buffer");
+  static_assert(sizeof(std::size_t) == sizeof(std::uint64_t));
+  recv_counts.assign(P, 0);
+  check(MPI_Alltoall(send_counts.data(), 1, MPI_UINT64_T, recv_counts.data(), 1, MPI_UINT64_T,
+                     native(handle_)),
+        "Alltoall");
+  std::vector<std::size_t> recv_off(P + 1, 0);
+  for (std::size_t r = 0; r < P; ++r) recv_off[r + 1] = recv_off[r] + recv_counts[r];
+  std::vector<std::byte> recv(recv_off[P]);
+  // Point-to-point in chunks: no int overflow for large messages, and only
+  // the pairs that exchange data send anything (sparse halo patterns).
+  std::vector<MPI_Request> req;
+  const int tag = 7151;
+  const MPI_Comm c = native(handle_);
+  for (std::size_t r = 0; r < P; ++r)
+    for (std::size_t off = 0; off < recv_counts[r]; off += kChunk) {
+      req.emplace_back();
+      const int n = static_cast<int>(std::min(kChunk, recv_counts[r] - off));
+      check(MPI_Irecv(recv.data() + recv_off[r] + off, n, MPI_BYTE, static_cast<int>(r), tag, c,
+                      &req.back()),
+            "Irecv");
+    }
+  for (std::size_t r = 0; r < P; ++r)
+    for (std::size_t off = 0; off < send_counts[r]; off += kChunk) {
+      req.emplace_back();
+      const int n = static_cast<int>(std::min(kChunk, send_counts[r] - off));
+      // MPI-3 takes const buffers; the cast is for older headers.
+      check(MPI_Isend(const_cast<std::byte*>(send.data()) + send_off[r] + off, n, MPI_BYTE,
+                      static_cast<int>(r), tag, c, &req.back()),
+            "Isend");
+    }
+  if (!req.empty())
+    check(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE), "Waitall");
+  return recv;
+}
+
+void Communicator::abort(int status) const {
+  MPI_Abort(native(handle_), status);
+  std::abort();
+}
+
+Session::Session(int& argc, char**& argv) {
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (initialised) throw std::logic_error("parallel::Session: MPI is already initialised");
+  int provided = 0;
+  check(MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided), "Init_thread");
+  // Errors come back as return codes (turned into exceptions by check()).
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  world_ = Communicator(opaque(MPI_COMM_WORLD), rank, size);
+}
+
+Session::~Session() {
+  int finalised = 0;
+  MPI_Finalized(&finalised);
+  if (!finalised) MPI_Finalize();
+}
+
+bool Session::distributed_build() {
+  return true;
+}
+
+}  // namespace virial::parallel

@@ -1,0 +1,131 @@
+#pragma once
+//! The one interface to inter-process communication. Everything outside
+//! src/parallel/backend calls this class only; CMake links exactly one
+//! implementation: backend/communicator_mpi.cpp (Open MPI, when found) or
+//! backend/communicator_serial.cpp (one process, plain copies). Collective
+//! calls must be made by every process of the communicator in the same order.
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+namespace virial::parallel {
+
+//! Reduction operations of allreduce.
+enum class Op : std::uint8_t { Sum, Min, Max };
+
+//! A group of processes (MPI_COMM_WORLD or a duplicate of it). Cheap to copy;
+//! copies refer to the same group. Made by Session::world().
+class Communicator {
+ public:
+  //! This process's index in the group, 0 .. size() - 1.
+  int rank() const { return rank_; }
+  //! Number of processes in the group.
+  int size() const { return size_; }
+  //! True for rank 0 (the process that prints and writes single files).
+  bool is_root() const { return rank_ == 0; }
+
+  //! Waits until every process has called it.
+  void barrier() const;
+
+  //! Element-wise reduction over all processes, in place (every process gets the result).
+  void allreduce(std::span<double> v, Op op) const;
+  //! Element-wise reduction of unsigned 64-bit integers, in place.
+  void allreduce(std::span<std::uint64_t> v, Op op) const;
+  //! Element-wise reduction of signed 64-bit integers, in place.
+  void allreduce(std::span<std::int64_t> v, Op op) const;
+
+  //! Reduction of one value.
+  template <class T>
+  T allreduce(T x, Op op) const {
+    allreduce(std::span<T>(&x, 1), op);
+    return x;
+  }
+
+  //! Every process contributes `bytes` bytes from `send`; `recv` (size() *
+  //! bytes) receives them in rank order.
+  void allgather_bytes(const void* send, std::size_t bytes, void* recv) const;
+
+  //! One value from every process, in rank order.
+  template <class T>
+  std::vector<T> allgather(const T& x) const {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::vector<T> out(static_cast<std::size_t>(size_));
+    allgather_bytes(&x, sizeof(T), out.data());
+    return out;
+  }
+
+  //! Copies `bytes` bytes at `data` from process `root` to every process.
+  void broadcast_bytes(void* data, std::size_t bytes, int root) const;
+
+  //! Sends send[offset_r .. offset_r + send_counts[r]) (bytes; offsets are the
+  //! running sums of send_counts) to process r, for every r; returns what was
+  //! received, ordered by source rank, with the byte count from each source in
+  //! recv_counts. Messages of any size (no 2^31 limit).
+  std::vector<std::byte> alltoallv_bytes(std::span<const std::byte> send,
+                                         std::span<const std::size_t> send_counts,
+                                         std::vector<std::size_t>& recv_counts) const;
+
+  //! Typed all-to-all: send_counts[r] elements of T (consecutive in `send`,
+  //! in rank order) go to process r. Returns the received elements by source
+  //! rank; recv_counts (optional) gets the number from each source.
+  template <class T>
+  std::vector<T> alltoallv(std::span<const T> send, std::span<const std::size_t> send_counts,
+                           std::vector<std::size_t>* recv_counts = nullptr) const {
+    static_assert(std::is_trivially_copyable_v<T>);
+    if (send_counts.size() != static_cast<std::size_t>(size_))
+      throw std::invalid_argument("Communicator::alltoallv: one count per process needed");
+    std::vector<std::size_t> bytes(send_counts.size());
+    for (std::size_t r = 0; r < bytes.size(); ++r) bytes[r] = send_counts[r] * sizeof(T);
+    std::vector<std::size_t> rb;
+    const auto raw = alltoallv_bytes(std::as_bytes(send), bytes, rb);
+    std::vector<T> out(raw.size() / sizeof(T));
+    if (!raw.empty()) std::memcpy(out.data(), raw.data(), raw.size());
+    if (recv_counts) {
+      recv_counts->resize(rb.size());
+      for (std::size_t r = 0; r < rb.size(); ++r) (*recv_counts)[r] = rb[r] / sizeof(T);
+    }
+    return out;
+  }
+
+  //! Ends every process of the group with `status` (after an error on one
+  //! process that the others cannot learn of; prefer collective error checks).
+  [[noreturn]] void abort(int status) const;
+
+ private:
+  friend class Session;
+  Communicator(std::uintptr_t handle, int rank, int size)
+      : handle_(handle), rank_(rank), size_(size) {}
+  std::uintptr_t handle_ = 0;  //!< the backend's communicator (MPI_Comm), opaque here
+  int rank_ = 0;
+  int size_ = 1;
+};
+
+//! Starts the process group for its lifetime (MPI_Init_thread with
+//! MPI_THREAD_FUNNELED, MPI_Finalize on destruction; nothing in a serial
+//! build). Make exactly one, in main(), before any other call here.
+class Session {
+ public:
+  Session(int& argc, char**& argv);
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  ~Session();
+  //! All processes of the run.
+  Communicator world() const { return world_; }
+  //! True when this build talks to other processes (MPI), false for the serial backend.
+  static bool distributed_build();
+
+ private:
+  Communicator world_{0, 0, 1};
+};
+
+//! True when `ok` holds on every process (one reduction): the collective way
+//! to decide on an error so that no process is left waiting in a later call.
+inline bool all_true(const Communicator& comm, bool ok) {
+  return comm.allreduce(std::uint64_t{ok ? 0u : 1u}, Op::Max) == 0;
+}
+
+}  // namespace virial::parallel

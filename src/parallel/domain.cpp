@@ -1,0 +1,194 @@
+//! Global root cell, weighted splitter search and load statistics of the
+//! space-filling-curve decomposition (parallel/domain.hpp).
+#include "parallel/domain.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "core/dims.hpp"
+#include "core/errors.hpp"
+
+namespace virial::parallel {
+
+template <int Dim>
+RootCell<Dim> global_root_cell(const Communicator& comm, std::span<const Vec<Dim>> pos,
+                               const Box<Dim>& box) {
+  using V = Vec<Dim>;
+  RootCell<Dim> root;
+  if (box.periodic) {
+    root.lo = V::Zero();
+    root.size = box.size.maxCoeff();
+    if (!(root.size > 0.0)) throw InputError("domain decomposition: periodic box of size <= 0");
+    return root;
+  }
+  // [0, Dim): -min, [Dim, 2 Dim): max, [2 Dim]: count; one Max reduction.
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 2 * Dim + 2> r;
+  r.fill(-inf);
+  bool finite = true;
+  for (const auto& x : pos) {
+    finite = finite && x.allFinite();
+    for (int d = 0; d < Dim; ++d) {
+      r[d] = std::max(r[d], -x[d]);
+      r[Dim + d] = std::max(r[Dim + d], x[d]);
+    }
+  }
+  r[2 * Dim] = pos.empty() ? 0.0 : 1.0;
+  r[2 * Dim + 1] = finite ? 0.0 : 1.0;
+  comm.allreduce(std::span<double>(r), Op::Max);
+  if (r[2 * Dim + 1] > 0)
+    throw InputError("domain decomposition: a particle position is not finite (check the IC file)");
+  if (r[2 * Dim] == 0) return root;  // no particles anywhere: unit cell at the origin
+  V blo, bhi;
+  for (int d = 0; d < Dim; ++d) {
+    blo[d] = -r[d];
+    bhi[d] = r[Dim + d];
+  }
+  // The same enlargement as tree::build's root cell (docs/notes/tree.md).
+  const double ext = (bhi - blo).maxCoeff();
+  const double scale = std::max(blo.cwiseAbs().maxCoeff(), bhi.cwiseAbs().maxCoeff());
+  if (ext > 0.0) {
+    root.size = ext * (1.0 + 1e-6) + 1e-12 * scale;
+  } else {
+    root.size = scale > 0.0 ? 1e-6 * scale : 1.0;
+  }
+  root.lo = 0.5 * (blo + bhi) - V::Constant(0.5 * root.size);
+  return root;
+}
+
+template <int Dim>
+int Domain<Dim>::owner(std::uint64_t k) const {
+  const auto it = std::upper_bound(splitters.begin(), splitters.end(), k);
+  const auto r = static_cast<int>(it - splitters.begin()) - 1;
+  return std::clamp(r, 0, pieces() - 1);
+}
+
+namespace {
+
+// Weights become integers (w / w_max * 2^bits, the global sum below 2^62):
+// integer sums are exact, so every process takes the same bisection steps
+// whatever the reduction order, and the cut does not depend on the process count.
+std::vector<std::uint64_t> integer_weights(const Communicator& comm,
+                                           std::span<const double> weights, std::size_t n) {
+  bool ok = true;
+  double wmax = 0;
+  for (double w : weights) {
+    ok = ok && std::isfinite(w) && w >= 0;
+    wmax = std::max(wmax, w);
+  }
+  if (!all_true(comm, ok))
+    throw std::invalid_argument("find_splitters: weights must be finite and >= 0");
+  const std::uint64_t count = comm.allreduce(std::uint64_t{n}, Op::Sum);
+  int bits = 62;
+  while (bits > 0 && (std::uint64_t{1} << (62 - bits)) <= count) --bits;
+  bits = std::min(bits, 52);
+  const double unit = std::ldexp(1.0, bits);
+  std::vector<std::uint64_t> q(n, static_cast<std::uint64_t>(unit));
+  if (weights.empty()) return q;
+  wmax = comm.allreduce(wmax, Op::Max);  // exact: the same on every process
+  for (std::size_t i = 0; i < n; ++i)
+    q[i] = wmax > 0 ? static_cast<std::uint64_t>(std::llround(weights[i] / wmax * unit)) : 0;
+  return q;
+}
+
+}  // namespace
+
+template <int Dim>
+std::vector<std::uint64_t> find_splitters(const Communicator& comm,
+                                          std::span<const std::uint64_t> keys,
+                                          std::span<const double> weights) {
+  const auto P = static_cast<std::uint64_t>(comm.size());
+  const std::size_t n = keys.size();
+  if (!weights.empty() && weights.size() != n)
+    throw std::invalid_argument("find_splitters: one weight per key needed");
+  const std::vector<std::uint64_t> q = integer_weights(comm, weights, n);
+  // Local keys in order, with the running sum of their weights.
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return keys[a] < keys[b] || (keys[a] == keys[b] && a < b);
+  });
+  std::vector<std::uint64_t> sorted(n), cum(n + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    sorted[k] = keys[order[k]];
+    cum[k + 1] = cum[k] + q[order[k]];
+  }
+  const auto below = [&](std::uint64_t s) {
+    return cum[std::lower_bound(sorted.begin(), sorted.end(), s) - sorted.begin()];
+  };
+  const std::uint64_t total = comm.allreduce(cum[n], Op::Sum);
+  constexpr std::uint64_t end = kKeyEnd<Dim>;
+  std::vector<std::uint64_t> s(P + 1, 0);
+  s[P] = end;
+  if (P == 1) return s;
+  if (total == 0) {  // no work anywhere: equal pieces of key space
+    for (std::uint64_t r = 1; r < P; ++r) s[r] = end / P * r;
+    return s;
+  }
+  // Splitter r: the smallest s with W(<s) >= t_r = floor(W r / P), by
+  // bisection on (lo, hi]; all splitters advance together, one reduction per round.
+  std::vector<std::uint64_t> target(P - 1), lo(P - 1, 0), hi(P - 1, end), mid(P - 1), w(P - 1);
+  for (std::uint64_t r = 1; r < P; ++r) target[r - 1] = total / P * r + total % P * r / P;
+  for (;;) {
+    bool open = false;
+    for (std::size_t j = 0; j + 1 < P; ++j) {
+      open = open || hi[j] - lo[j] > 1;
+      mid[j] = lo[j] + (hi[j] - lo[j]) / 2;
+      w[j] = below(mid[j]);
+    }
+    if (!open) break;  // lo and hi are the same on every process
+    comm.allreduce(std::span<std::uint64_t>(w), Op::Sum);
+    for (std::size_t j = 0; j + 1 < P; ++j) {
+      if (hi[j] - lo[j] <= 1) continue;
+      (w[j] >= target[j] ? hi[j] : lo[j]) = mid[j];
+    }
+  }
+  for (std::uint64_t r = 1; r < P; ++r) s[r] = hi[r - 1];
+  return s;
+}
+
+double total_weight(std::span<const double> weights, std::size_t n) {
+  if (weights.empty()) return static_cast<double>(n);
+  double t = 0;
+  for (double w : weights) t += w;
+  return t;
+}
+
+Balance balance(const Communicator& comm, double local_weight) {
+  std::array<double, 3> r{-local_weight, local_weight, local_weight};
+  comm.allreduce(std::span<double>(r.data(), 2), Op::Max);
+  comm.allreduce(std::span<double>(r.data() + 2, 1), Op::Sum);
+  Balance b;
+  b.min = -r[0];
+  b.max = r[1];
+  b.total = r[2];
+  b.mean = r[2] / comm.size();
+  return b;
+}
+
+template <int Dim>
+Domain<Dim> decompose(const Communicator& comm, const ParticleStore<Dim>& store,
+                      const Box<Dim>& box, std::span<const double> weights) {
+  Domain<Dim> d;
+  d.root = global_root_cell<Dim>(comm, store.pos, box);
+  std::vector<std::uint64_t> keys;
+  tree::compute_keys<Dim>(store.pos, d.root.lo, d.root.size, keys);
+  d.splitters = find_splitters<Dim>(comm, keys, weights);
+  return d;
+}
+
+#define VIRIAL_INSTANTIATE(D)                                                                  \
+  template RootCell<D> global_root_cell<D>(const Communicator&, std::span<const Vec<D>>,       \
+                                           const Box<D>&);                                     \
+  template struct Domain<D>;                                                                   \
+  template std::vector<std::uint64_t> find_splitters<D>(                                       \
+      const Communicator&, std::span<const std::uint64_t>, std::span<const double>);           \
+  template Domain<D> decompose<D>(const Communicator&, const ParticleStore<D>&, const Box<D>&, \
+                                  std::span<const double>);
+VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
+#undef VIRIAL_INSTANTIATE
+
+}  // namespace virial::parallel

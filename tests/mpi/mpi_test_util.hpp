@@ -1,0 +1,105 @@
+#pragma once
+//! Shared helpers of the multi-process tests: the communicator, a global
+//! particle set that every process generates alike, byte comparison.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "core/particle_store.hpp"
+#include "parallel/communicator.hpp"
+
+namespace virial::parallel::test {
+
+//! The communicator of all test processes (set by main).
+const Communicator& world(const Communicator* set = nullptr);
+
+//! n particles with random bits in every field, IDs 0 .. n-1, positions a
+//! uniform cube [0, 1)^Dim plus (cluster) a dense clump of a third of them
+//! (r^-2-like), every third particle gas (gas fields for all). The same on
+//! every process for the same seed.
+template <int Dim>
+ParticleStore<Dim> global_set(std::size_t n, unsigned seed, bool with_gas = true,
+                              bool cluster = true) {
+  ParticleStore<Dim> s;
+  s.resize(n, with_gas);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  s.for_each_field([&](const FieldInfo&, auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    for (auto& x : v) {
+      if constexpr (std::is_same_v<T, double>) {
+        x = U(rng) * 1e3 - 5e2;
+      } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+        x = rng();
+      } else if constexpr (std::is_same_v<T, ParticleType>) {
+        x = ParticleType::Collisionless;
+      } else {
+        for (int d = 0; d < Dim; ++d) x[d] = U(rng) * 2 - 1;
+      }
+    }
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    s.id[i] = i;
+    if (with_gas && i % 3 == 0) s.type[i] = ParticleType::Gas;
+    for (int d = 0; d < Dim; ++d) s.pos[i][d] = U(rng);
+    if (cluster && i % 3 == 1) {
+      const double r = 0.2 * std::pow(U(rng), 2.0);
+      for (int d = 0; d < Dim; ++d) s.pos[i][d] = 0.3 + r * (2 * U(rng) - 1);
+    }
+  }
+  return s;
+}
+
+//! The particles with i % size == rank (a scattered start, far from the domains).
+template <int Dim>
+ParticleStore<Dim> share_of(const ParticleStore<Dim>& all, const Communicator& comm) {
+  std::vector<std::uint32_t> keep;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (static_cast<int>(i % comm.size()) == comm.rank())
+      keep.push_back(static_cast<std::uint32_t>(i));
+  ParticleStore<Dim> s;
+  s.resize(keep.size(), all.has_gas_fields());
+  const auto* src = &all;
+  std::size_t f = 0;
+  s.for_each_field([&](const FieldInfo&, auto& v) {
+    std::size_t g = 0;
+    src->for_each_field([&](const FieldInfo&, const auto& w) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::decay_t<decltype(w)>>) {
+        if (g == f && !w.empty())
+          for (std::size_t k = 0; k < keep.size(); ++k) v[k] = w[keep[k]];
+      }
+      ++g;
+    });
+    ++f;
+  });
+  return s;
+}
+
+//! Number of fields whose bytes differ between particle i of a and j of b.
+template <int Dim>
+int differing_fields(const ParticleStore<Dim>& a, std::size_t i, const ParticleStore<Dim>& b,
+                     std::size_t j) {
+  int bad = 0;
+  std::size_t f = 0;
+  a.for_each_field([&](const FieldInfo&, const auto& v) {
+    std::size_t g = 0;
+    b.for_each_field([&](const FieldInfo&, const auto& w) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::decay_t<decltype(w)>>) {
+        if (g == f) {
+          if (v.empty() != w.empty())
+            ++bad;
+          else if (!v.empty() && std::memcmp(&v[i], &w[j], sizeof(v[i])) != 0)
+            ++bad;
+        }
+      }
+      ++g;
+    });
+    ++f;
+  });
+  return bad;
+}
+
+}  // namespace virial::parallel::test
