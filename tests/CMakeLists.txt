@@ -41,17 +41,17 @@ endforeach()
 file(GLOB mpi_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
 if(mpi_srcs)
   add_executable(test_mpi ${mpi_srcs})
-  target_link_libraries(test_mpi PRIVATE virial_parallel virial_io GTest::gtest virial_warnings)
+  target_link_libraries(test_mpi PRIVATE virial_parallel virial_io virial_sph GTest::gtest
+                        virial_warnings)
   if(VIRIAL_HAVE_MPI)
-    set(mpi_flags ${MPIEXEC_PREFLAGS})
-    if(MPI_C_LIBRARY_VERSION_STRING MATCHES "Open MPI")
-      list(APPEND mpi_flags --oversubscribe --allow-run-as-root)
-    endif()
+    # Open MPI: more processes than cores, and as root (CI containers); other
+    # MPI libraries ignore these variables.
+    set(mpi_env OMP_NUM_THREADS=1 OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_ALLOW_RUN_AS_ROOT=1
+                OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
     foreach(np 1 2 3)
       add_test(NAME mpi.np${np} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np}
-                                        ${mpi_flags} $<TARGET_FILE:test_mpi>)
-      set_tests_properties(mpi.np${np} PROPERTIES LABELS mpi TIMEOUT 600
-                           ENVIRONMENT OMP_NUM_THREADS=1)
+                                        ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_mpi>)
+      set_tests_properties(mpi.np${np} PROPERTIES LABELS mpi TIMEOUT 600 ENVIRONMENT "${mpi_env}")
     endforeach()
   else()
     add_test(NAME mpi.serial COMMAND test_mpi)

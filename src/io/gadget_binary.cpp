@@ -233,6 +233,7 @@ FileSummary inspect_gadget_binary(const std::string& path) {
              "-endian)";
   f.dimension = 3;
   f.count = p.npart;
+  f.count_total = p.npart;
   f.mass_table = p.mass;
   f.time = p.time;
   f.redshift = p.redshift;

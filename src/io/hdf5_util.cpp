@@ -258,4 +258,23 @@ void read_dataset(hid_t loc, const std::string& name, hid_t mem_type, void* out)
         "cannot read the dataset's values (file damaged or truncated?)");
 }
 
+void read_rows(hid_t loc, const std::string& name, hid_t mem_type, hsize_t first, hsize_t count,
+               void* out) {
+  Handle dset(H5Dopen2(loc, name.c_str(), H5P_DEFAULT));
+  if (!dset.valid()) throw std::runtime_error("cannot open dataset");
+  Handle file_space(H5Dget_space(dset.get()));
+  const int rank = H5Sget_simple_extent_ndims(file_space.get());
+  if (rank < 1 || rank > 2) throw std::runtime_error("dataset is not 1- or 2-dimensional");
+  hsize_t dims[2] = {0, 1};
+  H5Sget_simple_extent_dims(file_space.get(), dims, nullptr);
+  if (first + count > dims[0]) throw std::runtime_error("rows beyond the end of the dataset");
+  if (count == 0) return;
+  const hsize_t start[2] = {first, 0}, size[2] = {count, dims[1]};
+  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, size, nullptr),
+        "cannot select rows");
+  Handle mem_space(H5Screate_simple(rank, size, nullptr));
+  check(H5Dread(dset.get(), mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, out),
+        "cannot read the dataset's values (file damaged or truncated?)");
+}
+
 }  // namespace virial::io::h5

@@ -110,5 +110,9 @@ struct DatasetInfo {
 DatasetInfo dataset_info(hid_t loc, const std::string& name);
 //! Reads the whole dataset into `out` with memory type mem_type (HDF5 converts).
 void read_dataset(hid_t loc, const std::string& name, hid_t mem_type, void* out);
+//! Reads rows [first, first + count) (along the first dimension; all columns)
+//! of a 1- or 2-dimensional dataset into `out`.
+void read_rows(hid_t loc, const std::string& name, hid_t mem_type, hsize_t first, hsize_t count,
+               void* out);
 
 }  // namespace virial::io::h5

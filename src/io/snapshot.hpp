@@ -42,6 +42,20 @@ template <int Dim>
 void write_snapshot(const std::string& path, const ParticleStore<Dim>& store, const Box<Dim>& box,
                     const SnapshotMeta& meta);
 
+//! Where one file sits in a snapshot of several files (GADGET's convention:
+//! NAME.0.h5 ... NAME.(n-1).h5, each with its own NumPart_ThisFile).
+struct FilePiece {
+  int num_files = 1;                     //!< NumFilesPerSnapshot
+  std::array<std::uint64_t, 6> total{};  //!< NumPart_Total: particles per type in all files
+};
+
+//! write_snapshot for one file of a multi-file snapshot: the header carries
+//! `piece` (NumFilesPerSnapshot, NumPart_Total with its high words) and this
+//! store's counts as NumPart_ThisFile. Atomic like write_snapshot.
+template <int Dim>
+void write_snapshot_piece(const std::string& path, const ParticleStore<Dim>& store,
+                          const Box<Dim>& box, const SnapshotMeta& meta, const FilePiece& piece);
+
 //! One dataset of a file, for `virial info`.
 struct DatasetSummary {
   std::string group;                //!< e.g. "PartType0" (GADGET binary: block name)
@@ -55,8 +69,10 @@ struct DatasetSummary {
 struct FileSummary {
   std::string format;                    //!< "HDF5", "GADGET format 1 (little-endian)", ...
   int dimension = 3;                     //!< 1, 2 or 3 (Header/Dimension; 3 when absent)
-  std::array<std::uint64_t, 6> count{};  //!< particles per GADGET type
-  std::array<double, 6> mass_table{};    //!< MassTable (0: masses per particle)
+  std::array<std::uint64_t, 6> count{};  //!< particles per GADGET type (NumPart_ThisFile)
+  //! NumPart_Total: particles per type in all files of the snapshot
+  std::array<std::uint64_t, 6> count_total{};
+  std::array<double, 6> mass_table{};  //!< MassTable (0: masses per particle)
   double time = 0;
   double redshift = 0;
   double box_size = 0;                   //!< largest side; 0 = open boundaries
@@ -71,6 +87,10 @@ struct FileSummary {
 //! Inspects `path` (HDF5 or GADGET binary) without loading particle data.
 //! Throws InputError when the file is missing, unreadable or not a supported format.
 FileSummary inspect(const std::string& path);
+
+//! inspect() that also accepts one HDF5 file of a multi-file snapshot
+//! (NumFilesPerSnapshot > 1; `count` is then this file's, `count_total` all files').
+FileSummary inspect_piece(const std::string& path);
 
 //! Particles, domain and header of a file.
 template <int Dim>
@@ -87,6 +107,25 @@ struct Loaded {
 //! InputError naming the file, the dataset or block, the problem and a fix.
 template <int Dim>
 Loaded<Dim> read_particles(const std::string& path);
+
+//! Rows [first[t], first[t] + count[t]) of each particle type t of one file.
+struct RowRange {
+  std::array<std::uint64_t, 6> first{}, count{};
+};
+
+//! Some rows of one HDF5 file.
+struct FilePart {
+  std::string path;
+  RowRange rows;
+};
+
+//! Reads the given rows of HDF5 files that may be pieces of a multi-file
+//! snapshot (NumFilesPerSnapshot > 1) into one store: the type-0 rows of every
+//! part (gas) first, then type 1 of every part, ...; box and header from the
+//! first part (the others must agree on BoxSize and Time). Validates like
+//! read_particles; IDs are unique among the rows read, not checked beyond.
+template <int Dim>
+Loaded<Dim> read_particle_parts(const std::vector<FilePart>& parts);
 
 //! Checks a freshly loaded store (finite values, masses > 0, u >= 0, h >= 0,
 //! unique IDs); throws InputError starting with `what` (e.g. "IC file 'x'").

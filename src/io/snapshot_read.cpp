@@ -57,7 +57,8 @@ Handle open_hdf5(const std::string& path) {
 }
 
 struct Header {
-  std::array<std::uint64_t, 6> count{};
+  std::array<std::uint64_t, 6> count{};  // NumPart_ThisFile
+  std::array<std::uint64_t, 6> total{};  // NumPart_Total (with the high words)
   std::array<double, 6> mass_table{};
   double time = 0, redshift = 0, softening = 0;
   double omega0 = 0, omega_lambda = 0, hubble_param = 1;
@@ -68,7 +69,8 @@ struct Header {
   UnitSystem units;
 };
 
-Header read_header(hid_t file, const std::string& path) {
+// allow_pieces: a file of a multi-file snapshot is fine (read_particle_parts).
+Header read_header(hid_t file, const std::string& path, bool allow_pieces = false) {
   Header h;
   if (!h5::exists(file, "/Header"))
     fail(path, "has no /Header group (not a GADGET/SWIFT-style snapshot; add the header)");
@@ -108,7 +110,10 @@ Header read_header(hid_t file, const std::string& path) {
     const auto total = ints6("NumPart_Total", false);
     const auto high = ints6("NumPart_Total_HighWord", false);
     h.num_files = static_cast<int>(scalar("NumFilesPerSnapshot", 1));
-    if (h.num_files > 1)
+    if (h.num_files < 1)
+      fail(path, "/Header/NumFilesPerSnapshot = " + std::to_string(h.num_files) +
+                     " (must be at least 1)");
+    if (h.num_files > 1 && !allow_pieces)
       fail(path, "is part of a multi-file snapshot (NumFilesPerSnapshot = " +
                      std::to_string(h.num_files) +
                      "); combine the pieces into one file first (not supported yet)");
@@ -117,7 +122,12 @@ Header read_header(hid_t file, const std::string& path) {
       h.count[t] = static_cast<std::uint64_t>(this_file[t]);
       const std::uint64_t tot =
           static_cast<std::uint64_t>(total[t]) + (static_cast<std::uint64_t>(high[t]) << 32);
-      if (has_total && tot != h.count[t])
+      h.total[t] = has_total ? tot : h.count[t];
+      if (has_total && h.num_files > 1 && tot < h.count[t])
+        fail(path, "/Header/NumPart_Total[" + std::to_string(t) + "] = " + std::to_string(tot) +
+                       " is below NumPart_ThisFile = " + std::to_string(h.count[t]) +
+                       " (fix the header)");
+      if (has_total && h.num_files == 1 && tot != h.count[t])
         fail(path, "/Header/NumPart_Total[" + std::to_string(t) + "] = " + std::to_string(tot) +
                        " differs from NumPart_ThisFile = " + std::to_string(h.count[t]) +
                        " in a single-file snapshot (fix the header)");
@@ -193,10 +203,11 @@ std::string type_name(const h5::DatasetInfo& d) {
   }
 }
 
-// Reads one field of particle type t into entries [offset, offset + n) of v.
+// Reads rows [first, first + n) of one field of particle type t (n_file rows
+// in the file) into entries [offset, offset + n) of v.
 template <int Dim, class Vecs>
 void read_field(hid_t grp, const std::string& path, int t, const FieldInfo& info, Vecs& v,
-                std::size_t offset, std::size_t n) {
+                std::size_t offset, std::size_t first, std::size_t n, std::size_t n_file) {
   using T = detail::elem_t<Vecs>;
   const std::string name(info.dataset);
   const std::string where = "/" + detail::type_group(t) + "/" + name;
@@ -212,46 +223,54 @@ void read_field(hid_t grp, const std::string& path, int t, const FieldInfo& info
       s += (k ? " x " : "") + std::to_string(di.dims[k]);
     return s.empty() ? std::string("scalar") : s;
   };
-  const std::string header_says = " but /Header/NumPart_ThisFile says " + std::to_string(n) +
+  const std::string header_says = " but /Header/NumPart_ThisFile says " + std::to_string(n_file) +
                                   " particles of type " + std::to_string(t);
+  // The whole dataset in one read, or the rows of this part.
+  const auto read = [&](hid_t mem_type, void* out) {
+    if (first == 0 && n == n_file)
+      h5::read_dataset(grp, name, mem_type, out);
+    else
+      h5::read_rows(grp, name, mem_type, first, n, out);
+  };
   try {
     if constexpr (detail::is_vec_v<T>) {
-      if (di.dims.size() != 2 || di.dims[0] != n || (di.dims[1] != 3 && di.dims[1] != Dim))
+      if (di.dims.size() != 2 || di.dims[0] != n_file || (di.dims[1] != 3 && di.dims[1] != Dim))
         fail(path, where + " has shape " + shape() + header_says + " (expected " +
-                       std::to_string(n) + " x 3)");
+                       std::to_string(n_file) + " x 3)");
       if (di.type_class != H5T_FLOAT && di.type_class != H5T_INTEGER)
         fail(path, where + " has type " + type_name(di) + ", expected floating point");
       const std::size_t cols = di.dims[1];
       std::vector<double> buf(cols * n);
-      if (n > 0) h5::read_dataset(grp, name, H5T_NATIVE_DOUBLE, buf.data());
+      if (n > 0) read(H5T_NATIVE_DOUBLE, buf.data());
       for (std::size_t k = 0; k < n; ++k)
         for (int d = 0; d < Dim; ++d) v[offset + k][d] = buf[cols * k + d];
     } else {
-      const bool ok_shape = (di.dims.size() == 1 && di.dims[0] == n) ||
-                            (di.dims.size() == 2 && di.dims[0] == n && di.dims[1] == 1);
+      const bool ok_shape = (di.dims.size() == 1 && di.dims[0] == n_file) ||
+                            (di.dims.size() == 2 && di.dims[0] == n_file && di.dims[1] == 1);
       if (!ok_shape)
         fail(path, where + " has shape " + shape() + header_says + " (expected " +
-                       std::to_string(n) + ")");
+                       std::to_string(n_file) + ")");
       if constexpr (std::is_same_v<T, std::uint64_t>) {
         if (di.type_class != H5T_INTEGER)
           fail(path, where + " has type " + type_name(di) + ", expected integers");
         std::vector<std::int64_t> sbuf;
         if (di.is_signed) {
           sbuf.resize(n);
-          if (n > 0) h5::read_dataset(grp, name, H5T_NATIVE_INT64, sbuf.data());
+          if (n > 0) read(H5T_NATIVE_INT64, sbuf.data());
           for (std::size_t k = 0; k < n; ++k) {
             if (sbuf[k] < 0)
-              fail(path, where + "[" + std::to_string(k) + "] = " + std::to_string(sbuf[k]) +
+              fail(path, where + "[" + std::to_string(first + k) +
+                             "] = " + std::to_string(sbuf[k]) +
                              " is negative (IDs must be non-negative integers)");
             v[offset + k] = static_cast<std::uint64_t>(sbuf[k]);
           }
         } else if (n > 0) {
-          h5::read_dataset(grp, name, H5T_NATIVE_UINT64, v.data() + offset);
+          read(H5T_NATIVE_UINT64, v.data() + offset);
         }
       } else if constexpr (std::is_same_v<T, double>) {
         if (di.type_class != H5T_FLOAT && di.type_class != H5T_INTEGER)
           fail(path, where + " has type " + type_name(di) + ", expected floating point");
-        if (n > 0) h5::read_dataset(grp, name, H5T_NATIVE_DOUBLE, v.data() + offset);
+        if (n > 0) read(H5T_NATIVE_DOUBLE, v.data() + offset);
       }
     }
   } catch (const InputError&) {
@@ -281,17 +300,28 @@ std::optional<double> gamma_from_entropy_units(hid_t file, int dim) {
   }
 }
 
+// One open file with its checked header, domain and header quantities.
 template <int Dim>
-Loaded<Dim> read_hdf5(const std::string& path) {
-  h5::QuietErrors quiet;
-  Handle file = open_hdf5(path);
-  const Header h = read_header(file.get(), path);
+struct OpenFile {
+  Handle file;
+  Header h;
+  Box<Dim> box;
+  SnapshotMeta meta;
+};
+
+// Opens `path` and checks the header against Dim and the Coordinates
+// datasets against the counts (before anything is allocated).
+template <int Dim>
+OpenFile<Dim> open_checked(const std::string& path, bool allow_pieces) {
+  OpenFile<Dim> out;
+  out.file = open_hdf5(path);
+  const Handle& file = out.file;
+  const Header& h = out.h = read_header(file.get(), path, allow_pieces);
   if (h.dimension != Dim)
     fail(path, "is " + std::to_string(h.dimension) +
                    "-dimensional (/Header/Dimension = " + std::to_string(h.dimension) + ") but a " +
                    std::to_string(Dim) + "-dimensional run was asked to read it; use a " +
                    std::to_string(h.dimension) + "D set-up or regenerate the file");
-  Loaded<Dim> out;
   out.meta.time = h.time;
   out.meta.redshift = h.redshift;
   out.meta.softening = h.softening;
@@ -336,15 +366,22 @@ Loaded<Dim> read_hdf5(const std::string& path) {
                      " particles of type " + std::to_string(t) +
                      " (fix the header or the dataset)");
   }
-  auto& s = out.store;
-  s.resize(total, h.count[0] > 0);
-  detail::zero_fields(s);
-  std::size_t offset = 0;
+  out.meta.gamma = gamma_from_entropy_units(file.get(), Dim).value_or(out.meta.gamma);
+  return out;
+}
+
+// Reads rows [rows.first[t], + rows.count[t]) of every type t of an opened
+// file into the store entries from at[t] on (the store is already sized).
+template <int Dim>
+void read_rows_into(const std::string& path, const OpenFile<Dim>& f, const RowRange& rows,
+                    const std::array<std::size_t, 6>& at, ParticleStore<Dim>& s) {
+  const Handle& file = f.file;
+  const Header& h = f.h;
   for (int t = 0; t < 6; ++t) {
-    const std::size_t n = h.count[t];
+    const std::size_t n = rows.count[t], n_file = h.count[t], first = rows.first[t], offset = at[t];
     const std::string gname = detail::type_group(t);
     const bool has_group = h5::exists(file.get(), "/" + gname);
-    if (n == 0) {
+    if (n_file == 0) {
       // A stray non-empty group contradicts the header.
       if (has_group && h5::exists(file.get(), "/" + gname + "/Coordinates")) {
         try {
@@ -359,8 +396,9 @@ Loaded<Dim> read_hdf5(const std::string& path) {
       }
       continue;
     }
+    if (n == 0) continue;
     if (!has_group)
-      fail(path, "has no group /" + gname + " but the header says " + std::to_string(n) +
+      fail(path, "has no group /" + gname + " but the header says " + std::to_string(n_file) +
                      " particles of type " + std::to_string(t));
     Handle grp(H5Gopen2(file.get(), gname.c_str(), H5P_DEFAULT));
     if (!grp.valid()) fail(path, "/" + gname + " cannot be opened (damaged file?)");
@@ -383,21 +421,35 @@ Loaded<Dim> read_hdf5(const std::string& path) {
                               : ")"));
         return;
       }
-      read_field<Dim>(grp.get(), path, t, info, v, offset, n);
+      read_field<Dim>(grp.get(), path, t, info, v, offset, first, n, n_file);
     });
-    offset += n;
   }
-  out.meta.gamma = gamma_from_entropy_units(file.get(), Dim).value_or(out.meta.gamma);
+}
+
+template <int Dim>
+Loaded<Dim> read_hdf5(const std::string& path) {
+  h5::QuietErrors quiet;
+  const OpenFile<Dim> f = open_checked<Dim>(path, false);
+  Loaded<Dim> out{{}, f.box, f.meta};
+  RowRange rows;
+  rows.count = f.h.count;
+  std::array<std::size_t, 6> at{};
+  std::size_t total = 0;
+  for (int t = 0; t < 6; ++t) at[t] = total, total += f.h.count[t];
+  auto& s = out.store;
+  s.resize(total, f.h.count[0] > 0);
+  detail::zero_fields(s);
+  read_rows_into(path, f, rows, at, s);
   validate_particles(s, "file " + quoted(path));
   if (out.box.periodic)
     for (auto& x : s.pos) x = out.box.wrap(x);
   return out;
 }
 
-FileSummary inspect_hdf5(const std::string& path) {
+FileSummary inspect_hdf5(const std::string& path, bool allow_pieces) {
   h5::QuietErrors quiet;
   Handle file = open_hdf5(path);
-  const Header h = read_header(file.get(), path);
+  const Header h = read_header(file.get(), path, allow_pieces);
   FileSummary f;
   const auto code = [&]() -> std::string {
     Handle hdr(H5Gopen2(file.get(), "/Header", H5P_DEFAULT));
@@ -410,6 +462,7 @@ FileSummary inspect_hdf5(const std::string& path) {
   f.format = code.empty() ? "HDF5 (GADGET/SWIFT layout)" : "HDF5 (" + code + " snapshot)";
   f.dimension = h.dimension;
   f.count = h.count;
+  f.count_total = h.total;
   f.mass_table = h.mass_table;
   f.time = h.time;
   f.redshift = h.redshift;
@@ -463,7 +516,7 @@ FileSummary inspect_hdf5(const std::string& path) {
 FileSummary inspect(const std::string& path) {
   switch (detect(path)) {
     case Format::Hdf5:
-      return inspect_hdf5(path);
+      return inspect_hdf5(path, false);
     case Format::Gadget:
       return inspect_gadget_binary(path);
     case Format::Unknown:
@@ -489,7 +542,60 @@ Loaded<Dim> read_particles(const std::string& path) {
                    " check the path, or whether the file is complete)");
 }
 
-#define VIRIAL_INSTANTIATE(D) template Loaded<D> read_particles<D>(const std::string&);
+FileSummary inspect_piece(const std::string& path) {
+  if (detect(path) == Format::Hdf5) return inspect_hdf5(path, true);
+  return inspect(path);
+}
+
+template <int Dim>
+Loaded<Dim> read_particle_parts(const std::vector<FilePart>& parts) {
+  h5::QuietErrors quiet;
+  Loaded<Dim> out;
+  if (parts.empty()) return out;
+  std::vector<OpenFile<Dim>> files;
+  std::array<std::size_t, 6> per_type{};
+  for (const auto& p : parts) {
+    if (detect(p.path) != Format::Hdf5)
+      fail(p.path, "is not HDF5 (a multi-file snapshot is read from HDF5 files only)");
+    files.push_back(open_checked<Dim>(p.path, true));
+    const auto& f = files.back();
+    if (files.size() == 1) {
+      out.box = f.box;
+      out.meta = f.meta;
+    } else if (f.box.periodic != out.box.periodic ||
+               (f.box.periodic && !(f.box.size == out.box.size)) || f.meta.time != out.meta.time) {
+      fail(p.path, "disagrees with " + quoted(parts.front().path) +
+                       " on /Header/BoxSize or Time (files of different snapshots?)");
+    }
+    for (int t = 0; t < 6; ++t) {
+      if (p.rows.first[t] + p.rows.count[t] > f.h.count[t])
+        fail(p.path, "holds " + std::to_string(f.h.count[t]) + " particles of type " +
+                         std::to_string(t) + ", fewer than the " +
+                         std::to_string(p.rows.first[t] + p.rows.count[t]) + " asked for");
+      per_type[t] += p.rows.count[t];
+    }
+  }
+  // Type-major: every part's type-0 rows, then type 1, ... (gas first).
+  std::array<std::size_t, 6> at{};
+  std::size_t total = 0;
+  for (int t = 0; t < 6; ++t) at[t] = total, total += per_type[t];
+  auto& s = out.store;
+  s.resize(total, per_type[0] > 0);
+  detail::zero_fields(s);
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    read_rows_into(parts[k].path, files[k], parts[k].rows, at, s);
+    for (int t = 0; t < 6; ++t) at[t] += parts[k].rows.count[t];
+  }
+  validate_particles(s, "file " + quoted(parts.front().path) +
+                            (parts.size() > 1 ? " (and the other files of the snapshot)" : ""));
+  if (out.box.periodic)
+    for (auto& x : s.pos) x = out.box.wrap(x);
+  return out;
+}
+
+#define VIRIAL_INSTANTIATE(D)                               \
+  template Loaded<D> read_particles<D>(const std::string&); \
+  template Loaded<D> read_particle_parts<D>(const std::vector<FilePart>&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

@@ -46,14 +46,22 @@ Handle make_group(hid_t loc, const std::string& name) {
 
 template <int Dim>
 void write_header(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
-                  const SnapshotMeta& meta) {
+                  const SnapshotMeta& meta, const FilePiece& piece) {
   Handle hdr = make_group(file, "Header");
   std::vector<std::uint64_t> n(6, 0);
   n[0] = store.count(ParticleType::Gas);
   n[1] = store.count(ParticleType::Collisionless);
   h5::write_attr(hdr.get(), "NumPart_ThisFile", n);
-  h5::write_attr(hdr.get(), "NumPart_Total", n);
-  h5::write_attr(hdr.get(), "NumPart_Total_HighWord", std::vector<std::uint64_t>(6, 0), true);
+  if (piece.num_files == 1) {
+    h5::write_attr(hdr.get(), "NumPart_Total", n);
+    h5::write_attr(hdr.get(), "NumPart_Total_HighWord", std::vector<std::uint64_t>(6, 0), true);
+  } else {
+    // GADGET splits totals of 2^32 and more into a low and a high word.
+    std::vector<std::uint64_t> lo(6), hi(6);
+    for (int t = 0; t < 6; ++t) lo[t] = piece.total[t] & 0xffffffffu, hi[t] = piece.total[t] >> 32;
+    h5::write_attr(hdr.get(), "NumPart_Total", lo);
+    h5::write_attr(hdr.get(), "NumPart_Total_HighWord", hi, true);
+  }
   h5::write_attr(hdr.get(), "MassTable", std::vector<double>(6, 0.0));
   h5::write_attr(hdr.get(), "Time", meta.time);
   h5::write_attr(hdr.get(), "Redshift", meta.redshift);
@@ -70,7 +78,7 @@ void write_header(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& b
       h5::write_attr(hdr.get(), "BoxSize", L);
     }
   }
-  h5::write_attr(hdr.get(), "NumFilesPerSnapshot", std::int64_t{1});
+  h5::write_attr(hdr.get(), "NumFilesPerSnapshot", std::int64_t{piece.num_files});
   h5::write_attr(hdr.get(), "Dimension", std::int64_t{Dim});
   if (meta.softening > 0) h5::write_attr(hdr.get(), "Softening", meta.softening);
   h5::write_attr(hdr.get(), "Omega0", meta.omega0);
@@ -134,8 +142,8 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
 
 template <int Dim>
 void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
-               const SnapshotMeta& meta) {
-  write_header(file, store, box, meta);
+               const SnapshotMeta& meta, const FilePiece& piece) {
+  write_header(file, store, box, meta, piece);
   write_units(file, meta.units);
   write_parameters(file, meta);
   for (int t = 0; t < 2; ++t) {
@@ -152,6 +160,13 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
 template <int Dim>
 void write_snapshot(const std::string& path, const ParticleStore<Dim>& store, const Box<Dim>& box,
                     const SnapshotMeta& meta) {
+  write_snapshot_piece(path, store, box, meta, FilePiece{});
+}
+
+template <int Dim>
+void write_snapshot_piece(const std::string& path, const ParticleStore<Dim>& store,
+                          const Box<Dim>& box, const SnapshotMeta& meta, const FilePiece& piece) {
+  if (piece.num_files < 1) throw std::invalid_argument("write_snapshot_piece: num_files < 1");
   check_output_folder(path, "snapshot");
   if (store.type.size() != store.size())
     throw RuntimeFailure("cannot write snapshot '" + path +
@@ -165,7 +180,7 @@ void write_snapshot(const std::string& path, const ParticleStore<Dim>& store, co
     {
       Handle file = h5::create_file(tmp.path());
       if (!file.valid()) throw std::runtime_error("cannot create '" + tmp.path() + "'");
-      write_all(file.get(), store, box, meta);
+      write_all(file.get(), store, box, meta, piece);
       if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)
         throw std::runtime_error("cannot flush the file (disk full?)");
       if (!file.reset()) throw std::runtime_error("cannot close the file (disk full?)");
@@ -182,7 +197,9 @@ void write_snapshot(const std::string& path, const ParticleStore<Dim>& store, co
 
 #define VIRIAL_INSTANTIATE(D)                                                                 \
   template void write_snapshot<D>(const std::string&, const ParticleStore<D>&, const Box<D>&, \
-                                  const SnapshotMeta&);
+                                  const SnapshotMeta&);                                       \
+  template void write_snapshot_piece<D>(const std::string&, const ParticleStore<D>&,          \
+                                        const Box<D>&, const SnapshotMeta&, const FilePiece&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

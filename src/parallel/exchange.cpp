@@ -37,6 +37,63 @@ std::size_t bytes_per_particle(const ParticleStore<Dim>& store) {
 }
 
 template <int Dim>
+ParticleStore<Dim> send_copies(const Communicator& comm, const ParticleStore<Dim>& store,
+                               std::span<const std::uint32_t> idx, std::span<const int> dest) {
+  const auto P = static_cast<std::size_t>(comm.size());
+  const std::size_t n = idx.size();
+  const std::size_t rec = bytes_per_particle(store);
+  // The same record on every process (equal sizes, then equal fields).
+  if (comm.allreduce(std::uint64_t{rec}, Op::Min) != comm.allreduce(std::uint64_t{rec}, Op::Max))
+    throw std::invalid_argument("send_copies: the stores differ in their gas fields");
+  // Copies in destination order (stable: list order within a destination).
+  std::vector<std::size_t> count(P, 0);
+  for (int r : dest) ++count[r];
+  std::vector<std::size_t> start(P + 1, 0);
+  for (std::size_t r = 0; r < P; ++r) start[r + 1] = start[r] + count[r];
+  std::vector<std::size_t> slot(n);
+  {
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < n; ++k) slot[k] = next[dest[k]]++;
+  }
+  // Fields are copied as bytes (Eigen's fixed-size vectors are plain doubles),
+  // so every value arrives bit for bit. Field-major within each destination's
+  // block: [field f of its k particles] ...
+  std::vector<std::byte> send(n * rec);
+  std::size_t field_off = 0;  // bytes of the fields before this one, per particle
+  store.for_each_field([&](const FieldInfo& info, const auto& v) {
+    if (!carried(store, info)) return;
+    constexpr std::size_t sz = sizeof(elem_t<decltype(v)>);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t r = dest[k];
+      std::memcpy(send.data() + start[r] * rec + field_off * count[r] + (slot[k] - start[r]) * sz,
+                  static_cast<const void*>(&v[idx[k]]), sz);
+    }
+    field_off += sz;
+  });
+  std::vector<std::size_t> send_bytes(P), recv_bytes;
+  for (std::size_t r = 0; r < P; ++r) send_bytes[r] = count[r] * rec;
+  const auto recv = comm.alltoallv_bytes(send, send_bytes, recv_bytes);
+  std::size_t m = 0;
+  for (auto b : recv_bytes) m += rec ? b / rec : 0;
+  ParticleStore<Dim> out;
+  out.resize(m, store.has_gas_fields());
+  field_off = 0;
+  out.for_each_field([&](const FieldInfo& info, auto& v) {
+    if (!carried(out, info)) return;
+    constexpr std::size_t sz = sizeof(elem_t<decltype(v)>);
+    std::size_t base = 0, j = 0;
+    for (std::size_t r = 0; r < P; ++r) {
+      const std::size_t k_r = rec ? recv_bytes[r] / rec : 0;
+      for (std::size_t k = 0; k < k_r; ++k, ++j)
+        std::memcpy(static_cast<void*>(&v[j]), recv.data() + base + field_off * k_r + k * sz, sz);
+      base += recv_bytes[r];
+    }
+    field_off += sz;
+  });
+  return out;
+}
+
+template <int Dim>
 std::size_t exchange_particles(const Communicator& comm, ParticleStore<Dim>& store,
                                std::span<const int> dest) {
   const std::size_t n = store.size();
@@ -62,53 +119,12 @@ std::size_t exchange_particles(const Communicator& comm, ParticleStore<Dim>& sto
       }
     });
   }
-  const std::size_t rec = bytes_per_particle(store);
-  // Particles in destination order (stable: store order within a destination).
-  std::vector<std::size_t> count(P, 0);
-  for (int r : dest) ++count[r];
-  std::vector<std::size_t> start(P + 1, 0);
-  for (std::size_t r = 0; r < P; ++r) start[r + 1] = start[r] + count[r];
-  std::vector<std::size_t> slot(n);
-  {
-    std::vector<std::size_t> next(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) slot[i] = next[dest[i]]++;
-  }
-  // Fields are copied as bytes (Eigen's fixed-size vectors are plain doubles),
-  // so every value arrives bit for bit. Field-major within each destination's block: [field f of
-  // its k particles] ...
-  std::vector<std::byte> send(n * rec);
-  std::size_t field_off = 0;  // bytes of the fields before this one, per particle
-  store.for_each_field([&](const FieldInfo& info, const auto& v) {
-    if (!carried(store, info)) return;
-    constexpr std::size_t sz = sizeof(elem_t<decltype(v)>);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t r = dest[i];
-      const std::size_t k = slot[i] - start[r];
-      std::memcpy(send.data() + start[r] * rec + field_off * count[r] + k * sz,
-                  static_cast<const void*>(&v[i]), sz);
-    }
-    field_off += sz;
-  });
-  std::vector<std::size_t> send_bytes(P), recv_bytes;
-  for (std::size_t r = 0; r < P; ++r) send_bytes[r] = count[r] * rec;
-  const auto recv = comm.alltoallv_bytes(send, send_bytes, recv_bytes);
-  std::size_t m = 0;
-  for (auto b : recv_bytes) m += rec ? b / rec : 0;
-  store.resize(m, gas);
-  field_off = 0;
-  store.for_each_field([&](const FieldInfo& info, auto& v) {
-    if (!carried(store, info)) return;
-    constexpr std::size_t sz = sizeof(elem_t<decltype(v)>);
-    std::size_t base = 0, j = 0;
-    for (std::size_t r = 0; r < P; ++r) {
-      const std::size_t k_r = rec ? recv_bytes[r] / rec : 0;
-      for (std::size_t k = 0; k < k_r; ++k, ++j)
-        std::memcpy(static_cast<void*>(&v[j]), recv.data() + base + field_off * k_r + k * sz, sz);
-      base += recv_bytes[r];
-    }
-    field_off += sz;
-  });
-  return n - count[comm.rank()];
+  std::vector<std::uint32_t> all(n);
+  std::iota(all.begin(), all.end(), 0u);
+  std::size_t stay = 0;
+  for (int r : dest) stay += r == comm.rank();
+  store = send_copies(comm, store, all, dest);
+  return n - stay;
 }
 
 template <int Dim>
@@ -142,11 +158,13 @@ void redistribute(const Communicator& comm, const Domain<Dim>& domain, ParticleS
   }
 }
 
-#define VIRIAL_INSTANTIATE(D)                                                             \
-  template std::size_t bytes_per_particle<D>(const ParticleStore<D>&);                    \
-  template std::size_t exchange_particles<D>(const Communicator&, ParticleStore<D>&,      \
-                                             std::span<const int>);                       \
-  template void redistribute<D>(const Communicator&, const Domain<D>&, ParticleStore<D>&, \
+#define VIRIAL_INSTANTIATE(D)                                                                     \
+  template std::size_t bytes_per_particle<D>(const ParticleStore<D>&);                            \
+  template ParticleStore<D> send_copies<D>(const Communicator&, const ParticleStore<D>&,          \
+                                           std::span<const std::uint32_t>, std::span<const int>); \
+  template std::size_t exchange_particles<D>(const Communicator&, ParticleStore<D>&,              \
+                                             std::span<const int>);                               \
+  template void redistribute<D>(const Communicator&, const Domain<D>&, ParticleStore<D>&,         \
                                 std::vector<double>*);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE

@@ -21,6 +21,14 @@ template <int Dim>
 std::size_t exchange_particles(const Communicator& comm, ParticleStore<Dim>& store,
                                std::span<const int> dest);
 
+//! Sends a copy of particle idx[k] to process dest[k], for every k (a particle
+//! may go to several processes); returns what this process received, every
+//! field, ordered by source rank and within a source by list order. The
+//! store is unchanged. All stores must agree on having gas fields. Collective.
+template <int Dim>
+ParticleStore<Dim> send_copies(const Communicator& comm, const ParticleStore<Dim>& store,
+                               std::span<const std::uint32_t> idx, std::span<const int> dest);
+
 //! Sends values[i] to process dest[i], in the same order as exchange_particles
 //! moves the particles (by source rank, then source order), for data that
 //! travel with the particles but live outside the store. Collective.

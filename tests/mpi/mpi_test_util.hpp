@@ -103,3 +103,26 @@ int differing_fields(const ParticleStore<Dim>& a, std::size_t i, const ParticleS
 }
 
 }  // namespace virial::parallel::test
+
+namespace virial::parallel::test {
+
+//! Appends every particle of b to a (same fields present in both).
+template <int Dim>
+void append(ParticleStore<Dim>& a, const ParticleStore<Dim>& b) {
+  const std::size_t na = a.size();
+  a.resize(na + b.size(), a.has_gas_fields());
+  std::size_t f = 0;
+  a.for_each_field([&](const FieldInfo&, auto& v) {
+    std::size_t g = 0;
+    b.for_each_field([&](const FieldInfo&, const auto& w) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::decay_t<decltype(w)>>) {
+        if (g == f && !w.empty())
+          for (std::size_t k = 0; k < w.size(); ++k) v[na + k] = w[k];
+      }
+      ++g;
+    });
+    ++f;
+  });
+}
+
+}  // namespace virial::parallel::test
