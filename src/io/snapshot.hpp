@@ -123,7 +123,8 @@ struct FilePart {
 //! snapshot (NumFilesPerSnapshot > 1) into one store: the type-0 rows of every
 //! part (gas) first, then type 1 of every part, ...; box and header from the
 //! first part (the others must agree on BoxSize and Time). Validates like
-//! read_particles; IDs are unique among the rows read, not checked beyond.
+//! read_particles; IDs are unique among the rows read (read_snapshot_set
+//! checks them over all processes).
 template <int Dim>
 Loaded<Dim> read_particle_parts(const std::vector<FilePart>& parts);
 

@@ -8,6 +8,7 @@
 #include "core/errors.hpp"
 #include "io/file_util.hpp"
 #include "parallel/collective.hpp"
+#include "parallel/unique_ids.hpp"
 
 namespace virial::io {
 
@@ -177,6 +178,7 @@ Loaded<Dim> read_snapshot_set(const parallel::Communicator& comm, const std::str
     if (parts.empty()) parts.push_back({files.paths.front(), {}});
     out = read_particle_parts<Dim>(parts);
   });
+  parallel::check_unique_ids(comm, out.store.id, "snapshot '" + path + "'");
   return out;
 }
 

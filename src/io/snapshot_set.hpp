@@ -44,7 +44,8 @@ SnapshotFiles find_snapshot_files(const std::string& path);
 //! Reads a snapshot of one or many files (written by any number of
 //! processes) on comm.size() processes: of each particle type's rows in file
 //! order, process r reads rows [N_t r / P, N_t (r + 1) / P). Process 0 finds
-//! the files and tells the others. Gas first in the store. Errors are thrown
+//! the files and tells the others. Gas first in the store. Validated as
+//! read_particles validates, IDs unique over all processes. Errors are thrown
 //! on every process alike. The particles are not in their domains yet
 //! (parallel::redistribute). Collective.
 template <int Dim>

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <map>
 
+#include "core/errors.hpp"
 #include "mpi_test_util.hpp"
 #include "parallel/domain.hpp"
 #include "parallel/exchange.hpp"
+#include "parallel/unique_ids.hpp"
 
 namespace virial::parallel {
 namespace {
@@ -203,6 +205,21 @@ TEST(Domain, GasFieldsReachProcessesWithoutGas) {
   std::size_t bad = 0;
   for (std::size_t i = 0; i < s.size(); ++i) bad += test::differing_fields(s, i, all, s.id[i]);
   EXPECT_EQ(bad, 0u);
+}
+
+TEST(Domain, UniqueIdsOverProcesses) {
+  const auto& c = world();
+  std::vector<std::uint64_t> ids;
+  for (std::uint64_t k = 0; k < 1000; ++k) ids.push_back(k * c.size() + c.rank());
+  EXPECT_NO_THROW(check_unique_ids(c, ids, "test"));
+  if (c.rank() == c.size() - 1) ids.push_back(c.size() * 7);  // rank 0's 8th ID
+  try {
+    check_unique_ids(c, ids, "test");
+    ADD_FAILURE() << "duplicate not found";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ID " + std::to_string(c.size() * 7)), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Domain, BalanceReport) {

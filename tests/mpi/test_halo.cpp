@@ -61,17 +61,22 @@ ParticleStore<3> sod_like(int n_side, double n_ngb) {
   return s;
 }
 
-TEST(Halo, DensityOfDistributedGasEqualsOneProcess) {
+// The worst relative difference of rho, h, f, div v and |curl v| between the
+// distributed and the one-process computation.
+// from_converged: the distributed run starts from the one-process h (an open
+// box's corner particles double their h, beyond any fixed halo margin).
+double distributed_density_difference(const Box<3>& box, bool from_converged) {
   const auto& c = world();
-  const Box<3> box = Box<3>::cubic(1.0);
   const auto solver = sph::make_hydro_solver<3>(sph::HydroParams{});
-  const auto all = sod_like(24, solver->params().n_ngb);
+  auto all = sod_like(24, solver->params().n_ngb);
   // One process: the whole set.
   auto ref = all;
   const auto tree_ref = tree::build(ref, box, tree::TreeParams{});
   solver->density(ref, tree_ref, box);
   std::vector<std::size_t> at(all.size());
   for (std::size_t i = 0; i < ref.size(); ++i) at[ref.id[i]] = i;
+  if (from_converged)
+    for (std::size_t i = 0; i < all.size(); ++i) all.h[i] = ref.h[at[i]];
   // Distributed: domains, ghosts within 1.5 h, density of the local particles only.
   auto s = test::share_of(all, c);
   const auto dom = decompose<3>(c, s, box);
@@ -110,14 +115,28 @@ TEST(Halo, DensityOfDistributedGasEqualsOneProcess) {
   worst = c.allreduce(worst, Op::Max);
   const auto n_ghosts = c.allreduce(std::uint64_t{ghosts.size()}, Op::Sum);
   if (c.is_root())
-    std::printf("halo: %zu particles, %llu ghosts in all, worst relative difference %.3g\n",
-                all.size(), static_cast<unsigned long long>(n_ghosts), worst);
+    std::printf("halo (%s): %zu particles, %llu ghosts in all, worst relative difference %.3g\n",
+                box.periodic ? "periodic" : "open", all.size(),
+                static_cast<unsigned long long>(n_ghosts), worst);
+  return worst;
+}
+
+TEST(Halo, DensityOfDistributedGasEqualsOneProcess) {
   // Measured: 0 (bitwise) with 1, 2 and 3 processes: in the periodic box the
   // local trees have the global root cell, so neighbours are summed in the
   // same (key) order; other orders would differ by round-off (~1e-15), hence
   // 1e-12, while one missing ghost changes rho by ~1e-2 (one of ~57 neighbours).
+  const double worst = distributed_density_difference(Box<3>::cubic(1.0), false);
   EXPECT_LE(worst, 1e-12);
-  if (c.size() == 1) {
+  EXPECT_EQ(worst, 0.0);
+}
+
+TEST(Halo, DensityInAnOpenBoxEqualsOneProcessToRoundOff) {
+  // Open box: each process's tree has its own root cell, so the neighbour
+  // order, and the last bits, may differ. Measured: see docs/notes/parallel.md.
+  const double worst = distributed_density_difference(Box<3>::open(), true);
+  EXPECT_LE(worst, 1e-12);
+  if (world().size() == 1) {
     EXPECT_EQ(worst, 0.0);
   }
 }

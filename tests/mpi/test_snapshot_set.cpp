@@ -209,6 +209,18 @@ TEST(SnapshotSet, ErrorsReachEveryProcess) {
     EXPECT_THROW(read_particles<3>(piece_path(path, 0, 3)), InputError);
     EXPECT_THROW(inspect(piece_path(path, 0, 3)), InputError);
   }
+  // The same ID in two files (written as 3 files, read by any count).
+  auto twice = all;
+  twice.id[299] = twice.id[0];
+  const std::string dup = dir.file("dup.h5");
+  write_as(3, twice, dup, Box<3>::open(), {});
+  try {
+    read_snapshot_set<3>(world(), dup);
+    ADD_FAILURE() << "no error for a duplicate ID";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ParticleIDs are not unique: ID 0"), std::string::npos)
+        << e.what();
+  }
   // A folder that does not exist fails the write on every process.
   EXPECT_THROW(write_snapshot_set(world(), dir.file("no/such/snap.h5"), all, Box<3>::open(), {}),
                InputError);
