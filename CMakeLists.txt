@@ -81,8 +81,9 @@ endfunction()
 
 virial_module(core src/core Eigen3::Eigen OpenMP::OpenMP_CXX)
 virial_module(tree src/tree virial_core)
-# parallel: the communicator, the domain decomposition and the particle
-# exchange. Exactly one backend of the communicator is compiled in.
+# parallel: the communicator, the domain decomposition, the particle and
+# ghost exchange, multi-file snapshots. Exactly one backend of the
+# communicator is compiled in. Nothing links it yet but test_mpi.
 file(GLOB parallel_srcs CONFIGURE_DEPENDS src/parallel/*.cpp)
 if(VIRIAL_HAVE_MPI)
   add_library(virial_parallel STATIC ${parallel_srcs} src/parallel/backend/communicator_mpi.cpp)
@@ -93,14 +94,14 @@ else()
   add_library(virial_parallel STATIC ${parallel_srcs} src/parallel/backend/communicator_serial.cpp)
 endif()
 target_include_directories(virial_parallel PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(virial_parallel PUBLIC virial_tree virial_warnings)
+target_link_libraries(virial_parallel PUBLIC virial_tree virial_io virial_warnings)
 virial_module(gravity src/gravity virial_tree ${FFTW3_OMP_LIBRARY} PkgConfig::FFTW3)
 # sqrt without errno (results unchanged) lets the gravity interaction loops
 # vectorise; 512-bit vectors in the AVX-512 clones (core/simd_clones.hpp; GCC
 # uses 256 by default even there). Neither changes the generic code path.
 target_compile_options(virial_gravity PRIVATE -fno-math-errno -mprefer-vector-width=512)
 virial_module(sph src/sph virial_tree)
-virial_module(io src/io virial_core virial_parallel hdf5::hdf5)
+virial_module(io src/io virial_core hdf5::hdf5)
 # The generators include core/, sph/ (kernels, EOS helpers, the n_ngb
 # default) and tree/ (the glass's neighbour search) and nothing else; writing
 # files is the caller's. ics/cosmo uses FFTW (single-threaded plans run from

@@ -8,14 +8,14 @@
 #include <filesystem>
 
 #include "core/errors.hpp"
-#include "io/snapshot_set.hpp"
 #include "mpi_test_util.hpp"
+#include "parallel/snapshot_set.hpp"
 
-namespace virial::io {
+namespace virial::parallel {
 namespace {
 
-using parallel::Op;
-using parallel::test::world;
+using namespace io;
+using test::world;
 
 // A folder every process sees, made by process 0 and removed at the end.
 class SharedDir {
@@ -49,7 +49,7 @@ class SharedDir {
 
 // Gas (every third particle) first, as snapshots hold them.
 ParticleStore<3> snapshot_set_of(std::size_t n, unsigned seed) {
-  auto s = parallel::test::global_set<3>(n, seed);
+  auto s = test::global_set<3>(n, seed);
   std::vector<std::uint32_t> order;
   for (int pass = 0; pass < 2; ++pass)
     for (std::size_t i = 0; i < n; ++i)
@@ -234,4 +234,4 @@ TEST(SnapshotSet, PiecePaths) {
 }
 
 }  // namespace
-}  // namespace virial::io
+}  // namespace virial::parallel

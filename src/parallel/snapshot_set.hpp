@@ -10,22 +10,22 @@
 #include "io/snapshot.hpp"
 #include "parallel/communicator.hpp"
 
-namespace virial::io {
+namespace virial::parallel {
 
 //! File i of an n-file snapshot called `path`: "NAME.h5" -> "NAME.i.h5" (also
 //! for .hdf5; other names get ".i" appended); `path` itself when n == 1.
 std::string piece_path(const std::string& path, int i, int n);
 
 //! Writes all processes' particles as one snapshot. One process: `path`,
-//! exactly as write_snapshot. P > 1: process r writes piece_path(path, r, P),
+//! exactly as io::write_snapshot. P > 1: process r writes piece_path(path, r, P),
 //! NumFilesPerSnapshot = P, NumPart_ThisFile its own counts, NumPart_Total
 //! the sums; every file atomically (temp + rename). A failure on any process
-//! is thrown on every process (parallel::run_collectively); pieces already
+//! is thrown on every process (run_collectively); pieces already
 //! renamed into place by the others are then removed. Collective.
 template <int Dim>
-void write_snapshot_set(const parallel::Communicator& comm, const std::string& path,
+void write_snapshot_set(const Communicator& comm, const std::string& path,
                         const ParticleStore<Dim>& store, const Box<Dim>& box,
-                        const SnapshotMeta& meta);
+                        const io::SnapshotMeta& meta);
 
 //! The files of one snapshot and their particles per type.
 struct SnapshotFiles {
@@ -47,8 +47,8 @@ SnapshotFiles find_snapshot_files(const std::string& path);
 //! the files and tells the others. Gas first in the store. Validated as
 //! read_particles validates, IDs unique over all processes. Errors are thrown
 //! on every process alike. The particles are not in their domains yet
-//! (parallel::redistribute). Collective.
+//! (redistribute). Collective.
 template <int Dim>
-Loaded<Dim> read_snapshot_set(const parallel::Communicator& comm, const std::string& path);
+io::Loaded<Dim> read_snapshot_set(const Communicator& comm, const std::string& path);
 
-}  // namespace virial::io
+}  // namespace virial::parallel

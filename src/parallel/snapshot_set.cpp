@@ -1,5 +1,5 @@
-//! Multi-file snapshots for many processes (io/snapshot_set.hpp).
-#include "io/snapshot_set.hpp"
+//! Multi-file snapshots for many processes (parallel/snapshot_set.hpp).
+#include "parallel/snapshot_set.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -10,7 +10,7 @@
 #include "parallel/collective.hpp"
 #include "parallel/unique_ids.hpp"
 
-namespace virial::io {
+namespace virial::parallel {
 
 namespace {
 
@@ -47,22 +47,22 @@ std::string piece_path(const std::string& path, int i, int n) {
 }
 
 template <int Dim>
-void write_snapshot_set(const parallel::Communicator& comm, const std::string& path,
+void write_snapshot_set(const Communicator& comm, const std::string& path,
                         const ParticleStore<Dim>& store, const Box<Dim>& box,
-                        const SnapshotMeta& meta) {
+                        const io::SnapshotMeta& meta) {
   const int P = comm.size();
   if (P == 1) {
-    write_snapshot(path, store, box, meta);
+    io::write_snapshot(path, store, box, meta);
     return;
   }
-  FilePiece piece;
+  io::FilePiece piece;
   piece.num_files = P;
   piece.total[0] = store.count(ParticleType::Gas);
   piece.total[1] = store.count(ParticleType::Collisionless);
-  comm.allreduce(std::span<std::uint64_t>(piece.total), parallel::Op::Sum);
+  comm.allreduce(std::span<std::uint64_t>(piece.total), Op::Sum);
   const std::string mine = piece_path(path, comm.rank(), P);
   try {
-    parallel::run_collectively(comm, [&] { write_snapshot_piece(mine, store, box, meta, piece); });
+    run_collectively(comm, [&] { io::write_snapshot_piece(mine, store, box, meta, piece); });
   } catch (...) {
     std::remove(mine.c_str());  // a set with a missing piece is no snapshot
     throw;
@@ -73,8 +73,8 @@ SnapshotFiles find_snapshot_files(const std::string& path) {
   SnapshotFiles out;
   std::string set = path;
   int n = 0;
-  if (file_exists(path)) {
-    const FileSummary f = inspect_piece(path);
+  if (io::file_exists(path)) {
+    const io::FileSummary f = io::inspect_piece(path);
     if (f.num_files == 1) {
       out.paths = {path};
       out.counts = {f.count};
@@ -90,18 +90,18 @@ SnapshotFiles find_snapshot_files(const std::string& path) {
     n = f.num_files;
   } else {
     const std::string first = piece_path(path, 0, 2);
-    if (!file_exists(first))
+    if (!io::file_exists(first))
       throw InputError("cannot open " + quoted(path) + ": no such file, nor the first file " +
                        quoted(first) + " of a multi-file snapshot (check the path)");
-    n = inspect_piece(first).num_files;
+    n = io::inspect_piece(first).num_files;
   }
   for (int i = 0; i < n; ++i) {
     const std::string p = piece_path(set, i, n);
-    if (!file_exists(p))
+    if (!io::file_exists(p))
       throw InputError("snapshot " + quoted(set) + " has " + std::to_string(n) +
                        " files (NumFilesPerSnapshot) but " + quoted(p) +
                        " is missing (copy every file of the snapshot)");
-    const FileSummary f = inspect_piece(p);
+    const io::FileSummary f = io::inspect_piece(p);
     if (f.num_files != n)
       throw InputError("file " + quoted(p) + " says NumFilesPerSnapshot = " +
                        std::to_string(f.num_files) + " but " + quoted(piece_path(set, 0, n)) +
@@ -122,10 +122,10 @@ SnapshotFiles find_snapshot_files(const std::string& path) {
 }
 
 template <int Dim>
-Loaded<Dim> read_snapshot_set(const parallel::Communicator& comm, const std::string& path) {
+io::Loaded<Dim> read_snapshot_set(const Communicator& comm, const std::string& path) {
   // Process 0 finds the files; the list travels as counts, then the names.
   SnapshotFiles files;
-  parallel::run_collectively(comm, [&] {
+  run_collectively(comm, [&] {
     if (comm.is_root()) files = find_snapshot_files(path);
   });
   std::uint64_t n = files.paths.size();
@@ -144,7 +144,7 @@ Loaded<Dim> read_snapshot_set(const parallel::Communicator& comm, const std::str
     files.paths.push_back(names.substr(a, b - a));
     a = b + 1;
   }
-  if (comm.size() == 1 && n == 1) return read_particles<Dim>(files.paths.front());  // as ever
+  if (comm.size() == 1 && n == 1) return io::read_particles<Dim>(files.paths.front());  // as ever
   // This process's rows of each type's sequence, cut into the files' parts.
   const auto P = static_cast<std::uint64_t>(comm.size()),
              r = static_cast<std::uint64_t>(comm.rank());
@@ -155,10 +155,10 @@ Loaded<Dim> read_snapshot_set(const parallel::Communicator& comm, const std::str
     lo[t] = total[t] / P * r + total[t] % P * r / P;
     hi[t] = total[t] / P * (r + 1) + total[t] % P * (r + 1) / P;
   }
-  std::vector<FilePart> parts;
+  std::vector<io::FilePart> parts;
   std::array<std::uint64_t, 6> start{};  // first global row of each type in file f
   for (std::size_t f = 0; f < n; ++f) {
-    FilePart part{files.paths[f], {}};
+    io::FilePart part{files.paths[f], {}};
     bool any = false;
     for (int t = 0; t < 6; ++t) {
       const std::uint64_t a = std::max(lo[t], start[t]),
@@ -172,22 +172,22 @@ Loaded<Dim> read_snapshot_set(const parallel::Communicator& comm, const std::str
     }
     if (any) parts.push_back(std::move(part));
   }
-  Loaded<Dim> out;
-  parallel::run_collectively(comm, [&] {
+  io::Loaded<Dim> out;
+  run_collectively(comm, [&] {
     // Processes with no rows still need the header: read no rows of file 0.
     if (parts.empty()) parts.push_back({files.paths.front(), {}});
-    out = read_particle_parts<Dim>(parts);
+    out = io::read_particle_parts<Dim>(parts);
   });
-  parallel::check_unique_ids(comm, out.store.id, "snapshot '" + path + "'");
+  check_unique_ids(comm, out.store.id, "snapshot '" + path + "'");
   return out;
 }
 
-#define VIRIAL_INSTANTIATE(D)                                                            \
-  template void write_snapshot_set<D>(const parallel::Communicator&, const std::string&, \
-                                      const ParticleStore<D>&, const Box<D>&,            \
-                                      const SnapshotMeta&);                              \
-  template Loaded<D> read_snapshot_set<D>(const parallel::Communicator&, const std::string&);
+#define VIRIAL_INSTANTIATE(D)                                                  \
+  template void write_snapshot_set<D>(const Communicator&, const std::string&, \
+                                      const ParticleStore<D>&, const Box<D>&,  \
+                                      const io::SnapshotMeta&);                \
+  template io::Loaded<D> read_snapshot_set<D>(const Communicator&, const std::string&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 
-}  // namespace virial::io
+}  // namespace virial::parallel
