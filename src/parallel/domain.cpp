@@ -150,6 +150,36 @@ std::vector<std::uint64_t> find_splitters(const Communicator& comm,
   return s;
 }
 
+template <int Dim>
+std::vector<KeyCell> cover_key_range(std::uint64_t lo, std::uint64_t hi) {
+  if (lo > hi || hi > kKeyEnd<Dim>) throw std::invalid_argument("cover_key_range: bad range");
+  constexpr int bits = tree::kKeyBits<Dim>;
+  std::vector<KeyCell> out;
+  for (std::uint64_t k = lo; k < hi;) {
+    // The largest aligned cell that starts at k and ends by hi.
+    int level = 0;
+    while (level < bits) {
+      const int shift = (bits - level) * Dim;
+      const std::uint64_t size = std::uint64_t{1} << shift;
+      if ((k & (size - 1)) == 0 && hi - k >= size) break;
+      ++level;
+    }
+    out.push_back({k, level});
+    k += std::uint64_t{1} << ((bits - level) * Dim);
+  }
+  return out;
+}
+
+template <int Dim>
+std::pair<Vec<Dim>, double> cell_geometry(const RootCell<Dim>& root, const KeyCell& c) {
+  constexpr int bits = tree::kKeyBits<Dim>;
+  const auto q = tree::morton_decode<Dim>(c.first);
+  const double unit = root.size / static_cast<double>(std::uint64_t{1} << bits);
+  Vec<Dim> lo;
+  for (int d = 0; d < Dim; ++d) lo[d] = root.lo[d] + static_cast<double>(q[d]) * unit;
+  return {lo, root.size / static_cast<double>(std::uint64_t{1} << c.level)};
+}
+
 double total_weight(std::span<const double> weights, std::size_t n) {
   if (weights.empty()) return static_cast<double>(n);
   double t = 0;
@@ -184,6 +214,8 @@ Domain<Dim> decompose(const Communicator& comm, const ParticleStore<Dim>& store,
   template RootCell<D> global_root_cell<D>(const Communicator&, std::span<const Vec<D>>,       \
                                            const Box<D>&);                                     \
   template struct Domain<D>;                                                                   \
+  template std::vector<KeyCell> cover_key_range<D>(std::uint64_t, std::uint64_t);              \
+  template std::pair<Vec<D>, double> cell_geometry<D>(const RootCell<D>&, const KeyCell&);     \
   template std::vector<std::uint64_t> find_splitters<D>(                                       \
       const Communicator&, std::span<const std::uint64_t>, std::span<const double>);           \
   template Domain<D> decompose<D>(const Communicator&, const ParticleStore<D>&, const Box<D>&, \

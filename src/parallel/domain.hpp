@@ -7,6 +7,7 @@
 //! the same place on every process.
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/box.hpp"
@@ -54,6 +55,22 @@ struct Domain {
   //! The process owning position x.
   int owner_of(const Vec<Dim>& x) const { return owner(key(x)); }
 };
+
+//! An aligned cell of the key tree: the keys [first, first + 2^((kKeyBits - level) Dim)).
+struct KeyCell {
+  std::uint64_t first = 0;  //!< first key of the cell
+  int level = 0;            //!< 0 = root
+};
+
+//! The fewest aligned cells whose key ranges, in order, make up exactly [lo,
+//! hi) (at most 2 (2^Dim - 1) kKeyBits of them): a process's domain as tree
+//! cells, the leaves of the top tree above the local trees.
+template <int Dim>
+std::vector<KeyCell> cover_key_range(std::uint64_t lo, std::uint64_t hi);
+
+//! Lower corner and side of a key cell in the root cell.
+template <int Dim>
+std::pair<Vec<Dim>, double> cell_geometry(const RootCell<Dim>& root, const KeyCell& c);
 
 //! Finds the P + 1 splitters (P = comm.size()) that cut the global key range
 //! so that each piece carries about 1/P of the total weight: splitter r is

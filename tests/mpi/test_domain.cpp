@@ -240,3 +240,57 @@ TEST(Domain, BadWeightsThrowEverywhere) {
 
 }  // namespace
 }  // namespace virial::parallel
+
+namespace virial::parallel {
+namespace {
+
+// The cells of a key range: in order, aligned, contiguous, exactly [lo, hi),
+// within the count bound; and a particle's key lies in the range exactly
+// when its position lies in one of the cells.
+template <int Dim>
+void check_cover(std::uint64_t lo, std::uint64_t hi) {
+  const auto cells = cover_key_range<Dim>(lo, hi);
+  constexpr int bits = tree::kKeyBits<Dim>;
+  EXPECT_LE(cells.size(), static_cast<std::size_t>(2 * ((1 << Dim) - 1) * bits));
+  std::uint64_t k = lo;
+  for (const auto& c : cells) {
+    const std::uint64_t size = std::uint64_t{1} << ((bits - c.level) * Dim);
+    ASSERT_EQ(c.first, k);
+    EXPECT_EQ(c.first % size, 0u);
+    k += size;
+  }
+  EXPECT_EQ(k, hi);
+}
+
+TEST(Domain, KeyRangeCells) {
+  check_cover<3>(0, kKeyEnd<3>);
+  EXPECT_EQ(cover_key_range<3>(0, kKeyEnd<3>).size(), 1u);
+  EXPECT_TRUE(cover_key_range<3>(5, 5).empty());
+  // Near the worst case: 7 cells at each of levels 21..2 on the left, children
+  // 1-6 of the root, then 7 at each of levels 2..20 and 7 keys on the right.
+  check_cover<3>(1, kKeyEnd<3> - 1);
+  EXPECT_EQ(cover_key_range<3>(1, kKeyEnd<3> - 1).size(), 20u * 7 + 6 + 19 * 7 + 7);
+  check_cover<2>(12345, kKeyEnd<2> / 3);
+  check_cover<1>(kKeyEnd<1> / 7, kKeyEnd<1> / 5);
+  // Geometry: with the whole set's root cell and real splitters.
+  const auto& c = world();
+  const auto all = test::global_set<3>(4000, 41);
+  auto s = test::share_of(all, c);
+  const auto dom = decompose<3>(c, s, Box<3>::open());
+  const auto cells = cover_key_range<3>(dom.splitters[c.rank()], dom.splitters[c.rank() + 1]);
+  std::size_t mismatch = 0;
+  for (const auto& x : all.pos) {
+    bool inside = false;
+    for (const auto& cell : cells) {
+      const auto [lo, side] = cell_geometry(dom.root, cell);
+      bool in = true;
+      for (int d = 0; d < 3; ++d) in = in && x[d] >= lo[d] && x[d] < lo[d] + side;
+      inside = inside || in;
+    }
+    mismatch += inside != (dom.owner_of(x) == c.rank());
+  }
+  EXPECT_EQ(mismatch, 0u);
+}
+
+}  // namespace
+}  // namespace virial::parallel
