@@ -204,13 +204,31 @@ std::size_t Octree<Dim>::bytes() const {
 }
 
 template <int Dim>
-Octree<Dim> build(ParticleStore<Dim>& store, const Box<Dim>& box, const TreeParams& params) {
-  Octree<Dim> t;
-  const std::size_t n = store.size();
-  if (n >= std::numeric_limits<std::uint32_t>::max())
+void check_build(const ParticleStore<Dim>& store, const TreeParams& params) {
+  if (store.size() >= std::numeric_limits<std::uint32_t>::max())
     throw InputError("tree::build: more than 2^32 - 1 particles in one store");
   if (params.leaf_size < 1) throw InputError("tree::build: leaf_size must be >= 1");
-  choose_root(store, box, t.root_lo, t.root_size);
+}
+
+template <int Dim>
+Octree<Dim> build(ParticleStore<Dim>& store, const Box<Dim>& box, const TreeParams& params) {
+  check_build(store, params);
+  Vec<Dim> lo;
+  double size = 0;
+  choose_root(store, box, lo, size);
+  return build_in_cell(store, params, lo, size);
+}
+
+template <int Dim>
+Octree<Dim> build_in_cell(ParticleStore<Dim>& store, const TreeParams& params,
+                          const Vec<Dim>& root_lo, double root_size) {
+  check_build(store, params);
+  if (!(root_size > 0) || !std::isfinite(root_size) || !root_lo.allFinite())
+    throw std::invalid_argument("tree::build_in_cell: root cell must be finite with size > 0");
+  Octree<Dim> t;
+  const std::size_t n = store.size();
+  t.root_lo = root_lo;
+  t.root_size = root_size;
 
   // Keys, sorted with the store index as tie-breaker (a total order, so the
   // result does not depend on the sort's thread count).
@@ -301,9 +319,11 @@ void refit(Octree<Dim>& t, const ParticleStore<Dim>& s) {
   }
 }
 
-#define VIRIAL_INSTANTIATE(D)                                                       \
-  template struct Octree<D>;                                                        \
-  template Octree<D> build<D>(ParticleStore<D>&, const Box<D>&, const TreeParams&); \
+#define VIRIAL_INSTANTIATE(D)                                                              \
+  template struct Octree<D>;                                                               \
+  template Octree<D> build<D>(ParticleStore<D>&, const Box<D>&, const TreeParams&);        \
+  template Octree<D> build_in_cell<D>(ParticleStore<D>&, const TreeParams&, const Vec<D>&, \
+                                      double);                                             \
   template void refit<D>(Octree<D>&, const ParticleStore<D>&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE

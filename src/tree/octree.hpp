@@ -76,6 +76,15 @@ struct Octree {
 template <int Dim>
 Octree<Dim> build(ParticleStore<Dim>& store, const Box<Dim>& box, const TreeParams& params);
 
+//! build() in a given cubic root cell [root_lo, root_lo + root_size)^Dim
+//! instead of the one chosen from the box or the particles: the local trees
+//! of a distributed run use the global root cell, so that keys and cells mean
+//! the same on every process (parallel/domain.hpp). Positions outside the
+//! cell are clamped to its edge cells (keys); node boxes stay tight.
+template <int Dim>
+Octree<Dim> build_in_cell(ParticleStore<Dim>& store, const TreeParams& params,
+                          const Vec<Dim>& root_lo, double root_size);
+
 //! Recomputes bounding boxes, h_max, mass, com and quadrupoles bottom-up from
 //! the current particle data, keeping the topology (particles that drifted a
 //! little stay in their leaf; their bbox may then exceed the cell).

@@ -65,7 +65,7 @@ ParticleStore<3> sod_like(int n_side, double n_ngb) {
 // distributed and the one-process computation.
 // from_converged: the distributed run starts from the one-process h (an open
 // box's corner particles double their h, beyond any fixed halo margin).
-double distributed_density_difference(const Box<3>& box, bool from_converged) {
+double distributed_density_difference(const Box<3>& box, bool from_converged, bool global_root) {
   const auto& c = world();
   const auto solver = sph::make_hydro_solver<3>(sph::HydroParams{});
   auto all = sod_like(24, solver->params().n_ngb);
@@ -89,7 +89,11 @@ double distributed_density_difference(const Box<3>& box, bool from_converged) {
   EXPECT_EQ(bad_ghost, 0u) << "a ghost of a particle this process owns";
   auto work = s;
   test::append(work, ghosts);
-  const auto tree = tree::build(work, box, tree::TreeParams{});
+  // The local tree in the global root cell (the one-process tree's), so the
+  // neighbours come in the same key order.
+  const auto tree = global_root
+                        ? tree::build_in_cell(work, tree::TreeParams{}, dom.root.lo, dom.root.size)
+                        : tree::build(work, box, tree::TreeParams{});
   std::vector<std::uint8_t> active(work.size());
   for (std::size_t i = 0; i < work.size(); ++i) active[i] = local_id[work.id[i]];
   solver->density(work, tree, box, active);
@@ -126,19 +130,24 @@ TEST(Halo, DensityOfDistributedGasEqualsOneProcess) {
   // local trees have the global root cell, so neighbours are summed in the
   // same (key) order; other orders would differ by round-off (~1e-15), hence
   // 1e-12, while one missing ghost changes rho by ~1e-2 (one of ~57 neighbours).
-  const double worst = distributed_density_difference(Box<3>::cubic(1.0), false);
+  const double worst = distributed_density_difference(Box<3>::cubic(1.0), false, false);
   EXPECT_LE(worst, 1e-12);
   EXPECT_EQ(worst, 0.0);
 }
 
 TEST(Halo, DensityInAnOpenBoxEqualsOneProcessToRoundOff) {
-  // Open box: each process's tree has its own root cell, so the neighbour
-  // order, and the last bits, may differ. Measured: see docs/notes/parallel.md.
-  const double worst = distributed_density_difference(Box<3>::open(), true);
+  // Open box, local trees in their own root cells: the neighbour order, and
+  // the last bits, differ. Measured 4.1e-15 (2 processes), 3.1e-15 (3).
+  const double worst = distributed_density_difference(Box<3>::open(), true, false);
   EXPECT_LE(worst, 1e-12);
   if (world().size() == 1) {
     EXPECT_EQ(worst, 0.0);
   }
+}
+
+TEST(Halo, DensityInAnOpenBoxWithTheGlobalRootCellIsBitwise) {
+  // Local trees in the global root cell (tree::build_in_cell): measured 0.
+  EXPECT_EQ(distributed_density_difference(Box<3>::open(), true, true), 0.0);
 }
 
 // Ghosts: gas only, none from this process, each once.
