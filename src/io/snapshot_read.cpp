@@ -431,8 +431,7 @@ Loaded<Dim> read_hdf5(const std::string& path) {
   h5::QuietErrors quiet;
   const OpenFile<Dim> f = open_checked<Dim>(path, false);
   Loaded<Dim> out{{}, f.box, f.meta};
-  RowRange rows;
-  rows.count = f.h.count;
+  const RowRange rows{{}, f.h.count};
   std::array<std::size_t, 6> at{};
   std::size_t total = 0;
   for (int t = 0; t < 6; ++t) at[t] = total, total += f.h.count[t];
@@ -552,16 +551,14 @@ Loaded<Dim> read_particle_parts(const std::vector<FilePart>& parts) {
   h5::QuietErrors quiet;
   Loaded<Dim> out;
   if (parts.empty()) return out;
-  std::vector<OpenFile<Dim>> files;
+  // Headers first, then the rows; one file open at a time (a process may read many).
   std::array<std::size_t, 6> per_type{};
   for (const auto& p : parts) {
     if (detect(p.path) != Format::Hdf5)
       fail(p.path, "is not HDF5 (a multi-file snapshot is read from HDF5 files only)");
-    files.push_back(open_checked<Dim>(p.path, true));
-    const auto& f = files.back();
-    if (files.size() == 1) {
-      out.box = f.box;
-      out.meta = f.meta;
+    const OpenFile<Dim> f = open_checked<Dim>(p.path, true);
+    if (&p == &parts.front()) {
+      out.box = f.box, out.meta = f.meta;
     } else if (f.box.periodic != out.box.periodic ||
                (f.box.periodic && !(f.box.size == out.box.size)) || f.meta.time != out.meta.time) {
       fail(p.path, "disagrees with " + quoted(parts.front().path) +
@@ -582,9 +579,9 @@ Loaded<Dim> read_particle_parts(const std::vector<FilePart>& parts) {
   auto& s = out.store;
   s.resize(total, per_type[0] > 0);
   detail::zero_fields(s);
-  for (std::size_t k = 0; k < parts.size(); ++k) {
-    read_rows_into(parts[k].path, files[k], parts[k].rows, at, s);
-    for (int t = 0; t < 6; ++t) at[t] += parts[k].rows.count[t];
+  for (const auto& p : parts) {
+    read_rows_into(p.path, open_checked<Dim>(p.path, true), p.rows, at, s);
+    for (int t = 0; t < 6; ++t) at[t] += p.rows.count[t];
   }
   validate_particles(s, "file " + quoted(parts.front().path) +
                             (parts.size() > 1 ? " (and the other files of the snapshot)" : ""));
