@@ -67,6 +67,9 @@ void write_snapshot_set(const Communicator& comm, const std::string& path,
     std::remove(mine.c_str());  // a set with a missing piece is no snapshot
     throw;
   }
+  // A single file of the same name (from a run on one process) would shadow
+  // the set when it is read back by that name.
+  if (comm.is_root()) std::remove(path.c_str());
 }
 
 SnapshotFiles find_snapshot_files(const std::string& path) {

@@ -21,7 +21,8 @@ std::string piece_path(const std::string& path, int i, int n);
 //! NumFilesPerSnapshot = P, NumPart_ThisFile its own counts, NumPart_Total
 //! the sums; every file atomically (temp + rename). A failure on any process
 //! is thrown on every process (run_collectively); pieces already
-//! renamed into place by the others are then removed. Collective.
+//! renamed into place by the others are then removed. A file `path` itself
+//! (from a run on one process) is removed, so it cannot shadow the set. Collective.
 template <int Dim>
 void write_snapshot_set(const Communicator& comm, const std::string& path,
                         const ParticleStore<Dim>& store, const Box<Dim>& box,

@@ -166,10 +166,14 @@ TEST(SnapshotSet, WriteOneFilePerProcess) {
   SharedDir dir;
   const std::string path = dir.file("snap.h5");
   SnapshotMeta meta;
+  // A one-process snapshot of the same name from an earlier run.
+  if (world().is_root()) write_snapshot(path, rows(all, 0, 10), Box<3>::open(), meta);
+  world().barrier();
   write_snapshot_set(world(), path, mine, Box<3>::open(), meta);
   world().barrier();
   const int P = world().size();
-  EXPECT_EQ(dir.count_files(), static_cast<std::size_t>(P)) << "no .tmp left, one file each";
+  EXPECT_EQ(dir.count_files(), static_cast<std::size_t>(P))
+      << "one file each, no .tmp left, the old single file gone";
   const FileSummary f = inspect_piece(piece_path(path, world().rank(), P));
   EXPECT_EQ(f.num_files, P);
   EXPECT_EQ(f.count[0], mine.count(ParticleType::Gas));
