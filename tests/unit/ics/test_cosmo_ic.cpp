@@ -8,6 +8,7 @@
 #include <cstring>
 #include <set>
 
+#include "../../power_estimator.hpp"
 #include "core/errors.hpp"
 #include "ics/cosmo/cosmo_ic.hpp"
 #include "ics/cosmo/fft3d.hpp"
@@ -18,55 +19,7 @@ using namespace virial::ics::cosmo;
 
 namespace {
 
-//! Shell-binned P(k) [(Mpc/h)^3] of the particles of type t, by CIC
-//! assignment to an m^3 mesh, FFT, and division by the CIC window
-//! prod sinc^2(pi m_d / m). Bins [edges[b], edges[b+1]) in units of k_f.
-std::vector<double> measured_power(const ParticleStore<3>& s, ParticleType t, double box_kpc, int m,
-                                   const std::vector<double>& edges) {
-  Grid rho(m);
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.type[i] != t) continue;
-    ++count;
-    double u[3];
-    int i0[3];
-    for (int d = 0; d < 3; ++d) {
-      u[d] = s.pos[i][d] / box_kpc * m;
-      i0[d] = static_cast<int>(std::floor(u[d]));
-      u[d] -= i0[d];
-    }
-    for (int c = 0; c < 8; ++c) {
-      const int ix = (i0[0] + (c & 1)) % m, iy = (i0[1] + ((c >> 1) & 1)) % m,
-                iz = (i0[2] + ((c >> 2) & 1)) % m;
-      rho.real(ix, iy, iz) +=
-          (c & 1 ? u[0] : 1 - u[0]) * (c & 2 ? u[1] : 1 - u[1]) * (c & 4 ? u[2] : 1 - u[2]);
-    }
-  }
-  const double mean = double(count) / (double(m) * m * m);
-  for (int x = 0; x < m; ++x)
-    for (int y = 0; y < m; ++y)
-      for (int z = 0; z < m; ++z) rho.real(x, y, z) = rho.real(x, y, z) / mean - 1.0;
-  Fft3d(m).forward(rho);
-  std::vector<double> sum(edges.size() - 1, 0.0), n(edges.size() - 1, 0.0);
-  const double volume = std::pow(box_kpc / 1000.0, 3), norm = 1.0 / (double(m) * m * m);
-  const auto sinc = [](double x) { return x == 0 ? 1.0 : std::sin(x) / x; };
-  for (int kx = 0; kx < m; ++kx)
-    for (int ky = 0; ky < m; ++ky)
-      for (int kz = 0; kz <= m / 2; ++kz) {
-        const int mx = rho.freq(kx), my = rho.freq(ky);
-        const double kk = std::sqrt(double(mx) * mx + double(my) * my + double(kz) * kz);
-        double w = 1;
-        for (int f : {mx, my, kz}) w *= std::pow(sinc(M_PI * f / m), 2);
-        for (std::size_t b = 0; b + 1 < edges.size(); ++b)
-          if (kk >= edges[b] && kk < edges[b + 1]) {
-            const double weight = (kz == 0 || 2 * kz == m) ? 1.0 : 2.0;  // both halves
-            sum[b] += weight * volume * std::norm(rho.mode(kx, ky, kz) * norm / w);
-            n[b] += weight;
-          }
-      }
-  for (std::size_t b = 0; b < sum.size(); ++b) sum[b] /= n[b];
-  return sum;
-}
+using virial::test::measured_power;
 
 }  // namespace
 
