@@ -22,7 +22,7 @@ using elem_t = typename std::decay_t<V>::value_type;
 // every process).
 template <int Dim>
 bool carried(const ParticleStore<Dim>& s, const FieldInfo& info) {
-  return info.scope == FieldScope::All || s.has_gas_fields();
+  return info.scope != FieldScope::GasOnly || s.has_gas_fields();
 }
 
 }  // namespace

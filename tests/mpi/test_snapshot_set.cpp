@@ -97,6 +97,8 @@ void expect_same_particles(const Loaded<3>& got, const ParticleStore<3>& all) {
     const bool gas = all.type[j] == ParticleType::Gas;
     all.for_each_field([&](const FieldInfo& info, const auto& ref) {
       if (info.dataset.empty() || (info.scope == FieldScope::GasOnly && !gas)) return;
+      // Sink fields are in files for sinks only (PartType3).
+      if (info.scope == FieldScope::SinkOnly && all.type[j] != ParticleType::Sink) return;
       s.for_each_field([&](const FieldInfo& i2, const auto& v) {
         if constexpr (std::is_same_v<decltype(ref), decltype(v)>)
           if (i2.member == info.member && std::memcmp(&v[i], &ref[j], sizeof v[i]) != 0) ++bad;
