@@ -28,13 +28,13 @@ struct BossBodenheimerCgs {
 
 //! Options of the Boss-Bodenheimer problem (defaults: `virial ic boss-bodenheimer --help`).
 struct BossBodenheimerOptions {
-  std::size_t n = 30000;    //!< about this many particles (lattice cut to the sphere)
-  double amplitude = 0.1;   //!< A of rho = rho0 (1 + A cos 2 phi)
-  double gamma = 1.4;       //!< adiabatic index (u = c_s^2 / (gamma - 1): P = c_s^2 rho)
-  double n_ngb = 50;        //!< neighbours for h
+  std::size_t n = 30000;     //!< about this many particles (lattice cut to the sphere)
+  double amplitude = 0.1;    //!< A of rho = rho0 (1 + A cos 2 phi)
+  double gamma = 1.4;        //!< adiabatic index (u = c_s^2 / (gamma - 1): P = c_s^2 rho)
+  double n_ngb = 50;         //!< neighbours for h
   double softening = 0.005;  //!< suggested gravitational softening [1e16 cm] (5e13 cm)
-  bool glass = false;       //!< a glass cube cut to the sphere instead of the lattice
-  std::uint64_t seed = 1;   //!< seed of the glass
+  bool glass = false;        //!< a glass cube cut to the sphere instead of the lattice
+  std::uint64_t seed = 1;    //!< seed of the glass
 };
 
 //! The Boss-Bodenheimer cloud in kBossBodenheimerUnits; IDs 1..N.

@@ -471,7 +471,8 @@ Kind kind_of(const Option& opt) {
 //! The --help text below the option list: each problem with its options and defaults.
 std::string problems_help() {
   std::ostringstream o;
-  o << "Problems (defaults in brackets; --seed [1] only matters with --glass, plummer, cosmo or turbulent-sphere):\n";
+  o << "Problems (defaults in brackets; --seed [1] only matters with --glass, plummer, cosmo or "
+       "turbulent-sphere):\n";
   const auto option_line = [&](std::string_view name, std::string_view meaning,
                                const std::string& value) {
     std::string left(name);

@@ -18,8 +18,8 @@ namespace virial {
 
 //! Which particles carry a field.
 enum class FieldScope : std::uint8_t {
-  All,      //!< every particle type
-  GasOnly,  //!< only gas (allocated only when the store holds gas)
+  All,       //!< every particle type
+  GasOnly,   //!< only gas (allocated only when the store holds gas)
   SinkOnly,  //!< only sinks in files (PartType3); allocated for every particle, 0 for others
 };
 
@@ -96,7 +96,8 @@ class ParticleStore {
   std::vector<double> dt_neighbours, dt_wake;
   // --- sink fields (src/sinks; meaningful for ParticleType::Sink only) ---
   std::vector<double> accretion_radius;  //!< sink accretion radius [L]
-  std::vector<V> spin;  //!< sink spin: angular momentum of the accreted gas about the sink [M L^2/T]
+  //! Sink spin: angular momentum of the accreted gas about the sink [M L^2/T].
+  std::vector<V> spin;
 
   //! Calls f(info, field_vector) for every field, in declaration order. This is
   //! the one list of fields; everything generic over fields goes through it.

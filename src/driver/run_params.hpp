@@ -59,8 +59,8 @@ struct RunParams {
   void resolve_units();
   //! The sections the physics reads.
   integrate::SimulationParams simulation() const {
-    return {time,      hydro, gravity, tree,
-            cosmology, units.given() ? units.system().hubble_100() : 0, sinks};
+    return {time, hydro, gravity, tree, cosmology, units.given() ? units.system().hubble_100() : 0,
+            sinks};
   }
   //! Checks every row of every section once, and the cross-key rules.
   void validate() const;

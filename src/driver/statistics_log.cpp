@@ -16,9 +16,9 @@ StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmolog
                          " (check that the output directory is writable)");
   }
   if (!append) {
-    std::fprintf(file_,
-                 "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active%s%s\n",
-                 cosmological ? " a z" : "", sinks ? " mass n_sinks" : "");
+    std::fprintf(
+        file_, "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active%s%s\n",
+        cosmological ? " a z" : "", sinks ? " mass n_sinks" : "");
     std::fflush(file_);
   }
 }

@@ -404,7 +404,7 @@ void read_rows_into(const std::string& path, const OpenFile<Dim>& f, const RowRa
     if (!grp.valid()) fail(path, "/" + gname + " cannot be opened (damaged file?)");
     // PartType3 with AccretionRadius: our sinks; other types 1..5: collisionless.
     const bool sinks = t == 3 && h5::exists(grp.get(), "AccretionRadius");
-    const auto ptype = t == 0 ? ParticleType::Gas
+    const auto ptype = t == 0  ? ParticleType::Gas
                        : sinks ? ParticleType::Sink
                                : ParticleType::Collisionless;
     for (std::size_t k = 0; k < n; ++k) s.type[offset + k] = ptype;

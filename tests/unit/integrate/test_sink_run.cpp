@@ -95,7 +95,7 @@ TEST(SinkRun, SinksFormInAGlobalStepAndTheRunGoesOn) {
   EXPECT_LT(sim.store().size(), n0);
   EXPECT_EQ(sim.store().count(ParticleType::Sink), sim.sinks_formed());
   const auto [M1, p1, L1] = totals();
-  EXPECT_NEAR(M1, M0, 1e-14);  // round-off of the absorptions
+  EXPECT_NEAR(M1, M0, 1e-14);              // round-off of the absorptions
   (void)p0, (void)p1, (void)L0, (void)L1;  // not conserved exactly by the tree over a step
   // The run goes on with the sink (tree rebuilt, fields compacted).
   for (int k = 0; k < 5; ++k) sim.step(sim.timestep());
