@@ -151,6 +151,41 @@ check(same_snapshot(os.path.join(ref, final), os.path.join(hard, final)),
 b = statistics_rows(hard_stats)
 check(a.shape == b.shape and np.array_equal(a, b), "restart after SIGKILL: statistics rows identical")
 
+# 2c. A periodic box with gas and dark matter (TreePM with its PM step on
+# the time bins: mesh fields and the PM step's ticks live in the checkpoint):
+# SIGTERM mid-way and restart end bit-identical too. The cosmological ICs
+# are run as a Newtonian box here (no [cosmology]).
+pics = os.path.join(work, "periodic.h5")
+r = virial("ic", "cosmo", "--grid", "12", "--box", "20", "--omega-b", "0.04", "--seed", "2",
+           "-o", pics)
+check(r.returncode == 0, "virial ic cosmo writes periodic ICs")
+pparams = os.path.join(work, "periodic.toml")
+with open(pparams, "w") as f:
+    f.write(f'[ic]\nfile = "{pics}"\n[time]\nt_end = 20.0\n[output]\ninterval = 5.0\n'
+            "[gravity]\nsoftening = 50.0\n")
+pref = os.path.join(work, "pref")
+r = virial("run", pparams, "--threads", "1", "--out", pref)
+check(r.returncode == 0, "periodic run succeeds: " + r.stderr.strip()[-200:])
+pcut = os.path.join(work, "pcut")
+proc = subprocess.Popen([VIRIAL, "run", pparams, "--threads", "1", "--out", pcut],
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+pstats = os.path.join(pcut, "statistics.txt")
+deadline = time.time() + 300
+while time.time() < deadline and proc.poll() is None:
+    if os.path.exists(pstats) and sum(1 for _ in open(pstats)) > 60:
+        break
+    time.sleep(0.02)
+proc.send_signal(signal.SIGTERM)
+proc.communicate(timeout=300)
+check(not os.path.exists(os.path.join(pcut, "snapshot_0004.h5")), "periodic: SIGTERM before the end")
+r = virial("restart", pcut, "--threads", "1")
+check(r.returncode == 0, "periodic: restart continues: " + r.stderr.strip()[-200:])
+for snap in sorted(glob.glob(os.path.join(pref, "snapshot_*.h5"))):
+    name = os.path.basename(snap)
+    check(same_snapshot(snap, os.path.join(pcut, name)), f"periodic restart: {name} bit-identical")
+a2, b2 = statistics_rows(os.path.join(pref, "statistics.txt")), statistics_rows(pstats)
+check(a2.shape == b2.shape and np.array_equal(a2, b2), "periodic restart: statistics rows identical")
+
 # 3. A failing write (file-size limit between a snapshot and a checkpoint).
 full = os.path.join(work, "full")
 snap_size = os.path.getsize(os.path.join(ref, "snapshot_0000.h5"))
