@@ -60,6 +60,23 @@ def same_snapshot(a, b):
     return True
 
 
+def run_and_stop(args, out_dir, rows):
+    """Starts `virial run ARGS --out OUT_DIR`, sends SIGTERM once its
+    statistics.txt has more than `rows` lines (or it ended), and returns
+    (returncode, stdout)."""
+    proc = subprocess.Popen([VIRIAL, "run", *args, "--out", out_dir],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    stats_path = os.path.join(out_dir, "statistics.txt")
+    deadline = time.time() + 300
+    while time.time() < deadline and proc.poll() is None:
+        if os.path.exists(stats_path) and sum(1 for _ in open(stats_path)) > rows:
+            break
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGTERM)
+    out, _ = proc.communicate(timeout=300)
+    return proc.returncode, out
+
+
 def statistics_rows(path):
     with open(path) as f:
         names = f.readline().lstrip("#").split()
@@ -104,17 +121,9 @@ ref = os.path.join(work, "ref")
 r = virial("run", PARAMS, *opts, "--out", ref)
 check(r.returncode == 0, "uninterrupted run succeeds")
 cut = os.path.join(work, "cut")
-proc = subprocess.Popen([VIRIAL, "run", PARAMS, *opts, "--out", cut],
-                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+status, out = run_and_stop([PARAMS, *opts], cut, 40)
 stats = os.path.join(cut, "statistics.txt")
-deadline = time.time() + 300
-while time.time() < deadline and proc.poll() is None:
-    if os.path.exists(stats) and sum(1 for _ in open(stats)) > 40:
-        break
-    time.sleep(0.05)
-proc.send_signal(signal.SIGTERM)
-out, err = proc.communicate(timeout=300)
-check(proc.returncode == 0, f"SIGTERM: run exits cleanly (status {proc.returncode})")
+check(status == 0, f"SIGTERM: run exits cleanly (status {status})")
 check("checkpoint written" in out, "SIGTERM: says a checkpoint was written")
 check(os.path.exists(os.path.join(cut, "restart", "checkpoint.h5")), "SIGTERM: checkpoint exists")
 final = "snapshot_0003.h5"
@@ -167,16 +176,8 @@ pref = os.path.join(work, "pref")
 r = virial("run", pparams, "--threads", "1", "--out", pref)
 check(r.returncode == 0, "periodic run succeeds: " + r.stderr.strip()[-200:])
 pcut = os.path.join(work, "pcut")
-proc = subprocess.Popen([VIRIAL, "run", pparams, "--threads", "1", "--out", pcut],
-                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+run_and_stop([pparams, "--threads", "1"], pcut, 60)
 pstats = os.path.join(pcut, "statistics.txt")
-deadline = time.time() + 300
-while time.time() < deadline and proc.poll() is None:
-    if os.path.exists(pstats) and sum(1 for _ in open(pstats)) > 60:
-        break
-    time.sleep(0.02)
-proc.send_signal(signal.SIGTERM)
-proc.communicate(timeout=300)
 check(not os.path.exists(os.path.join(pcut, "snapshot_0004.h5")), "periodic: SIGTERM before the end")
 r = virial("restart", pcut, "--threads", "1")
 check(r.returncode == 0, "periodic: restart continues: " + r.stderr.strip()[-200:])
