@@ -320,6 +320,16 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
       tm.gravity, tm.integrate, tm.io, wall > 0 ? static_cast<double>(updates) / wall : 0.0,
       static_cast<double>(updates) / static_cast<double>(std::max<std::uint64_t>(1, n_total)));
   progress.message(line);
+  std::uint64_t refreshes = sim.neighbour_refreshes();
+  if (several) refreshes = st.comm->allreduce(refreshes, parallel::Op::Sum);
+  if (refreshes > 0) {
+    std::snprintf(
+        line, sizeof line,
+        "virial: %.3g density evaluations per particle for inactive neighbours of "
+        "active particles (time.refresh_neighbours)",
+        static_cast<double>(refreshes) / static_cast<double>(std::max<std::uint64_t>(1, n_total)));
+    progress.message(line);
+  }
   if (sim.sinks_formed() > 0 || sim.sink_accretions() > 0)
     progress.message("virial: " + std::to_string(sim.sinks_formed()) + " sinks formed, " +
                      std::to_string(sim.sink_accretions()) + " gas particles accreted");

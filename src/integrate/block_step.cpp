@@ -66,7 +66,7 @@ BinStep Simulation<Dim>::step_bins(double target) {
     active_[i] = store_.ti_end[i] == ti_now_;
     r.n_active += active_[i];
   }
-  compute_forces(/*first=*/false, active_);
+  compute_forces(/*first=*/false, active_, params_.time.refresh_neighbours);
   if (distributed()) r.n_active = comm_->allreduce(std::uint64_t{r.n_active}, parallel::Op::Sum);
   close_kicks();
   sink_pass(active_);
@@ -257,12 +257,29 @@ void Simulation<Dim>::close_kicks() {
   }
 }
 
-#define VIRIAL_INSTANTIATE(Dim)                                      \
-  template void Simulation<Dim>::set_timeline(const TimeLineState&); \
-  template BinStep Simulation<Dim>::step_bins(double);               \
-  template void Simulation<Dim>::open_segment(double);               \
-  template double Simulation<Dim>::assign_steps();                   \
-  template void Simulation<Dim>::drift_bins(Tick);                   \
+template <int Dim>
+std::uint64_t Simulation<Dim>::refresh_neighbour_density(ParticleStore<Dim>& store,
+                                                         const tree::Octree<Dim>& tree,
+                                                         std::span<const std::uint8_t> targets) {
+  std::uint64_t refreshed = 0;
+  for (std::size_t i = 0; i < targets.size(); ++i) refreshed += targets[i];
+  if (refreshed == 0) return 0;
+  const sph::DensityStats st = hydro_->density(store, tree, box_, targets);
+  // The warnings count clamps of the step's every density evaluation.
+  density_stats_.n_grad_h_clamped += st.n_grad_h_clamped;
+  density_stats_.n_capped += st.n_capped;
+  density_stats_.n_floored += st.n_floored;
+  return refreshed;
+}
+
+#define VIRIAL_INSTANTIATE(Dim)                                                      \
+  template std::uint64_t Simulation<Dim>::refresh_neighbour_density(                 \
+      ParticleStore<Dim>&, const tree::Octree<Dim>&, std::span<const std::uint8_t>); \
+  template void Simulation<Dim>::set_timeline(const TimeLineState&);                 \
+  template BinStep Simulation<Dim>::step_bins(double);                               \
+  template void Simulation<Dim>::open_segment(double);                               \
+  template double Simulation<Dim>::assign_steps();                                   \
+  template void Simulation<Dim>::drift_bins(Tick);                                   \
   template void Simulation<Dim>::close_kicks();
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE

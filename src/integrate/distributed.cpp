@@ -74,8 +74,26 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin) {
   Halo h;
   h.store = store_;
   h.routes = parallel::halo_routes(*comm_, store_, box_, margin);
-  parallel::append_store(h.store,
-                         parallel::send_copies(*comm_, store_, h.routes.idx, h.routes.dest));
+  const ParticleStore<Dim> ghosts =
+      parallel::send_copies(*comm_, store_, h.routes.idx, h.routes.dest);
+  // Which process each ghost came from (they arrive by source rank): marks
+  // and wake-ups go back there, not to the owner of the ghost's position,
+  // which differs once particles drift across a domain boundary.
+  std::unordered_map<std::uint64_t, int> source;
+  {
+    const auto P = static_cast<std::size_t>(comm_->size());
+    std::vector<std::uint64_t> sent(P, 0);
+    for (const int d : h.routes.dest) ++sent[d];
+    std::vector<int> to(P);
+    for (std::size_t r = 0; r < P; ++r) to[r] = static_cast<int>(r);
+    const std::vector<std::uint64_t> got =
+        parallel::exchange_values<std::uint64_t>(*comm_, std::span<const std::uint64_t>(sent), to);
+    source.reserve(ghosts.size());
+    std::size_t k = 0;
+    for (std::size_t r = 0; r < P; ++r)
+      for (std::uint64_t c = 0; c < got[r]; ++c, ++k) source[ghosts.id[k]] = static_cast<int>(r);
+  }
+  parallel::append_store(h.store, ghosts);
   h.tree = tree::build_in_cell(h.store, tree::TreeParams{params_.tree.leaf_size, 0},
                                domain_.root.lo, domain_.root.size);
   // The curve sort mixed locals and ghosts (particles drift out of the
@@ -96,6 +114,9 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin) {
   }
   if (found != store_.size())
     throw RuntimeFailure("distributed SPH: a ghost has the ID of a local particle");
+  h.source.assign(h.store.size(), -1);
+  for (std::size_t k = 0; k < h.store.size(); ++k)
+    if (!h.local[k]) h.source[k] = source.at(h.store.id[k]);
   return h;
 }
 
@@ -124,7 +145,8 @@ void Simulation<Dim>::take_locals(const Halo& h) {
 }
 
 template <int Dim>
-void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t> active) {
+void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t> active,
+                                        bool refresh_neighbours) {
   // The targets: this process's particles (the active ones with time bins).
   auto targets = [&](const Halo& h) {
     std::vector<std::uint8_t> mask(h.store.size(), 0);
@@ -135,13 +157,24 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
   // Density: ghosts for h up to (1 + margin) times the current; a particle
   // whose h grew beyond that may have missed neighbours, and the pass is
   // repeated with a margin that covers it (GADGET-2 repeats such particles).
+  // Time bins (time.refresh_neighbours, as compute_forces): then the
+  // inactive locals within h of an active particle, here or on another
+  // process (whose marks on ghosts come back to their owners).
+  std::uint64_t refreshed = 0;
   double margin = 0.5;
   Halo h;
   for (int attempt = 0;; ++attempt) {
     h = with_ghosts(margin);
     {
       ScopedTimer t(times_.density);
-      density_stats_ = hydro_->density(h.store, h.tree, box_, targets(h));
+      std::vector<std::uint8_t> near(refresh_neighbours ? h.store.size() : 0, 0);
+      density_stats_ = hydro_->density(h.store, h.tree, box_, targets(h), near);
+      if (!near.empty()) {
+        near = owners_marks(h, near);
+        for (std::size_t i = 0; i < store_.size(); ++i)
+          near[h.rows[i]] = near[h.rows[i]] && !active[i];
+        refreshed = refresh_neighbour_density(h.store, h.tree, near);
+      }
     }
     double grow = 0;
     for (std::size_t i = 0; i < store_.size(); ++i)
@@ -149,6 +182,7 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
         grow = std::max(grow, h.store.h[h.rows[i]] / store_.h[i]);
     grow = comm_->allreduce(grow, parallel::Op::Max);
     if (grow <= 1 + margin || attempt >= 8) {
+      neighbour_refreshes_ += refreshed;
       take_locals(h);
       break;
     }
@@ -180,12 +214,37 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
                                  h.store.dt_wake};
   hydro_->forces(h.store, h.tree, box_, mask, &lim);
   take_locals(h);
-  return_wake_ups(h.store, h.local);
+  return_wake_ups(h);
 }
 
 template <int Dim>
-void Simulation<Dim>::return_wake_ups(const ParticleStore<Dim>& work,
-                                      std::span<const std::uint8_t> local) {
+std::vector<std::uint8_t> Simulation<Dim>::owners_marks(const Halo& h,
+                                                        std::span<const std::uint8_t> marks) {
+  std::vector<std::uint64_t> send;
+  std::vector<int> dest;
+  for (std::size_t k = 0; k < h.store.size(); ++k) {
+    if (h.local[k] || !marks[k]) continue;
+    send.push_back(h.store.id[k]);
+    dest.push_back(h.source[k]);
+  }
+  const std::vector<std::uint64_t> got =
+      parallel::exchange_values<std::uint64_t>(*comm_, std::span<const std::uint64_t>(send), dest);
+  std::vector<std::uint8_t> out(h.store.size(), 0);
+  for (std::size_t i = 0; i < store_.size(); ++i) out[h.rows[i]] = marks[h.rows[i]];
+  if (got.empty()) return out;
+  std::unordered_map<std::uint64_t, std::size_t> at;
+  for (std::size_t i = 0; i < store_.size(); ++i) at[store_.id[i]] = i;
+  for (const std::uint64_t id : got) {
+    const auto it = at.find(id);
+    if (it == at.end()) throw RuntimeFailure("distributed SPH: a mark for an unknown particle");
+    out[h.rows[it->second]] = 1;
+  }
+  return out;
+}
+
+template <int Dim>
+void Simulation<Dim>::return_wake_ups(const Halo& h) {
+  const ParticleStore<Dim>& work = h.store;
   struct Wake {
     std::uint64_t id;
     double dt;
@@ -193,9 +252,10 @@ void Simulation<Dim>::return_wake_ups(const ParticleStore<Dim>& work,
   std::vector<Wake> send;
   std::vector<int> dest;
   for (std::size_t k = 0; k < work.size(); ++k) {
-    if (local[k] || work.type[k] != ParticleType::Gas || !std::isfinite(work.dt_wake[k])) continue;
+    if (h.local[k] || work.type[k] != ParticleType::Gas || !std::isfinite(work.dt_wake[k]))
+      continue;
     send.push_back({work.id[k], work.dt_wake[k]});
-    dest.push_back(domain_.owner_of(work.pos[k]));  // a ghost is where its owner has it
+    dest.push_back(h.source[k]);
   }
   const std::vector<Wake> got =
       parallel::exchange_values<Wake>(*comm_, std::span<const Wake>(send), dest);
@@ -209,16 +269,17 @@ void Simulation<Dim>::return_wake_ups(const ParticleStore<Dim>& work,
   }
 }
 
-#define VIRIAL_INSTANTIATE(Dim)                                                          \
-  template void Simulation<Dim>::distribute(const parallel::Communicator&);              \
-  template std::uint64_t Simulation<Dim>::global_count() const;                          \
-  template void Simulation<Dim>::decompose_and_build();                                  \
-  template typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double);          \
-  template void Simulation<Dim>::take_locals(const Halo&);                               \
-  template void Simulation<Dim>::refresh_ghosts(Halo&);                                  \
-  template void Simulation<Dim>::distributed_hydro(bool, std::span<const std::uint8_t>); \
-  template void Simulation<Dim>::return_wake_ups(const ParticleStore<Dim>&,              \
-                                                 std::span<const std::uint8_t>);
+#define VIRIAL_INSTANTIATE(Dim)                                                                    \
+  template void Simulation<Dim>::distribute(const parallel::Communicator&);                        \
+  template std::uint64_t Simulation<Dim>::global_count() const;                                    \
+  template void Simulation<Dim>::decompose_and_build();                                            \
+  template typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double);                    \
+  template void Simulation<Dim>::take_locals(const Halo&);                                         \
+  template void Simulation<Dim>::refresh_ghosts(Halo&);                                            \
+  template void Simulation<Dim>::distributed_hydro(bool, std::span<const std::uint8_t>, bool);     \
+  template std::vector<std::uint8_t> Simulation<Dim>::owners_marks(const Halo&,                    \
+                                                                   std::span<const std::uint8_t>); \
+  template void Simulation<Dim>::return_wake_ups(const Halo&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

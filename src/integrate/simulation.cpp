@@ -266,7 +266,8 @@ void Simulation<Dim>::update_tree() {
 }
 
 template <int Dim>
-void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> active) {
+void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> active,
+                                     bool refresh_neighbours) {
   const auto n = static_cast<std::int64_t>(store_.size());
   auto is_active = [&](std::int64_t i) { return active.empty() || active[i] != 0; };
   if (coord_.comoving()) prepare_comoving_forces();
@@ -278,11 +279,17 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
   }
   force_evaluations_ += n_active;
   if (hydro_on() && distributed()) {
-    distributed_hydro(first, active);
+    distributed_hydro(first, active, refresh_neighbours);
   } else if (hydro_on()) {
     {
       ScopedTimer t(times_.density);
-      density_stats_ = hydro_->density(store_, tree_, box_, active);
+      // Time bins: the active particles, then the inactive gas particles
+      // within their h, whose density their force pass reads: recomputed, not
+      // predicted from div v over up to their whole step (docs/physics.md §18).
+      std::vector<std::uint8_t> near(refresh_neighbours ? store_.size() : 0, 0);
+      density_stats_ = hydro_->density(store_, tree_, box_, active, near);
+      for (std::size_t i = 0; i < near.size(); ++i) near[i] = near[i] && !active[i];
+      if (!near.empty()) neighbour_refreshes_ += refresh_neighbour_density(store_, tree_, near);
     }
     {
       ScopedTimer t(times_.tree);

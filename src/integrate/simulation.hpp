@@ -100,6 +100,10 @@ class Simulation {
   Conserved conserved() const;
   //! Particles whose forces were computed, summed over all force computations.
   std::uint64_t force_evaluations() const { return force_evaluations_; }
+  //! Densities of inactive gas neighbours recomputed for their active
+  //! neighbours' forces (time.refresh_neighbours), summed over all steps;
+  //! this process's particles only.
+  std::uint64_t neighbour_refreshes() const { return neighbour_refreshes_; }
   //! Long-range (mesh) solves of TreePM on its own PM step (0 otherwise).
   std::uint64_t pm_steps() const { return pm_steps_; }
 
@@ -140,14 +144,21 @@ class Simulation {
   void correct(double dt_half);
   void update_tree();
   void rebuild_tree();
-  //! Forces of the particles with active[i] != 0 (all when empty).
-  void compute_forces(bool first, std::span<const std::uint8_t> active = {});
+  //! Forces of the particles with active[i] != 0 (all when empty); with
+  //! `refresh_neighbours` (step_bins, alike on every process) also the density
+  //! of the active particles' inactive gas neighbours (docs/physics.md §18).
+  void compute_forces(bool first, std::span<const std::uint8_t> active = {},
+                      bool refresh_neighbours = false);
   void update_internal_energy();
+  //! Time bins with time.refresh_neighbours: the density of the gas
+  //! particles with targets[i] != 0 (the inactive neighbours of active ones);
+  //! their number (block_step.cpp).
+  std::uint64_t refresh_neighbour_density(ParticleStore<Dim>& store, const tree::Octree<Dim>& tree,
+                                          std::span<const std::uint8_t> targets);
   // Several processes (integrate/distributed.cpp).
   void decompose_and_build();
-  void distributed_hydro(bool first, std::span<const std::uint8_t> active);
-  //! Lowers the locals' dt_wake to what the ghosts' copies got on other processes.
-  void return_wake_ups(const ParticleStore<Dim>& work, std::span<const std::uint8_t> local);
+  void distributed_hydro(bool first, std::span<const std::uint8_t> active, bool refresh_neighbours);
+
   //! The store with the SPH ghosts of the other processes (margin as in
   //! parallel::exchange_halo), its tree, and where the local particles lie in it.
   struct Halo {
@@ -156,12 +167,19 @@ class Simulation {
     std::vector<std::uint8_t> local;  //!< per row of `store`: a local particle
     std::vector<std::uint32_t> rows;  //!< the row of local particle i
     parallel::HaloRoutes routes;      //!< where this process's ghosts went
+    std::vector<int> source;          //!< per row of `store`: the ghost's process (-1: local)
   };
   Halo with_ghosts(double margin);
   //! Brings the locals and ghosts of `h` up to date (the same particles,
   //! their new h, rho, P ...; positions unchanged) and the tree's h_max.
   void refresh_ghosts(Halo& h);
   void take_locals(const Halo& h);
+  //! Per row of h.store: 1 for the locals marked in `marks` here or, as
+  //! ghosts, on another process (their owners learn of it); 0 for ghosts.
+  std::vector<std::uint8_t> owners_marks(const Halo& h, std::span<const std::uint8_t> marks);
+  //! Lowers the locals' dt_wake to what their ghosts got on other processes
+  //! (h.store's dt_wake after the force pass).
+  void return_wake_ups(const Halo& h);
   // Comoving runs (integrate/comoving.cpp).
   void setup_comoving();
   void prepare_comoving_forces();
@@ -205,6 +223,7 @@ class Simulation {
   std::uint64_t rebuilds_ = 0;
   PhaseTimes times_;
   std::uint64_t force_evaluations_ = 0;
+  std::uint64_t neighbour_refreshes_ = 0;
   std::uint64_t sinks_formed_ = 0, sink_accretions_ = 0;
   // Time bins: the segment, the current tick and who is active at it.
   bool segment_open_ = false;

@@ -28,6 +28,10 @@ const std::array kRows{
                                   "the limiter's factor: no step longer than this times a "
                                   "neighbour's; a particle in mid-step whose step is longer is "
                                   "woken up (2: one bin apart)"),
+    param_row<&P::refresh_neighbours>(
+        "refresh_neighbours", any_value(),
+        "recompute the density of the active particles' inactive gas neighbours before their "
+        "forces, instead of predicting it from div v (block steps only)"),
 };
 
 }  // namespace

@@ -23,6 +23,12 @@ struct TimeParams {
   //! collapse's energy 12-26 % better for 2-3 % more force evaluations
   //! (docs/physics.md §18, docs/validation.md).
   double limiter_factor = 2;
+  //! Before the active particles' density and force passes, recompute the
+  //! density (h, grad-h, div v) of their inactive gas neighbours instead of
+  //! using the values predicted from div v (block steps only; docs/physics.md
+  //! §18): the Evrard collapse's energy error drops by 18-23 % for 20-30 %
+  //! more density evaluations (docs/validation.md).
+  bool refresh_neighbours = true;
 
   //! The rows of [time].
   static std::span<const ParamRow<TimeParams>> rows();

@@ -56,11 +56,16 @@ struct DensityStats {
 //! afterwards h has changed, so call tree::update_h_max before a Symmetric
 //! neighbour search (forces). Throws RuntimeFailure naming the particle if the
 //! iteration fails. params.n_ngb must be resolved (> 0: HydroParams::neighbours).
+//! A non-empty `neighbours` (one entry per particle, zeroed by the caller)
+//! gets 1 for every gas particle within the final h of some target: the
+//! particles whose density the targets' force pass reads most (individual
+//! time steps refresh the inactive ones among them; docs/physics.md §18).
 //! Instantiated for every kernel (sph/density_pass.hpp).
 template <Kernel K>
 DensityStats compute_density(ParticleStore<K::dim>& store, const tree::Octree<K::dim>& tree,
                              const Box<K::dim>& box, const HydroParams& params,
-                             std::span<const std::uint8_t> active = {});
+                             std::span<const std::uint8_t> active = {},
+                             std::span<std::uint8_t> neighbours = {});
 
 // --- per-particle kernels (pure: spans and scalars in) ---
 

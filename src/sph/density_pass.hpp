@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <span>
 #include <sstream>
@@ -63,8 +64,9 @@ template <int Dim, Kernel K>
 class DensitySolver {
  public:
   DensitySolver(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Dim>& b,
-                const HydroParams& p, std::span<const std::uint8_t> active)
-      : s_(s), t_(t), b_(b), p_(p), active_(active) {}
+                const HydroParams& p, std::span<const std::uint8_t> active,
+                std::span<std::uint8_t> neighbours)
+      : s_(s), t_(t), b_(b), p_(p), active_(active), neighbours_(neighbours) {}
 
   //! Is i a gas particle whose density this pass computes?
   bool is_target(std::uint32_t i) const {
@@ -170,7 +172,18 @@ class DensitySolver {
     }
     s_.div_v[i] = -f / ds.rho * vs.div;
     s_.curl_v[i] = f / ds.rho * vs.curl.norm();
+    if (!neighbours_.empty()) mark_neighbours(h, w);
     return out;
+  }
+
+  //! neighbours_[j] = 1 for the candidates within h (several threads may mark
+  //! one j: relaxed atomics, any order gives the same marks).
+  void mark_neighbours(double h, const Scratch<Dim>& w) const {
+    for (std::size_t k = 0; k < w.r.size(); ++k) {
+      if (!(w.r[k] < h)) continue;
+      std::atomic_ref<std::uint8_t> m(neighbours_[w.j[k]]);
+      if (!m.load(std::memory_order_relaxed)) m.store(1, std::memory_order_relaxed);
+    }
   }
 
   //! Starting h for a particle without one: from the leaf's number density.
@@ -288,6 +301,7 @@ class DensitySolver {
   const Box<Dim>& b_;
   const HydroParams& p_;
   std::span<const std::uint8_t> active_;
+  std::span<std::uint8_t> neighbours_;
 };
 
 }  // namespace detail_density
@@ -295,9 +309,11 @@ class DensitySolver {
 template <Kernel K>
 DensityStats compute_density(ParticleStore<K::dim>& store, const tree::Octree<K::dim>& tree,
                              const Box<K::dim>& box, const HydroParams& params,
-                             std::span<const std::uint8_t> active) {
+                             std::span<const std::uint8_t> active,
+                             std::span<std::uint8_t> neighbours) {
   if (store.count(ParticleType::Gas) == 0) return {};
-  return detail_density::DensitySolver<K::dim, K>(store, tree, box, params, active).run();
+  return detail_density::DensitySolver<K::dim, K>(store, tree, box, params, active, neighbours)
+      .run();
 }
 
 }  // namespace virial::sph

@@ -24,9 +24,11 @@ class HydroScheme final : public HydroSolver<K::dim> {
   explicit HydroScheme(const HydroParams& p)
       : params_(p), eos_(E::from(p)), viscosity_(V::from(p)) {}
   const HydroParams& params() const override { return params_; }
+  using HydroSolver<Dim>::density;
   DensityStats density(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Dim>& b,
-                       std::span<const std::uint8_t> active) const override {
-    return compute_density<K>(s, t, b, params_, active);
+                       std::span<const std::uint8_t> active,
+                       std::span<std::uint8_t> neighbours) const override {
+    return compute_density<K>(s, t, b, params_, active, neighbours);
   }
   void entropy_from_internal_energy(ParticleStore<Dim>& s) const override {
     sph::entropy_from_internal_energy(s, params_.gamma);

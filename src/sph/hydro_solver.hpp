@@ -24,9 +24,17 @@ class HydroSolver {
   //! The parameters, with n_ngb resolved for Dim.
   virtual const HydroParams& params() const = 0;
   //! Density, h, grad-h factor, div v and |curl v| of the gas particles with
-  //! active[i] != 0, or of all when `active` is empty (sph/density.hpp).
+  //! active[i] != 0, or of all when `active` is empty; a non-empty
+  //! `neighbours` gets 1 for every gas particle within h of one of them
+  //! (sph/density.hpp).
   virtual DensityStats density(ParticleStore<Dim>& store, const tree::Octree<Dim>& tree,
-                               const Box<Dim>& box, std::span<const std::uint8_t> active) const = 0;
+                               const Box<Dim>& box, std::span<const std::uint8_t> active,
+                               std::span<std::uint8_t> neighbours) const = 0;
+  //! density() without the neighbour marks.
+  DensityStats density(ParticleStore<Dim>& store, const tree::Octree<Dim>& tree,
+                       const Box<Dim>& box, std::span<const std::uint8_t> active) const {
+    return density(store, tree, box, active, {});
+  }
   //! density() of every gas particle.
   DensityStats density(ParticleStore<Dim>& store, const tree::Octree<Dim>& tree,
                        const Box<Dim>& box) const {

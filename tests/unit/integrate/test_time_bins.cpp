@@ -12,6 +12,8 @@
 
 #include "integrate/simulation.hpp"
 #include "integrate/time_bins.hpp"
+#include "sph/hydro_solver.hpp"
+#include "tree/octree.hpp"
 
 namespace virial::integrate {
 namespace {
@@ -125,6 +127,58 @@ TEST(TimeBins, ResultsDoNotDependOnTheThreadCount) {
     differ += one.id[i] != two.id[i] || one.pos[i] != two.pos[i] || one.vel[i] != two.vel[i] ||
               one.entropy[i] != two.entropy[i] || one.ti_end[i] != two.ti_end[i];
   EXPECT_EQ(differ, 0u);
+}
+
+//! After a few steps of the time bins with few particles active: of the
+//! inactive gas particles within h of an active one (`near`), how many carry
+//! the density that a full pass over the drifted particles gives now (to
+//! 1e-12: `current`).
+struct NeighbourDensities {
+  std::size_t active = 0, near = 0, current = 0;
+};
+NeighbourDensities neighbour_densities(bool refresh) {
+  SimulationParams p;
+  p.gravity.softening = 0.5;
+  p.time.refresh_neighbours = refresh;
+  Simulation<3> sim(p, gas_sphere(10, /*stretched=*/true), Box<3>::open(), 0.0);
+  sim.start();
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(sim.step_bins(0.2).too_short, 0.0);
+  const ParticleStore<3>& s = sim.store();
+  ParticleStore<3> fresh = s;
+  const tree::Octree<3> t = tree::build(fresh, Box<3>::open(), tree::TreeParams{8, 0});
+  sph::make_hydro_solver<3>(sim.params().hydro)->density(fresh, t, Box<3>::open());
+  std::vector<double> rho_now(s.size() + 1);
+  for (std::size_t i = 0; i < fresh.size(); ++i) rho_now[fresh.id[i]] = fresh.rho[i];
+  // The last step's active particles: their step ends now (the next
+  // step_bins gives them new ones).
+  const Tick now = sim.timeline().ti_now;
+  NeighbourDensities r;
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    r.active += s.ti_end[j] == now;
+    if (s.ti_end[j] == now) continue;
+    bool near = false;
+    for (std::size_t i = 0; i < s.size() && !near; ++i)
+      near = s.ti_end[i] == now && (s.pos[i] - s.pos[j]).norm() < s.h[i];
+    r.near += near;
+    r.current += near && std::abs(s.rho[j] / rho_now[s.id[j]] - 1) < 1e-12;
+  }
+  return r;
+}
+
+TEST(TimeBins, InactiveNeighboursOfActiveParticlesGetTheirCurrentDensity) {
+  // time.refresh_neighbours (docs/physics.md §18): the active particles'
+  // force pass reads their neighbours' density, recomputed for the inactive
+  // ones within h instead of predicted from div v.
+  const NeighbourDensities on = neighbour_densities(true), off = neighbour_densities(false);
+  std::printf("refreshed: %zu active, %zu of %zu near ones current; predicted: %zu of %zu\n",
+              on.active, on.current, on.near, off.current, off.near);
+  // Measured: 136 active, 216 of 216 inactive neighbours current with the
+  // refresh, 0 of 216 without. A refresh that missed
+  // any, or a pass that did not run, fails the first or the second check.
+  EXPECT_GT(on.near, 20u) << "the test needs inactive neighbours of active particles";
+  EXPECT_EQ(on.current, on.near);
+  EXPECT_LT(off.current, off.near / 10) << "predicted densities are not current: the test "
+                                           "would not tell a refresh from none";
 }
 
 //! Two point masses m1 = 0.9, m2 = 0.1 (G = 1, total mass 1) at pericentre

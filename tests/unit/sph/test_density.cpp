@@ -350,5 +350,40 @@ TEST(Density, ThreadCountDoesNotChangeResults) {
   }
 }
 
+TEST(Density, MarksTheParticlesWithinHOfTheTargets) {
+  // Individual time steps refresh the inactive particles within h of an
+  // active one (docs/physics.md §18): the marks must be exactly that set,
+  // by the O(N^2) test at the targets' final h, whatever the thread count.
+  const Box<3> box = Box<3>::cubic(1.0);
+  auto s = testing::random_gas<3>(2000, 1.0, 5);
+  auto t = build_tree(s, box);
+  compute_density(s, t, box, test_params<3>());
+  std::vector<std::uint8_t> active(s.size(), 0);
+  for (std::size_t i = 0; i < s.size(); i += 37) active[i] = 1;  // 55 targets, spread out
+  const auto solver = make_hydro_solver<3>(test_params<3>());
+  std::vector<std::vector<std::uint8_t>> marks;
+  const int nt = omp_get_max_threads();
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    marks.emplace_back(s.size(), 0);
+    solver->density(s, t, box, active, marks.back());
+  }
+  omp_set_num_threads(nt);
+  std::size_t marked = 0, wrong = 0;
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    bool near = false;
+    for (std::size_t i = 0; i < s.size() && !near; ++i)
+      near = active[i] && box.separation(s.pos[i], s.pos[j]).norm() < s.h[i];
+    marked += near;
+    wrong += marks[0][j] != near || marks[1][j] != marks[0][j];
+  }
+  std::printf("%zu of %zu particles within h of a target\n", marked, s.size());
+  // Measured 1556 of 2000 (55 x ~50 neighbours, overlapping): a test with
+  // none or all marked would not tell marks from no marks.
+  EXPECT_GT(marked, 1000u);
+  EXPECT_LT(marked, 1900u);
+  EXPECT_EQ(wrong, 0u) << "particles marked other than within h of a target";
+}
+
 }  // namespace
 }  // namespace virial::sph
