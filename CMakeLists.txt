@@ -51,6 +51,16 @@ elseif(VIRIAL_MPI STREQUAL "AUTO")
 elseif(NOT VIRIAL_MPI STREQUAL "OFF")
   message(FATAL_ERROR "VIRIAL_MPI must be AUTO, ON or OFF (got '${VIRIAL_MPI}')")
 endif()
+# With MPI, TreePM's mesh lies on slabs transformed by FFTW-MPI (Debian:
+# libfftw3-mpi-dev); without MPI it is not looked for.
+if(VIRIAL_HAVE_MPI)
+  find_library(FFTW3_MPI_LIBRARY fftw3_mpi)
+  find_path(FFTW3_MPI_INCLUDE_DIR fftw3-mpi.h)
+  if(NOT FFTW3_MPI_LIBRARY OR NOT FFTW3_MPI_INCLUDE_DIR)
+    message(FATAL_ERROR "MPI was found but FFTW's MPI transforms were not (install libfftw3-mpi-dev, "
+                        "or configure with -DVIRIAL_MPI=OFF)")
+  endif()
+endif()
 message(STATUS "virial: MPI ${VIRIAL_HAVE_MPI}")
 
 add_library(virial_warnings INTERFACE)
@@ -82,16 +92,19 @@ endfunction()
 virial_module(core src/core Eigen3::Eigen OpenMP::OpenMP_CXX)
 virial_module(tree src/tree virial_core)
 # parallel: the communicator, the domain decomposition, the particle and
-# ghost exchange, multi-file snapshots. Exactly one backend of the
-# communicator is compiled in. integrate links it (runs on several processes).
+# ghost exchange, multi-file snapshots, the TreePM mesh's processes. Exactly
+# one backend (the communicator and the mesh's slab transform) is compiled in. integrate links it (runs on several processes).
 file(GLOB parallel_srcs CONFIGURE_DEPENDS src/parallel/*.cpp)
 if(VIRIAL_HAVE_MPI)
-  add_library(virial_parallel STATIC ${parallel_srcs} src/parallel/backend/communicator_mpi.cpp)
-  target_link_libraries(virial_parallel PUBLIC MPI::MPI_C)
+  add_library(virial_parallel STATIC ${parallel_srcs} src/parallel/backend/communicator_mpi.cpp
+                                     src/parallel/backend/slab_fft_mpi.cpp)
+  target_include_directories(virial_parallel PRIVATE ${FFTW3_MPI_INCLUDE_DIR})
+  target_link_libraries(virial_parallel PUBLIC ${FFTW3_MPI_LIBRARY} MPI::MPI_C)
   # The C API only (mpi.h would otherwise pull in the removed C++ bindings).
   target_compile_definitions(virial_parallel PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 else()
-  add_library(virial_parallel STATIC ${parallel_srcs} src/parallel/backend/communicator_serial.cpp)
+  add_library(virial_parallel STATIC ${parallel_srcs} src/parallel/backend/communicator_serial.cpp
+                                     src/parallel/backend/slab_fft_serial.cpp)
 endif()
 target_include_directories(virial_parallel PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(virial_parallel PUBLIC virial_tree virial_io virial_gravity virial_warnings)

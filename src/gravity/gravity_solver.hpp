@@ -16,6 +16,8 @@
 
 namespace virial::gravity {
 
+class MeshProcesses;  // gravity/periodic/mesh_processes.hpp
+
 class GravitySolver {
  public:
   virtual ~GravitySolver() = default;
@@ -50,14 +52,12 @@ class GravitySolver {
   //! when the solver does not split): the PM step keeps displacements below
   //! a fraction of it.
   virtual double split_scale(std::size_t /*n*/) const { return 0; }
-  //! Several processes (docs/notes/parallel.md): `sum` adds a vector over
-  //! all processes in place, n_total is the particle count over all. A solver
-  //! with a mesh (TreePM) then sizes it for n_total and sums every process's
-  //! mass assignment into one mesh, replicated on every process (the first
-  //! version, before FFTW-MPI slabs); its long_range() then takes this
-  //! process's particles. Nothing for the others.
-  using ProcessSum = std::function<void(std::span<double>)>;
-  virtual void share_mesh(ProcessSum /*sum*/, std::size_t /*n_total*/) {}
+  //! Several processes (docs/notes/parallel.md): a solver with a mesh
+  //! (TreePM) sizes it for n_total, the particle count over all processes,
+  //! and puts it on the processes' slabs; its long_range() then takes this
+  //! process's particles and is collective. Nothing for the others.
+  virtual void share_mesh(std::shared_ptr<const MeshProcesses> /*processes*/,
+                          std::size_t /*n_total*/) {}
   //! The smallest gravity step sqrt(2 eta eps / |a_i|) over the particles
   //! (docs/physics.md §7; Springel 2005 eq. 34); +infinity if no particle accelerates.
   double timestep(const ParticleStore<3>& store) const;

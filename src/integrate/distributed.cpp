@@ -12,6 +12,7 @@
 #include "integrate/simulation.hpp"
 #include "parallel/exchange.hpp"
 #include "parallel/halo.hpp"
+#include "parallel/mesh_processes.hpp"
 #include "parallel/store_ops.hpp"
 #include "tree/neighbours.hpp"
 
@@ -28,13 +29,9 @@ void Simulation<Dim>::distribute(const parallel::Communicator& comm) {
   if (params_.sinks.enabled) refuse("sinks.enabled = true");
   if (coord_.comoving()) refuse("a comoving (cosmological) run");
   if (params_.tree.leaf_size < 2) refuse("tree.leaf_size = 1");
-  // TreePM's mesh: one replicated mesh, every process's masses summed into it.
+  // TreePM's mesh: on the processes' slabs (FFTW-MPI), sized for all particles.
   if constexpr (Dim == 3) {
-    if (gravity_) {
-      const parallel::Communicator c = *comm_;
-      gravity_->share_mesh([c](std::span<double> v) { c.allreduce(v, parallel::Op::Sum); },
-                           global_count());
-    }
+    if (gravity_) gravity_->share_mesh(parallel::mesh_processes(*comm_), global_count());
   }
   // The gas fields must travel alike from every process.
   const bool gas =

@@ -318,7 +318,7 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
       if (distributed()) {
         // The solver's own walk (its pair law) over the locally essential tree.
         // TreePM: the short range over that tree, then the mesh from this
-        // process's particles (their density summed over all processes:
+        // process's particles (on all processes' slabs:
         // GravitySolver::share_mesh).
         const bool mesh = gravity_->splits_long_range();
         // TreePM's PM step (pm_step.cpp): the mesh at its ends, for all.

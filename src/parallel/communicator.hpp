@@ -91,6 +91,11 @@ class Communicator {
     return out;
   }
 
+  //! The backend's communicator (the MPI_Comm's bits; 0 for one process
+  //! without MPI), for the backends of libraries that take one (FFTW-MPI,
+  //! backend/slab_fft_mpi.cpp). Nothing else looks inside it.
+  std::uintptr_t native_handle() const { return handle_; }
+
   //! Ends every process of the group with `status` (after an error on one
   //! process that the others cannot learn of; prefer collective error checks).
   [[noreturn]] void abort(int status) const;

@@ -70,8 +70,8 @@ class TreePmSolver final : public GravitySolver {
 
   double split_scale(std::size_t n) const override { return mesh_for(n).split_scale(); }
 
-  void share_mesh(ProcessSum sum, std::size_t n_total) override {
-    sum_ = std::move(sum);
+  void share_mesh(std::shared_ptr<const MeshProcesses> processes, std::size_t n_total) override {
+    procs_ = std::move(processes);
     n_total_ = n_total;
     pm_.reset();
   }
@@ -100,8 +100,7 @@ class TreePmSolver final : public GravitySolver {
     if (!pm_ || n != n_) {
       PmOptions o;
       o.grid = resolve_pm_grid(params_.pm_grid, n, "gravity.pm_grid");
-      pm_ = std::make_unique<PmSolver>(box_, o);
-      if (sum_) pm_->set_process_sum(sum_);
+      pm_ = std::make_unique<PmSolver>(box_, o, procs_);
       n_ = n;
     }
     return *pm_;
@@ -109,8 +108,8 @@ class TreePmSolver final : public GravitySolver {
 
   mutable std::unique_ptr<PmSolver> pm_;
   mutable std::size_t n_ = 0;
-  ProcessSum sum_;           //!< several processes: the sum over them
-  std::size_t n_total_ = 0;  //!< several processes: the particles of all
+  std::shared_ptr<const MeshProcesses> procs_;  //!< several processes: their slabs
+  std::size_t n_total_ = 0;                     //!< several processes: the particles of all
   mutable std::vector<Vec<3>> acc_;
   mutable std::vector<double> pot_;
 };

@@ -4,48 +4,20 @@
 #include "gravity/periodic/pm_mesh.hpp"
 
 #include <fftw3.h>
-#include <omp.h>
 
 #include <cmath>
-#include <mutex>
 #include <string>
 
 #include "core/errors.hpp"
+#include "gravity/periodic/pm_stencil.hpp"
 
 namespace virial::gravity {
 namespace {
 
+using pm_detail::stencil;
+using pm_detail::width;
+
 constexpr double kPi = 3.14159265358979323846;
-
-//! FFTW's thread support, initialised once per process (FFTW keeps global
-//! planner state of its own; this only switches its threads on).
-void init_fftw_threads() {
-  static std::once_flag once;
-  std::call_once(once, [] { fftw_init_threads(); });
-}
-
-//! Stencil of the window at mesh coordinate u (mesh points at integer u):
-//! returns the first mesh point and sets w[0..width) (width 2 for CIC, 3 for TSC).
-inline int stencil(MassAssignment a, double u, double w[3]) {
-  if (a == MassAssignment::Cic) {
-    const double f = std::floor(u);
-    const double d = u - f;
-    w[0] = 1.0 - d;
-    w[1] = d;
-    w[2] = 0.0;
-    return static_cast<int>(f);
-  }
-  const double c = std::floor(u + 0.5);
-  const double d = u - c;  // in [-1/2, 1/2)
-  w[0] = 0.5 * (0.5 - d) * (0.5 - d);
-  w[1] = 0.75 - d * d;
-  w[2] = 0.5 * (0.5 + d) * (0.5 + d);
-  return static_cast<int>(c) - 1;
-}
-
-inline int width(MassAssignment a) {
-  return a == MassAssignment::Cic ? 2 : 3;
-}
 
 //! sin(x) / x.
 inline double sinc(double x) {
@@ -54,34 +26,54 @@ inline double sinc(double x) {
 
 }  // namespace
 
-PmSolver::PmSolver(double box, const PmOptions& options)
-    : opt_(options), n_(options.grid), box_(box) {
+PmSolver::PmSolver(double box, const PmOptions& options,
+                   std::shared_ptr<const MeshProcesses> processes)
+    : opt_(options), n_(options.grid), box_(box), procs_(std::move(processes)) {
   if (n_ < 8)
     throw InputError("gravity.pm_grid = " + std::to_string(n_) + " is too small (at least 8)");
   if (!(box > 0.0)) throw InputError("the PM mesh needs a periodic box with BoxSize > 0");
   if (!(opt_.split_cells > 0.0)) throw InputError("the PM split scale must be > 0 mesh cells");
   cell_ = box_ / n_;
   r_s_ = opt_.split_cells * cell_;
-  slab_ = {n_, 0, n_};
   wrap_.resize(static_cast<std::size_t>(n_ + 2 * kGhost));
   for (int k = -kGhost; k < n_ + kGhost; ++k) wrap_[k + kGhost] = (k % n_ + n_) % n_;
-  mesh_.assign(static_cast<std::size_t>(slab_.planes() + 2 * kGhost) * n_ * n_, 0.0);
-  const std::size_t nfft = static_cast<std::size_t>(slab_.planes()) * n_ * 2 * (n_ / 2 + 1);
-  fft_ = static_cast<double*>(fftw_malloc(nfft * sizeof(double)));
-  if (!fft_) throw RuntimeFailure("PM mesh: cannot allocate the FFT buffer");
-  init_fftw_threads();
-  fftw_plan_with_nthreads(omp_get_max_threads());
-  forward_ =
-      fftw_plan_dft_r2c_3d(n_, n_, n_, fft_, reinterpret_cast<fftw_complex*>(fft_), FFTW_ESTIMATE);
-  backward_ =
-      fftw_plan_dft_c2r_3d(n_, n_, n_, reinterpret_cast<fftw_complex*>(fft_), fft_, FFTW_ESTIMATE);
-  if (!forward_ || !backward_) throw RuntimeFailure("PM mesh: FFTW could not make its plans");
+  // Several processes: the plans are collective, made in long_range(), which
+  // every process calls at the same point of the step.
+  if (!procs_) set_up(serial_slab_fft(n_));
 }
 
-PmSolver::~PmSolver() {
-  if (forward_) fftw_destroy_plan(forward_);
-  if (backward_) fftw_destroy_plan(backward_);
-  fftw_free(fft_);
+PmSolver::~PmSolver() = default;
+
+void PmSolver::set_up(std::unique_ptr<SlabFft> fft) {
+  fft_ = std::move(fft);
+  const SlabLayout& l = fft_->layout();
+  const int r = procs_ ? procs_->rank() : 0;
+  slab_ = {n_, l.x_start[static_cast<std::size_t>(r)], l.x_start[static_cast<std::size_t>(r) + 1]};
+  full_ = slab_.planes() == n_;
+  // A slab with fewer than n - kGhost planes has no plane twice among its
+  // ghosts and its own (FFTW's blocks of ceil(n / P) planes: n >= 8, P >= 2).
+  if (!full_ && slab_.planes() > n_ - kGhost)
+    throw RuntimeFailure("PM mesh: a slab of " + std::to_string(slab_.planes()) + " of " +
+                         std::to_string(n_) + " planes is not supported");
+  mesh_.assign(static_cast<std::size_t>(slab_.planes() + 2 * kGhost) * n_ * n_, 0.0);
+}
+
+// The window's first plane i0 (global, from -1 to n) as a local plane
+// index, or kOutside when the window [i0, i0 + wd) misses this slab. One
+// slab of all planes: the ghosts take the wrapped parts (fold_ghosts).
+int PmSolver::local_first(int i0, int wd) const {
+  if (full_) return i0 - slab_.x0 + kGhost;
+  for (const int k : {0, -n_, n_}) {
+    const int g = i0 + k;
+    if (g + wd > slab_.x0 && g < slab_.x1) return g - slab_.x0 + kGhost;
+  }
+  return kOutside;
+}
+
+// Whether local plane lx is one of this process's planes (or a ghost copy of one).
+bool PmSolver::owns(int lx) const {
+  const int g = ((slab_.x0 - kGhost + lx) % n_ + n_) % n_;
+  return g >= slab_.x0 && g < slab_.x1;
 }
 
 void PmSolver::assign(const std::vector<Vec<3>>& pos, const std::vector<double>& mass) {
@@ -98,7 +90,8 @@ void PmSolver::assign(const std::vector<Vec<3>>& pos, const std::vector<double>&
       if (x >= box_) x = 0.0;
       i0[d] = stencil(opt_.assignment, x * inv + shift_, w[d]);
     }
-    const int lx0 = i0[0] - (slab_.x0 - kGhost);
+    const int lx0 = local_first(i0[0], wd);
+    if (lx0 == kOutside) continue;  // another slab's particle (interlacing: the other mesh's)
     for (int a = 0; a < wd; ++a) {
       const double wa = mass[i] * w[0][a];
       for (int b = 0; b < wd; ++b) {
@@ -111,37 +104,38 @@ void PmSolver::assign(const std::vector<Vec<3>>& pos, const std::vector<double>&
   }
 }
 
-// The ghost planes hold mass of planes owned by the periodic neighbour
-// (here: this process). With several slabs, this is the exchange with the
-// neighbouring ranks.
+// The ghost planes hold mass of the planes beyond this slab. One slab of all
+// planes: they are its own planes across the periodic boundary, added there.
+// Several slabs: another slab's planes; its owner received the particle too
+// (every owner of a plane in its window does) and assigns that share itself.
 void PmSolver::fold_ghosts() {
   const int total = slab_.planes() + 2 * kGhost;
   const std::size_t plane = static_cast<std::size_t>(n_) * n_;
   for (int lx = 0; lx < total; ++lx) {
     if (lx >= kGhost && lx < kGhost + slab_.planes()) continue;
-    const int g = ((slab_.x0 - kGhost + lx) % n_ + n_) % n_;
-    if (g < slab_.x0 || g >= slab_.x1)
-      throw RuntimeFailure("PM mesh: plane " + std::to_string(g) +
-                           " belongs to another slab (multi-slab exchange not implemented)");
-    double* dst = &mesh_[at(g - slab_.x0 + kGhost, 0, 0)];
     double* src = &mesh_[at(lx, 0, 0)];
-    for (std::size_t k = 0; k < plane; ++k) {
-      dst[k] += src[k];
-      src[k] = 0.0;
+    if (owns(lx)) {
+      const int g = ((slab_.x0 - kGhost + lx) % n_ + n_) % n_;
+      double* dst = &mesh_[at(g - slab_.x0 + kGhost, 0, 0)];
+      for (std::size_t k = 0; k < plane; ++k) dst[k] += src[k];
     }
+    std::fill(src, src + plane, 0.0);
   }
 }
 
 // Inverse of fold_ghosts: the ghost planes receive copies of the owners' planes.
 void PmSolver::fill_ghosts() {
+  if (!full_) {
+    // Only the 4-point differences read beyond the owned planes (each
+    // process interpolates its own planes' share).
+    if (opt_.gradient == MeshGradient::FourPoint) fill_ghosts_from_neighbours();
+    return;
+  }
   const int total = slab_.planes() + 2 * kGhost;
   const std::size_t plane = static_cast<std::size_t>(n_) * n_;
   for (int lx = 0; lx < total; ++lx) {
     if (lx >= kGhost && lx < kGhost + slab_.planes()) continue;
     const int g = ((slab_.x0 - kGhost + lx) % n_ + n_) % n_;
-    if (g < slab_.x0 || g >= slab_.x1)
-      throw RuntimeFailure("PM mesh: plane " + std::to_string(g) +
-                           " belongs to another slab (multi-slab exchange not implemented)");
     const double* src = &mesh_[at(g - slab_.x0 + kGhost, 0, 0)];
     double* dst = &mesh_[at(lx, 0, 0)];
     std::copy(src, src + plane, dst);
@@ -151,11 +145,12 @@ void PmSolver::fill_ghosts() {
 void PmSolver::copy_to_fft() {
   const std::size_t row = 2 * (n_ / 2 + 1);
   const int planes = slab_.planes(), n = n_;
+  double* fft = fft_->data();
 #pragma omp parallel for schedule(static)
   for (int p = 0; p < planes; ++p)
     for (int y = 0; y < n; ++y) {
       const double* src = &mesh_[at(p + kGhost, y, 0)];
-      double* dst = fft_ + (static_cast<std::size_t>(p) * n + y) * row;
+      double* dst = fft + (static_cast<std::size_t>(p) * n + y) * row;
       std::copy(src, src + n, dst);
     }
 }
@@ -163,10 +158,11 @@ void PmSolver::copy_to_fft() {
 void PmSolver::copy_from_fft() {
   const std::size_t row = 2 * (n_ / 2 + 1);
   const int planes = slab_.planes(), n = n_;
+  double* fft = fft_->data();
 #pragma omp parallel for schedule(static)
   for (int p = 0; p < planes; ++p)
     for (int y = 0; y < n; ++y) {
-      const double* src = fft_ + (static_cast<std::size_t>(p) * n + y) * row;
+      const double* src = fft + (static_cast<std::size_t>(p) * n + y) * row;
       std::copy(src, src + n, &mesh_[at(p + kGhost, y, 0)]);
     }
 }
@@ -187,18 +183,23 @@ void PmSolver::apply_green(double G) {
     q2[i] = kd * kd;
   }
   const double c0 = -4.0 * kPi * G * norm;
-  auto* c = reinterpret_cast<fftw_complex*>(fft_);
-  // One process: all kx. (FFTW-MPI's transposed output would give a slab of ky.)
+  auto* c = reinterpret_cast<fftw_complex*>(fft_->data());
+  // This process's k planes: all k_x with one process; FFTW-MPI's
+  // transposed output holds planes of k_y ([k_y][k_x][k_z]).
+  const SlabLayout& l = fft_->layout();
+  const int k0 = l.k0, k1 = l.k1;
+  const bool tr = l.transposed;
 #pragma omp parallel for schedule(static)
-  for (int ix = 0; ix < n; ++ix) {
-    for (int iy = 0; iy < n; ++iy) {
+  for (int o = k0; o < k1; ++o) {
+    for (int in = 0; in < n; ++in) {
+      const int ix = tr ? in : o, iy = tr ? o : in;
       const double fxy = c0 * f[ix] * f[iy], kxy = q2[ix] + q2[iy];
-      const std::size_t k0 = (static_cast<std::size_t>(ix) * n + iy) * nz;
+      const std::size_t kk = (static_cast<std::size_t>(o - k0) * n + in) * nz;
       for (int iz = 0; iz < nz; ++iz) {
         const double k2 = kxy + q2[iz];
         const double g = k2 > 0.0 ? fxy * f[iz] / k2 : 0.0;  // k = 0: zero (mean added later)
-        c[k0 + iz][0] *= g;
-        c[k0 + iz][1] *= g;
+        c[kk + iz][0] *= g;
+        c[kk + iz][1] *= g;
       }
     }
   }
@@ -223,9 +224,12 @@ void PmSolver::interpolate(const std::vector<Vec<3>>& pos, std::vector<Vec<3>>& 
       if (x >= box_) x = 0.0;
       i0[d] = stencil(opt_.assignment, x * inv + shift_, w[d]);
     }
-    const int lx0 = i0[0] - (slab_.x0 - kGhost);
+    const int lx0 = local_first(i0[0], wd);
+    if (lx0 == kOutside) continue;  // no plane of this slab (its field is zero here)
     double phi = 0.0, gx = 0.0, gy = 0.0, gz = 0.0;
     for (int a = 0; a < wd; ++a) {
+      // Several slabs: this slab's share (the other owners add theirs).
+      if (!full_ && !owns(lx0 + a)) continue;
       const std::size_t px = static_cast<std::size_t>(lx0 + a) * plane;
       for (int b = 0; b < wd; ++b) {
         const int yb = i0[1] + b;
@@ -261,6 +265,25 @@ void PmSolver::interpolate(const std::vector<Vec<3>>& pos, std::vector<Vec<3>>& 
 
 void PmSolver::long_range(const std::vector<Vec<3>>& pos, const std::vector<double>& mass, double G,
                           std::vector<Vec<3>>& acc, std::vector<double>& pot) {
+  if (procs_)
+    distributed_meshes(pos, mass, G, acc, pot);
+  else
+    meshes(pos, mass, G, acc, pot);
+  // The k = 0 limit of the long-range Green's function, -4 pi G (exp(-k^2
+  // r_s^2) - 1) / k^2 -> 4 pi G r_s^2, times the mean density: the short-range
+  // kernel erfc(r / 2 r_s) / r has a non-zero mean, and this constant makes
+  // mesh + short range have zero mean, as the Ewald potential (with several
+  // processes, the total mass is a sum over them).
+  double mtot = 0.0;
+  for (const double m : mass) mtot += m;
+  if (procs_) procs_->sum(std::span<double>(&mtot, 1));
+  const double offset = 4.0 * kPi * G * r_s_ * r_s_ * mtot / (box_ * box_ * box_);
+  for (double& p : pot) p += offset;
+}
+
+// The mesh (and its interlaced twin) of these particles, on this slab.
+void PmSolver::meshes(const std::vector<Vec<3>>& pos, const std::vector<double>& mass, double G,
+                      std::vector<Vec<3>>& acc, std::vector<double>& pot) {
   one_mesh(pos, mass, G, 0.0, acc, pot);
   if (opt_.interlace) {
     std::vector<Vec<3>> a2;
@@ -271,16 +294,6 @@ void PmSolver::long_range(const std::vector<Vec<3>>& pos, const std::vector<doub
       pot[i] = 0.5 * (pot[i] + p2[i]);
     }
   }
-  // The k = 0 limit of the long-range Green's function, -4 pi G (exp(-k^2
-  // r_s^2) - 1) / k^2 -> 4 pi G r_s^2, times the mean density: the short-range
-  // kernel erfc(r / 2 r_s) / r has a non-zero mean, and this constant makes
-  // mesh + short range have zero mean, as the Ewald potential (with several
-  // slabs, the total mass is a sum over processes).
-  double mtot = 0.0;
-  for (const double m : mass) mtot += m;
-  if (sum_) sum_(std::span<double>(&mtot, 1));
-  const double offset = 4.0 * kPi * G * r_s_ * r_s_ * mtot / (box_ * box_ * box_);
-  for (double& p : pot) p += offset;
 }
 
 void PmSolver::one_mesh(const std::vector<Vec<3>>& pos, const std::vector<double>& mass, double G,
@@ -290,16 +303,14 @@ void PmSolver::one_mesh(const std::vector<Vec<3>>& pos, const std::vector<double
   pot.assign(pos.size(), 0.0);
   assign(pos, mass);
   fold_ghosts();
-  if (sum_)  // every process's masses on the one mesh
-    sum_(std::span<double>(mesh_.data() + at(kGhost, 0, 0),
-                           static_cast<std::size_t>(slab_.planes()) * n_ * n_));
   copy_to_fft();
-  fftw_execute(forward_);
+  fft_->forward();
   apply_green(G);
   const bool spectral = opt_.gradient == MeshGradient::Spectral;
-  const std::size_t ncplx = static_cast<std::size_t>(slab_.planes()) * n_ * (n_ / 2 + 1);
-  if (spectral) phik_.assign(fft_, fft_ + 2 * ncplx);
-  fftw_execute(backward_);
+  const SlabLayout& l = fft_->layout();
+  const std::size_t ncplx = static_cast<std::size_t>(l.k1 - l.k0) * n_ * (n_ / 2 + 1);
+  if (spectral) phik_.assign(fft_->data(), fft_->data() + 2 * ncplx);
+  fft_->backward();
   copy_from_fft();
   fill_ghosts();
   interpolate(pos, acc, pot, -1);
@@ -307,21 +318,24 @@ void PmSolver::one_mesh(const std::vector<Vec<3>>& pos, const std::vector<double
   // a_k = -i k phi_k per axis (the Nyquist plane's derivative set to zero).
   const int n = n_, nz = n_ / 2 + 1;
   const double kf = 2.0 * kPi / box_;
+  const int k0 = l.k0, k1 = l.k1;
+  const bool tr = l.transposed;
   for (int d = 0; d < 3; ++d) {
-    auto* c = reinterpret_cast<fftw_complex*>(fft_);
+    auto* c = reinterpret_cast<fftw_complex*>(fft_->data());
     const auto* s = reinterpret_cast<const fftw_complex*>(phik_.data());
 #pragma omp parallel for schedule(static)
-    for (int ix = 0; ix < n; ++ix)
-      for (int iy = 0; iy < n; ++iy)
+    for (int o = k0; o < k1; ++o)
+      for (int in = 0; in < n; ++in)
         for (int iz = 0; iz < nz; ++iz) {
+          const int ix = tr ? in : o, iy = tr ? o : in;
           const int q[3] = {ix <= n / 2 ? ix : ix - n, iy <= n / 2 ? iy : iy - n, iz};
           const int qd = q[d];
           const double kd = (2 * std::abs(qd) == n) ? 0.0 : kf * qd;
-          const std::size_t k = (static_cast<std::size_t>(ix) * n + iy) * nz + iz;
+          const std::size_t k = (static_cast<std::size_t>(o - k0) * n + in) * nz + iz;
           c[k][0] = kd * s[k][1];
           c[k][1] = -kd * s[k][0];
         }
-    fftw_execute(backward_);
+    fft_->backward();
     copy_from_fft();
     fill_ghosts();
     interpolate(pos, acc, pot, d);

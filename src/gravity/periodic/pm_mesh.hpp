@@ -10,18 +10,18 @@
 //! 4 pi G r_s^2 rho_mean of the long-range Green's function, so that mesh +
 //! short range has zero mean over the box (a neutralising background).
 //!
-//! Planned for slab-decomposed FFTW-MPI: the mesh is held as the x-planes
-//! [x0, x1) a process owns (MeshSlab) plus ghost planes on both sides; the
-//! ghost folding after assignment and the ghost filling before
-//! interpolation are the only places that would exchange planes with
-//! neighbours. Today one process owns all planes.
-#include <fftw3.h>
-
-#include <functional>
-#include <span>
+//! On several processes (MeshProcesses) the mesh lies on slabs of x-planes,
+//! one per process, transformed by FFTW-MPI: each particle's mass and
+//! position go to the owners of the planes its window touches, each owner
+//! assigns them on its planes, transforms, and interpolates its planes'
+//! share of the field, which goes back to the particle's process and is
+//! summed there (docs/notes/parallel.md "TreePM on slabs"). Memory per
+//! process: its slab plus 8 ghost planes, ~n^3 / P.
+#include <memory>
 #include <vector>
 
 #include "core/vec.hpp"
+#include "gravity/periodic/mesh_processes.hpp"
 #include "gravity/periodic/short_range.hpp"
 
 namespace virial::gravity {
@@ -61,9 +61,11 @@ struct MeshSlab {
 class PmSolver {
  public:
   //! A solver for a cube of side box [L]; FFTW plans are made here (FFTW's
-  //! threads: as many as OpenMP's current maximum). Throws InputError for
-  //! grid < 8 or box <= 0.
-  PmSolver(double box, const PmOptions& options);
+  //! threads: as many as OpenMP's current maximum). With `processes` the
+  //! mesh is shared by them on slabs, and the plans are made (collectively)
+  //! at the first long_range(). Throws InputError for grid < 8 or box <= 0.
+  PmSolver(double box, const PmOptions& options,
+           std::shared_ptr<const MeshProcesses> processes = nullptr);
   ~PmSolver();
   PmSolver(const PmSolver&) = delete;
   PmSolver& operator=(const PmSolver&) = delete;
@@ -72,26 +74,34 @@ class PmSolver {
   double split_scale() const { return r_s_; }
   //! Mesh spacing box / grid [L].
   double cell() const { return cell_; }
-  //! The planes this process owns.
+  //! The planes this process owns (several processes: none before the first long_range()).
   const MeshSlab& slab() const { return slab_; }
-  //! Several processes with one replicated mesh: `sum` adds the assigned
-  //! density (and the total mass) over them before the transforms.
-  void set_process_sum(std::function<void(std::span<double>)> sum) { sum_ = std::move(sum); }
 
   //! Sets acc[i] [L/T^2] and pot[i] [L^2/T^2] to the long-range field at
   //! pos[i] of all the masses mass[j] [M] (positions are wrapped into the
   //! box) with gravitational constant G; a particle's own long-range term is
-  //! included (the periodic images count). acc and pot are resized.
+  //! included (the periodic images count). acc and pot are resized. Several
+  //! processes: collective; each gives its own particles and gets their
+  //! field from all processes' masses.
   void long_range(const std::vector<Vec<3>>& pos, const std::vector<double>& mass, double G,
                   std::vector<Vec<3>>& acc, std::vector<double>& pot);
 
  private:
   static constexpr int kGhost = 4;  //!< ghost planes per side: TSC reach 2 + 4-point stencil 2
+  static constexpr int kOutside = -(1 << 30);  //!< local_first(): the window misses this slab
 
   //! Flat index of local plane lx (0 = x0 - kGhost), row y, column z of the ghosted mesh.
   std::size_t at(int lx, int y, int z) const {
     return (static_cast<std::size_t>(lx) * n_ + y) * n_ + z;
   }
+  void set_up(std::unique_ptr<SlabFft> fft);
+  int local_first(int i0, int wd) const;
+  bool owns(int lx) const;
+  void meshes(const std::vector<Vec<3>>& pos, const std::vector<double>& mass, double G,
+              std::vector<Vec<3>>& acc, std::vector<double>& pot);
+  void distributed_meshes(const std::vector<Vec<3>>& pos, const std::vector<double>& mass, double G,
+                          std::vector<Vec<3>>& acc, std::vector<double>& pot);
+  void fill_ghosts_from_neighbours();
   void one_mesh(const std::vector<Vec<3>>& pos, const std::vector<double>& mass, double G,
                 double shift, std::vector<Vec<3>>& acc, std::vector<double>& pot);
   void assign(const std::vector<Vec<3>>& pos, const std::vector<double>& mass);
@@ -107,13 +117,13 @@ class PmSolver {
   int n_;
   double box_, cell_, r_s_;
   MeshSlab slab_;
+  bool full_ = true;          //!< the slab is the whole mesh (one process)
   std::vector<int> wrap_;     //!< k mod n for k in [-kGhost, n + kGhost), at k + kGhost
   std::vector<double> mesh_;  //!< ghosted real mesh: density, then potential or a force component
-  double* fft_ = nullptr;     //!< in-place r2c buffer, planes x n x 2 (n/2 + 1) (fftw_malloc)
-  std::vector<double> phik_;  //!< saved potential spectrum (spectral gradient)
-  double shift_ = 0.0;        //!< offset [cells] of the mesh being computed (interlacing)
-  fftw_plan forward_ = nullptr, backward_ = nullptr;
-  std::function<void(std::span<double>)> sum_;  //!< over processes (empty: one)
+  std::unique_ptr<SlabFft> fft_;  //!< in-place r2c transform of this slab
+  std::vector<double> phik_;      //!< saved potential spectrum (spectral gradient)
+  double shift_ = 0.0;            //!< offset [cells] of the mesh being computed (interlacing)
+  std::shared_ptr<const MeshProcesses> procs_;  //!< several processes (null: one)
 };
 
 }  // namespace virial::gravity
