@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -171,6 +173,48 @@ TEST(PmSlabs, RepeatedCallsAndEmptyProcesses) {
     }
     EXPECT_LE(worst, 1e-12 * std::max(amax, 1.0)) << "call " << call;
   }
+}
+
+// Not a test: the time of one PM step (both interlaced meshes, TSC, spectral
+// gradient: the defaults) for the cluster example's size, 2 x 32^3 bodies on
+// the 128^3 mesh that gravity.pm_grid = 0 picks for them. Run by hand with
+// `mpirun -np P build/tests/test_mpi --gtest_also_run_disabled_tests
+// --gtest_filter=PmSlabs.DISABLED_StepTime` (docs/benchmarks.md "TreePM
+// mesh on slabs"). CPU time includes MPI's busy waiting.
+TEST(PmSlabs, DISABLED_StepTime) {
+  const Communicator& comm = world();
+  const Bodies all = bodies(65536, 3);
+  Bodies mine;
+  for (std::size_t i = 0; i < all.pos.size(); ++i)
+    if (static_cast<int>(i % comm.size()) == comm.rank()) {
+      mine.pos.push_back(all.pos[i]);
+      mine.mass.push_back(all.mass[i]);
+    }
+  PmOptions o;
+  o.grid = 128;
+  PmSolver slabs(kBox, o, mesh_processes(comm));
+  std::vector<Vec<3>> acc;
+  std::vector<double> pot;
+  slabs.long_range(mine.pos, mine.mass, 1.0, acc, pot);  // plans and slabs
+  constexpr int kCalls = 5;
+  comm.barrier();
+  const auto w0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
+  for (int k = 0; k < kCalls; ++k) slabs.long_range(mine.pos, mine.mass, 1.0, acc, pot);
+  const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC / kCalls;
+  comm.barrier();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() / kCalls;
+  const double cpu_sum = comm.allreduce(cpu, Op::Sum), cpu_max = comm.allreduce(cpu, Op::Max);
+  const int planes = slabs.slab().planes();
+  const int max_planes = static_cast<int>(comm.allreduce(std::uint64_t(planes), Op::Max));
+  // Real mesh with 8 ghost planes, the r2c buffer and the saved spectrum.
+  const double mb = ((max_planes + 8.0) * 128 * 128 + 4.0 * max_planes * 128 * 65) * 8 / 1e6;
+  if (comm.is_root())
+    std::printf(
+        "  PM step, 65536 bodies, 128^3, %d process(es): wall %.3f s, CPU per process "
+        "max %.3f s, sum %.3f s; largest slab %d planes, ~%.0f MB of mesh\n",
+        comm.size(), wall, cpu_max, cpu_sum, max_planes, mb);
 }
 
 }  // namespace
