@@ -49,7 +49,8 @@ RunClock make_clock(const RunParams& p) {
 }
 
 template <int Dim>
-double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Loaded<Dim>& ic) {
+double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Loaded<Dim>& ic,
+                               const parallel::Communicator& comm) {
   const std::string what = "IC file '" + p.ic.file + "'";
   const io::SnapshotMeta& m = ic.meta;
   const auto& c = p.cosmology;
@@ -80,6 +81,7 @@ double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Lo
   clock.background->check_range(a0, clock.a_end);
   double mass = 0;
   for (double mi : ic.store.mass) mass += mi;
+  mass = comm.allreduce(mass, parallel::Op::Sum);
   double volume = 1;
   for (int d = 0; d < Dim; ++d) volume *= ic.box.size[d];
   const double expected = c.omega_m * clock.background->critical_density(p.gravity.G) * volume;
@@ -104,9 +106,9 @@ ParticleStore<Dim> snapshot_store(const ParticleStore<Dim>& s, double a) {
   return out;
 }
 
-#define VIRIAL_INSTANTIATE(Dim)                                                   \
-  template double prepare_cosmological_ic<Dim>(const RunParams&, const RunClock&, \
-                                               io::Loaded<Dim>&);                 \
+#define VIRIAL_INSTANTIATE(Dim)                                                                  \
+  template double prepare_cosmological_ic<Dim>(const RunParams&, const RunClock&,                \
+                                               io::Loaded<Dim>&, const parallel::Communicator&); \
   template ParticleStore<Dim> snapshot_store<Dim>(const ParticleStore<Dim>&, double);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE

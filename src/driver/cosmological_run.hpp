@@ -10,6 +10,7 @@
 #include "cosmology/background.hpp"
 #include "driver/run_params.hpp"
 #include "io/snapshot.hpp"
+#include "parallel/communicator.hpp"
 
 namespace virial::driver {
 
@@ -37,9 +38,12 @@ RunClock make_clock(const RunParams& p);
 //! Time a scale factor before time.z_end and after every output redshift,
 //! the total mass omega_m rho_crit BoxSize^3 within 1 %; the Velocities
 //! sqrt(a) dx/dt become p = a^2 dx/dt. Throws InputError naming the file and
-//! the keys. Returns ln a of the start.
+//! the keys. Returns ln a of the start. Several processes: `ic` is this
+//! process's share, the total mass a sum over `comm` (collective; the
+//! errors are alike on every process).
 template <int Dim>
-double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Loaded<Dim>& ic);
+double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Loaded<Dim>& ic,
+                               const parallel::Communicator& comm);
 
 //! The store in snapshot conventions at scale factor a (velocities sqrt(a) dx/dt).
 template <int Dim>

@@ -171,7 +171,11 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     if (cosmo) {  // header Time = a, velocities sqrt(a) dx/dt
       m.time = clock.scale_factor(sim.time());
       m.redshift = 1.0 / m.time - 1.0;
-      io::write_snapshot(path, snapshot_store(sim.store(), m.time), sim.box(), m);
+      if (several)
+        parallel::write_snapshot_set(*st.comm, path, snapshot_store(sim.store(), m.time), sim.box(),
+                                     m);
+      else
+        io::write_snapshot(path, snapshot_store(sim.store(), m.time), sim.box(), m);
     } else if (several) {
       parallel::write_snapshot_set(*st.comm, path, sim.store(), sim.box(), m);
     } else {
@@ -371,7 +375,7 @@ int run_new_dim(const RunParams& params_in, const std::string& out_dir,
   const RunClock clock = make_clock(params);
   // Cosmological runs integrate in ln a from the IC file's Time = a.
   const double start =
-      clock.cosmological() ? prepare_cosmological_ic(params, clock, ic) : ic.meta.time;
+      clock.cosmological() ? prepare_cosmological_ic(params, clock, ic, comm) : ic.meta.time;
   Simulation<Dim> sim(params.simulation(), std::move(ic.store), ic.box, start);
   sim.distribute(comm);
   auto prepare = [&] {

@@ -11,6 +11,7 @@
 #include "core/errors.hpp"
 #include "gravity/timestep.hpp"
 #include "integrate/simulation.hpp"
+#include "parallel/mesh_processes.hpp"
 
 namespace virial::integrate {
 
@@ -46,6 +47,9 @@ void Simulation<Dim>::prepare_comoving_forces() {
       gravity::GravityParams g = params_.gravity;
       g.softening = eps;
       gravity_ = gravity::make_gravity_solver(g, box_);
+      // Several processes: the new solver's mesh on their slabs too (as
+      // distribute() did; every process is here, with the same a).
+      if (distributed()) gravity_->share_mesh(parallel::mesh_processes(*comm_), global_count());
     }
   }
 }

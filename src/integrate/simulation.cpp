@@ -418,6 +418,7 @@ Conserved Simulation<Dim>::conserved() const {
                   {v[6], v[7], v[8]},
                   v[9],
                   static_cast<std::size_t>(v[10])};
+    if (coord_.comoving()) comoving_scale(c);
     return c;
   }
   if (!block_steps()) return measure(store_);

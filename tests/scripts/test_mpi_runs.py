@@ -11,9 +11,11 @@
    (no mpirun), is refused, naming the count.
 3. A periodic 3D Sod tube (SPH) on 2 processes is bit-identical to one, a
    periodic gas box with TreePM gravity (time bins) gives the same
-   statistics; what is not distributed yet is refused with exit 2 (sinks).
+   statistics, a cosmological box (gas + dark matter, comoving) the same gas
+   and statistics to round-off; what is not distributed yet is refused with
+   exit 2 (sinks).
 
-Skipped (exit 0) when mpirun is missing. ~20 s wall, ~5 s of CPU time.
+Skipped (exit 0) when mpirun is missing. ~20 s wall, ~7 s of CPU time.
 
 usage: test_mpi_runs.py VIRIAL_BINARY SOURCE_DIR
 """
@@ -184,6 +186,39 @@ a, b = stats(os.path.join(work, "box1", "statistics.txt")), stats(
     os.path.join(work, "box2", "statistics.txt"))
 check(a.shape == b.shape and np.allclose(a, b, rtol=1e-12, atol=1e-13),
       "periodic gas + TreePM on 2 processes: statistics as one process's to round-off")
+# A cosmological box (examples/cluster's parameters: gas + dark matter,
+# TreePM on the slabs, time bins in ln a) on 2 processes: the snapshot set's
+# gas and statistics.txt as one process's to round-off (the FFTs' and the
+# sums' order: not bit for bit).
+cosmo = os.path.join(work, "cosmo.h5")
+r = run(1, "ic", "cosmo", "--grid", "8", "--box", "8", "--z-start", "49", "--omega-m", "1",
+        "--omega-lambda", "0", "--omega-b", "0.1", "--h", "0.5", "--sigma8", "0.9", "-o", cosmo)
+check(r.returncode == 0, "virial ic cosmo writes a cosmological box")
+cluster = os.path.join(SRC, "examples", "cluster", "params.toml")
+cosmo_opts = ["--set", f"ic.file={cosmo}", "--set", "time.z_end=40", "--set",
+              "output.redshifts=[45.0]", "--threads", "1"]
+for np_ in (1, 2):
+    r = run(np_, "run", cluster, *cosmo_opts, "--out", os.path.join(work, f"cosmo{np_}"))
+    check(r.returncode == 0, f"cosmological box on {np_} process(es): " + r.stderr.strip()[-200:])
+pa = particles(os.path.join(work, "cosmo1", "snapshot_0002.h5"))
+pb = particles(os.path.join(work, "cosmo2", "snapshot_0002.h5"))
+worst = max(np.abs(pa[k] - pb[k]).max() / max(np.abs(pa[k]).max(), 1e-300) for k in pa)
+check(pa.keys() == pb.keys() and worst < 1e-12,
+      f"cosmological box on 2 processes: the gas at z = 40 as one process's (worst {worst:.1e} "
+      "of each field's largest value)")
+a, b = stats(os.path.join(work, "cosmo1", "statistics.txt")), stats(
+    os.path.join(work, "cosmo2", "statistics.txt"))
+# Energies (columns 3-6) to round-off of their scale; momenta and angular
+# momenta (~0: sums that cancel) to round-off of sum m |v| <= sqrt(2 M E_kin)
+# (measured: energies 8e-15, p 2e-16 of those scales; step, a, z equal).
+with h5py.File(cosmo, "r") as h:
+    M = sum(h[t]["Masses"][:].sum() for t in ("PartType0", "PartType1"))
+energies = np.abs(a[:, 3:7]).max()
+mv = np.sqrt(2 * M * np.abs(a[:, 3]).max())
+check(a.shape == b.shape and np.allclose(a[:, :7], b[:, :7], rtol=0, atol=1e-12 * energies)
+      and np.allclose(a[:, 7:13], b[:, 7:13], rtol=0, atol=1e-12 * mv)
+      and np.array_equal(a[:, 13:], b[:, 13:]),
+      "cosmological box on 2 processes: statistics as one process's to round-off")
 r = run(2, "run", PARAMS, *common, "--set", "sinks.enabled=true", "--set",
         "sinks.density_threshold=1e6", "--set", "sinks.accretion_radius=0.05", "--out",
         os.path.join(work, "sinks"))
