@@ -50,7 +50,7 @@ void PmSolver::set_up(std::unique_ptr<SlabFft> fft) {
   const int r = procs_ ? procs_->rank() : 0;
   slab_ = {n_, l.x_start[static_cast<std::size_t>(r)], l.x_start[static_cast<std::size_t>(r) + 1]};
   full_ = slab_.planes() == n_;
-  // A slab with fewer than n - kGhost planes has no plane twice among its
+  // A slab of at most n - kGhost planes has no plane twice among its
   // ghosts and its own (FFTW's blocks of ceil(n / P) planes: n >= 8, P >= 2).
   if (!full_ && slab_.planes() > n_ - kGhost)
     throw RuntimeFailure("PM mesh: a slab of " + std::to_string(slab_.planes()) + " of " +

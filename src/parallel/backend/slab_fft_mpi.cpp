@@ -64,13 +64,16 @@ class MpiSlabFft final : public gravity::SlabFft {
     // Every process's planes (to route particles and ghost planes).
     const std::vector<std::int64_t> starts = gather(comm, x0, nx);  // x0, nx of every rank
     layout_.n = n;
-    layout_.x_start.resize(starts.size() / 2 + 1);
-    for (std::size_t r = 0; r + 1 < layout_.x_start.size(); ++r) {
-      layout_.x_start[r] = static_cast<int>(starts[2 * r]);
-      if (r > 0 && starts[2 * r] != starts[2 * r - 2] + starts[2 * r - 1])
+    const std::size_t P = starts.size() / 2;
+    layout_.x_start.assign(P + 1, 0);
+    for (std::size_t r = 0; r < P; ++r) {
+      // A process without planes may report any start (FFTW gives 0).
+      if (starts[2 * r + 1] > 0 && starts[2 * r] != layout_.x_start[r])
         throw RuntimeFailure("PM mesh: FFTW-MPI's slabs are not contiguous in rank order");
+      layout_.x_start[r + 1] = layout_.x_start[r] + static_cast<int>(starts[2 * r + 1]);
     }
-    layout_.x_start.back() = n;
+    if (layout_.x_start[P] != n)
+      throw RuntimeFailure("PM mesh: FFTW-MPI's slabs do not cover the mesh");
     layout_.k0 = static_cast<int>(y0);
     layout_.k1 = static_cast<int>(y0 + ny);
     layout_.transposed = true;
