@@ -325,7 +325,7 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
       if (distributed()) {
         // The solver's own walk (its pair law) over the locally essential tree.
         // TreePM: the short range over that tree, then the mesh from this
-        // process's particles (their density summed over all processes:
+        // process's particles (on all processes' slabs:
         // GravitySolver::share_mesh).
         const bool mesh = gravity_->splits_long_range();
         // TreePM's PM step (pm_step.cpp): the mesh at its ends, for all.
@@ -425,6 +425,7 @@ Conserved Simulation<Dim>::conserved() const {
                   {v[6], v[7], v[8]},
                   v[9],
                   static_cast<std::size_t>(v[10])};
+    if (coord_.comoving()) comoving_scale(c);
     return c;
   }
   if (!block_steps()) return measure(store_);
