@@ -14,6 +14,7 @@
 #include "parallel/exchange.hpp"
 #include "parallel/let_nodes.hpp"
 #include "tree/keys.hpp"
+#include "tree/moments.hpp"
 #include "tree/walk_groups.hpp"
 
 namespace virial::parallel {
@@ -432,6 +433,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     ct.end[n] = static_cast<std::uint32_t>(pick.size());
   };
   Rows S;
+  auto pick_row = [&](std::uint32_t k) { return pick[k]; };
   S.add(store, gas);
   S.add(gathered, gas);
   S.add(imported, gas);
@@ -441,7 +443,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     if (t.kind == Top::Leaf) {
       for (std::size_t g = t.ca; g < t.cb; ++g) append_cell(g);
       ct.end[n] = static_cast<std::uint32_t>(pick.size());
-      leaf_moments(ct, n, S, pick, gas);
+      tree::leaf_moments(ct, n, S, pick_row, gas);
       ct.leaves.push_back(n);
     } else if (t.kind == Top::Split) {
       const std::int32_t c0 = add_children(n);
@@ -454,7 +456,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
         self(self, t.child[k], c0 + k);
       }
       ct.end[n] = static_cast<std::uint32_t>(pick.size());
-      inner_moments(ct, n);
+      tree::inner_moments(ct, n);
     } else if (t.kind == Top::Cover) {
       const std::size_t g = t.ca;
       const NodeRec& r = all[g];
@@ -463,7 +465,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
       } else if (r.count <= ls) {
         for (std::size_t h = t.ca; h < t.cb; ++h) append_cell(h);
         ct.end[n] = static_cast<std::uint32_t>(pick.size());
-        leaf_moments(ct, n, S, pick, gas);
+        tree::leaf_moments(ct, n, S, pick_row, gas);
         ct.leaves.push_back(n);
       } else if (r.owner == me) {
         copy_local(copy_local, my_node[g - my_off], n);

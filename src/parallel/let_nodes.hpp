@@ -1,12 +1,10 @@
 #pragma once
 //! The node arithmetic of the locally essential tree (parallel/let_gravity):
-//! the record a node travels in, key-cell geometry and the leaf and inner
-//! moments with tree/octree.cpp's arithmetic, in the same order, so that the
-//! assembled tree's values are bitwise the one-process tree's. Internal to
-//! let_gravity.cpp.
-#include <algorithm>
+//! the record a node travels in and key-cell geometry with tree::build's
+//! arithmetic, so that the assembled tree's values are bitwise the
+//! one-process tree's (its moments: tree/moments.hpp, shared with
+//! tree::refit). Internal to let_gravity.cpp.
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "core/particle_store.hpp"
@@ -121,78 +119,5 @@ struct Rows {
     h.resize(gas ? pos.size() : 0, 0.0);
   }
 };
-
-//! Leaf moments from the particles pick[begin..end) of S: tree/octree.cpp's
-//! arithmetic, in the same order.
-inline void leaf_moments(Tree& t, std::int32_t n, const Rows& s,
-                         const std::vector<std::uint32_t>& pick, bool gas) {
-  const std::uint32_t b = t.begin[n], e = t.end[n];
-  t.quad[n].setZero();
-  if (b == e) {
-    t.bbox_lo[n] = t.bbox_hi[n] = t.com[n] = t.centre[n];
-    t.h_max[n] = 0.0;
-    t.mass[n] = 0.0;
-    return;
-  }
-  const V x0 = s.pos[pick[b]];
-  V lo = x0, hi = x0, sum = V::Zero();
-  double m = 0.0, hmax = 0.0;
-  for (std::uint32_t k = b; k < e; ++k) {
-    const std::uint32_t i = pick[k];
-    const V& x = s.pos[i];
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-    m += s.mass[i];
-    sum += s.mass[i] * (x - x0);
-    if (gas && s.type[i] == ParticleType::Gas) hmax = std::max(hmax, s.h[i]);
-  }
-  const V c = m > 0.0 ? V(x0 + sum / m) : V(0.5 * (lo + hi));
-  for (std::uint32_t k = b; k < e; ++k) {
-    const std::uint32_t i = pick[k];
-    const V d = s.pos[i] - c;
-    for (int bb = 0; bb < 3; ++bb)
-      for (int a = 0; a <= bb; ++a) t.quad[n][tree::quad_index(a, bb)] += s.mass[i] * d[a] * d[bb];
-  }
-  t.bbox_lo[n] = lo;
-  t.bbox_hi[n] = hi;
-  t.h_max[n] = hmax;
-  t.mass[n] = m;
-  t.com[n] = c;
-}
-
-//! Inner moments from the children: tree/octree.cpp's parallel-axis arithmetic.
-inline void inner_moments(Tree& t, std::int32_t n) {
-  const std::int32_t c0 = t.first_child[n];
-  std::int32_t cref = c0;
-  while (t.count(cref) == 0) ++cref;
-  const V ref = t.com[cref];
-  V lo = V::Constant(std::numeric_limits<double>::infinity()), hi = -lo, sum = V::Zero();
-  double m = 0.0, hmax = 0.0;
-  for (int k = 0; k < kK; ++k) {
-    const std::int32_t c = c0 + k;
-    if (t.count(c) == 0) continue;
-    lo = lo.cwiseMin(t.bbox_lo[c]);
-    hi = hi.cwiseMax(t.bbox_hi[c]);
-    hmax = std::max(hmax, t.h_max[c]);
-    m += t.mass[c];
-    sum += t.mass[c] * (t.com[c] - ref);
-  }
-  const V com = m > 0.0 ? V(ref + sum / m) : V(0.5 * (lo + hi));
-  Quad q = Quad::Zero();
-  for (int k = 0; k < kK; ++k) {
-    const std::int32_t c = c0 + k;
-    if (t.count(c) == 0) continue;
-    q += t.quad[c];
-    const V d = t.com[c] - com;
-    for (int bb = 0; bb < 3; ++bb)
-      for (int a = 0; a <= bb; ++a) q[tree::quad_index(a, bb)] += t.mass[c] * d[a] * d[bb];
-  }
-  t.bbox_lo[n] = lo;
-  t.bbox_hi[n] = hi;
-  t.h_max[n] = hmax;
-  t.mass[n] = m;
-  t.com[n] = com;
-  t.quad[n] = q;
-}
 
 }  // namespace virial::parallel::let_nodes

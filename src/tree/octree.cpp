@@ -7,12 +7,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <parallel/algorithm>
 
 #include "core/dims.hpp"
 #include "core/errors.hpp"
 #include "tree/keys.hpp"
+#include "tree/moments.hpp"
 
 namespace virial::tree {
 
@@ -101,87 +103,11 @@ void split(Octree<Dim>& t, std::int32_t n, int max_depth, std::uint32_t leaf_siz
   for (int k = 0; k < K; ++k) split(t, c0 + k, max_depth, leaf_size);
 }
 
-//! Symmetric outer product m d d^T in Quad component order.
-template <int Dim>
-inline void add_outer(typename Octree<Dim>::Quad& q, double m, const Vec<Dim>& d) {
-  for (int b = 0; b < Dim; ++b)
-    for (int a = 0; a <= b; ++a) q[quad_index(a, b)] += m * d[a] * d[b];
-}
-
-//! Moments of a leaf directly from its particles.
-template <int Dim>
-void leaf_moments(Octree<Dim>& t, const ParticleStore<Dim>& s, std::int32_t n, bool gas) {
-  using V = Vec<Dim>;
-  const std::uint32_t b = t.begin[n], e = t.end[n];
-  t.quad[n].setZero();
-  if (b == e) {
-    t.bbox_lo[n] = t.bbox_hi[n] = t.com[n] = t.centre[n];
-    t.h_max[n] = 0.0;
-    t.mass[n] = 0.0;
-    return;
-  }
-  const V x0 = s.pos[b];
-  V lo = x0, hi = x0, sum = V::Zero();
-  double m = 0.0, hmax = 0.0;
-  for (std::uint32_t i = b; i < e; ++i) {
-    const V& x = s.pos[i];
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-    m += s.mass[i];
-    sum += s.mass[i] * (x - x0);
-    if (gas && s.type[i] == ParticleType::Gas) hmax = std::max(hmax, s.h[i]);
-  }
-  const V c = m > 0.0 ? V(x0 + sum / m) : V(0.5 * (lo + hi));
-  for (std::uint32_t i = b; i < e; ++i) add_outer<Dim>(t.quad[n], s.mass[i], V(s.pos[i] - c));
-  t.bbox_lo[n] = lo;
-  t.bbox_hi[n] = hi;
-  t.h_max[n] = hmax;
-  t.mass[n] = m;
-  t.com[n] = c;
-}
-
-//! Moments of an inner node from its children (parallel-axis theorem).
-template <int Dim>
-void inner_moments(Octree<Dim>& t, std::int32_t n) {
-  using V = Vec<Dim>;
-  const std::int32_t c0 = t.first_child[n];
-  // Reference point near the particles (not the cell centre, which may be far
-  // from a small clump and would cost digits).
-  std::int32_t cref = c0;
-  while (t.count(cref) == 0) ++cref;
-  const V ref = t.com[cref];
-  V lo = V::Constant(std::numeric_limits<double>::infinity()), hi = -lo, sum = V::Zero();
-  double m = 0.0, hmax = 0.0;
-  for (int k = 0; k < Octree<Dim>::kChildren; ++k) {
-    const std::int32_t c = c0 + k;
-    if (t.count(c) == 0) continue;
-    lo = lo.cwiseMin(t.bbox_lo[c]);
-    hi = hi.cwiseMax(t.bbox_hi[c]);
-    hmax = std::max(hmax, t.h_max[c]);
-    m += t.mass[c];
-    sum += t.mass[c] * (t.com[c] - ref);
-  }
-  const V com = m > 0.0 ? V(ref + sum / m) : V(0.5 * (lo + hi));
-  typename Octree<Dim>::Quad q = Octree<Dim>::Quad::Zero();
-  for (int k = 0; k < Octree<Dim>::kChildren; ++k) {
-    const std::int32_t c = c0 + k;
-    if (t.count(c) == 0) continue;
-    q += t.quad[c];
-    add_outer<Dim>(q, t.mass[c], V(t.com[c] - com));
-  }
-  t.bbox_lo[n] = lo;
-  t.bbox_hi[n] = hi;
-  t.h_max[n] = hmax;
-  t.mass[n] = m;
-  t.com[n] = com;
-  t.quad[n] = q;
-}
-
 //! Moments of the whole subtree of n, post-order.
 template <int Dim>
 void refit_subtree(Octree<Dim>& t, const ParticleStore<Dim>& s, std::int32_t n, bool gas) {
   if (t.is_leaf(n)) {
-    leaf_moments(t, s, n, gas);
+    leaf_moments(t, n, s, std::identity{}, gas);
     return;
   }
   for (int k = 0; k < Octree<Dim>::kChildren; ++k) refit_subtree(t, s, t.first_child[n] + k, gas);
@@ -313,7 +239,7 @@ void refit(Octree<Dim>& t, const ParticleStore<Dim>& s) {
   for (std::size_t k = top.size(); k-- > 0;) {
     const std::int32_t n = top[k];
     if (t.is_leaf(n))
-      leaf_moments(t, s, n, gas);
+      leaf_moments(t, n, s, std::identity{}, gas);
     else
       inner_moments(t, n);
   }
