@@ -15,6 +15,7 @@
 #include "core/errors.hpp"
 #include "core/units_params.hpp"
 #include "driver/cosmological_run.hpp"
+#include "driver/distributed_summary.hpp"
 #include "driver/output_schedule.hpp"
 #include "driver/params_file.hpp"
 #include "driver/progress.hpp"
@@ -320,6 +321,10 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
       tm.gravity, tm.integrate, tm.io, wall > 0 ? static_cast<double>(updates) / wall : 0.0,
       static_cast<double>(updates) / static_cast<double>(std::max<std::uint64_t>(1, n_total)));
   progress.message(line);
+  if (several)
+    for (const std::string& l :
+         distributed_summary(*st.comm, tm, sim.distributed_times(), sim.store().size(), wall))
+      progress.message(l);
   if (sim.sinks_formed() > 0 || sim.sink_accretions() > 0)
     progress.message("virial: " + std::to_string(sim.sinks_formed()) + " sinks formed, " +
                      std::to_string(sim.sink_accretions()) + " gas particles accreted");

@@ -60,8 +60,11 @@ std::uint64_t Simulation<Dim>::global_count() const {
 template <int Dim>
 void Simulation<Dim>::decompose_and_build() {
   ScopedTimer t(times_.tree);
-  domain_ = parallel::decompose(*comm_, store_, box_);
-  parallel::redistribute(*comm_, domain_, store_);
+  {
+    ScopedTimer d(dist_times_.decompose);
+    domain_ = parallel::decompose(*comm_, store_, box_);
+    parallel::redistribute(*comm_, domain_, store_);
+  }
   tree_ = tree::build_in_cell(store_, tree::TreeParams{params_.tree.leaf_size, 0}, domain_.root.lo,
                               domain_.root.size);
   store_.pos_at_build = store_.pos;
@@ -71,6 +74,7 @@ void Simulation<Dim>::decompose_and_build() {
 
 template <int Dim>
 typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin) {
+  ScopedTimer t(dist_times_.halo);
   Halo h;
   h.store = store_;
   h.routes = parallel::halo_routes(*comm_, store_, box_, margin);
@@ -96,11 +100,13 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin) {
   }
   if (found != store_.size())
     throw RuntimeFailure("distributed SPH: a ghost has the ID of a local particle");
+  dist_times_.ghosts += h.store.size() - store_.size();
   return h;
 }
 
 template <int Dim>
 void Simulation<Dim>::refresh_ghosts(Halo& h) {
+  ScopedTimer t(dist_times_.halo);
   const ParticleStore<Dim> fresh =
       parallel::send_copies(*comm_, store_, h.routes.idx, h.routes.dest);
   std::unordered_map<std::uint64_t, std::uint32_t> row;
@@ -120,6 +126,7 @@ void Simulation<Dim>::refresh_ghosts(Halo& h) {
 
 template <int Dim>
 void Simulation<Dim>::take_locals(const Halo& h) {
+  ScopedTimer t(dist_times_.halo);
   store_ = parallel::select_rows(h.store, h.rows);
 }
 
@@ -138,11 +145,9 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
   double margin = 0.5;
   Halo h;
   for (int attempt = 0;; ++attempt) {
+    ScopedTimer t(times_.density);
     h = with_ghosts(margin);
-    {
-      ScopedTimer t(times_.density);
-      density_stats_ = hydro_->density(h.store, h.tree, box_, targets(h));
-    }
+    density_stats_ = hydro_->density(h.store, h.tree, box_, targets(h));
     double grow = 0;
     for (std::size_t i = 0; i < store_.size(); ++i)
       if (store_.type[i] == ParticleType::Gas && store_.h[i] > 0)
@@ -186,6 +191,7 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
 template <int Dim>
 void Simulation<Dim>::return_wake_ups(const ParticleStore<Dim>& work,
                                       std::span<const std::uint8_t> local) {
+  ScopedTimer t(dist_times_.halo);
   struct Wake {
     std::uint64_t id;
     double dt;

@@ -326,13 +326,16 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
         const double open_above =
             mesh ? gravity::kMaxNodeOverSplit * gravity_->split_scale(store_.size())
                  : std::numeric_limits<double>::infinity();
+        parallel::LetStats let;
         parallel::let_gravity(
             *comm_, domain_, store_, tree_, params_.tree.leaf_size, params_.gravity, first, active,
             ti_now_, box_.periodic ? box_.size[0] : 0.0,
             [&](ParticleStore<3>& s, const tree::Octree<3>& t, std::span<const std::uint8_t> a) {
               return gravity_->short_range(s, t, first, a);
             },
-            open_above);
+            open_above, &let);
+        dist_times_.let += let.seconds - let.walk_seconds;
+        dist_times_.imported += let.imported_nodes + let.imported_particles;
         if (mesh && !pm_split_) {
           gravity_->long_range(store_);
           for (std::int64_t i = 0; i < n; ++i) {

@@ -120,6 +120,8 @@ class Simulation {
   const PhaseTimes& times() const { return times_; }
   //! Phase timers, also charged by the run loop (I/O).
   PhaseTimes& times() { return times_; }
+  //! Several processes: the distributed-only parts of the phases.
+  const DistributedTimes& distributed_times() const { return dist_times_; }
   //! Number of tree rebuilds (the rest of the steps refit).
   std::uint64_t rebuilds() const { return rebuilds_; }
   //! Sinks formed and gas particles accreted by sinks since the start (src/sinks).
@@ -204,6 +206,7 @@ class Simulation {
   bool wrapped_since_build_ = false;
   std::uint64_t rebuilds_ = 0;
   PhaseTimes times_;
+  DistributedTimes dist_times_;
   std::uint64_t force_evaluations_ = 0;
   std::uint64_t sinks_formed_ = 0, sink_accretions_ = 0;
   // Time bins: the segment, the current tick and who is active at it.

@@ -11,6 +11,21 @@ struct PhaseTimes {
   double total() const { return tree + density + hydro + gravity + integrate + io; }
 };
 
+//! Several processes: the work one process does not do, each part also
+//! counted in the phase named (the communication calls' own times are
+//! parallel::Communicator::traffic()).
+struct DistributedTimes {
+  double decompose = 0;  //!< decomposition and redistribution (in tree) [s]
+  //! SPH ghosts: routes, copies, the work store of locals + ghosts and its
+  //! tree, the ghosts' update, the locals back (in density and hydro) [s]
+  double halo = 0;
+  //! The locally essential tree: summaries, export, assembly, without the
+  //! walk (in gravity) [s]
+  double let = 0;
+  std::uint64_t ghosts = 0;    //!< ghosts received, summed over the halos
+  std::uint64_t imported = 0;  //!< LET particles and nodes received, summed over the passes
+};
+
 //! Adds the wall time of its scope to one PhaseTimes member.
 class ScopedTimer {
  public:

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <type_traits>
@@ -17,8 +18,22 @@ namespace virial::parallel {
 //! Reduction operations of allreduce.
 enum class Op : std::uint8_t { Sum, Min, Max };
 
+//! What the communication calls of one process cost (the benchmark's
+//! communication share of a step: docs/benchmarks.md "Several processes").
+//! Wall times include the wait for the other processes (load imbalance, and
+//! Open MPI's spinning on an oversubscribed machine).
+struct Traffic {
+  double reduce_seconds = 0;        //!< in allreduce, allgather, broadcast, barrier
+  double exchange_seconds = 0;      //!< in alltoallv (counts and data)
+  std::uint64_t calls = 0;          //!< collective calls made
+  std::uint64_t bytes_sent = 0;     //!< alltoallv payload sent to other processes
+  std::uint64_t messages_sent = 0;  //!< alltoallv messages (non-empty, to other processes)
+  double seconds() const { return reduce_seconds + exchange_seconds; }
+};
+
 //! A group of processes (MPI_COMM_WORLD or a duplicate of it). Cheap to copy;
-//! copies refer to the same group. Made by Session::world().
+//! copies refer to the same group and count into the same Traffic. Made by
+//! Session::world().
 class Communicator {
  public:
   //! This process's index in the group, 0 .. size() - 1.
@@ -95,11 +110,17 @@ class Communicator {
   //! process that the others cannot learn of; prefer collective error checks).
   [[noreturn]] void abort(int status) const;
 
+  //! This process's communication so far (all copies of this communicator;
+  //! zero on one process).
+  const Traffic& traffic() const { return *traffic_; }
+
  private:
   friend class Session;
   Communicator(std::uintptr_t handle, int rank, int size)
       : handle_(handle), rank_(rank), size_(size) {}
   std::uintptr_t handle_ = 0;  //!< the backend's communicator (MPI_Comm), opaque here
+  //! Shared by the copies; the calls are made by one thread (MPI_THREAD_FUNNELED).
+  std::shared_ptr<Traffic> traffic_ = std::make_shared<Traffic>();
   int rank_ = 0;
   int size_ = 1;
 };

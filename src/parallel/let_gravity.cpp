@@ -4,6 +4,7 @@
 #include "parallel/let_gravity.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -21,6 +22,7 @@ namespace virial::parallel {
 namespace {
 
 using namespace let_nodes;  // the node arithmetic (parallel/let_nodes.hpp)
+using Clock = std::chrono::steady_clock;
 
 //! A node of the top tree (the key cells above the domain cells), the same on
 //! every process.
@@ -526,10 +528,12 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
       for (std::uint32_t k = groups.begin[g]; k < groups.end[g]; ++k) act[k] = is_active(k);
     }
   }
+  const auto walk_start = Clock::now();
   const gravity::GravityStats gs =
       walk ? walk(cs, ct, act)
            : gravity::tree_gravity(cs, ct, params, opening, gravity::FarField::Single,
                                    gravity::OpenLaw{}, act);
+  const auto walk_end = Clock::now();
   store.potential.resize(nl, 0.0);
   for (std::size_t k = 0; k < cs.size(); ++k) {
     if (pick[k] >= nl || !act[k]) continue;
@@ -541,6 +545,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     stats->imported_nodes = recs.size();
     stats->imported_particles = gathered.size() + imported.size();
     stats->tree_nodes = ct.size();
+    stats->walk_seconds = std::chrono::duration<double>(walk_end - walk_start).count();
   }
   return gs;
 }
@@ -553,16 +558,20 @@ gravity::GravityStats let_gravity(const Communicator& comm, const Domain<3>& dom
                                   std::span<const std::uint8_t> active, std::uint64_t ti_now,
                                   double periodic, const LetWalk& walk, double open_above,
                                   LetStats* stats) {
-  return gravity::OpeningCriteria::select(params.opening, "gravity.opening", [&](auto o) {
-    using O = typename decltype(o)::type;
-    if constexpr (O::needs_old_acceleration) {
-      if (first)
-        return let_walk(gravity::GeometricOpening::from(params), comm, domain, store, tree,
-                        leaf_size, params, active, ti_now, periodic, walk, open_above, stats);
-    }
-    return let_walk(O::from(params), comm, domain, store, tree, leaf_size, params, active, ti_now,
-                    periodic, walk, open_above, stats);
-  });
+  const auto start = Clock::now();
+  const gravity::GravityStats gs =
+      gravity::OpeningCriteria::select(params.opening, "gravity.opening", [&](auto o) {
+        using O = typename decltype(o)::type;
+        if constexpr (O::needs_old_acceleration) {
+          if (first)
+            return let_walk(gravity::GeometricOpening::from(params), comm, domain, store, tree,
+                            leaf_size, params, active, ti_now, periodic, walk, open_above, stats);
+        }
+        return let_walk(O::from(params), comm, domain, store, tree, leaf_size, params, active,
+                        ti_now, periodic, walk, open_above, stats);
+      });
+  if (stats) stats->seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return gs;
 }
 
 }  // namespace virial::parallel

@@ -30,6 +30,8 @@ struct LetStats {
   std::size_t imported_nodes = 0;      //!< nodes received from other processes
   std::size_t imported_particles = 0;  //!< particles received (opened leaves and small cells)
   std::size_t tree_nodes = 0;          //!< nodes of the tree walked here
+  double seconds = 0;                  //!< wall time of the pass [s]
+  double walk_seconds = 0;             //!< of which the walk over the assembled tree [s]
 };
 
 //! Sets store.acc_grav and store.potential of every particle of this process

@@ -59,6 +59,20 @@ void reduce(std::uintptr_t h, std::span<T> v, Op op, MPI_Datatype type) {
         "Allreduce");
 }
 
+//! Adds the wall time of its scope to a Traffic member and counts the call.
+class Timed {
+ public:
+  Timed(Traffic& t, double Traffic::*sink) : t_(t), sink_(sink), start_(MPI_Wtime()) { ++t.calls; }
+  ~Timed() { t_.*sink_ += MPI_Wtime() - start_; }
+  Timed(const Timed&) = delete;
+  Timed& operator=(const Timed&) = delete;
+
+ private:
+  Traffic& t_;
+  double Traffic::*sink_;
+  double start_;
+};
+
 // Messages are cut into pieces below MPI's int count limit.
 constexpr std::size_t kChunk = std::size_t{1} << 30;
 
@@ -70,19 +84,23 @@ constexpr std::size_t kChunk = std::size_t{1} << 30;
 
 void Communicator::barrier() const {
   if (handle_ == 0) return;
+  const Timed t(*traffic_, &Traffic::reduce_seconds);
   check(MPI_Barrier(native(handle_)), "Barrier");
 }
 
 void Communicator::allreduce(std::span<double> v, Op op) const {
   if (handle_ == 0) return;
+  const Timed t(*traffic_, &Traffic::reduce_seconds);
   reduce(handle_, v, op, MPI_DOUBLE);
 }
 void Communicator::allreduce(std::span<std::uint64_t> v, Op op) const {
   if (handle_ == 0) return;
+  const Timed t(*traffic_, &Traffic::reduce_seconds);
   reduce(handle_, v, op, MPI_UINT64_T);
 }
 void Communicator::allreduce(std::span<std::int64_t> v, Op op) const {
   if (handle_ == 0) return;
+  const Timed t(*traffic_, &Traffic::reduce_seconds);
   reduce(handle_, v, op, MPI_INT64_T);
 }
 
@@ -92,6 +110,7 @@ void Communicator::allgather_bytes(const void* send, std::size_t bytes, void* re
     return;
   }
   if (bytes > kChunk) throw std::invalid_argument("Communicator::allgather_bytes: > 1 GiB each");
+  const Timed t(*traffic_, &Traffic::reduce_seconds);
   check(MPI_Allgather(send, static_cast<int>(bytes), MPI_BYTE, recv, static_cast<int>(bytes),
                       MPI_BYTE, native(handle_)),
         "Allgather");
@@ -99,6 +118,7 @@ void Communicator::allgather_bytes(const void* send, std::size_t bytes, void* re
 
 void Communicator::broadcast_bytes(void* data, std::size_t bytes, int root) const {
   if (handle_ == 0) return;
+  const Timed t(*traffic_, &Traffic::reduce_seconds);
   auto* p = static_cast<char*>(data);
   for (std::size_t off = 0; off < bytes; off += kChunk) {
     const int n = static_cast<int>(std::min(kChunk, bytes - off));
@@ -120,6 +140,12 @@ std::vector<std::byte> Communicator::alltoallv_bytes(std::span<const std::byte> 
   if (handle_ == 0) {
     recv_counts.assign(send_counts.begin(), send_counts.end());
     return {send.begin(), send.end()};
+  }
+  const Timed t(*traffic_, &Traffic::exchange_seconds);
+  for (std::size_t r = 0; r < P; ++r) {
+    if (r == static_cast<std::size_t>(rank_) || send_counts[r] == 0) continue;
+    traffic_->bytes_sent += send_counts[r];
+    ++traffic_->messages_sent;
   }
   recv_counts.assign(P, 0);
   check(MPI_Alltoall(send_counts.data(), 1, MPI_UINT64_T, recv_counts.data(), 1, MPI_UINT64_T,

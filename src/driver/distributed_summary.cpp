@@ -1,0 +1,48 @@
+//! The per-process run summary of driver/distributed_summary.hpp.
+#include "driver/distributed_summary.hpp"
+
+#include <cstdio>
+
+namespace virial::driver {
+
+std::vector<std::string> distributed_summary(const parallel::Communicator& comm,
+                                             const integrate::PhaseTimes& phases,
+                                             const integrate::DistributedTimes& parts,
+                                             std::size_t n_local, double wall) {
+  struct Row {
+    double n, phases, decompose, halo, let, reduce, exchange, bytes, messages, ghosts, imported;
+  };
+  const parallel::Traffic& tr = comm.traffic();
+  const Row mine{static_cast<double>(n_local),
+                 phases.total() - phases.io,
+                 parts.decompose,
+                 parts.halo,
+                 parts.let,
+                 tr.reduce_seconds,
+                 tr.exchange_seconds,
+                 static_cast<double>(tr.bytes_sent),
+                 static_cast<double>(tr.messages_sent),
+                 static_cast<double>(parts.ghosts),
+                 static_cast<double>(parts.imported)};
+  const std::vector<Row> rows = comm.allgather(mine);
+  std::vector<std::string> out;
+  if (!comm.is_root()) return out;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const Row& x = rows[r];
+    const double comm_s = x.reduce + x.exchange;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "virial: process %zu: %.0f particles; phases %.2f s, of which decomposition "
+                  "%.2f, SPH halos %.2f, locally essential tree %.2f s (without its walk); in "
+                  "communication calls %.2f s = %.0f %% of %.2f s (reductions %.2f, exchanges "
+                  "%.2f s; waits included); sent %.1f MB in %.0f messages; %.3g ghosts, %.3g "
+                  "LET imports",
+                  r, x.n, x.phases, x.decompose, x.halo, x.let, comm_s,
+                  wall > 0 ? 100 * comm_s / wall : 0.0, wall, x.reduce, x.exchange, x.bytes / 1e6,
+                  x.messages, x.ghosts, x.imported);
+    out.emplace_back(line);
+  }
+  return out;
+}
+
+}  // namespace virial::driver
