@@ -13,6 +13,7 @@
 #include "parallel/exchange.hpp"
 #include "parallel/halo.hpp"
 #include "parallel/store_ops.hpp"
+#include "tree/keys.hpp"
 #include "tree/neighbours.hpp"
 
 namespace virial::integrate {
@@ -72,73 +73,173 @@ void Simulation<Dim>::decompose_and_build() {
   ++rebuilds_;
 }
 
+namespace {
+
+//! Ghosts to each destination are consecutive in the routes (dest ascending):
+//! the counts per process.
+std::vector<std::size_t> per_destination(std::span<const int> dest, int P) {
+  std::vector<std::size_t> n(static_cast<std::size_t>(P), 0);
+  for (const int r : dest) ++n[static_cast<std::size_t>(r)];
+  return n;
+}
+
+}  // namespace
+
 template <int Dim>
-typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin) {
+typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
+                                                            std::span<const std::uint8_t> active) {
   ScopedTimer t(dist_times_.halo);
+  auto is_target = [&](std::size_t i) { return active.empty() || active[i] != 0; };
+  auto step_of = [&](std::size_t i) { return line_.span(store_.ti_end[i] - store_.ti_begin[i]); };
   Halo h;
-  h.store = store_;
-  h.routes = parallel::halo_routes(*comm_, store_, box_, margin);
-  parallel::append_store(h.store,
-                         parallel::send_copies(*comm_, store_, h.routes.idx, h.routes.dest));
-  h.tree = tree::build_in_cell(h.store, tree::TreeParams{params_.tree.leaf_size, 0},
-                               domain_.root.lo, domain_.root.size);
-  // The curve sort mixed locals and ghosts (particles drift out of the
-  // domain's key range between rebuilds): find the locals by ID.
-  std::unordered_map<std::uint64_t, std::uint32_t> at;
-  at.reserve(store_.size());
-  for (std::size_t i = 0; i < store_.size(); ++i) at[store_.id[i]] = static_cast<std::uint32_t>(i);
-  h.local.assign(h.store.size(), 0);
-  h.rows.assign(store_.size(), 0);
-  std::size_t found = 0;
-  for (std::size_t k = 0; k < h.store.size(); ++k) {
-    const auto it = at.find(h.store.id[k]);
-    if (it == at.end()) continue;
-    if (h.local[k]) continue;
-    h.rows[it->second] = static_cast<std::uint32_t>(k);
-    h.local[k] = 1;
-    ++found;
+  parallel::TargetHalo th = parallel::target_halo(*comm_, store_, tree_, box_, active, margin);
+  h.routes = std::move(th.routes);
+  // The ghosts: only the fields the passes read.
+  using Rec = parallel::GhostRecord<Dim>;
+  std::vector<Rec> send(h.routes.idx.size());
+  for (std::size_t k = 0; k < send.size(); ++k) {
+    const std::uint32_t i = h.routes.idx[k];
+    Rec& r = send[k];
+    for (int d = 0; d < Dim; ++d) {
+      r.pos[d] = store_.pos[i][d];
+      r.vel[d] = store_.vel[i][d];
+    }
+    r.mass = store_.mass[i];
+    r.h = store_.h[i];
+    r.rho = store_.rho[i];
+    r.entropy = store_.entropy[i];
+    r.grad_h = store_.grad_h[i];
+    r.div_v = store_.div_v[i];
+    r.curl_v = store_.curl_v[i];
+    r.step = step_of(i);
+    r.id = store_.id[i];
+    r.target = is_target(i) ? 1 : 0;
   }
-  if (found != store_.size())
-    throw RuntimeFailure("distributed SPH: a ghost has the ID of a local particle");
-  dist_times_.ghosts += h.store.size() - store_.size();
+  h.route_target.resize(send.size());
+  for (std::size_t k = 0; k < send.size(); ++k) h.route_target[k] = send[k].target;
+  const std::vector<Rec> got =
+      comm_->alltoallv<Rec>(send, per_destination(h.routes.dest, comm_->size()), &h.from);
+  const std::size_t nl = th.local.size(), ng = got.size(), n = nl + ng;
+  dist_times_.ghosts += ng;
+
+  // Rows in curve order (key, then locals before ghosts in arrival order):
+  // tree::build_in_cell then keeps that order, and the passes sum the
+  // neighbours in the one-process order.
+  std::vector<Vec<Dim>> pos(n);
+  for (std::size_t k = 0; k < nl; ++k) pos[k] = store_.pos[th.local[k]];
+  for (std::size_t g = 0; g < ng; ++g)
+    for (int d = 0; d < Dim; ++d) pos[nl + g][d] = got[g].pos[d];
+  std::vector<std::uint64_t> keys;
+  tree::compute_keys<Dim>(pos, domain_.root.lo, domain_.root.size, keys);
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<std::uint32_t>(k);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return keys[a] < keys[b] || (keys[a] == keys[b] && a < b);
+  });
+
+  ParticleStore<Dim>& w = h.store;
+  w.resize(0, true);  // every field empty; the passes' ones sized below
+  w.pos.resize(n);
+  w.vel.resize(n);
+  w.acc.assign(n, Vec<Dim>::Zero());
+  w.mass.resize(n);
+  w.id.resize(n);
+  w.type.assign(n, ParticleType::Gas);
+  for (auto* v : {&w.h, &w.rho, &w.entropy, &w.u, &w.pressure, &w.grad_h, &w.div_v, &w.curl_v,
+                  &w.v_sig, &w.dentropy_dt, &w.dt_neighbours, &w.dt_wake})
+    v->assign(n, 0.0);
+  h.local.assign(n, 0);
+  h.at.assign(n, 0);
+  h.target.assign(n, 0);
+  h.step.assign(n, 0.0);
+  h.ghost_row.assign(ng, 0);
+  h.ghost_target.assign(ng, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t o = order[k];
+    w.pos[k] = pos[o];
+    if (o < nl) {
+      const std::uint32_t i = th.local[o];
+      w.vel[k] = store_.vel[i];
+      w.mass[k] = store_.mass[i];
+      w.id[k] = store_.id[i];
+      w.h[k] = store_.h[i];
+      w.rho[k] = store_.rho[i];
+      w.entropy[k] = store_.entropy[i];
+      w.pressure[k] = store_.pressure[i];
+      w.u[k] = store_.u[i];
+      w.grad_h[k] = store_.grad_h[i];
+      w.div_v[k] = store_.div_v[i];
+      w.curl_v[k] = store_.curl_v[i];
+      w.v_sig[k] = store_.v_sig[i];
+      w.dt_neighbours[k] = store_.dt_neighbours[i];
+      h.local[k] = 1;
+      h.at[k] = i;
+      h.target[k] = is_target(i) ? 1 : 0;
+      h.step[k] = step_of(i);
+    } else {
+      const std::uint32_t g = o - static_cast<std::uint32_t>(nl);
+      const Rec& r = got[g];
+      for (int d = 0; d < Dim; ++d) w.vel[k][d] = r.vel[d];
+      w.mass[k] = r.mass;
+      w.id[k] = r.id;
+      w.h[k] = r.h;
+      w.rho[k] = r.rho;
+      w.entropy[k] = r.entropy;
+      w.grad_h[k] = r.grad_h;
+      w.div_v[k] = r.div_v;
+      w.curl_v[k] = r.curl_v;
+      h.at[k] = g;
+      h.step[k] = r.step;
+      h.ghost_row[g] = static_cast<std::uint32_t>(k);
+      h.ghost_target[g] = r.target;
+    }
+  }
+  h.tree = tree::build_in_cell(w, tree::TreeParams{params_.tree.leaf_size, 0}, domain_.root.lo,
+                               domain_.root.size);
   return h;
 }
 
 template <int Dim>
 void Simulation<Dim>::refresh_ghosts(Halo& h) {
   ScopedTimer t(dist_times_.halo);
-  const ParticleStore<Dim> fresh =
-      parallel::send_copies(*comm_, store_, h.routes.idx, h.routes.dest);
-  std::unordered_map<std::uint64_t, std::uint32_t> row;
-  row.reserve(fresh.size());
-  for (std::size_t k = 0; k < h.store.size(); ++k)
-    if (!h.local[k]) row[h.store.id[k]] = static_cast<std::uint32_t>(k);
-  std::vector<std::uint32_t> to(fresh.size());
-  for (std::size_t i = 0; i < fresh.size(); ++i) {
-    const auto it = row.find(fresh.id[i]);
-    if (it == row.end()) throw RuntimeFailure("distributed SPH: a ghost update for no ghost");
-    to[i] = it->second;
+  using parallel::GhostUpdate;
+  // The owners' targets among the ghosts, in route order (the receivers'
+  // arrival order, filtered alike by the flags they got).
+  std::vector<GhostUpdate> send;
+  std::vector<std::size_t> count(static_cast<std::size_t>(comm_->size()), 0);
+  for (std::size_t k = 0; k < h.routes.idx.size(); ++k) {
+    const std::uint32_t i = h.routes.idx[k];
+    if (!h.route_target[k]) continue;
+    send.push_back({store_.h[i], store_.rho[i], store_.grad_h[i], store_.div_v[i], store_.curl_v[i],
+                    store_.entropy[i]});
+    ++count[static_cast<std::size_t>(h.routes.dest[k])];
   }
-  parallel::copy_rows(h.store, to, fresh);
-  parallel::copy_rows(h.store, h.rows, store_);
-  tree::update_h_max(h.tree, h.store);
-}
-
-template <int Dim>
-void Simulation<Dim>::take_locals(const Halo& h) {
-  ScopedTimer t(dist_times_.halo);
-  store_ = parallel::select_rows(h.store, h.rows);
+  const std::vector<GhostUpdate> got = comm_->alltoallv<GhostUpdate>(send, count);
+  ParticleStore<Dim>& w = h.store;
+  std::size_t u = 0;
+  for (std::size_t g = 0; g < h.ghost_row.size(); ++g) {
+    if (!h.ghost_target[g]) continue;
+    if (u == got.size()) throw RuntimeFailure("distributed SPH: ghost updates lost");
+    const GhostUpdate& x = got[u++];
+    const std::uint32_t k = h.ghost_row[g];
+    w.h[k] = x.h;
+    w.rho[k] = x.rho;
+    w.grad_h[k] = x.grad_h;
+    w.div_v[k] = x.div_v;
+    w.curl_v[k] = x.curl_v;
+    w.entropy[k] = x.entropy;
+  }
+  if (u != got.size()) throw RuntimeFailure("distributed SPH: ghost updates for no ghost");
+  // The locals' A (the first pass derives it from u); then P by the EOS for
+  // every row, the arithmetic store_ had.
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (h.local[k]) w.entropy[k] = store_.entropy[h.at[k]];
+  hydro_->update_eos(w);
+  tree::update_h_max(h.tree, w);
 }
 
 template <int Dim>
 void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t> active) {
-  // The targets: this process's particles (the active ones with time bins).
-  auto targets = [&](const Halo& h) {
-    std::vector<std::uint8_t> mask(h.store.size(), 0);
-    for (std::size_t i = 0; i < store_.size(); ++i)
-      mask[h.rows[i]] = active.empty() || active[i] != 0;
-    return mask;
-  };
   // Density: ghosts for h up to (1 + margin) times the current; a particle
   // whose h grew beyond that may have missed neighbours, and the pass is
   // repeated with a margin that covers it (GADGET-2 repeats such particles).
@@ -146,85 +247,115 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
   Halo h;
   for (int attempt = 0;; ++attempt) {
     ScopedTimer t(times_.density);
-    h = with_ghosts(margin);
-    density_stats_ = hydro_->density(h.store, h.tree, box_, targets(h));
+    h = with_ghosts(margin, active);
+    density_stats_ = hydro_->density(h.store, h.tree, box_, h.target);
     double grow = 0;
-    for (std::size_t i = 0; i < store_.size(); ++i)
-      if (store_.type[i] == ParticleType::Gas && store_.h[i] > 0)
-        grow = std::max(grow, h.store.h[h.rows[i]] / store_.h[i]);
+    for (std::size_t k = 0; k < h.store.size(); ++k)
+      if (h.target[k] && store_.h[h.at[k]] > 0)
+        grow = std::max(grow, h.store.h[k] / store_.h[h.at[k]]);
     grow = comm_->allreduce(grow, parallel::Op::Max);
-    if (grow <= 1 + margin || attempt >= 8) {
-      take_locals(h);
-      break;
-    }
+    if (grow <= 1 + margin || attempt >= 8) break;
     margin = 1.25 * grow - 1;
+  }
+  ParticleStore<Dim>& w = h.store;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    if (!h.target[k]) continue;
+    const std::uint32_t i = h.at[k];
+    store_.h[i] = w.h[k];
+    store_.rho[i] = w.rho[k];
+    store_.grad_h[i] = w.grad_h[k];
+    store_.div_v[i] = w.div_v[k];
+    store_.curl_v[i] = w.curl_v[k];
   }
   density_stats_.n_grad_h_clamped = static_cast<std::size_t>(
       comm_->allreduce(std::uint64_t{density_stats_.n_grad_h_clamped}, parallel::Op::Sum));
   if (first) hydro_->entropy_from_internal_energy(store_);
   ScopedTimer t(times_.hydro);
   hydro_->update_eos(store_);
-  // Forces: the same ghosts, updated (new h, rho, P, grad-h terms): the
-  // pairs are within max(h_i, h_j), and no h grew beyond the density pass's
-  // margin, so the density halo holds them all.
+  // Forces: the same ghosts, updated: the pairs are within max(h_i, h_j),
+  // and no h grew beyond the density pass's margin, so the density halo
+  // holds them all.
   refresh_ghosts(h);
-  const std::vector<std::uint8_t> mask = targets(h);
-  if (active.empty() || !params_.time.limiter) {
-    hydro_->forces(h.store, h.tree, box_, mask, nullptr);
-    take_locals(h);
-    return;
+  const bool limit = !active.empty() && params_.time.limiter;
+  if (!limit) {
+    hydro_->forces(w, h.tree, box_, h.target, nullptr);
+  } else {
+    // The limiter (as compute_forces): the steps of locals and ghosts alike;
+    // wake-ups of ghosts go back to their owners.
+    std::fill(w.dt_wake.begin(), w.dt_wake.end(), std::numeric_limits<double>::infinity());
+    const sph::StepLimiterData lim{h.step, params_.time.limiter_factor, w.dt_neighbours, w.dt_wake};
+    hydro_->forces(w, h.tree, box_, h.target, &lim);
   }
-  // The limiter (as compute_forces): the steps of locals and ghosts alike;
-  // wake-ups of ghosts go back to their owners.
-  std::vector<double> len(h.store.size());
-  for (std::size_t i = 0; i < len.size(); ++i)
-    len[i] = line_.span(h.store.ti_end[i] - h.store.ti_begin[i]);
-  std::fill(h.store.dt_wake.begin(), h.store.dt_wake.end(),
-            std::numeric_limits<double>::infinity());
-  const sph::StepLimiterData lim{len, params_.time.limiter_factor, h.store.dt_neighbours,
-                                 h.store.dt_wake};
-  hydro_->forces(h.store, h.tree, box_, mask, &lim);
-  take_locals(h);
-  return_wake_ups(h.store, h.local);
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    if (!h.target[k]) continue;
+    const std::uint32_t i = h.at[k];
+    store_.acc[i] = w.acc[k];
+    store_.v_sig[i] = w.v_sig[k];
+    store_.dentropy_dt[i] = w.dentropy_dt[k];
+    if (limit) store_.dt_neighbours[i] = w.dt_neighbours[k];
+  }
+  if (limit) return_wake_ups(h);
 }
 
 template <int Dim>
-void Simulation<Dim>::return_wake_ups(const ParticleStore<Dim>& work,
-                                      std::span<const std::uint8_t> local) {
+void Simulation<Dim>::return_wake_ups(const Halo& h) {
   ScopedTimer t(dist_times_.halo);
+  // Locals: the pass's values (infinity: not woken), as one process's fill.
+  for (std::size_t i = 0; i < store_.size(); ++i)
+    if (store_.type[i] == ParticleType::Gas)
+      store_.dt_wake[i] = std::numeric_limits<double>::infinity();
+  const ParticleStore<Dim>& w = h.store;
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (h.local[k]) store_.dt_wake[h.at[k]] = w.dt_wake[k];
+  // Ghosts: (position among what the owner sent here, dt) back to the owner.
   struct Wake {
-    std::uint64_t id;
+    std::uint64_t at;
     double dt;
   };
+  const int P = comm_->size();
+  std::vector<std::size_t> first(static_cast<std::size_t>(P) + 1, 0);
+  for (int r = 0; r < P; ++r) first[r + 1] = first[r] + h.from[static_cast<std::size_t>(r)];
   std::vector<Wake> send;
   std::vector<int> dest;
-  for (std::size_t k = 0; k < work.size(); ++k) {
-    if (local[k] || work.type[k] != ParticleType::Gas || !std::isfinite(work.dt_wake[k])) continue;
-    send.push_back({work.id[k], work.dt_wake[k]});
-    dest.push_back(domain_.owner_of(work.pos[k]));  // a ghost is where its owner has it
+  int r = 0;
+  for (std::size_t g = 0; g < h.ghost_row.size(); ++g) {
+    while (g >= first[static_cast<std::size_t>(r) + 1]) ++r;
+    const double dt = w.dt_wake[h.ghost_row[g]];
+    if (!std::isfinite(dt)) continue;
+    send.push_back({g - first[static_cast<std::size_t>(r)], dt});
+    dest.push_back(r);
   }
-  const std::vector<Wake> got =
-      parallel::exchange_values<Wake>(*comm_, std::span<const Wake>(send), dest);
-  if (got.empty()) return;
-  std::unordered_map<std::uint64_t, std::size_t> at;
-  for (std::size_t i = 0; i < store_.size(); ++i) at[store_.id[i]] = i;
-  for (const Wake& w : got) {
-    const auto it = at.find(w.id);
-    if (it == at.end()) throw RuntimeFailure("distributed SPH: a wake-up for an unknown particle");
-    store_.dt_wake[it->second] = std::min(store_.dt_wake[it->second], w.dt);
+  std::vector<std::size_t> got_from;
+  std::vector<std::size_t> count(static_cast<std::size_t>(P), 0);
+  for (const int d : dest) ++count[static_cast<std::size_t>(d)];
+  const std::vector<Wake> got = comm_->alltoallv<Wake>(send, count, &got_from);
+  // Route entries to process q are consecutive (dest ascending).
+  std::vector<std::size_t> route_first(static_cast<std::size_t>(P) + 1, 0);
+  {
+    const std::vector<std::size_t> n = per_destination(h.routes.dest, P);
+    for (int q = 0; q < P; ++q)
+      route_first[q + 1] = route_first[q] + n[static_cast<std::size_t>(q)];
   }
+  std::size_t k = 0;
+  for (int q = 0; q < P; ++q)
+    for (std::size_t c = 0; c < got_from[static_cast<std::size_t>(q)]; ++c, ++k) {
+      const std::size_t e = route_first[static_cast<std::size_t>(q)] + got[k].at;
+      if (e >= route_first[static_cast<std::size_t>(q) + 1])
+        throw RuntimeFailure("distributed SPH: a wake-up for an unknown particle");
+      const std::uint32_t i = h.routes.idx[e];
+      store_.dt_wake[i] = std::min(store_.dt_wake[i], got[k].dt);
+    }
 }
 
 #define VIRIAL_INSTANTIATE(Dim)                                                          \
   template void Simulation<Dim>::distribute(const parallel::Communicator&);              \
   template std::uint64_t Simulation<Dim>::global_count() const;                          \
   template void Simulation<Dim>::decompose_and_build();                                  \
-  template typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double);          \
-  template void Simulation<Dim>::take_locals(const Halo&);                               \
+  template typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(                  \
+      double, std::span<const std::uint8_t>);                                            \
   template void Simulation<Dim>::refresh_ghosts(Halo&);                                  \
   template void Simulation<Dim>::distributed_hydro(bool, std::span<const std::uint8_t>); \
-  template void Simulation<Dim>::return_wake_ups(const ParticleStore<Dim>&,              \
-                                                 std::span<const std::uint8_t>);
+  template void Simulation<Dim>::return_wake_ups(const Halo&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

@@ -148,22 +148,32 @@ class Simulation {
   // Several processes (integrate/distributed.cpp).
   void decompose_and_build();
   void distributed_hydro(bool first, std::span<const std::uint8_t> active);
-  //! Lowers the locals' dt_wake to what the ghosts' copies got on other processes.
-  void return_wake_ups(const ParticleStore<Dim>& work, std::span<const std::uint8_t> local);
-  //! The store with the SPH ghosts of the other processes (margin as in
-  //! parallel::exchange_halo), its tree, and where the local particles lie in it.
+  //! The work store of the SPH passes on several processes: the gas
+  //! particles that this process's targets can reach, its own and the other
+  //! processes' (ghosts), with only the fields the passes read and write
+  //! (parallel::GhostRecord), in curve order, and its tree.
   struct Halo {
-    ParticleStore<Dim> store;
+    ParticleStore<Dim> store;  //!< trimmed: the passes' fields only
     tree::Octree<Dim> tree;
-    std::vector<std::uint8_t> local;  //!< per row of `store`: a local particle
-    std::vector<std::uint32_t> rows;  //!< the row of local particle i
-    parallel::HaloRoutes routes;      //!< where this process's ghosts went
+    std::vector<std::uint8_t> local;         //!< per row: a particle of this process
+    std::vector<std::uint32_t> at;           //!< per row: its index in store_, or its arrival index
+    std::vector<std::uint8_t> target;        //!< per row: a target of this process's passes
+    std::vector<double> step;                //!< per row: the step length (the limiter's)
+    std::vector<std::uint32_t> ghost_row;    //!< per arrival: its row
+    std::vector<std::uint8_t> ghost_target;  //!< per arrival: a target of its owner
+    std::vector<std::size_t> from;           //!< arrivals per source process
+    parallel::HaloRoutes routes;             //!< where this process's ghosts went
+    std::vector<std::uint8_t> route_target;  //!< per route entry: a target here
   };
-  Halo with_ghosts(double margin);
-  //! Brings the locals and ghosts of `h` up to date (the same particles,
-  //! their new h, rho, P ...; positions unchanged) and the tree's h_max.
+  //! The work store for the targets `active` (all gas when empty), ghosts
+  //! for h up to (1 + margin) times the current.
+  Halo with_ghosts(double margin, std::span<const std::uint8_t> active);
+  //! Between the passes: the owners' new h, rho, f, div v, |curl v| and A of
+  //! the target ghosts, then the pressures (EOS) and the tree's h_max.
   void refresh_ghosts(Halo& h);
-  void take_locals(const Halo& h);
+  //! The wake-ups that this process's targets gave ghosts, to their owners
+  //! (each keeps the smallest).
+  void return_wake_ups(const Halo& h);
   // Comoving runs (integrate/comoving.cpp).
   void setup_comoving();
   void prepare_comoving_forces();

@@ -6,12 +6,14 @@
 //! boxes are exchanged instead of a top tree, see docs/notes/parallel.md).
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/box.hpp"
 #include "core/particle_store.hpp"
 #include "core/vec.hpp"
 #include "parallel/communicator.hpp"
+#include "tree/octree.hpp"
 
 namespace virial::parallel {
 
@@ -50,5 +52,48 @@ template <int Dim>
 ParticleStore<Dim> exchange_halo(const Communicator& comm, const ParticleStore<Dim>& store,
                                  const Box<Dim>& box, double margin = 0.0,
                                  std::size_t per_box = 64);
+
+//! The SPH halo of the target particles only (time bins: the active ones;
+//! docs/notes/parallel.md "SPH passes"): boxes of runs of `per_box`
+//! consecutive targets go to every process, and each process finds with its
+//! tree the gas particles j with gap(j, b) < (1 + margin) max(h_j, h_max(b))
+//! for some box b: the gather and scatter neighbours of the targets, for h up
+//! to (1 + margin) times the current. `tree` is tree::build_in_cell or
+//! refit of `store` with its current positions and h. `targets`: one flag
+//! per particle of `store` (empty: every gas particle). Collective.
+struct TargetHalo {
+  //! Ghosts to send: particle idx[k] to process dest[k]; dest ascending, and
+  //! for each destination idx ascending (store order: curve order).
+  HaloRoutes routes;
+  //! This process's gas particles that its own targets can reach, ascending
+  //! (all its gas when at least half of it are targets: the search would
+  //! find nearly all).
+  std::vector<std::uint32_t> local;
+};
+template <int Dim>
+TargetHalo target_halo(const Communicator& comm, const ParticleStore<Dim>& store,
+                       const tree::Octree<Dim>& tree, const Box<Dim>& box,
+                       std::span<const std::uint8_t> targets, double margin,
+                       std::size_t per_box = 64);
+
+//! What the SPH passes read of a gas particle of another process (the
+//! density pass: pos, vel, mass, h; the force pass also rho, grad-h f, div v,
+//! |curl v| and A, whose pressure the receiver computes with the same EOS;
+//! the limiter the step length), as it travels: 128 B in 3D against the ~313 B
+//! of a whole record.
+template <int Dim>
+struct GhostRecord {
+  double pos[Dim], vel[Dim];
+  double mass, h, rho, entropy, grad_h, div_v, curl_v;
+  double step;  //!< the particle's step length [T] (the limiter's)
+  std::uint64_t id;
+  std::uint8_t target;  //!< a target of its owner's density pass (gets a GhostUpdate)
+};
+
+//! The density pass's results of a target ghost, sent between the density
+//! and the force pass (and A, which the first pass derives from u).
+struct GhostUpdate {
+  double h, rho, grad_h, div_v, curl_v, entropy;
+};
 
 }  // namespace virial::parallel
