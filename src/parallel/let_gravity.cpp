@@ -131,7 +131,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
   // 3. The particles of small cells (<= leaf_size: leaves of the global tree
   // or parts of one) go to every process.
   std::vector<std::size_t> gathered_off(ncells, 0);
-  ParticleStore<3> gathered;
+  std::vector<ParticleRec> gathered;
   {
     std::vector<std::uint32_t> idx;
     std::vector<int> dest;
@@ -145,7 +145,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
         }
       }
     }
-    gathered = send_copies(comm, store, idx, dest);
+    gathered = exchange_values<ParticleRec>(comm, particle_recs(store, idx), dest);
     std::size_t off = 0;
     for (std::size_t g = 0; g < ncells; ++g) {
       if (all[g].owner == me || all[g].count > ls) continue;
@@ -346,7 +346,8 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
   // 7. The exchange: nodes, then the particles of the leaves among them (both
   // by source rank, then in emission order).
   const std::vector<NodeRec> recs = comm.alltoallv<NodeRec>(out, out_count);
-  const ParticleStore<3> imported = send_copies(comm, store, pidx, pdest);
+  const std::vector<ParticleRec> imported =
+      exchange_values<ParticleRec>(comm, particle_recs(store, pidx), pdest);
   std::vector<std::size_t> let_at(ncells, SIZE_MAX), leaf_off(recs.size(), 0);
   {
     std::size_t off = 0;

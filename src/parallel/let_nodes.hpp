@@ -100,6 +100,35 @@ inline std::int32_t add_node(Tree& t, int level, const V& c, double half) {
   return n;
 }
 
+//! A particle of another process as the LET sends it: the fields the walk
+//! and the moments read (80 B against the ~313 B of a whole record).
+struct ParticleRec {
+  double pos[3], acc_grav[3], mass, h;
+  std::uint64_t ti_end;
+  ParticleType type;
+};
+
+//! The records of particles idx[k] of `s` (h = 0 without gas fields).
+inline std::vector<ParticleRec> particle_recs(const ParticleStore<3>& s,
+                                              const std::vector<std::uint32_t>& idx) {
+  const bool gas = s.has_gas_fields() && s.h.size() == s.size();
+  const bool acc = s.acc_grav.size() == s.size(), steps = s.ti_end.size() == s.size();
+  std::vector<ParticleRec> out(idx.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const std::uint32_t i = idx[k];
+    ParticleRec& r = out[k];
+    for (int d = 0; d < 3; ++d) {
+      r.pos[d] = s.pos[i][d];
+      r.acc_grav[d] = acc ? s.acc_grav[i][d] : 0.0;
+    }
+    r.mass = s.mass[i];
+    r.h = gas ? s.h[i] : 0.0;
+    r.ti_end = steps ? s.ti_end[i] : 0;
+    r.type = s.type[i];
+  }
+  return out;
+}
+
 //! The fields the walk and the moments read, of the particles it may use
 //! (copying whole records would cost more than the walk of a bin step).
 struct Rows {
@@ -117,6 +146,16 @@ struct Rows {
     ti_end.resize(pos.size(), 0);
     if (gas) h.insert(h.end(), s.h.begin(), s.h.end());
     h.resize(gas ? pos.size() : 0, 0.0);
+  }
+  void add(const std::vector<ParticleRec>& rs, bool gas) {
+    for (const ParticleRec& r : rs) {
+      pos.emplace_back(r.pos[0], r.pos[1], r.pos[2]);
+      acc_grav.emplace_back(r.acc_grav[0], r.acc_grav[1], r.acc_grav[2]);
+      mass.push_back(r.mass);
+      type.push_back(r.type);
+      ti_end.push_back(r.ti_end);
+      if (gas) h.push_back(r.h);
+    }
   }
 };
 
