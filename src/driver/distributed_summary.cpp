@@ -10,7 +10,8 @@ std::vector<std::string> distributed_summary(const parallel::Communicator& comm,
                                              const integrate::DistributedTimes& parts,
                                              std::size_t n_local, double wall) {
   struct Row {
-    double n, phases, decompose, halo, let, reduce, exchange, bytes, messages, ghosts, imported;
+    double n, phases, decompose, halo, let, reduce, exchange, bytes, messages, ghosts, imported,
+        decompositions, calls;
   };
   const parallel::Traffic& tr = comm.traffic();
   const Row mine{static_cast<double>(n_local),
@@ -23,7 +24,9 @@ std::vector<std::string> distributed_summary(const parallel::Communicator& comm,
                  static_cast<double>(tr.bytes_sent),
                  static_cast<double>(tr.messages_sent),
                  static_cast<double>(parts.ghosts),
-                 static_cast<double>(parts.imported)};
+                 static_cast<double>(parts.imported),
+                 static_cast<double>(parts.decompositions),
+                 static_cast<double>(tr.calls)};
   const std::vector<Row> rows = comm.allgather(mine);
   std::vector<std::string> out;
   if (!comm.is_root()) return out;
@@ -31,15 +34,16 @@ std::vector<std::string> distributed_summary(const parallel::Communicator& comm,
     const Row& x = rows[r];
     const double comm_s = x.reduce + x.exchange;
     char line[512];
-    std::snprintf(line, sizeof line,
-                  "virial: process %zu: %.0f particles; phases %.2f s, of which decomposition "
-                  "%.2f, SPH halos %.2f, locally essential tree %.2f s (without its walk); in "
-                  "communication calls %.2f s = %.0f %% of %.2f s (reductions %.2f, exchanges "
-                  "%.2f s; waits included); sent %.1f MB in %.0f messages; %.3g ghosts, %.3g "
-                  "LET imports",
-                  r, x.n, x.phases, x.decompose, x.halo, x.let, comm_s,
-                  wall > 0 ? 100 * comm_s / wall : 0.0, wall, x.reduce, x.exchange, x.bytes / 1e6,
-                  x.messages, x.ghosts, x.imported);
+    std::snprintf(
+        line, sizeof line,
+        "virial: process %zu: %.0f particles; phases %.2f s, of which decomposition "
+        "%.2f (%.0f times), SPH halos %.2f, locally essential tree %.2f s (without its walk); in "
+        "communication calls %.2f s = %.0f %% of %.2f s (reductions %.2f, exchanges "
+        "%.2f s; waits included; %.0f calls); sent %.1f MB in %.0f messages; %.3g "
+        "ghosts, %.3g LET imports",
+        r, x.n, x.phases, x.decompose, x.decompositions, x.halo, x.let, comm_s,
+        wall > 0 ? 100 * comm_s / wall : 0.0, wall, x.reduce, x.exchange, x.calls, x.bytes / 1e6,
+        x.messages, x.ghosts, x.imported);
     out.emplace_back(line);
   }
   return out;

@@ -63,6 +63,7 @@ void Simulation<Dim>::decompose_and_build() {
   ScopedTimer t(times_.tree);
   {
     ScopedTimer d(dist_times_.decompose);
+    ++dist_times_.decompositions;
     domain_ = parallel::decompose(*comm_, store_, box_);
     parallel::redistribute(*comm_, domain_, store_);
   }

@@ -22,8 +22,9 @@ struct DistributedTimes {
   //! The locally essential tree: summaries, export, assembly, without the
   //! walk (in gravity) [s]
   double let = 0;
-  std::uint64_t ghosts = 0;    //!< ghosts received, summed over the halos
-  std::uint64_t imported = 0;  //!< LET particles and nodes received, summed over the passes
+  std::uint64_t decompositions = 0;  //!< decompositions (with the tree rebuilds)
+  std::uint64_t ghosts = 0;          //!< ghosts received, summed over the halos
+  std::uint64_t imported = 0;        //!< LET particles and nodes received, summed over the passes
 };
 
 //! Adds the wall time of its scope to one PhaseTimes member.

@@ -128,22 +128,46 @@ std::vector<std::uint64_t> find_splitters(const Communicator& comm,
     for (std::uint64_t r = 1; r < P; ++r) s[r] = end / P * r;
     return s;
   }
-  // Splitter r: the smallest s with W(<s) >= t_r = floor(W r / P), by
-  // bisection on (lo, hi]; all splitters advance together, one reduction per round.
-  std::vector<std::uint64_t> target(P - 1), lo(P - 1, 0), hi(P - 1, end), mid(P - 1), w(P - 1);
+  // Splitter r: the smallest s with W(<s) >= t_r = floor(W r / P), by a
+  // K-way search on (lo, hi]: each round probes K - 1 points of every open
+  // bracket, all splitters together in one reduction, and keeps the probes
+  // around the first one that reaches the target. K = 2^b with (P - 1)(K - 1)
+  // below 2^16 integers a round: 2 processes cut the 63 key bits in 6 rounds
+  // (12 bits a round), 1e4 processes in 32 (2 bits). The result is the
+  // unique smallest s, as by bisection.
+  std::vector<std::uint64_t> target(P - 1), lo(P - 1, 0), hi(P - 1, end);
   for (std::uint64_t r = 1; r < P; ++r) target[r - 1] = total / P * r + total % P * r / P;
+  int bits = 1;
+  while (bits < 12 && (P - 1) * ((std::uint64_t{2} << bits) - 1) <= (std::uint64_t{1} << 16))
+    ++bits;
+  const std::uint64_t K = std::uint64_t{1} << bits;
+  std::vector<std::uint64_t> probe((P - 1) * (K - 1)), w(probe.size());
   for (;;) {
     bool open = false;
     for (std::size_t j = 0; j + 1 < P; ++j) {
       open = open || hi[j] - lo[j] > 1;
-      mid[j] = lo[j] + (hi[j] - lo[j]) / 2;
-      w[j] = below(mid[j]);
+      for (std::uint64_t k = 1; k < K; ++k) {
+        // lo + floor((hi - lo) k / K) in 128 bits: in [lo, hi), the last above lo.
+        const auto span = static_cast<unsigned __int128>(hi[j] - lo[j]);
+        const std::uint64_t p = lo[j] + static_cast<std::uint64_t>(span * k / K);
+        probe[j * (K - 1) + k - 1] = p;
+        w[j * (K - 1) + k - 1] = below(p);
+      }
     }
     if (!open) break;  // lo and hi are the same on every process
     comm.allreduce(std::span<std::uint64_t>(w), Op::Sum);
     for (std::size_t j = 0; j + 1 < P; ++j) {
       if (hi[j] - lo[j] <= 1) continue;
-      (w[j] >= target[j] ? hi[j] : lo[j]) = mid[j];
+      // W(<probe) grows with the probe: those below the target come first.
+      for (std::uint64_t k = 0; k + 1 < K; ++k) {
+        const std::uint64_t p = probe[j * (K - 1) + k];
+        if (p <= lo[j]) continue;  // the bracket is open below: (lo, hi]
+        if (w[j * (K - 1) + k] >= target[j]) {
+          hi[j] = std::min(hi[j], p);
+          break;
+        }
+        lo[j] = std::max(lo[j], p);
+      }
     }
   }
   for (std::uint64_t r = 1; r < P; ++r) s[r] = hi[r - 1];

@@ -78,8 +78,9 @@ std::pair<Vec<Dim>, double> cell_geometry(const RootCell<Dim>& root, const KeyCe
 //! keys (any order), `weights` their work (empty: 1 each; must be >= 0). A
 //! piece then differs from W / P by less than the heaviest single key's total
 //! weight (with weight 1 and distinct keys: by less than one particle).
-//! Bisection over the key bits, one reduction of P - 1 values per bit (at most
-//! Dim * kKeyBits rounds); deterministic. Collective.
+//! A K-way search over the key bits, one reduction of (P - 1)(K - 1) values
+//! per round (K = 2^12 for a few processes: 6 rounds for 63 bits; fewer bits
+//! a round for many, 2 bits at 1e4); deterministic. Collective.
 template <int Dim>
 std::vector<std::uint64_t> find_splitters(const Communicator& comm,
                                           std::span<const std::uint64_t> keys,
