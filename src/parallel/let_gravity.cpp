@@ -37,6 +37,13 @@ struct Top {
   double a_min = std::numeric_limits<double>::infinity();
 };
 
+//! The active particles of a domain cell (time bins: only their groups walk,
+//! each for the box of its active particles, tree_gravity.cpp).
+struct ActiveBox {
+  double lo[3] = {}, hi[3] = {};
+  std::uint64_t count = 0;
+};
+
 //! A requester's box: every target group of process q lies inside.
 struct Request {
   bool any = false;
@@ -71,6 +78,9 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
       cover_key_range<3>(domain.splitters[static_cast<std::size_t>(me)],
                          domain.splitters[static_cast<std::size_t>(me) + 1]);
   std::vector<NodeRec> summary(mine.size());
+  std::vector<ActiveBox> my_active(mine.size());
+  if (!active.empty() && active.size() != nl)
+    throw RuntimeFailure("let_gravity: the active mask does not match the particle store");
   std::vector<std::uint32_t> my_b(mine.size()), my_e(mine.size());
   std::vector<std::int32_t> my_node(mine.size(), -1);
   for (std::size_t i = 0; i < mine.size(); ++i) {
@@ -90,15 +100,24 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     r.half = half;
     r.a_min = std::numeric_limits<double>::infinity();
     V lo = V::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    V alo = lo, ahi = hi;
+    std::uint64_t na = 0;
     for (std::uint32_t j = my_b[i]; j < my_e[i]; ++j) {
       r.a_min = std::min(r.a_min, store.acc_grav[j].norm());
       lo = lo.cwiseMin(store.pos[j]);
       hi = hi.cwiseMax(store.pos[j]);
+      if (!active.empty() && !active[j]) continue;
+      alo = alo.cwiseMin(store.pos[j]);
+      ahi = ahi.cwiseMax(store.pos[j]);
+      ++na;
     }
     for (int d = 0; d < 3; ++d) {
       r.lo[d] = lo[d];
       r.hi[d] = hi[d];
+      my_active[i].lo[d] = alo[d];
+      my_active[i].hi[d] = ahi[d];
     }
+    my_active[i].count = na;
     if (r.count > ls) {
       // The cell is a node of the local tree (every ancestor holds more
       // than leaf_size of these particles, so it was split down to here).
@@ -116,8 +135,10 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     }
   }
 
-  // 2. Every process's cells, in rank order = key order.
+  // 2. Every process's cells, in rank order = key order, and their active
+  // particles' boxes.
   std::vector<NodeRec> all;
+  std::vector<ActiveBox> all_active;
   std::size_t my_off = 0;
   {
     std::vector<NodeRec> send;
@@ -125,6 +146,9 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     std::vector<std::size_t> counts(static_cast<std::size_t>(P), summary.size()), rc;
     all = comm.alltoallv<NodeRec>(send, counts, &rc);
     for (int q = 0; q < me; ++q) my_off += rc[static_cast<std::size_t>(q)];
+    std::vector<ActiveBox> asend;
+    for (int q = 0; q < P; ++q) asend.insert(asend.end(), my_active.begin(), my_active.end());
+    all_active = comm.alltoallv<ActiveBox>(asend, counts);
   }
   const std::size_t ncells = all.size();
 
@@ -203,12 +227,18 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
   // for the whole group's box, so its requester box takes in the group. The
   // other members' cells then lie inside that box, so step 6 opens them down
   // to their particles: the group is there in full, as on one process.
+  // Time bins: the boxes of the active particles only (a group walks for
+  // its active particles' box), the smallest |a_old| of all (a group's
+  // criterion takes it over all its particles, which may lie in cells
+  // without active ones).
   std::vector<Request> req(static_cast<std::size_t>(P));
-  for (std::size_t g = 0; g < ncells; ++g)
-    if (all[g].count > 0)
-      req[static_cast<std::size_t>(all[g].owner)].add(V(all[g].lo[0], all[g].lo[1], all[g].lo[2]),
-                                                      V(all[g].hi[0], all[g].hi[1], all[g].hi[2]),
-                                                      all[g].a_min);
+  for (std::size_t g = 0; g < ncells; ++g) {
+    Request& rq = req[static_cast<std::size_t>(all[g].owner)];
+    if (all[g].count > 0) rq.a_min = std::min(rq.a_min, all[g].a_min);
+    const ActiveBox& ab = all_active[g];
+    if (ab.count > 0)
+      rq.add(V(ab.lo[0], ab.lo[1], ab.lo[2]), V(ab.hi[0], ab.hi[1], ab.hi[2]), all[g].a_min);
+  }
   std::vector<std::vector<int>> runs;
   auto visit = [&](auto&& self, int ti) -> void {
     const Top& t = tops[static_cast<std::size_t>(ti)];
@@ -241,20 +271,28 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     runs.push_back({0});
   else if (tops[0].kind == Top::Split)
     visit(visit, 0);
+  // A shared group walks on each member process with active particles in
+  // it, for the box of all its active particles.
   for (const auto& run : runs) {
-    std::vector<int> owners;
+    std::vector<int> owners, active_owners;
     Request box;
+    double a_min = std::numeric_limits<double>::infinity();
     for (const int ti : run) {
       const Top& t = tops[static_cast<std::size_t>(ti)];
       for (std::size_t g = t.ca; g < t.cb; ++g) {
         if (all[g].count == 0) continue;
-        if (std::find(owners.begin(), owners.end(), all[g].owner) == owners.end())
-          owners.push_back(all[g].owner);
+        const int q = all[g].owner;
+        if (std::find(owners.begin(), owners.end(), q) == owners.end()) owners.push_back(q);
+        const ActiveBox& ab = all_active[g];
+        if (ab.count == 0) continue;
+        if (std::find(active_owners.begin(), active_owners.end(), q) == active_owners.end())
+          active_owners.push_back(q);
+        box.add(V(ab.lo[0], ab.lo[1], ab.lo[2]), V(ab.hi[0], ab.hi[1], ab.hi[2]), all[g].a_min);
       }
-      if (t.count > 0) box.add(t.lo, t.hi, t.a_min);
+      if (t.count > 0) a_min = std::min(a_min, t.a_min);
     }
-    if (owners.size() < 2) continue;
-    for (const int q : owners) req[static_cast<std::size_t>(q)].add(box.lo, box.hi, box.a_min);
+    if (owners.size() < 2 || !box.any) continue;
+    for (const int q : active_owners) req[static_cast<std::size_t>(q)].add(box.lo, box.hi, a_min);
   }
 
   // 6. What this process's subtrees must show each requester: a node that
@@ -511,8 +549,6 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
   // 9. The walk: the targets are this process's (active) particles and, in
   // groups shared with other processes, the group's other active particles
   // (so that the walk is for the one-process box; their results are dropped).
-  if (!active.empty() && active.size() != nl)
-    throw RuntimeFailure("let_gravity: the active mask does not match the particle store");
   auto is_active = [&](std::size_t k) {
     if (pick[k] < nl) return active.empty() || active[pick[k]] != 0;
     if (pick[k] >= base_d) return false;  // a pseudo node's stand-in
