@@ -173,7 +173,11 @@ Octree<Dim> build_in_cell(ParticleStore<Dim>& store, const TreeParams& params,
       t.keys[i] = ki[i].key;
     }
     std::vector<KeyIndex>().swap(ki);
-    store.permute(order);
+    // A store already in curve order (redistributed, or a distributed run's
+    // SPH work store) keeps its fields: no copy.
+    bool sorted = true;
+    for (std::size_t i = 0; i < n && sorted; ++i) sorted = order[i] == i;
+    if (!sorted) store.permute(order);
   }
 
   // Nodes, top-down and depth first: children are contiguous, the leaves come
