@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "core/dims.hpp"
+#include "parallel/store_ops.hpp"
 
 namespace virial::parallel {
 
@@ -38,7 +39,8 @@ std::size_t bytes_per_particle(const ParticleStore<Dim>& store) {
 
 template <int Dim>
 ParticleStore<Dim> send_copies(const Communicator& comm, const ParticleStore<Dim>& store,
-                               std::span<const std::uint32_t> idx, std::span<const int> dest) {
+                               std::span<const std::uint32_t> idx, std::span<const int> dest,
+                               std::vector<std::size_t>* from) {
   const auto P = static_cast<std::size_t>(comm.size());
   const std::size_t n = idx.size();
   const std::size_t rec = bytes_per_particle(store);
@@ -75,6 +77,10 @@ ParticleStore<Dim> send_copies(const Communicator& comm, const ParticleStore<Dim
   const auto recv = comm.alltoallv_bytes(send, send_bytes, recv_bytes);
   std::size_t m = 0;
   for (auto b : recv_bytes) m += rec ? b / rec : 0;
+  if (from) {
+    from->resize(P);
+    for (std::size_t r = 0; r < P; ++r) (*from)[r] = rec ? recv_bytes[r] / rec : 0;
+  }
   ParticleStore<Dim> out;
   out.resize(m, store.has_gas_fields());
   field_off = 0;
@@ -119,12 +125,31 @@ std::size_t exchange_particles(const Communicator& comm, ParticleStore<Dim>& sto
       }
     });
   }
-  std::vector<std::uint32_t> all(n);
-  std::iota(all.begin(), all.end(), 0u);
-  std::size_t stay = 0;
-  for (int r : dest) stay += r == comm.rank();
-  store = send_copies(comm, store, all, dest);
-  return n - stay;
+  // Only the leaving particles travel; those that stay keep their place
+  // among the arrivals (by source rank: after the lower ranks').
+  std::vector<std::uint32_t> leave, stay;
+  std::vector<int> to;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (dest[i] == comm.rank()) {
+      stay.push_back(static_cast<std::uint32_t>(i));
+    } else {
+      leave.push_back(static_cast<std::uint32_t>(i));
+      to.push_back(dest[i]);
+    }
+  }
+  std::vector<std::size_t> from;
+  ParticleStore<Dim> got = send_copies(comm, store, leave, to, &from);
+  if (leave.empty() && got.size() == 0) return 0;
+  std::size_t below = 0;
+  for (int r = 0; r < comm.rank(); ++r) below += from[static_cast<std::size_t>(r)];
+  std::vector<std::uint32_t> lower(below), upper(got.size() - below);
+  std::iota(lower.begin(), lower.end(), 0u);
+  std::iota(upper.begin(), upper.end(), static_cast<std::uint32_t>(below));
+  ParticleStore<Dim> out = select_rows(got, lower);
+  append_store(out, select_rows(store, stay));
+  append_store(out, select_rows(got, upper));
+  store = std::move(out);
+  return leave.size();
 }
 
 template <int Dim>
@@ -150,7 +175,9 @@ void redistribute(const Communicator& comm, const Domain<Dim>& domain, ParticleS
     if (store.id[a] != store.id[b]) return store.id[a] < store.id[b];
     return a < b;
   });
-  store.permute(order);
+  bool sorted = true;
+  for (std::size_t k = 0; k < m && sorted; ++k) sorted = order[k] == k;
+  if (!sorted) store.permute(order);
   if (weights) {
     std::vector<double> w(m);
     for (std::size_t k = 0; k < m; ++k) w[k] = (*weights)[order[k]];
@@ -158,13 +185,14 @@ void redistribute(const Communicator& comm, const Domain<Dim>& domain, ParticleS
   }
 }
 
-#define VIRIAL_INSTANTIATE(D)                                                                     \
-  template std::size_t bytes_per_particle<D>(const ParticleStore<D>&);                            \
-  template ParticleStore<D> send_copies<D>(const Communicator&, const ParticleStore<D>&,          \
-                                           std::span<const std::uint32_t>, std::span<const int>); \
-  template std::size_t exchange_particles<D>(const Communicator&, ParticleStore<D>&,              \
-                                             std::span<const int>);                               \
-  template void redistribute<D>(const Communicator&, const Domain<D>&, ParticleStore<D>&,         \
+#define VIRIAL_INSTANTIATE(D)                                                                    \
+  template std::size_t bytes_per_particle<D>(const ParticleStore<D>&);                           \
+  template ParticleStore<D> send_copies<D>(const Communicator&, const ParticleStore<D>&,         \
+                                           std::span<const std::uint32_t>, std::span<const int>, \
+                                           std::vector<std::size_t>*);                           \
+  template std::size_t exchange_particles<D>(const Communicator&, ParticleStore<D>&,             \
+                                             std::span<const int>);                              \
+  template void redistribute<D>(const Communicator&, const Domain<D>&, ParticleStore<D>&,        \
                                 std::vector<double>*);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE

@@ -24,10 +24,12 @@ std::size_t exchange_particles(const Communicator& comm, ParticleStore<Dim>& sto
 //! Sends a copy of particle idx[k] to process dest[k], for every k (a particle
 //! may go to several processes); returns what this process received, every
 //! field, ordered by source rank and within a source by list order. The
-//! store is unchanged. All stores must agree on having gas fields. Collective.
+//! store is unchanged. All stores must agree on having gas fields. `from`
+//! (optional) gets the number received from each process. Collective.
 template <int Dim>
 ParticleStore<Dim> send_copies(const Communicator& comm, const ParticleStore<Dim>& store,
-                               std::span<const std::uint32_t> idx, std::span<const int> dest);
+                               std::span<const std::uint32_t> idx, std::span<const int> dest,
+                               std::vector<std::size_t>* from = nullptr);
 
 //! Sends values[i] to process dest[i], in the same order as exchange_particles
 //! moves the particles (by source rank, then source order), for data that

@@ -39,9 +39,11 @@ void append_store(ParticleStore<Dim>& a, const ParticleStore<Dim>& b) {
   std::vector<const void*> fields;
   b.for_each_field([&](const FieldInfo&, const auto& v) { fields.push_back(&v); });
   std::size_t k = 0;
-  a.for_each_field([&](const FieldInfo&, auto& v) {
+  a.for_each_field([&](const FieldInfo& info, auto& v) {
     using Vt = std::decay_t<decltype(v)>;
     const Vt& w = *static_cast<const Vt*>(fields[k++]);
+    // Not carried (the size test alone cannot tell when `a` is empty).
+    if (info.scope == FieldScope::GasOnly && !gas) return;
     if (v.size() != na) return;  // a field this store does not carry
     if (w.size() == nb)
       v.insert(v.end(), w.begin(), w.end());
