@@ -272,27 +272,27 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
   else if (tops[0].kind == Top::Split)
     visit(visit, 0);
   // A shared group walks on each member process with active particles in
-  // it, for the box of all its active particles.
+  // it, and its own pairs take every member, active or not: such a process
+  // gets the whole group's box (all its particles), so that the other
+  // members' cells are opened down to their particles there.
   for (const auto& run : runs) {
     std::vector<int> owners, active_owners;
     Request box;
-    double a_min = std::numeric_limits<double>::infinity();
     for (const int ti : run) {
       const Top& t = tops[static_cast<std::size_t>(ti)];
       for (std::size_t g = t.ca; g < t.cb; ++g) {
         if (all[g].count == 0) continue;
         const int q = all[g].owner;
         if (std::find(owners.begin(), owners.end(), q) == owners.end()) owners.push_back(q);
-        const ActiveBox& ab = all_active[g];
-        if (ab.count == 0) continue;
-        if (std::find(active_owners.begin(), active_owners.end(), q) == active_owners.end())
+        if (all_active[g].count > 0 &&
+            std::find(active_owners.begin(), active_owners.end(), q) == active_owners.end())
           active_owners.push_back(q);
-        box.add(V(ab.lo[0], ab.lo[1], ab.lo[2]), V(ab.hi[0], ab.hi[1], ab.hi[2]), all[g].a_min);
       }
-      if (t.count > 0) a_min = std::min(a_min, t.a_min);
+      if (t.count > 0) box.add(t.lo, t.hi, t.a_min);
     }
-    if (owners.size() < 2 || !box.any) continue;
-    for (const int q : active_owners) req[static_cast<std::size_t>(q)].add(box.lo, box.hi, a_min);
+    if (owners.size() < 2) continue;
+    for (const int q : active_owners)
+      req[static_cast<std::size_t>(q)].add(box.lo, box.hi, box.a_min);
   }
 
   // 6. What this process's subtrees must show each requester: a node that
