@@ -11,7 +11,7 @@ std::vector<std::string> distributed_summary(const parallel::Communicator& comm,
                                              std::size_t n_local, double wall) {
   struct Row {
     double n, phases, decompose, halo, let, reduce, exchange, bytes, messages, ghosts, imported,
-        decompositions, calls;
+        decompositions, rebalances, calls;
   };
   const parallel::Traffic& tr = comm.traffic();
   const Row mine{static_cast<double>(n_local),
@@ -26,6 +26,7 @@ std::vector<std::string> distributed_summary(const parallel::Communicator& comm,
                  static_cast<double>(parts.ghosts),
                  static_cast<double>(parts.imported),
                  static_cast<double>(parts.decompositions),
+                 static_cast<double>(parts.rebalances),
                  static_cast<double>(tr.calls)};
   const std::vector<Row> rows = comm.allgather(mine);
   std::vector<std::string> out;
@@ -34,16 +35,16 @@ std::vector<std::string> distributed_summary(const parallel::Communicator& comm,
     const Row& x = rows[r];
     const double comm_s = x.reduce + x.exchange;
     char line[512];
-    std::snprintf(
-        line, sizeof line,
-        "virial: process %zu: %.0f particles; phases %.2f s, of which decomposition "
-        "%.2f (%.0f times), SPH halos %.2f, locally essential tree %.2f s (without its walk); in "
-        "communication calls %.2f s = %.0f %% of %.2f s (reductions %.2f, exchanges "
-        "%.2f s; waits included; %.0f calls); sent %.1f MB in %.0f messages; %.3g "
-        "ghosts, %.3g LET imports",
-        r, x.n, x.phases, x.decompose, x.decompositions, x.halo, x.let, comm_s,
-        wall > 0 ? 100 * comm_s / wall : 0.0, wall, x.reduce, x.exchange, x.calls, x.bytes / 1e6,
-        x.messages, x.ghosts, x.imported);
+    std::snprintf(line, sizeof line,
+                  "virial: process %zu: %.0f particles; phases %.2f s, of which decomposition "
+                  "%.2f (%.0f times, %.0f for imbalance), SPH halos %.2f, locally essential tree "
+                  "%.2f s (without its walk); in "
+                  "communication calls %.2f s = %.0f %% of %.2f s (reductions %.2f, exchanges "
+                  "%.2f s; waits included; %.0f calls); sent %.1f MB in %.0f messages; %.3g "
+                  "ghosts, %.3g LET imports",
+                  r, x.n, x.phases, x.decompose, x.decompositions, x.rebalances, x.halo, x.let,
+                  comm_s, wall > 0 ? 100 * comm_s / wall : 0.0, wall, x.reduce, x.exchange, x.calls,
+                  x.bytes / 1e6, x.messages, x.ghosts, x.imported);
     out.emplace_back(line);
   }
   return out;

@@ -58,13 +58,67 @@ std::uint64_t Simulation<Dim>::global_count() const {
   return distributed() ? comm_->allreduce(n, parallel::Op::Sum) : n;
 }
 
+namespace {
+
+//! Rebalance when a process's work exceeds the mean by this factor (the
+//! waits at every collective grow with the slowest process).
+constexpr double kImbalance = 1.25;
+
+}  // namespace
+
+template <int Dim>
+std::vector<double> Simulation<Dim>::work_weights() const {
+  if (!block_steps()) return {};
+  // The steps are powers of two of the segment: evaluations per unit time
+  // go as 1 / step (a step of the whole segment, or none assigned yet: 1).
+  // A function of the particles alone (checkpointed), so a restarted run
+  // cuts as the uninterrupted one.
+  std::vector<double> w(store_.size(), 1.0);
+  for (std::size_t i = 0; i < store_.size(); ++i) {
+    const Tick len = store_.ti_end[i] - store_.ti_begin[i];
+    if (len > 0) w[i] = static_cast<double>(kSegmentTicks) / static_cast<double>(len);
+  }
+  return w;
+}
+
+template <int Dim>
+bool Simulation<Dim>::imbalanced() const {
+  if (!block_steps()) return false;  // unit weights: the counts stay as cut
+  const std::vector<double> w = work_weights();
+  // One collective: every process's work, the largest against the mean.
+  const std::vector<double> all = comm_->allgather(parallel::total_weight(w, w.size()));
+  double sum = 0, most = 0;
+  for (const double x : all) {
+    sum += x;
+    most = std::max(most, x);
+  }
+  return most > kImbalance * sum / static_cast<double>(all.size());
+}
+
+template <int Dim>
+void Simulation<Dim>::rebalance() {
+  ScopedTimer t(times_.tree);
+  ScopedTimer d(dist_times_.decompose);
+  ++dist_times_.decompositions;
+  ++dist_times_.rebalances;
+  std::swap(store_.pos, store_.pos_at_build);
+  const std::vector<double> w = work_weights();
+  domain_ = parallel::decompose(*comm_, store_, box_, w);
+  parallel::redistribute(*comm_, domain_, store_);
+  tree_ = tree::build_in_cell(store_, tree::TreeParams{params_.tree.leaf_size, 0}, domain_.root.lo,
+                              domain_.root.size);
+  std::swap(store_.pos, store_.pos_at_build);
+  tree::refit(tree_, store_);
+}
+
 template <int Dim>
 void Simulation<Dim>::decompose_and_build() {
   ScopedTimer t(times_.tree);
   {
     ScopedTimer d(dist_times_.decompose);
     ++dist_times_.decompositions;
-    domain_ = parallel::decompose(*comm_, store_, box_);
+    const std::vector<double> w = work_weights();
+    domain_ = parallel::decompose(*comm_, store_, box_, w);
     parallel::redistribute(*comm_, domain_, store_);
   }
   tree_ = tree::build_in_cell(store_, tree::TreeParams{params_.tree.leaf_size, 0}, domain_.root.lo,
@@ -352,6 +406,9 @@ void Simulation<Dim>::return_wake_ups(const Halo& h) {
   template void Simulation<Dim>::distribute(const parallel::Communicator&);              \
   template std::uint64_t Simulation<Dim>::global_count() const;                          \
   template void Simulation<Dim>::decompose_and_build();                                  \
+  template std::vector<double> Simulation<Dim>::work_weights() const;                    \
+  template bool Simulation<Dim>::imbalanced() const;                                     \
+  template void Simulation<Dim>::rebalance();                                            \
   template typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(                  \
       double, std::span<const std::uint8_t>);                                            \
   template void Simulation<Dim>::refresh_ghosts(Halo&);                                  \

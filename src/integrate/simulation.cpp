@@ -106,10 +106,10 @@ void Simulation<Dim>::resume() {
   // positions, as that run had done.
   std::swap(store_.pos, store_.pos_at_build);
   if (distributed()) {
-    // Several processes: each has its own piece back; the decomposition of
-    // the build positions is the one of the interrupted run (it depends only
-    // on the particles), and the particles are already with their owners.
-    domain_ = parallel::decompose(*comm_, store_, box_);
+    // Several processes: each has its own piece back, the particles of its
+    // key range at the build positions, which give the interrupted run's
+    // splitters (whatever weights cut them).
+    domain_ = parallel::domain_of_pieces(*comm_, store_, box_);
     tree_ = tree::build_in_cell(store_, tree::TreeParams{params_.tree.leaf_size, 0},
                                 domain_.root.lo, domain_.root.size);
   } else {
@@ -259,6 +259,8 @@ void Simulation<Dim>::update_tree() {
     decompose_and_build();
   } else if (rebuild) {
     rebuild_tree();
+  } else if (distributed() && imbalanced()) {
+    rebalance();  // integrate/distributed.cpp
   } else {
     ScopedTimer t(times_.tree);
     tree::refit(tree_, store_);

@@ -147,6 +147,17 @@ class Simulation {
   void update_internal_energy();
   // Several processes (integrate/distributed.cpp).
   void decompose_and_build();
+  //! Work weights of the decomposition: each particle's force evaluations
+  //! per unit time relative to the longest step's (time bins; empty, i.e.
+  //! unit weights, for global steps).
+  std::vector<double> work_weights() const;
+  //! Time bins: the work weights' largest process sum exceeds the mean by
+  //! kImbalance. Collective.
+  bool imbalanced() const;
+  //! A new decomposition by the work weights between tree rebuilds: cut,
+  //! redistributed and built at the build positions, then refitted, so that
+  //! the trees stay the one-process tree's.
+  void rebalance();
   void distributed_hydro(bool first, std::span<const std::uint8_t> active);
   //! The work store of the SPH passes on several processes: the gas
   //! particles that this process's targets can reach, its own and the other

@@ -22,7 +22,8 @@ struct DistributedTimes {
   //! The locally essential tree: summaries, export, assembly, without the
   //! walk (in gravity) [s]
   double let = 0;
-  std::uint64_t decompositions = 0;  //!< decompositions (with the tree rebuilds)
+  std::uint64_t decompositions = 0;  //!< decompositions (with the tree rebuilds, and rebalances)
+  std::uint64_t rebalances = 0;      //!< of which between rebuilds, for imbalance
   std::uint64_t ghosts = 0;          //!< ghosts received, summed over the halos
   std::uint64_t imported = 0;        //!< LET particles and nodes received, summed over the passes
 };

@@ -234,6 +234,28 @@ Domain<Dim> decompose(const Communicator& comm, const ParticleStore<Dim>& store,
   return d;
 }
 
+template <int Dim>
+Domain<Dim> domain_of_pieces(const Communicator& comm, const ParticleStore<Dim>& store,
+                             const Box<Dim>& box) {
+  Domain<Dim> d;
+  d.root = global_root_cell<Dim>(comm, store.pos, box);
+  std::vector<std::uint64_t> keys;
+  tree::compute_keys<Dim>(store.pos, d.root.lo, d.root.size, keys);
+  // 1 + the largest key, 0 for none.
+  std::uint64_t past = 0;
+  for (const std::uint64_t k : keys) past = std::max(past, k + 1);
+  const std::vector<std::uint64_t> all = comm.allgather(past);
+  const auto P = static_cast<std::size_t>(comm.size());
+  d.splitters.assign(P + 1, 0);
+  d.splitters[P] = kKeyEnd<Dim>;
+  std::uint64_t run = 1;
+  for (std::size_t r = 1; r < P; ++r) {
+    run = std::max(run, all[r - 1]);
+    d.splitters[r] = run;
+  }
+  return d;
+}
+
 #define VIRIAL_INSTANTIATE(D)                                                                  \
   template RootCell<D> global_root_cell<D>(const Communicator&, std::span<const Vec<D>>,       \
                                            const Box<D>&);                                     \
@@ -243,7 +265,9 @@ Domain<Dim> decompose(const Communicator& comm, const ParticleStore<Dim>& store,
   template std::vector<std::uint64_t> find_splitters<D>(                                       \
       const Communicator&, std::span<const std::uint64_t>, std::span<const double>);           \
   template Domain<D> decompose<D>(const Communicator&, const ParticleStore<D>&, const Box<D>&, \
-                                  std::span<const double>);
+                                  std::span<const double>);                                    \
+  template Domain<D> domain_of_pieces<D>(const Communicator&, const ParticleStore<D>&,         \
+                                         const Box<D>&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

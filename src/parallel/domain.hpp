@@ -105,4 +105,14 @@ template <int Dim>
 Domain<Dim> decompose(const Communicator& comm, const ParticleStore<Dim>& store,
                       const Box<Dim>& box, std::span<const double> weights = {});
 
+//! The decomposition whose pieces the processes hold: every process has the
+//! particles of its key range (redistributed at these positions, e.g.
+//! restored from checkpoint pieces), whatever weights cut it. Splitter r is
+//! 1 + the largest key of processes 0 .. r - 1 (at least 1), which is what
+//! find_splitters gives: its splitter is the smallest s with W(key < s) >=
+//! t_r, one past a particle's key. Collective.
+template <int Dim>
+Domain<Dim> domain_of_pieces(const Communicator& comm, const ParticleStore<Dim>& store,
+                             const Box<Dim>& box);
+
 }  // namespace virial::parallel

@@ -11,6 +11,7 @@
 #include "ics/evrard.hpp"
 #include "integrate/simulation.hpp"
 #include "mpi_test_util.hpp"
+#include "parallel/domain.hpp"
 #include "parallel/store_ops.hpp"
 #include "parallel/unique_ids.hpp"
 
@@ -67,11 +68,24 @@ Worst compare_particles(const ParticleStore<3>& s, const ParticleStore<3>& ref) 
 
 //! Runs `steps` steps (global, or of the time bins, segments of 0.05) on one
 //! process and on all, comparing after each.
-void evrard_against_one_process(bool bins, int steps, int leaf_size = 16, bool refit = false) {
+void evrard_against_one_process(bool bins, int steps, int leaf_size = 16, bool refit = false,
+                                bool skew = false) {
   const Communicator& comm = world();
   ics::EvrardOptions o;
   o.n = 2000;
-  const auto ic = ics::evrard(o);
+  auto ic = ics::evrard(o);
+  if (skew) {
+    // The particles of one octant (x, y, z > 0, an eighth of the sphere)
+    // squeezed to 0.2 times their spread (125 times denser): their steps are
+    // several times shorter, and all this work lies in one top cell of the
+    // curve, on one side of every cut.
+    const Vec<3> c(0.4, 0.4, 0.4);
+    for (std::size_t i = 0; i < ic.store.size(); ++i) {
+      if (ic.store.pos[i].minCoeff() <= 0) continue;
+      ic.store.pos[i] = c + 0.2 * (ic.store.pos[i] - c);
+      ic.store.h[i] *= 0.2;
+    }
+  }
   const std::size_t n = ic.store.size();
   integrate::Simulation<3> ref(evrard_params(bins, leaf_size, refit), ic.store, ic.box, 0.0);
   ref.start();
@@ -130,6 +144,26 @@ void evrard_against_one_process(bool bins, int steps, int leaf_size = 16, bool r
   if (bins) {
     EXPECT_LT(fewest_active, n / 2);
   }
+  if (skew) {
+    // The decomposition follows the work (force evaluations per unit time):
+    // redone for imbalance between the rebuilds, and the lump's processes
+    // then hold fewer particles than the others.
+    const double here = static_cast<double>(sim.store().size());
+    const Balance count = balance(comm, here);
+    const std::uint64_t rebalances =
+        comm.allreduce(std::uint64_t{sim.distributed_times().rebalances}, Op::Max);
+    if (comm.is_root())
+      std::printf(
+          "  skewed: %llu rebalances, particles per process %.0f .. %.0f (mean %.0f); tree "
+          "rebuilds %llu, one process %llu\n",
+          static_cast<unsigned long long>(rebalances), count.min, count.max, count.mean,
+          static_cast<unsigned long long>(sim.rebuilds()),
+          static_cast<unsigned long long>(ref.rebuilds()));
+    if (comm.size() > 1) {
+      EXPECT_GT(rebalances, 0u);
+      EXPECT_GT(count.max, 1.2 * count.mean);
+    }
+  }
   // Measured (2 and 3 processes): energies 3.6e-15 of |E_pot|, momenta 9e-16
   // of sum m |v| (the order of the sums over processes); every particle's
   // position, velocity, acceleration, density and entropy bit for bit equal
@@ -165,6 +199,20 @@ TEST(DistributedRun, EvrardSmallLeavesMatchOneProcess) {
 // which all processes do together when one process alone would.
 TEST(DistributedRun, EvrardRefitsMatchOneProcess) {
   evrard_against_one_process(true, 12, 16, true);
+}
+
+// Work off the curve's middle: the decomposition by work weights and its
+// redecomposition when a process's work exceeds the mean by 25 %, between
+// the drift rebuilds (trees built at the build positions, then refitted),
+// still give the one-process run. Measured: 2 processes 1 rebalance,
+// particles per process 407 .. 1601; 3 processes 2 rebalances, 194 .. 1065;
+// energies <= 3.3e-15, per particle <= 7.8e-16 (rho), acc 4.3e-16. Mutations:
+// the rebalance's trees built at the current positions fail with 1.7e-2 in
+// acc; shared walk groups given only their active particles' box (the
+// LET's first active-only version) fail on 3 processes with 1.2e-3. ~1.5 s
+// of CPU per process count.
+TEST(DistributedRun, SkewedWorkRebalancesAndMatchesOneProcess) {
+  evrard_against_one_process(true, 12, 16, true, true);
 }
 
 // A periodic unit cube of 1000 particles (uniform plus a dense clump, small
