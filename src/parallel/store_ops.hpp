@@ -52,23 +52,6 @@ void append_store(ParticleStore<Dim>& a, const ParticleStore<Dim>& b) {
   });
 }
 
-//! Overwrites row rows[i] of `dst` with particle i of `src`, every field
-//! (both with the same gas fields).
-template <int Dim>
-void copy_rows(ParticleStore<Dim>& dst, std::span<const std::uint32_t> rows,
-               const ParticleStore<Dim>& src) {
-  std::vector<const void*> fields;
-  src.for_each_field([&](const FieldInfo&, const auto& v) { fields.push_back(&v); });
-  std::size_t k = 0;
-  const std::size_t n = dst.size();
-  dst.for_each_field([&](const FieldInfo&, auto& v) {
-    using Vt = std::decay_t<decltype(v)>;
-    const Vt& w = *static_cast<const Vt*>(fields[k++]);
-    if (v.size() != n || w.size() != src.size()) return;  // not carried
-    for (std::size_t i = 0; i < rows.size(); ++i) v[rows[i]] = w[i];
-  });
-}
-
 //! The rows idx[0], idx[1], ... of `s`, every field (repetitions allowed).
 template <int Dim>
 ParticleStore<Dim> select_rows(const ParticleStore<Dim>& s, std::span<const std::uint32_t> idx) {
