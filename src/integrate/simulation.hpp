@@ -124,6 +124,8 @@ class Simulation {
   const PhaseTimes& times() const { return times_; }
   //! Phase timers, also charged by the run loop (I/O).
   PhaseTimes& times() { return times_; }
+  //! Several processes: the distributed-only parts of the phases.
+  const DistributedTimes& distributed_times() const { return dist_times_; }
   //! Number of tree rebuilds (the rest of the steps refit).
   std::uint64_t rebuilds() const { return rebuilds_; }
   //! Sinks formed and gas particles accreted by sinks since the start (src/sinks).
@@ -157,28 +159,46 @@ class Simulation {
                                           std::span<const std::uint8_t> targets);
   // Several processes (integrate/distributed.cpp).
   void decompose_and_build();
+  //! Work weights of the decomposition: each particle's force evaluations
+  //! per unit time relative to the longest step's (time bins; empty, i.e.
+  //! unit weights, for global steps).
+  std::vector<double> work_weights() const;
+  //! Time bins: the work weights' largest process sum exceeds the mean by
+  //! kImbalance. Collective.
+  bool imbalanced() const;
+  //! A new decomposition by the work weights between tree rebuilds: cut,
+  //! redistributed and built at the build positions, then refitted, so that
+  //! the trees stay the one-process tree's.
+  void rebalance();
   void distributed_hydro(bool first, std::span<const std::uint8_t> active, bool refresh_neighbours);
-
-  //! The store with the SPH ghosts of the other processes (margin as in
-  //! parallel::exchange_halo), its tree, and where the local particles lie in it.
+  //! The work store of the SPH passes on several processes: the gas
+  //! particles that this process's targets can reach, its own and the other
+  //! processes' (ghosts), with only the fields the passes read and write
+  //! (parallel::GhostRecord), in curve order, and its tree.
   struct Halo {
-    ParticleStore<Dim> store;
+    ParticleStore<Dim> store;  //!< trimmed: the passes' fields only
     tree::Octree<Dim> tree;
-    std::vector<std::uint8_t> local;  //!< per row of `store`: a local particle
-    std::vector<std::uint32_t> rows;  //!< the row of local particle i
-    parallel::HaloRoutes routes;      //!< where this process's ghosts went
-    std::vector<int> source;          //!< per row of `store`: the ghost's process (-1: local)
+    std::vector<std::uint8_t> local;         //!< per row: a particle of this process
+    std::vector<std::uint32_t> at;           //!< per row: its index in store_, or its arrival index
+    std::vector<std::uint8_t> target;        //!< per row: a target of this process's passes
+    std::vector<double> step;                //!< per row: the step length (the limiter's)
+    std::vector<std::uint32_t> ghost_row;    //!< per arrival: its row
+    std::vector<std::uint8_t> ghost_target;  //!< per arrival: a target of its owner
+    std::vector<std::size_t> from;           //!< arrivals per source process
+    parallel::HaloRoutes routes;             //!< where this process's ghosts went
+    std::vector<std::uint8_t> route_target;  //!< per route entry: a target here
   };
-  Halo with_ghosts(double margin);
-  //! Brings the locals and ghosts of `h` up to date (the same particles,
-  //! their new h, rho, P ...; positions unchanged) and the tree's h_max.
+  //! The work store for the targets `active` (all gas when empty), ghosts
+  //! for h up to (1 + margin) times the current.
+  Halo with_ghosts(double margin, std::span<const std::uint8_t> active);
+  //! Between the passes: the owners' new h, rho, f, div v, |curl v| and A of
+  //! the target ghosts, then the pressures (EOS) and the tree's h_max.
   void refresh_ghosts(Halo& h);
-  void take_locals(const Halo& h);
-  //! Per row of h.store: 1 for the locals marked in `marks` here or, as
-  //! ghosts, on another process (their owners learn of it); 0 for ghosts.
+  //! Per particle of this process: 1 where `marks` (per row of h.store)
+  //! marks it here or, as a ghost, on another process.
   std::vector<std::uint8_t> owners_marks(const Halo& h, std::span<const std::uint8_t> marks);
-  //! Lowers the locals' dt_wake to what their ghosts got on other processes
-  //! (h.store's dt_wake after the force pass).
+  //! The wake-ups that this process's targets gave ghosts, to their owners
+  //! (each keeps the smallest).
   void return_wake_ups(const Halo& h);
   // Comoving runs (integrate/comoving.cpp).
   void setup_comoving();
@@ -222,6 +242,7 @@ class Simulation {
   bool wrapped_since_build_ = false;
   std::uint64_t rebuilds_ = 0;
   PhaseTimes times_;
+  DistributedTimes dist_times_;
   std::uint64_t force_evaluations_ = 0;
   std::uint64_t neighbour_refreshes_ = 0;
   std::uint64_t sinks_formed_ = 0, sink_accretions_ = 0;

@@ -78,8 +78,9 @@ std::pair<Vec<Dim>, double> cell_geometry(const RootCell<Dim>& root, const KeyCe
 //! keys (any order), `weights` their work (empty: 1 each; must be >= 0). A
 //! piece then differs from W / P by less than the heaviest single key's total
 //! weight (with weight 1 and distinct keys: by less than one particle).
-//! Bisection over the key bits, one reduction of P - 1 values per bit (at most
-//! Dim * kKeyBits rounds); deterministic. Collective.
+//! A K-way search over the key bits, one reduction of (P - 1)(K - 1) values
+//! per round (K = 2^12 for a few processes: 6 rounds for 63 bits; fewer bits
+//! a round for many, 2 bits at 1e4); deterministic. Collective.
 template <int Dim>
 std::vector<std::uint64_t> find_splitters(const Communicator& comm,
                                           std::span<const std::uint64_t> keys,
@@ -103,5 +104,15 @@ double total_weight(std::span<const double> weights, std::size_t n);
 template <int Dim>
 Domain<Dim> decompose(const Communicator& comm, const ParticleStore<Dim>& store,
                       const Box<Dim>& box, std::span<const double> weights = {});
+
+//! The decomposition whose pieces the processes hold: every process has the
+//! particles of its key range (redistributed at these positions, e.g.
+//! restored from checkpoint pieces), whatever weights cut it. Splitter r is
+//! 1 + the largest key of processes 0 .. r - 1 (at least 1), which is what
+//! find_splitters gives: its splitter is the smallest s with W(key < s) >=
+//! t_r, one past a particle's key. Collective.
+template <int Dim>
+Domain<Dim> domain_of_pieces(const Communicator& comm, const ParticleStore<Dim>& store,
+                             const Box<Dim>& box);
 
 }  // namespace virial::parallel

@@ -4,6 +4,7 @@
 #include "parallel/let_gravity.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -14,12 +15,14 @@
 #include "parallel/exchange.hpp"
 #include "parallel/let_nodes.hpp"
 #include "tree/keys.hpp"
+#include "tree/moments.hpp"
 #include "tree/walk_groups.hpp"
 
 namespace virial::parallel {
 namespace {
 
 using namespace let_nodes;  // the node arithmetic (parallel/let_nodes.hpp)
+using Clock = std::chrono::steady_clock;
 
 //! A node of the top tree (the key cells above the domain cells), the same on
 //! every process.
@@ -32,6 +35,13 @@ struct Top {
   int child[kK] = {};
   V lo = V::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   double a_min = std::numeric_limits<double>::infinity();
+};
+
+//! The active particles of a domain cell (time bins: only their groups walk,
+//! each for the box of its active particles, tree_gravity.cpp).
+struct ActiveBox {
+  double lo[3] = {}, hi[3] = {};
+  std::uint64_t count = 0;
 };
 
 //! A requester's box: every target group of process q lies inside.
@@ -68,6 +78,9 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
       cover_key_range<3>(domain.splitters[static_cast<std::size_t>(me)],
                          domain.splitters[static_cast<std::size_t>(me) + 1]);
   std::vector<NodeRec> summary(mine.size());
+  std::vector<ActiveBox> my_active(mine.size());
+  if (!active.empty() && active.size() != nl)
+    throw RuntimeFailure("let_gravity: the active mask does not match the particle store");
   std::vector<std::uint32_t> my_b(mine.size()), my_e(mine.size());
   std::vector<std::int32_t> my_node(mine.size(), -1);
   for (std::size_t i = 0; i < mine.size(); ++i) {
@@ -87,15 +100,24 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     r.half = half;
     r.a_min = std::numeric_limits<double>::infinity();
     V lo = V::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    V alo = lo, ahi = hi;
+    std::uint64_t na = 0;
     for (std::uint32_t j = my_b[i]; j < my_e[i]; ++j) {
       r.a_min = std::min(r.a_min, store.acc_grav[j].norm());
       lo = lo.cwiseMin(store.pos[j]);
       hi = hi.cwiseMax(store.pos[j]);
+      if (!active.empty() && !active[j]) continue;
+      alo = alo.cwiseMin(store.pos[j]);
+      ahi = ahi.cwiseMax(store.pos[j]);
+      ++na;
     }
     for (int d = 0; d < 3; ++d) {
       r.lo[d] = lo[d];
       r.hi[d] = hi[d];
+      my_active[i].lo[d] = alo[d];
+      my_active[i].hi[d] = ahi[d];
     }
+    my_active[i].count = na;
     if (r.count > ls) {
       // The cell is a node of the local tree (every ancestor holds more
       // than leaf_size of these particles, so it was split down to here).
@@ -113,8 +135,10 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     }
   }
 
-  // 2. Every process's cells, in rank order = key order.
+  // 2. Every process's cells, in rank order = key order, and their active
+  // particles' boxes.
   std::vector<NodeRec> all;
+  std::vector<ActiveBox> all_active;
   std::size_t my_off = 0;
   {
     std::vector<NodeRec> send;
@@ -122,13 +146,16 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     std::vector<std::size_t> counts(static_cast<std::size_t>(P), summary.size()), rc;
     all = comm.alltoallv<NodeRec>(send, counts, &rc);
     for (int q = 0; q < me; ++q) my_off += rc[static_cast<std::size_t>(q)];
+    std::vector<ActiveBox> asend;
+    for (int q = 0; q < P; ++q) asend.insert(asend.end(), my_active.begin(), my_active.end());
+    all_active = comm.alltoallv<ActiveBox>(asend, counts);
   }
   const std::size_t ncells = all.size();
 
   // 3. The particles of small cells (<= leaf_size: leaves of the global tree
   // or parts of one) go to every process.
   std::vector<std::size_t> gathered_off(ncells, 0);
-  ParticleStore<3> gathered;
+  std::vector<ParticleRec> gathered;
   {
     std::vector<std::uint32_t> idx;
     std::vector<int> dest;
@@ -142,7 +169,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
         }
       }
     }
-    gathered = send_copies(comm, store, idx, dest);
+    gathered = exchange_values<ParticleRec>(comm, particle_recs(store, idx), dest);
     std::size_t off = 0;
     for (std::size_t g = 0; g < ncells; ++g) {
       if (all[g].owner == me || all[g].count > ls) continue;
@@ -200,12 +227,18 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
   // for the whole group's box, so its requester box takes in the group. The
   // other members' cells then lie inside that box, so step 6 opens them down
   // to their particles: the group is there in full, as on one process.
+  // Time bins: the boxes of the active particles only (a group walks for
+  // its active particles' box), the smallest |a_old| of all (a group's
+  // criterion takes it over all its particles, which may lie in cells
+  // without active ones).
   std::vector<Request> req(static_cast<std::size_t>(P));
-  for (std::size_t g = 0; g < ncells; ++g)
-    if (all[g].count > 0)
-      req[static_cast<std::size_t>(all[g].owner)].add(V(all[g].lo[0], all[g].lo[1], all[g].lo[2]),
-                                                      V(all[g].hi[0], all[g].hi[1], all[g].hi[2]),
-                                                      all[g].a_min);
+  for (std::size_t g = 0; g < ncells; ++g) {
+    Request& rq = req[static_cast<std::size_t>(all[g].owner)];
+    if (all[g].count > 0) rq.a_min = std::min(rq.a_min, all[g].a_min);
+    const ActiveBox& ab = all_active[g];
+    if (ab.count > 0)
+      rq.add(V(ab.lo[0], ab.lo[1], ab.lo[2]), V(ab.hi[0], ab.hi[1], ab.hi[2]), all[g].a_min);
+  }
   std::vector<std::vector<int>> runs;
   auto visit = [&](auto&& self, int ti) -> void {
     const Top& t = tops[static_cast<std::size_t>(ti)];
@@ -238,20 +271,28 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     runs.push_back({0});
   else if (tops[0].kind == Top::Split)
     visit(visit, 0);
+  // A shared group walks on each member process with active particles in
+  // it, and its own pairs take every member, active or not: such a process
+  // gets the whole group's box (all its particles), so that the other
+  // members' cells are opened down to their particles there.
   for (const auto& run : runs) {
-    std::vector<int> owners;
+    std::vector<int> owners, active_owners;
     Request box;
     for (const int ti : run) {
       const Top& t = tops[static_cast<std::size_t>(ti)];
       for (std::size_t g = t.ca; g < t.cb; ++g) {
         if (all[g].count == 0) continue;
-        if (std::find(owners.begin(), owners.end(), all[g].owner) == owners.end())
-          owners.push_back(all[g].owner);
+        const int q = all[g].owner;
+        if (std::find(owners.begin(), owners.end(), q) == owners.end()) owners.push_back(q);
+        if (all_active[g].count > 0 &&
+            std::find(active_owners.begin(), active_owners.end(), q) == active_owners.end())
+          active_owners.push_back(q);
       }
       if (t.count > 0) box.add(t.lo, t.hi, t.a_min);
     }
     if (owners.size() < 2) continue;
-    for (const int q : owners) req[static_cast<std::size_t>(q)].add(box.lo, box.hi, box.a_min);
+    for (const int q : active_owners)
+      req[static_cast<std::size_t>(q)].add(box.lo, box.hi, box.a_min);
   }
 
   // 6. What this process's subtrees must show each requester: a node that
@@ -343,7 +384,8 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
   // 7. The exchange: nodes, then the particles of the leaves among them (both
   // by source rank, then in emission order).
   const std::vector<NodeRec> recs = comm.alltoallv<NodeRec>(out, out_count);
-  const ParticleStore<3> imported = send_copies(comm, store, pidx, pdest);
+  const std::vector<ParticleRec> imported =
+      exchange_values<ParticleRec>(comm, particle_recs(store, pidx), pdest);
   std::vector<std::size_t> let_at(ncells, SIZE_MAX), leaf_off(recs.size(), 0);
   {
     std::size_t off = 0;
@@ -432,6 +474,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     ct.end[n] = static_cast<std::uint32_t>(pick.size());
   };
   Rows S;
+  auto pick_row = [&](std::uint32_t k) { return pick[k]; };
   S.add(store, gas);
   S.add(gathered, gas);
   S.add(imported, gas);
@@ -441,7 +484,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     if (t.kind == Top::Leaf) {
       for (std::size_t g = t.ca; g < t.cb; ++g) append_cell(g);
       ct.end[n] = static_cast<std::uint32_t>(pick.size());
-      leaf_moments(ct, n, S, pick, gas);
+      tree::leaf_moments(ct, n, S, pick_row, gas);
       ct.leaves.push_back(n);
     } else if (t.kind == Top::Split) {
       const std::int32_t c0 = add_children(n);
@@ -454,7 +497,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
         self(self, t.child[k], c0 + k);
       }
       ct.end[n] = static_cast<std::uint32_t>(pick.size());
-      inner_moments(ct, n);
+      tree::inner_moments(ct, n);
     } else if (t.kind == Top::Cover) {
       const std::size_t g = t.ca;
       const NodeRec& r = all[g];
@@ -463,7 +506,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
       } else if (r.count <= ls) {
         for (std::size_t h = t.ca; h < t.cb; ++h) append_cell(h);
         ct.end[n] = static_cast<std::uint32_t>(pick.size());
-        leaf_moments(ct, n, S, pick, gas);
+        tree::leaf_moments(ct, n, S, pick_row, gas);
         ct.leaves.push_back(n);
       } else if (r.owner == me) {
         copy_local(copy_local, my_node[g - my_off], n);
@@ -506,8 +549,6 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
   // 9. The walk: the targets are this process's (active) particles and, in
   // groups shared with other processes, the group's other active particles
   // (so that the walk is for the one-process box; their results are dropped).
-  if (!active.empty() && active.size() != nl)
-    throw RuntimeFailure("let_gravity: the active mask does not match the particle store");
   auto is_active = [&](std::size_t k) {
     if (pick[k] < nl) return active.empty() || active[pick[k]] != 0;
     if (pick[k] >= base_d) return false;  // a pseudo node's stand-in
@@ -524,10 +565,12 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
       for (std::uint32_t k = groups.begin[g]; k < groups.end[g]; ++k) act[k] = is_active(k);
     }
   }
+  const auto walk_start = Clock::now();
   const gravity::GravityStats gs =
       walk ? walk(cs, ct, act)
            : gravity::tree_gravity(cs, ct, params, opening, gravity::FarField::Single,
                                    gravity::OpenLaw{}, act);
+  const auto walk_end = Clock::now();
   store.potential.resize(nl, 0.0);
   for (std::size_t k = 0; k < cs.size(); ++k) {
     if (pick[k] >= nl || !act[k]) continue;
@@ -539,6 +582,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
     stats->imported_nodes = recs.size();
     stats->imported_particles = gathered.size() + imported.size();
     stats->tree_nodes = ct.size();
+    stats->walk_seconds = std::chrono::duration<double>(walk_end - walk_start).count();
   }
   return gs;
 }
@@ -551,16 +595,20 @@ gravity::GravityStats let_gravity(const Communicator& comm, const Domain<3>& dom
                                   std::span<const std::uint8_t> active, std::uint64_t ti_now,
                                   double periodic, const LetWalk& walk, double open_above,
                                   LetStats* stats) {
-  return gravity::OpeningCriteria::select(params.opening, "gravity.opening", [&](auto o) {
-    using O = typename decltype(o)::type;
-    if constexpr (O::needs_old_acceleration) {
-      if (first)
-        return let_walk(gravity::GeometricOpening::from(params), comm, domain, store, tree,
-                        leaf_size, params, active, ti_now, periodic, walk, open_above, stats);
-    }
-    return let_walk(O::from(params), comm, domain, store, tree, leaf_size, params, active, ti_now,
-                    periodic, walk, open_above, stats);
-  });
+  const auto start = Clock::now();
+  const gravity::GravityStats gs =
+      gravity::OpeningCriteria::select(params.opening, "gravity.opening", [&](auto o) {
+        using O = typename decltype(o)::type;
+        if constexpr (O::needs_old_acceleration) {
+          if (first)
+            return let_walk(gravity::GeometricOpening::from(params), comm, domain, store, tree,
+                            leaf_size, params, active, ti_now, periodic, walk, open_above, stats);
+        }
+        return let_walk(O::from(params), comm, domain, store, tree, leaf_size, params, active,
+                        ti_now, periodic, walk, open_above, stats);
+      });
+  if (stats) stats->seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return gs;
 }
 
 }  // namespace virial::parallel

@@ -39,31 +39,16 @@ void append_store(ParticleStore<Dim>& a, const ParticleStore<Dim>& b) {
   std::vector<const void*> fields;
   b.for_each_field([&](const FieldInfo&, const auto& v) { fields.push_back(&v); });
   std::size_t k = 0;
-  a.for_each_field([&](const FieldInfo&, auto& v) {
+  a.for_each_field([&](const FieldInfo& info, auto& v) {
     using Vt = std::decay_t<decltype(v)>;
     const Vt& w = *static_cast<const Vt*>(fields[k++]);
+    // Not carried (the size test alone cannot tell when `a` is empty).
+    if (info.scope == FieldScope::GasOnly && !gas) return;
     if (v.size() != na) return;  // a field this store does not carry
     if (w.size() == nb)
       v.insert(v.end(), w.begin(), w.end());
     else
       v.resize(na + nb, zero_value<typename Vt::value_type>());
-  });
-}
-
-//! Overwrites row rows[i] of `dst` with particle i of `src`, every field
-//! (both with the same gas fields).
-template <int Dim>
-void copy_rows(ParticleStore<Dim>& dst, std::span<const std::uint32_t> rows,
-               const ParticleStore<Dim>& src) {
-  std::vector<const void*> fields;
-  src.for_each_field([&](const FieldInfo&, const auto& v) { fields.push_back(&v); });
-  std::size_t k = 0;
-  const std::size_t n = dst.size();
-  dst.for_each_field([&](const FieldInfo&, auto& v) {
-    using Vt = std::decay_t<decltype(v)>;
-    const Vt& w = *static_cast<const Vt*>(fields[k++]);
-    if (v.size() != n || w.size() != src.size()) return;  // not carried
-    for (std::size_t i = 0; i < rows.size(); ++i) v[rows[i]] = w[i];
   });
 }
 

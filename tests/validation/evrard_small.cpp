@@ -32,14 +32,13 @@ TEST(EvrardSmall, EnergyConservedAndCollapseTimedRight) {
     max_err = std::max(max_err, std::abs(s["E_tot"][k] - e0) / std::abs(e0));
   }
   std::printf("max |dE/E| = %.3e over %zu steps\n", max_err, t.size() - 1);
-  // Measured 1.94e-3 with individual time steps (1790 steps, 639 force
-  // evaluations per particle; 1.64e-3 at the times every particle is
-  // synchronised, the rest from the extrapolated potentials of particles in
-  // mid-step), 5.0e-4 with global steps (1103 steps; 2e4 particles: 1.1e-3,
-  // 1e5: 1.1e-3; docs/validation.md). Bound 2e-3, the goal of individual
-  // steps: the margin is thin (3 %), and the deterministic code reproduces
-  // the figure on this machine; a regression of the time bins fails it.
-  EXPECT_LT(max_err, 2e-3);
+  // Measured 1.163e-3 with individual time steps and the refresh of
+  // inactive neighbours' densities (1790 steps, 663 force and 198 neighbour
+  // density evaluations per particle), 1.37e-3 without the refresh, 5.0e-4
+  // with global steps (1103 steps; docs/validation.md). Bound 1.3e-3, under
+  // the 2e-3 goal: 12 % margin, and a run without the refresh (or
+  // with a refresh that misses neighbours) fails it.
+  EXPECT_LT(max_err, 1.3e-3);
   const auto i_kin = std::max_element(s["E_kin"].begin(), s["E_kin"].end()) - s["E_kin"].begin();
   const auto i_pot = std::min_element(s["E_pot"].begin(), s["E_pot"].end()) - s["E_pot"].begin();
   std::printf("peak E_kin at t = %.3f, minimum E_pot at t = %.3f\n", t[i_kin], t[i_pot]);

@@ -57,14 +57,15 @@ TEST(SedovCold, TimeBinsKeepTheShockAndTheEnergyAtAFifthOfTheCost) {
       bins.evaluations, bins.steps, global.evaluations, global.steps,
       bins.evaluations / global.evaluations, bins.max_energy_error, global.max_energy_error,
       loose.max_energy_error);
-  // Measured ratio 0.114 to t = 0.05 (734 608 against 6 455 296; 53.6
-  // evaluations per particle to t = 0.1). Goal: below one half.
+  // Measured ratio 0.183 to t = 0.05 (1 181 264 against 6 455 296; 74.9
+  // force evaluations per particle to t = 0.1, plus 52.9 density evaluations
+  // of inactive neighbours, time.refresh_neighbours). Goal: below one half.
   EXPECT_LT(bins.evaluations, 0.5 * global.evaluations);
-  // Measured 1.17e-3 (the global step: 6.4e-4 to t = 0.05). Bound 2e-3, the goal: the
+  // Measured 9.26e-4 (the global step: 6.35e-4 to t = 0.05). Bound 2e-3, the goal: the
   // wake-up's cut kicks must return what the blast gives the cold gas.
   EXPECT_LT(bins.max_energy_error, 2e-3);
-  // Measured: without the limiter E_tot is off by 2.0 E_tot(0) by t = 0.05
-  // (3.1 by t = 0.1): cold particles in the longest bin are kicked only at
+  // Measured: without the limiter E_tot is off by 1.71 E_tot(0) by t = 0.05
+  // (2.0 before the neighbour refresh): cold particles in the longest bin are kicked only at
   // their step's end, long after the shock has passed them. Asserted > 0.1,
   // so that a limiter that does nothing cannot pass the test above unnoticed.
   EXPECT_GT(loose.max_energy_error, 0.1);
