@@ -26,7 +26,6 @@ void Simulation<Dim>::distribute(const parallel::Communicator& comm) {
   auto refuse = [](const std::string& what) {
     throw InputError(what + " on several processes is not supported yet: run with one process");
   };
-  if (params_.sinks.enabled) refuse("sinks.enabled = true");
   if (params_.tree.leaf_size < 2) refuse("tree.leaf_size = 1");
   // TreePM's mesh: on the processes' slabs (FFTW-MPI), sized for all particles.
   if constexpr (Dim == 3) {

@@ -93,6 +93,7 @@ void Simulation<Dim>::start() {
     double rho_max = 0;
     for (std::size_t i = 0; i < store_.size(); ++i)
       if (store_.type[i] == ParticleType::Gas) rho_max = std::max(rho_max, store_.rho[i]);
+    if (distributed()) rho_max = comm_->allreduce(rho_max, parallel::Op::Max);  // alike everywhere
     params_.sinks.check_initial_density(rho_max);
   }
   started_ = true;

@@ -1,7 +1,9 @@
 //! The Simulation's hooks into the sink module (src/sinks; docs/physics.md
 //! §24): creation and accretion at the end of a step, for the particles whose
-//! step ended (Bate, Bonnell & Price 1995), and the sinks' time steps.
+//! step ended (Bate, Bonnell & Price 1995), and the sinks' time steps; on
+//! several processes through integrate/distributed_sinks.hpp.
 #include "core/dims.hpp"
+#include "integrate/distributed_sinks.hpp"
 #include "integrate/simulation.hpp"
 #include "sinks/sink_step.hpp"
 
@@ -17,12 +19,19 @@ void Simulation<Dim>::sink_pass(std::span<const std::uint8_t> active) {
     const sinks::Physics g{params_.gravity.G, params_.gravity.softening,
                            params_.hydro.eos == "adiabatic" ? sinks::ThermalEnergy::Evolved
                                                             : sinks::ThermalEnergy::FromPressure};
+    // Several processes: the counts are over all of them, alike on each.
     const sinks::SinkPass r =
-        sinks::form_and_accrete(store_, tree_, box_, params_.sinks, g, active);
+        distributed() ? distributed_sink_pass(*comm_, store_, tree_, box_, params_.sinks, g, active)
+                      : sinks::form_and_accrete(store_, tree_, box_, params_.sinks, g, active);
     sinks_formed_ += r.formed;
     sink_accretions_ += r.accreted;
     // The store shrank: the tree's particle ranges no longer hold.
-    if (r.removed > 0) rebuild_tree();
+    if (r.removed > 0) {
+      if (distributed())
+        decompose_and_build();
+      else
+        rebuild_tree();
+    }
   } else {
     (void)active;
   }
@@ -32,7 +41,11 @@ template <int Dim>
 void Simulation<Dim>::sink_timesteps(std::span<double> dt) const {
   if constexpr (Dim == 3) {
     if (!params_.sinks.enabled) return;
-    sinks::sink_timesteps(store_, sinks::Physics{params_.gravity.G, params_.gravity.softening}, dt);
+    const sinks::Physics g{params_.gravity.G, params_.gravity.softening};
+    if (distributed())
+      distributed_sink_timesteps(*comm_, store_, g, dt);
+    else
+      sinks::sink_timesteps(store_, g, dt);
   } else {
     (void)dt;
   }

@@ -106,6 +106,15 @@ Verdict judge(const ParticleStore<3>& s, const Box<3>& box, std::size_t i,
 std::size_t form_sinks(ParticleStore<3>& s, const tree::Octree<3>& tree, const Box<3>& box,
                        const SinkParams& p, const Physics& g, std::span<const std::uint8_t> active,
                        std::vector<std::uint8_t>& removed) {
+  const NeighbourSearch near = [&](const Vec<3>& x, double r, std::vector<std::uint32_t>& out) {
+    tree::collect_candidates(tree, s, box, x, x, r, tree::NeighbourMode::Gather, out);
+  };
+  return form_sinks(s, near, box, p, g, active, removed);
+}
+
+std::size_t form_sinks(ParticleStore<3>& s, const NeighbourSearch& near, const Box<3>& box,
+                       const SinkParams& p, const Physics& g, std::span<const std::uint8_t> active,
+                       std::vector<std::uint8_t>& removed) {
   const std::size_t n = s.size();
   removed.resize(n, 0);
   std::vector<std::uint32_t> candidates;
@@ -123,13 +132,16 @@ std::size_t form_sinks(ParticleStore<3>& s, const tree::Octree<3>& tree, const B
   for (const auto i : candidates) {
     if (removed[i]) continue;  // absorbed by a sink formed in this pass
     cand.clear();
-    tree::collect_candidates(tree, s, box, s.pos[i], s.pos[i], p.accretion_radius,
-                             tree::NeighbourMode::Gather, cand);
+    near(s.pos[i], p.accretion_radius, cand);
     members.assign(1, i);
     for (const auto j : cand)
       if (j != i && !removed[j] && s.type[j] == ParticleType::Gas &&
           box.separation(s.pos[i], s.pos[j]).squaredNorm() < r2_acc)
         members.push_back(j);
+    // Store order (the tree's walk gives it already): the energies' sums and
+    // the absorptions then run in one order on any number of processes,
+    // where the store is the processes' pieces in rank order.
+    std::sort(members.begin() + 1, members.end());
     if (judge(s, box, i, members, p, g, active) != Verdict::Formed) continue;
     // The candidate becomes the sink and absorbs its group.
     s.type[i] = ParticleType::Sink;

@@ -21,6 +21,7 @@
 //! that evolves its entropy and sum 3/2 m P / rho for isothermal and
 //! barotropic gas (ThermalEnergy; docs/physics.md §24.2).
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -97,6 +98,18 @@ Verdict judge(const ParticleStore<3>& s, const Box<3>& box, std::size_t i,
 //! `removed`. `active` empty: every particle is active. The tree must be
 //! current (gas neighbour search). Returns the number of sinks formed.
 std::size_t form_sinks(ParticleStore<3>& s, const tree::Octree<3>& tree, const Box<3>& box,
+                       const SinkParams& p, const Physics& g, std::span<const std::uint8_t> active,
+                       std::vector<std::uint8_t>& removed);
+
+//! Appends to `out` the indices of (at least) every gas particle of the store
+//! within `radius` of `x` (callers filter by exact distance).
+using NeighbourSearch =
+    std::function<void(const Vec<3>& x, double radius, std::vector<std::uint32_t>& out)>;
+
+//! form_sinks with the gas neighbours from `near` instead of a tree (the
+//! distributed pass: integrate/distributed_sinks.cpp). A group's members are
+//! taken in store order whatever order `near` gives them in.
+std::size_t form_sinks(ParticleStore<3>& s, const NeighbourSearch& near, const Box<3>& box,
                        const SinkParams& p, const Physics& g, std::span<const std::uint8_t> active,
                        std::vector<std::uint8_t>& removed);
 

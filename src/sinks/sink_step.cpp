@@ -9,16 +9,26 @@
 #include "gravity/softening.hpp"
 #include "sinks/accretion.hpp"
 #include "sinks/merge.hpp"
+#include "tree/neighbours.hpp"
 
 namespace virial::sinks {
 
 SinkPass form_and_accrete(ParticleStore<3>& s, const tree::Octree<3>& tree, const Box<3>& box,
                           const SinkParams& p, const Physics& g,
                           std::span<const std::uint8_t> active) {
+  const NeighbourSearch near = [&](const Vec<3>& x, double r, std::vector<std::uint32_t>& out) {
+    tree::collect_candidates(tree, s, box, x, x, r, tree::NeighbourMode::Gather, out);
+  };
+  return form_and_accrete(s, near, box, p, g, active);
+}
+
+SinkPass form_and_accrete(ParticleStore<3>& s, const NeighbourSearch& near, const Box<3>& box,
+                          const SinkParams& p, const Physics& g,
+                          std::span<const std::uint8_t> active) {
   SinkPass r;
   if (!p.enabled) return r;
   std::vector<std::uint8_t> removed(s.size(), 0);
-  r.formed = form_sinks(s, tree, box, p, g, active, removed);
+  r.formed = form_sinks(s, near, box, p, g, active, removed);
   r.accreted = accrete(s, box, g.G, active, removed);
   r.removed = remove_particles(s, removed);
   return r;

@@ -26,6 +26,11 @@ SinkPass form_and_accrete(ParticleStore<3>& s, const tree::Octree<3>& tree, cons
                           const SinkParams& p, const Physics& g,
                           std::span<const std::uint8_t> active);
 
+//! form_and_accrete with the creation's gas neighbours from `near` (sinks/creation.hpp).
+SinkPass form_and_accrete(ParticleStore<3>& s, const NeighbourSearch& near, const Box<3>& box,
+                          const SinkParams& p, const Physics& g,
+                          std::span<const std::uint8_t> active);
+
 //! Lowers dt[i] of every sink to a fraction (kOrbitFraction) of the shortest
 //! two-body orbital time 2 pi sqrt(r^3 / (G (m_a + m_b))) to another sink, r
 //! no less than the softening's spline radius (the sinks' orbits in the time

@@ -1,0 +1,186 @@
+//! Sinks on several processes against one process (integrate/distributed_sinks.cpp):
+//! a cold collapsing lattice ball (the set-up of tests/unit/integrate/
+//! test_sink_run.cpp) forms sinks and they accrete; every process also runs
+//! the one-process reference itself (~500 particles; the whole file takes
+//! ~3 s of one core per process on 3 processes).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <unordered_map>
+
+#include "integrate/simulation.hpp"
+#include "mpi_test_util.hpp"
+#include "parallel/unique_ids.hpp"
+
+namespace virial::parallel::test {
+namespace {
+
+//! A lattice ball of radius 1 and mass 1, falling in (v = -x / 2), cold.
+ParticleStore<3> ball() {
+  ParticleStore<3> s;
+  std::vector<Vec<3>> x;
+  for (int i = -5; i < 5; ++i)
+    for (int j = -5; j < 5; ++j)
+      for (int k = -5; k < 5; ++k) {
+        const Vec<3> p = 0.2 * Vec<3>(i + 0.5, j + 0.5, k + 0.5);
+        if (p.norm() < 1) x.push_back(p);
+      }
+  s.resize(x.size(), true);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    s.pos[i] = x[i];
+    s.vel[i] = -0.5 * x[i];
+    s.mass[i] = 1.0 / x.size();
+    s.id[i] = i + 1;
+    s.type[i] = ParticleType::Gas;
+    s.u[i] = 1e-3;
+    // A first guess of the kernel support (~50 neighbours): with h = 0 the
+    // first density pass on several processes sends no ghosts (the halo is
+    // sized by h) and converges on the local particles alone.
+    s.h[i] = 0.45;
+  }
+  return s;
+}
+
+integrate::SimulationParams sink_params(bool bins) {
+  integrate::SimulationParams p;
+  p.time.block_steps = bins;
+  p.hydro.eos = "isothermal";
+  p.hydro.sound_speed = 0.03;
+  p.gravity.softening = 0.02;
+  p.sinks.enabled = true;
+  p.sinks.density_threshold = 0.3;  // the ball starts at 0.24
+  p.sinks.accretion_radius = 0.3;
+  // Trees rebuilt at every step: then the gas and gravity on several
+  // processes are the one-process values bit for bit (test_distributed_run.cpp),
+  // and so is everything the sinks do. With refits the forces differ at
+  // round-off (1e-16 from the first step), which the collapse amplifies
+  // (measured: 4e-6 of |a| after 37 steps, a different accretion history).
+  p.tree.rebuild_fraction = 1e-12;
+  return p;
+}
+
+//! Largest position and mass differences of this process's sinks from the
+//! reference's sinks of the same ID (over all processes), and the sinks'
+//! count over all processes.
+struct SinkDiff {
+  double pos = 0, mass = 0, vel = 0;
+  std::uint64_t count = 0, unmatched = 0;
+};
+SinkDiff compare_sinks(const ParticleStore<3>& s, const ParticleStore<3>& ref) {
+  std::unordered_map<std::uint64_t, std::size_t> at;
+  for (std::size_t i = 0; i < ref.size(); ++i)
+    if (ref.type[i] == ParticleType::Sink) at[ref.id[i]] = i;
+  SinkDiff d;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.type[i] != ParticleType::Sink) continue;
+    ++d.count;
+    const auto it = at.find(s.id[i]);
+    if (it == at.end()) {
+      ++d.unmatched;
+      continue;
+    }
+    const std::size_t j = it->second;
+    d.pos = std::max(d.pos, (s.pos[i] - ref.pos[j]).norm());  // R = 1
+    d.vel = std::max(d.vel, (s.vel[i] - ref.vel[j]).norm());  // |v| ~ 1
+    d.mass = std::max(d.mass, std::fabs(s.mass[i] / ref.mass[j] - 1));
+  }
+  const Communicator& comm = world();
+  double v[3] = {d.pos, d.mass, d.vel};
+  comm.allreduce(std::span<double>(v, 3), Op::Max);
+  std::uint64_t c[2] = {d.count, d.unmatched};
+  comm.allreduce(std::span<std::uint64_t>(c, 2), Op::Sum);
+  return {v[0], v[1], v[2], c[0], c[1]};
+}
+
+void sinks_against_one_process(bool bins) {
+  const Communicator& comm = world();
+  const ParticleStore<3> ic = ball();
+  integrate::Simulation<3> ref(sink_params(bins), ic, Box<3>::open(), 0.0);
+  ref.start();
+  integrate::Simulation<3> sim(sink_params(bins), share_of(ic, comm), Box<3>::open(), 0.0);
+  sim.distribute(comm);
+  sim.start();
+  const integrate::Conserved c0 = ref.conserved();
+  double worst_m = 0, worst_p = 0, worst_e = 0;
+  SinkDiff worst;
+  int after = 0;  // steps since the first sink formed
+  for (int step = 0; step < 400 && after < 30; ++step) {
+    if (bins) {
+      const double target = 0.02 * (std::floor(ref.time() / 0.02 + 1e-9) + 1);
+      const integrate::BinStep a = ref.step_bins(target), b = sim.step_bins(target);
+      ASSERT_EQ(a.too_short, 0.0);
+      EXPECT_EQ(a.dt, b.dt);
+      EXPECT_EQ(a.n_active, b.n_active);
+    } else {
+      const double dt = ref.timestep();
+      // The sinks' orbital criterion over all processes (and the accelerations'
+      // round-off: measured below 1e-15 relative).
+      EXPECT_NEAR(sim.timestep(), dt, 1e-12 * dt);
+      ref.step(dt);
+      sim.step(dt);
+    }
+    ASSERT_EQ(sim.sinks_formed(), ref.sinks_formed()) << "step " << step;
+    ASSERT_EQ(sim.sink_accretions(), ref.sink_accretions()) << "step " << step;
+    // No particle lost or duplicated: the same count, unique IDs.
+    ASSERT_EQ(sim.global_count(), ref.store().size());
+    EXPECT_NO_THROW(
+        check_unique_ids(comm, std::span<const std::uint64_t>(sim.store().id), "sinks"));
+    const SinkDiff d = compare_sinks(sim.store(), ref.store());
+    ASSERT_EQ(d.count, ref.store().count(ParticleType::Sink));
+    ASSERT_EQ(d.unmatched, 0u);  // the new sinks have the one-process IDs
+    worst.pos = std::max(worst.pos, d.pos);
+    worst.mass = std::max(worst.mass, d.mass);
+    worst.vel = std::max(worst.vel, d.vel);
+    const integrate::Conserved a = ref.conserved(), b = sim.conserved();
+    worst_m = std::max({worst_m, std::fabs(b.mass - c0.mass), std::fabs(a.mass - c0.mass)});
+    for (int k = 0; k < 3; ++k) worst_p = std::max(worst_p, std::fabs(a.p[k] - b.p[k]));
+    worst_e = std::max(worst_e, std::fabs(a.E_tot() - b.E_tot()) / std::fabs(a.E_pot));
+    if (ref.sinks_formed() > 0) ++after;
+  }
+  if (comm.is_root())
+    std::printf(
+        "  sinks (%s), %d processes: %llu sinks, %llu accretions, %zu particles left; worst "
+        "against one process: sink pos %.2e, vel %.2e, mass %.2e, momentum %.2e, |dE|/|E_pot| "
+        "%.2e; |M - M0| %.2e\n",
+        bins ? "time bins" : "global steps", comm.size(),
+        static_cast<unsigned long long>(ref.sinks_formed()),
+        static_cast<unsigned long long>(ref.sink_accretions()), ref.store().size(), worst.pos,
+        worst.vel, worst.mass, worst_p, worst_e, worst_m);
+  // The test is exercised: sinks formed and accreted gas afterwards.
+  ASSERT_GE(ref.sinks_formed(), 1u);
+  EXPECT_GE(ref.sink_accretions(), 1u);
+  // Measured (2 and 3 processes; global steps: 13 sinks, 199 accretions;
+  // time bins: 10 sinks, 214 accretions): every sink's position, velocity and
+  // mass bit for bit the one-process values (0), momentum 2.4e-16 and
+  // |dE| / |E_pot| 1.9e-15 (the sums over processes), |M - M0| 4e-15 on one
+  // process and on several (the absorptions' round-off). Mutations, 2
+  // processes, global steps: a group's members taken only from the
+  // candidate's own process gives 4 sinks instead of 12 at the first
+  // creation; gathering the gas within r_acc / 2 of active sinks instead of
+  // r_acc gives 95 accretions instead of 98 (both fail the ASSERTs above).
+  // Not caught here: gathering the candidates' gas within r_acc instead of
+  // 2 r_acc (a new sink accreting, in the pass that made it, gas of another
+  // process beyond r_acc of its candidate) did not change this run. The
+  // bounds leave room for round-off only; one particle misassigned moves a
+  // sink's mass by ~1/500.
+  EXPECT_LT(worst.pos, 1e-12);
+  EXPECT_LT(worst.vel, 1e-10);
+  EXPECT_LT(worst.mass, 1e-13);
+  EXPECT_LT(worst_p, 1e-13);
+  EXPECT_LT(worst_e, 1e-12);
+  EXPECT_LT(worst_m, 1e-13);  // mass conserved through creation and accretion (round-off)
+}
+
+TEST(DistributedSinks, CollapseGlobalStepsMatchesOneProcess) {
+  sinks_against_one_process(false);
+}
+
+TEST(DistributedSinks, CollapseTimeBinsMatchesOneProcess) {
+  sinks_against_one_process(true);
+}
+
+}  // namespace
+}  // namespace virial::parallel::test
