@@ -12,10 +12,10 @@
 3. A periodic 3D Sod tube (SPH) on 2 processes is bit-identical to one, a
    periodic gas box with TreePM gravity (time bins) gives the same
    statistics, a cosmological box (gas + dark matter, comoving) the same gas
-   and statistics to round-off; what is not distributed yet is refused with
-   exit 2 (sinks).
+   and statistics to round-off; a cold sphere forms a sink that accretes, on
+   2 processes as on one.
 
-Skipped (exit 0) when mpirun is missing. ~20 s wall, ~7 s of CPU time.
+Skipped (exit 0) when mpirun is missing. ~17-20 s wall, ~10 s of CPU time.
 
 usage: test_mpi_runs.py VIRIAL_BINARY SOURCE_DIR
 """
@@ -57,14 +57,19 @@ def run(np_, *args):
     return subprocess.run(launch(np_, *args), capture_output=True, text=True, env=ENV)
 
 
-def particles(path_or_set):
-    """Every PartType0 field of a snapshot (one file or a set), sorted by ID."""
+def particles(path_or_set, group="PartType0"):
+    """Every field of one particle type (gas by default) of a snapshot (one
+    file or a set), sorted by ID."""
     files = sorted(glob.glob(path_or_set.replace(".h5", ".*.h5"))) or [path_or_set]
     parts = {}
     for f in files:
         with h5py.File(f, "r") as h:
-            for name in h["PartType0"]:
-                parts.setdefault(name, []).append(h["PartType0"][name][:])
+            if group not in h:
+                continue
+            for name in h[group]:
+                parts.setdefault(name, []).append(h[group][name][:])
+    if not parts:
+        return {}
     data = {k: np.concatenate(v) for k, v in parts.items()}
     order = np.argsort(data["ParticleIDs"])
     return {k: v[order] for k, v in data.items()}
@@ -160,7 +165,7 @@ check(np.array_equal(stats(os.path.join(whole, "statistics.txt")), stats(stats_p
 
 # 3. Refusals.
 # 3. Periodic boxes: SPH (a 3D Sod tube) on 2 processes bit-identical to one;
-# gas + TreePM as one process to round-off; sinks are refused.
+# gas + TreePM as one process to round-off; sinks as on one process.
 sod = os.path.join(work, "sod.h5")
 r = run(1, "ic", "sod", "--dim", "3", "--n", "3000", "-o", sod)
 check(r.returncode == 0, "virial ic sod --dim 3 writes a periodic tube")
@@ -219,11 +224,37 @@ check(a.shape == b.shape and np.allclose(a[:, :7], b[:, :7], rtol=0, atol=1e-12 
       and np.allclose(a[:, 7:13], b[:, 7:13], rtol=0, atol=1e-12 * mv)
       and np.array_equal(a[:, 13:], b[:, 13:]),
       "cosmological box on 2 processes: statistics as one process's to round-off")
-r = run(2, "run", PARAMS, *common, "--set", "sinks.enabled=true", "--set",
-        "sinks.density_threshold=1e6", "--set", "sinks.accretion_radius=0.05", "--out",
-        os.path.join(work, "sinks"))
-check(r.returncode == 2 and "not supported yet" in r.stderr,
-      "sinks on 2 processes are refused with exit 2: " + r.stderr.strip()[-200:])
+# Sinks: a cold isothermal Evrard sphere (u = 0.001) forms a sink at t = 0.36
+# that accretes 9 particles by t = 0.4 (trees refitted between rebuilds, as
+# by default): on 2 processes the same sink (ID, mass, position, velocity,
+# spin) and statistics as on one, to round-off (measured: mass and
+# acceleration equal, position 1e-19, spin 3e-21; ~2.5 s wall on 2 processes).
+cold = os.path.join(work, "cold.h5")
+r = run(1, "ic", "evrard", "--n", "2000", "--seed", "5", "--u", "0.001", "-o", cold)
+check(r.returncode == 0, "virial ic evrard --u 0.001 writes a cold sphere")
+sink_opts = ["--set", f"ic.file={cold}", "--set", "time.t_end=0.4", "--set",
+             "output.interval=0.4", "--set", "hydro.eos=isothermal", "--set",
+             "hydro.sound_speed=0.03", "--set", "sinks.enabled=true", "--set",
+             "sinks.density_threshold=30", "--set", "sinks.accretion_radius=0.05",
+             "--threads", "1"]
+for np_ in (1, 2):
+    r = run(np_, "run", PARAMS, *sink_opts, "--out", os.path.join(work, f"sinks{np_}"))
+    check(r.returncode == 0 and "1 sinks formed" in r.stdout + r.stderr,
+          f"a sink forms on {np_} process(es): " + (r.stdout + r.stderr).strip()[-200:])
+sa = particles(os.path.join(work, "sinks1", "snapshot_0001.h5"), "PartType3")
+sb = particles(os.path.join(work, "sinks2", "snapshot_0001.h5"), "PartType3")
+ga = particles(os.path.join(work, "sinks1", "snapshot_0001.h5"))
+gb = particles(os.path.join(work, "sinks2", "snapshot_0001.h5"))
+check(sa.keys() == sb.keys() and len(sa) > 0
+      and np.array_equal(sa["ParticleIDs"], sb["ParticleIDs"])
+      and np.array_equal(ga["ParticleIDs"], gb["ParticleIDs"])
+      and all(np.allclose(sa[k], sb[k], rtol=1e-12, atol=1e-15) for k in sa),
+      "sinks on 2 processes: the same sink and gas particles, the sink as one process's to "
+      "round-off")
+a, b = stats(os.path.join(work, "sinks1", "statistics.txt")), stats(
+    os.path.join(work, "sinks2", "statistics.txt"))
+check(a.shape == b.shape and np.allclose(a, b, rtol=1e-12, atol=1e-13),
+      "sinks on 2 processes: statistics.txt (mass, n_sinks too) as one process's to round-off")
 r = run(2, "info", ics)
 check(r.returncode == 2 and "only `virial run`" in r.stderr, "other commands refuse mpirun")
 
