@@ -97,7 +97,13 @@ sinks::SinkPass distributed_sink_pass(const parallel::Communicator& comm, Partic
   for (const Ball& b : balls) {
     const Vec<3> x(b.x[0], b.x[1], b.x[2]);
     cand.clear();
-    tree::collect_candidates(tree, s, box, x, x, b.r, tree::NeighbourMode::Gather, cand);
+    if (box.periodic && !(2 * b.r < box.size.minCoeff())) {
+      // The tree search refuses a ball this large against the box (2 r_acc
+      // may be, where the one-process pass's r_acc is not): every particle.
+      for (std::size_t j = 0; j < n; ++j) cand.push_back(static_cast<std::uint32_t>(j));
+    } else {
+      tree::collect_candidates(tree, s, box, x, x, b.r, tree::NeighbourMode::Gather, cand);
+    }
     for (const auto j : cand)
       if (s.type[j] == ParticleType::Gas && box.separation(s.pos[j], x).squaredNorm() < b.r * b.r)
         take[j] = 1;

@@ -2,7 +2,7 @@
 //! a cold collapsing lattice ball (the set-up of tests/unit/integrate/
 //! test_sink_run.cpp) forms sinks and they accrete; every process also runs
 //! the one-process reference itself (~500 particles; the whole file takes
-//! ~3 s of one core per process on 3 processes).
+//! ~1.5 s of one core per process on 3 processes).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -95,12 +95,18 @@ SinkDiff compare_sinks(const ParticleStore<3>& s, const ParticleStore<3>& ref) {
   return {v[0], v[1], v[2], c[0], c[1]};
 }
 
-void sinks_against_one_process(bool bins) {
+void sinks_against_one_process(bool bins, bool periodic = false) {
   const Communicator& comm = world();
-  const ParticleStore<3> ic = ball();
-  integrate::Simulation<3> ref(sink_params(bins), ic, Box<3>::open(), 0.0);
+  ParticleStore<3> ic = ball();
+  // Periodic: the ball centred on a corner of a cube of side 3 (Ewald
+  // gravity), so groups and accretion straddle the faces (nearest images).
+  const Box<3> box = periodic ? Box<3>::cubic(3.0) : Box<3>::open();
+  for (auto& x : ic.pos) x = box.wrap(x);
+  integrate::SimulationParams p = sink_params(bins);
+  if (periodic) p.gravity.periodic_method = "ewald";
+  integrate::Simulation<3> ref(p, ic, box, 0.0);
   ref.start();
-  integrate::Simulation<3> sim(sink_params(bins), share_of(ic, comm), Box<3>::open(), 0.0);
+  integrate::Simulation<3> sim(p, share_of(ic, comm), box, 0.0);
   sim.distribute(comm);
   sim.start();
   const integrate::Conserved c0 = ref.conserved();
@@ -142,10 +148,10 @@ void sinks_against_one_process(bool bins) {
   }
   if (comm.is_root())
     std::printf(
-        "  sinks (%s), %d processes: %llu sinks, %llu accretions, %zu particles left; worst "
+        "  sinks (%s%s), %d processes: %llu sinks, %llu accretions, %zu particles left; worst "
         "against one process: sink pos %.2e, vel %.2e, mass %.2e, momentum %.2e, |dE|/|E_pot| "
         "%.2e; |M - M0| %.2e\n",
-        bins ? "time bins" : "global steps", comm.size(),
+        bins ? "time bins" : "global steps", periodic ? ", periodic" : "", comm.size(),
         static_cast<unsigned long long>(ref.sinks_formed()),
         static_cast<unsigned long long>(ref.sink_accretions()), ref.store().size(), worst.pos,
         worst.vel, worst.mass, worst_p, worst_e, worst_m);
@@ -153,7 +159,8 @@ void sinks_against_one_process(bool bins) {
   ASSERT_GE(ref.sinks_formed(), 1u);
   EXPECT_GE(ref.sink_accretions(), 1u);
   // Measured (2 and 3 processes; global steps: 13 sinks, 199 accretions;
-  // time bins: 10 sinks, 214 accretions): every sink's position, velocity and
+  // time bins: 10 sinks, 214 accretions; periodic: 9 sinks, 233 accretions):
+  // every sink's position, velocity and
   // mass bit for bit the one-process values (0), momentum 2.4e-16 and
   // |dE| / |E_pot| 1.9e-15 (the sums over processes), |M - M0| 4e-15 on one
   // process and on several (the absorptions' round-off). Mutations, 2
@@ -180,6 +187,10 @@ TEST(DistributedSinks, CollapseGlobalStepsMatchesOneProcess) {
 
 TEST(DistributedSinks, CollapseTimeBinsMatchesOneProcess) {
   sinks_against_one_process(true);
+}
+
+TEST(DistributedSinks, PeriodicCollapseMatchesOneProcess) {
+  sinks_against_one_process(false, true);
 }
 
 }  // namespace
