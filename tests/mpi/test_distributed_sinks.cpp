@@ -1,7 +1,7 @@
 //! Sinks on several processes against one process (integrate/distributed_sinks.cpp):
 //! a cold collapsing lattice ball (the set-up of tests/unit/integrate/
 //! test_sink_run.cpp) forms sinks and they accrete; every process also runs
-//! the one-process reference itself (~500 particles; the whole file takes
+//! the one-process reference itself (552 particles; the whole file takes
 //! ~1.5 s of one core per process on 3 processes).
 #include <gtest/gtest.h>
 
@@ -11,9 +11,12 @@
 #include <cstdio>
 #include <unordered_map>
 
+#include "integrate/distributed_sinks.hpp"
 #include "integrate/simulation.hpp"
 #include "mpi_test_util.hpp"
+#include "parallel/store_ops.hpp"
 #include "parallel/unique_ids.hpp"
+#include "tree/octree.hpp"
 
 namespace virial::parallel::test {
 namespace {
@@ -170,7 +173,8 @@ void sinks_against_one_process(bool bins, bool periodic = false) {
   // r_acc gives 95 accretions instead of 98 (both fail the ASSERTs above).
   // Not caught here: gathering the candidates' gas within r_acc instead of
   // 2 r_acc (a new sink accreting, in the pass that made it, gas of another
-  // process beyond r_acc of its candidate) did not change this run. The
+  // process beyond r_acc of its candidate) did not change this run: the
+  // hand-made test at the end of this file catches it. The
   // bounds leave room for round-off only; one particle misassigned moves a
   // sink's mass by ~1/500.
   EXPECT_LT(worst.pos, 1e-12);
@@ -191,6 +195,92 @@ TEST(DistributedSinks, CollapseTimeBinsMatchesOneProcess) {
 
 TEST(DistributedSinks, PeriodicCollapseMatchesOneProcess) {
   sinks_against_one_process(false, true);
+}
+
+}  // namespace
+}  // namespace virial::parallel::test
+
+namespace virial::parallel::test {
+namespace {
+
+//! One gas particle with the fields the creation test reads, the rest zero.
+void put_gas(ParticleStore<3>& s, std::uint64_t id, const Vec<3>& x, double m, double rho) {
+  ParticleStore<3> one;
+  one.resize(1, true);
+  one.for_each_field([](const FieldInfo&, auto& v) {
+    std::fill(v.begin(), v.end(), zero_value<typename std::decay_t<decltype(v)>::value_type>());
+  });
+  one.id[0] = id;
+  one.type[0] = ParticleType::Gas;
+  one.pos[0] = x;
+  one.mass[0] = m;
+  one.rho[0] = rho;
+  one.h[0] = 0.1;       // below r_acc: resolved
+  one.div_v[0] = -1;    // converging
+  one.u[0] = 1e-6;      // cold: alpha ~ 0
+  one.pressure[0] = 0;  // (Evolved thermal energy: u)
+  append_store(s, one);
+}
+
+// A new sink accretes, in the pass that made it, gas of another process that
+// lies beyond r_acc of its candidate but within r_acc of the sink (the group's
+// centre of mass): the reason the candidates' balls have radius 2 r_acc.
+// Candidate (ID 1, densest) at 0 and three heavy members at x ~ 0.25 on
+// process 0; the particle (ID 5) at x = 0.45 (0.45 > r_acc = 0.3 from the
+// candidate, 0.26 from the centre of mass x = 0.19) on the last process.
+TEST(DistributedSinks, NewSinkAccretesAnotherProcessesGasBeyondItsCandidatesRadius) {
+  const Communicator& comm = world();
+  const int last = comm.size() - 1;
+  ParticleStore<3> all;
+  all.resize(0, true);
+  put_gas(all, 1, Vec<3>(0, 0, 0), 1, 10);
+  put_gas(all, 2, Vec<3>(0.25, 0.05, 0), 1, 5);
+  put_gas(all, 3, Vec<3>(0.25, -0.05, 0), 1, 5);
+  put_gas(all, 4, Vec<3>(0.25, 0, 0.05), 1, 5);
+  put_gas(all, 5, Vec<3>(0.45, 0, 0), 0.5, 0.5);
+  put_gas(all, 6, Vec<3>(3, 3, 3), 0.5, 0.5);  // far: every process has a particle
+  put_gas(all, 7, Vec<3>(-3, 3, 3), 0.5, 0.5);
+  const int owner[] = {0, 0, 0, 0, last, last, comm.size() > 2 ? 1 : 0};
+  ParticleStore<3> mine;
+  mine.resize(0, true);
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (owner[i] == comm.rank())
+      append_store(mine,
+                   select_rows(all, std::vector<std::uint32_t>{static_cast<std::uint32_t>(i)}));
+  sinks::SinkParams p;
+  p.enabled = true;
+  p.density_threshold = 6;  // the members (5) are no candidates: no balls of their own
+  p.accretion_radius = 0.3;
+  const sinks::Physics g{1, 0.01, sinks::ThermalEnergy::Evolved};
+  const Box<3> box = Box<3>::open();
+  // One process: the whole set.
+  ParticleStore<3> ref = all;
+  const auto ref_tree = tree::build(ref, box, tree::TreeParams{4, 0});
+  const sinks::SinkPass a = sinks::form_and_accrete(ref, ref_tree, box, p, g, {});
+  // All processes.
+  const auto tree = tree::build(mine, box, tree::TreeParams{4, 0});
+  const sinks::SinkPass b = integrate::distributed_sink_pass(comm, mine, tree, box, p, g, {});
+  // Measured: one sink (ID 1) of mass 4.5 on one process and on all, the
+  // particle at 0.45 accreted. Mutation: balls of r_acc around candidates
+  // instead of 2 r_acc fail on 1, 2 and 3 processes (nothing accreted, 3
+  // removed instead of 4, sink mass 4).
+  EXPECT_EQ(a.formed, 1u);
+  EXPECT_EQ(a.accreted, 1u);
+  EXPECT_EQ(b.formed, a.formed);
+  EXPECT_EQ(b.accreted, a.accreted);
+  EXPECT_EQ(b.removed, a.removed);
+  double m_sink = 0;
+  std::uint64_t n = mine.size(), sinks_here = 0;
+  for (std::size_t i = 0; i < mine.size(); ++i)
+    if (mine.type[i] == ParticleType::Sink) {
+      EXPECT_EQ(mine.id[i], 1u);
+      m_sink += mine.mass[i];
+      ++sinks_here;
+    }
+  m_sink = comm.allreduce(m_sink, Op::Sum);
+  EXPECT_EQ(comm.allreduce(sinks_here, Op::Sum), 1u);
+  EXPECT_EQ(comm.allreduce(n, Op::Sum), ref.size());
+  EXPECT_NEAR(m_sink, 4.5, 1e-15);
 }
 
 }  // namespace
