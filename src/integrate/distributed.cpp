@@ -185,23 +185,39 @@ void Simulation<Dim>::return_wake_ups(const ParticleStore<Dim>& work,
     std::uint64_t id;
     double dt;
   };
+  // Every process gets every wake-up and keeps those of its particles:
+  // between rebuilds a particle stays with its process while it drifts, so
+  // domain_.owner_of(its position) need not be the process that holds it
+  // (that routing failed a 2-process Boss-Bodenheimer run at step 351).
+  // Wake-ups are few (ghosts whose neighbours' steps fell sharply).
   std::vector<Wake> send;
   std::vector<int> dest;
+  std::uint64_t sent = 0;
   for (std::size_t k = 0; k < work.size(); ++k) {
     if (local[k] || work.type[k] != ParticleType::Gas || !std::isfinite(work.dt_wake[k])) continue;
-    send.push_back({work.id[k], work.dt_wake[k]});
-    dest.push_back(domain_.owner_of(work.pos[k]));  // a ghost is where its owner has it
+    ++sent;
+    for (int r = 0; r < comm_->size(); ++r) {
+      send.push_back({work.id[k], work.dt_wake[k]});
+      dest.push_back(r);
+    }
   }
   const std::vector<Wake> got =
       parallel::exchange_values<Wake>(*comm_, std::span<const Wake>(send), dest);
-  if (got.empty()) return;
-  std::unordered_map<std::uint64_t, std::size_t> at;
-  for (std::size_t i = 0; i < store_.size(); ++i) at[store_.id[i]] = i;
-  for (const Wake& w : got) {
-    const auto it = at.find(w.id);
-    if (it == at.end()) throw RuntimeFailure("distributed SPH: a wake-up for an unknown particle");
-    store_.dt_wake[it->second] = std::min(store_.dt_wake[it->second], w.dt);
+  std::uint64_t taken = 0;
+  if (!got.empty()) {
+    std::unordered_map<std::uint64_t, std::size_t> at;
+    for (std::size_t i = 0; i < store_.size(); ++i) at[store_.id[i]] = i;
+    for (const Wake& w : got) {
+      const auto it = at.find(w.id);
+      if (it == at.end()) continue;  // another process's particle
+      store_.dt_wake[it->second] = std::min(store_.dt_wake[it->second], w.dt);
+      ++taken;
+    }
   }
+  std::uint64_t counts[2] = {sent, taken};
+  comm_->allreduce(std::span<std::uint64_t>(counts, 2), parallel::Op::Sum);
+  if (counts[0] != counts[1])
+    throw RuntimeFailure("distributed SPH: a wake-up for no particle or for several");
 }
 
 #define VIRIAL_INSTANTIATE(Dim)                                                          \
