@@ -342,54 +342,75 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
   // whose h grew beyond that may have missed neighbours, and the pass is
   // repeated with a margin that covers it (GADGET-2 repeats such particles).
   // `near`, when given, gets the marks of the particles within h of a target.
-  auto density = [&](std::span<const std::uint8_t> targets, std::vector<std::uint8_t>* near) {
+  // `solve` (per local particle, empty: all targets): the targets whose
+  // density is computed (the others are in the work store for their reach).
+  auto density = [&](std::span<const std::uint8_t> targets, std::span<const std::uint8_t> solve,
+                     std::vector<std::uint8_t>* near) {
     double margin = 0.5;
     Halo h;
     for (int attempt = 0;; ++attempt) {
       ScopedTimer t(times_.density);
       h = with_ghosts(margin, targets);
+      std::vector<std::uint8_t> mask = h.target;
+      if (!solve.empty())
+        for (std::size_t k = 0; k < mask.size(); ++k) mask[k] = mask[k] && solve[h.at[k]];
       if (near) near->assign(h.store.size(), 0);
       density_stats_ =
-          hydro_->density(h.store, h.tree, box_, h.target,
+          hydro_->density(h.store, h.tree, box_, mask,
                           near ? std::span<std::uint8_t>(*near) : std::span<std::uint8_t>{});
       double grow = 0;
       for (std::size_t k = 0; k < h.store.size(); ++k)
-        if (h.target[k] && store_.h[h.at[k]] > 0)
+        if (mask[k] && store_.h[h.at[k]] > 0)
           grow = std::max(grow, h.store.h[k] / store_.h[h.at[k]]);
       grow = comm_->allreduce(grow, parallel::Op::Max);
       if (grow <= 1 + margin || attempt >= 8) return h;
       margin = 1.25 * grow - 1;
     }
   };
+  auto take_density = [&](const Halo& h) {
+    for (std::size_t k = 0; k < h.store.size(); ++k) {
+      if (!h.target[k]) continue;
+      const std::uint32_t i = h.at[k];
+      store_.h[i] = h.store.h[k];
+      store_.rho[i] = h.store.rho[k];
+      store_.grad_h[i] = h.store.grad_h[k];
+      store_.div_v[i] = h.store.div_v[k];
+      store_.curl_v[i] = h.store.curl_v[k];
+    }
+  };
   // Time bins (time.refresh_neighbours, as compute_forces): the active
   // particles' pass marks the particles within their h, here or as ghosts on
-  // other processes; the inactive ones among them are then targets of the
-  // density pass too, with a work store that reaches their neighbours (the
-  // active ones' densities come out again as they were: the same start).
+  // other processes, and its results go to the store; then a work store for
+  // the active and the marked inactive locals, which reaches the latter's
+  // neighbours, and the density of the marked ones.
   std::vector<std::uint8_t> targets(active.begin(), active.end());
   std::uint64_t refreshed = 0;
+  Halo h;
   if (refresh_neighbours) {
     std::vector<std::uint8_t> near;
-    const Halo marking = density(active, &near);
+    const Halo marking = density(active, {}, &near);
+    take_density(marking);
+    const sph::DensityStats first_pass = density_stats_;
     const std::vector<std::uint8_t> mine = owners_marks(marking, near);
+    std::vector<std::uint8_t> solve(store_.size(), 0);
     for (std::size_t i = 0; i < targets.size(); ++i) {
-      const bool add = mine[i] && !active[i] && store_.type[i] == ParticleType::Gas;
-      refreshed += add;
-      targets[i] = targets[i] || add;
+      solve[i] = mine[i] && !active[i] && store_.type[i] == ParticleType::Gas;
+      refreshed += solve[i];
+      targets[i] = targets[i] || solve[i];
     }
+    h = density(targets, solve, nullptr);
+    // The step's clamps and caps are both passes' (as compute_forces counts them).
+    const sph::DensityStats second = density_stats_;
+    density_stats_ = first_pass;
+    density_stats_.n_grad_h_clamped += second.n_grad_h_clamped;
+    density_stats_.n_capped += second.n_capped;
+    density_stats_.n_floored += second.n_floored;
+  } else {
+    h = density(targets, {}, nullptr);
   }
-  Halo h = density(targets, nullptr);
   neighbour_refreshes_ += refreshed;
+  take_density(h);
   ParticleStore<Dim>& w = h.store;
-  for (std::size_t k = 0; k < w.size(); ++k) {
-    if (!h.target[k]) continue;
-    const std::uint32_t i = h.at[k];
-    store_.h[i] = w.h[k];
-    store_.rho[i] = w.rho[k];
-    store_.grad_h[i] = w.grad_h[k];
-    store_.div_v[i] = w.div_v[k];
-    store_.curl_v[i] = w.curl_v[k];
-  }
   density_stats_.n_grad_h_clamped = static_cast<std::size_t>(
       comm_->allreduce(std::uint64_t{density_stats_.n_grad_h_clamped}, parallel::Op::Sum));
   if (first) hydro_->entropy_from_internal_energy(store_);
