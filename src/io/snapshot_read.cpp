@@ -11,10 +11,11 @@
 #include "io/gadget_binary.hpp"
 #include "io/snapshot.hpp"
 #include "io/snapshot_detail.hpp"
+#include "io/snapshot_read_detail.hpp"
 
 namespace virial::io {
 
-namespace {
+namespace read_detail {
 
 using h5::Handle;
 
@@ -23,11 +24,9 @@ std::string quoted(const std::string& path) {
 }
 
 // Fails with the file name in front.
-[[noreturn]] void fail(const std::string& path, const std::string& msg) {
+void fail(const std::string& path, const std::string& msg) {
   throw InputError("file " + quoted(path) + ": " + msg);
 }
-
-enum class Format { Hdf5, Gadget, Unknown };
 
 Format detect(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -56,21 +55,7 @@ Handle open_hdf5(const std::string& path) {
   return file;
 }
 
-struct Header {
-  std::array<std::uint64_t, 6> count{};  // NumPart_ThisFile
-  std::array<std::uint64_t, 6> total{};  // NumPart_Total (with the high words)
-  std::array<double, 6> mass_table{};
-  double time = 0, redshift = 0, softening = 0;
-  double omega0 = 0, omega_lambda = 0, hubble_param = 1;
-  std::array<double, 3> box{};
-  bool box_vector = false;
-  int num_files = 1;
-  int dimension = 3;
-  UnitSystem units;
-};
-
-// allow_pieces: a file of a multi-file snapshot is fine (read_particle_parts).
-Header read_header(hid_t file, const std::string& path, bool allow_pieces = false) {
+Header read_header(hid_t file, const std::string& path, bool allow_pieces) {
   Header h;
   if (!h5::exists(file, "/Header"))
     fail(path, "has no /Header group (not a GADGET/SWIFT-style snapshot; add the header)");
@@ -202,6 +187,13 @@ std::string type_name(const h5::DatasetInfo& d) {
       return "other";
   }
 }
+
+}  // namespace read_detail
+
+namespace {
+
+using h5::Handle;
+using namespace read_detail;
 
 // Reads rows [first, first + n) of one field of particle type t (n_file rows
 // in the file) into entries [offset, offset + n) of v.
@@ -450,86 +442,7 @@ Loaded<Dim> read_hdf5(const std::string& path) {
   return out;
 }
 
-FileSummary inspect_hdf5(const std::string& path, bool allow_pieces) {
-  h5::QuietErrors quiet;
-  Handle file = open_hdf5(path);
-  const Header h = read_header(file.get(), path, allow_pieces);
-  FileSummary f;
-  const auto code = [&]() -> std::string {
-    Handle hdr(H5Gopen2(file.get(), "/Header", H5P_DEFAULT));
-    try {
-      return h5::read_attr_string(hdr.get(), "Code").value_or("");
-    } catch (const std::runtime_error&) {
-      return "";
-    }
-  }();
-  f.format = code.empty() ? "HDF5 (GADGET/SWIFT layout)" : "HDF5 (" + code + " snapshot)";
-  f.dimension = h.dimension;
-  f.count = h.count;
-  f.count_total = h.total;
-  f.mass_table = h.mass_table;
-  f.time = h.time;
-  f.redshift = h.redshift;
-  f.box_sides = h.box;
-  for (int d = 0; d < h.dimension; ++d) f.box_size = std::max(f.box_size, h.box[d]);
-  f.num_files = h.num_files;
-  f.softening = h.softening;
-  f.omega0 = h.omega0;
-  f.omega_lambda = h.omega_lambda;
-  f.hubble_param = h.hubble_param;
-  f.units = h.units;
-  for (int t = 0; t < 6; ++t) {
-    const std::string gname = detail::type_group(t);
-    if (!h5::exists(file.get(), "/" + gname)) continue;
-    Handle grp(H5Gopen2(file.get(), gname.c_str(), H5P_DEFAULT));
-    if (!grp.valid()) fail(path, "/" + gname + " cannot be opened (damaged file?)");
-    H5G_info_t gi{};
-    if (H5Gget_info(grp.get(), &gi) < 0) fail(path, "/" + gname + " cannot be listed");
-    for (hsize_t k = 0; k < gi.nlinks && k < 10000; ++k) {
-      char name[512] = {};
-      if (H5Lget_name_by_idx(grp.get(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name,
-                             H5P_DEFAULT) < 0)
-        continue;
-      H5O_info_t oi{};
-      if (H5Oget_info_by_name(grp.get(), name, &oi, H5P_DEFAULT) < 0 || oi.type != H5O_TYPE_DATASET)
-        continue;
-      DatasetSummary d;
-      d.group = gname;
-      d.name = name;
-      try {
-        auto di = h5::dataset_info(grp.get(), name);
-        d.dims.assign(di.dims.begin(), di.dims.end());
-        d.type = type_name(di);
-        Handle ds(H5Dopen2(grp.get(), name, H5P_DEFAULT));
-        auto L = h5::read_attr_doubles(ds.get(), "U_L exponent");
-        auto M = h5::read_attr_doubles(ds.get(), "U_M exponent");
-        auto T = h5::read_attr_doubles(ds.get(), "U_t exponent");
-        if (L && M && T && L->size() == 1 && M->size() == 1 && T->size() == 1)
-          d.units = detail::units_text({(*L)[0], (*M)[0], (*T)[0]});
-      } catch (const std::runtime_error&) {
-        d.type = "unreadable";
-      }
-      f.datasets.push_back(std::move(d));
-    }
-  }
-  return f;
-}
-
 }  // namespace
-
-FileSummary inspect(const std::string& path) {
-  switch (detect(path)) {
-    case Format::Hdf5:
-      return inspect_hdf5(path, false);
-    case Format::Gadget:
-      return inspect_gadget_binary(path);
-    case Format::Unknown:
-      break;
-  }
-  throw InputError("file " + quoted(path) +
-                   " is neither HDF5 nor a GADGET format-1/-2 binary (first bytes not recognised;"
-                   " check the path, or whether the file is complete)");
-}
 
 template <int Dim>
 Loaded<Dim> read_particles(const std::string& path) {
@@ -544,11 +457,6 @@ Loaded<Dim> read_particles(const std::string& path) {
   throw InputError("file " + quoted(path) +
                    " is neither HDF5 nor a GADGET format-1/-2 binary (first bytes not recognised;"
                    " check the path, or whether the file is complete)");
-}
-
-FileSummary inspect_piece(const std::string& path) {
-  if (detect(path) == Format::Hdf5) return inspect_hdf5(path, true);
-  return inspect(path);
 }
 
 template <int Dim>

@@ -147,9 +147,11 @@ std::vector<std::uint64_t> find_splitters(const Communicator& comm,
     for (std::size_t j = 0; j + 1 < P; ++j) {
       open = open || hi[j] - lo[j] > 1;
       for (std::uint64_t k = 1; k < K; ++k) {
-        // lo + floor((hi - lo) k / K) in 128 bits: in [lo, hi), the last above lo.
-        const auto span = static_cast<unsigned __int128>(hi[j] - lo[j]);
-        const std::uint64_t p = lo[j] + static_cast<std::uint64_t>(span * k / K);
+        // lo + floor((hi - lo) k / K) without overflow: with hi - lo = q K + r,
+        // floor = q k + floor(r k / K) exactly (K = 2^bits, r k < 2^24). In
+        // [lo, hi), the last above lo.
+        const std::uint64_t span = hi[j] - lo[j];
+        const std::uint64_t p = lo[j] + (span >> bits) * k + (((span & (K - 1)) * k) >> bits);
         probe[j * (K - 1) + k - 1] = p;
         w[j * (K - 1) + k - 1] = below(p);
       }
