@@ -264,11 +264,8 @@ std::uint64_t Simulation<Dim>::refresh_neighbour_density(ParticleStore<Dim>& sto
   std::uint64_t refreshed = 0;
   for (std::size_t i = 0; i < targets.size(); ++i) refreshed += targets[i];
   if (refreshed == 0) return 0;
-  const sph::DensityStats st = hydro_->density(store, tree, box_, targets);
   // The warnings count clamps of the step's every density evaluation.
-  density_stats_.n_grad_h_clamped += st.n_grad_h_clamped;
-  density_stats_.n_capped += st.n_capped;
-  density_stats_.n_floored += st.n_floored;
+  sph::add_warning_counts(density_stats_, hydro_->density(store, tree, box_, targets));
   return refreshed;
 }
 

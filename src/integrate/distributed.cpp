@@ -336,81 +336,100 @@ void Simulation<Dim>::refresh_ghosts(Halo& h) {
 }
 
 template <int Dim>
+std::vector<std::uint8_t> Simulation<Dim>::markable_gas(double margin,
+                                                        std::span<const std::uint8_t> active) {
+  ScopedTimer t(dist_times_.halo);
+  // The gas within (1 + margin) max(h_j, h_max(box)) of the active
+  // particles' boxes, here (local) and on the other processes (the routes):
+  // everything their density pass can mark, r_ij < h_i, while no h_i grows
+  // beyond (1 + margin) times the current.
+  const parallel::TargetHalo th =
+      parallel::target_halo(*comm_, store_, tree_, box_, active, margin);
+  std::vector<std::uint8_t> out(active.begin(), active.end());
+  for (const std::uint32_t i : th.local) out[i] = 1;
+  for (const std::uint32_t i : th.routes.idx) out[i] = 1;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = out[i] && store_.type[i] == ParticleType::Gas;
+  return out;
+}
+
+template <int Dim>
 void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t> active,
                                         bool refresh_neighbours) {
-  // Density: ghosts for h up to (1 + margin) times the current; a particle
-  // whose h grew beyond that may have missed neighbours, and the pass is
-  // repeated with a margin that covers it (GADGET-2 repeats such particles).
-  // `near`, when given, gets the marks of the particles within h of a target.
-  // `solve` (per local particle, empty: all targets): the targets whose
-  // density is computed (the others are in the work store for their reach).
-  auto density = [&](std::span<const std::uint8_t> targets, std::span<const std::uint8_t> solve,
-                     std::vector<std::uint8_t>* near) {
-    double margin = 0.5;
-    Halo h;
-    for (int attempt = 0;; ++attempt) {
-      ScopedTimer t(times_.density);
-      h = with_ghosts(margin, targets);
-      std::vector<std::uint8_t> mask = h.target;
-      if (!solve.empty())
-        for (std::size_t k = 0; k < mask.size(); ++k) mask[k] = mask[k] && solve[h.at[k]];
-      if (near) near->assign(h.store.size(), 0);
-      density_stats_ =
-          hydro_->density(h.store, h.tree, box_, mask,
-                          near ? std::span<std::uint8_t>(*near) : std::span<std::uint8_t>{});
-      double grow = 0;
-      for (std::size_t k = 0; k < h.store.size(); ++k)
-        if (mask[k] && store_.h[h.at[k]] > 0)
-          grow = std::max(grow, h.store.h[k] / store_.h[h.at[k]]);
-      grow = comm_->allreduce(grow, parallel::Op::Max);
-      if (grow <= 1 + margin || attempt >= 8) return h;
-      margin = 1.25 * grow - 1;
-    }
+  // Time bins with time.refresh_neighbours (as compute_forces): the active
+  // particles' density pass marks the gas within their h, here or as ghosts
+  // on other processes, and the marked inactive particles get their density
+  // in a second pass. One work store serves both: its targets are the active
+  // particles and all the gas these can mark, so it holds the neighbours of
+  // either (and the force pass's).
+  const bool refresh = refresh_neighbours && !active.empty();
+  auto is_active = [&](std::size_t i) { return active.empty() || active[i] != 0; };
+  // The largest h_new / h_old of the rows in `mask`, over all processes.
+  auto growth = [&](const Halo& h, std::span<const std::uint8_t> mask) {
+    double grow = 0;
+    for (std::size_t k = 0; k < h.store.size(); ++k)
+      if (mask[k] && store_.h[h.at[k]] > 0) grow = std::max(grow, h.store.h[k] / store_.h[h.at[k]]);
+    return comm_->allreduce(grow, parallel::Op::Max);
   };
-  auto take_density = [&](const Halo& h) {
-    for (std::size_t k = 0; k < h.store.size(); ++k) {
-      if (!h.target[k]) continue;
-      const std::uint32_t i = h.at[k];
-      store_.h[i] = h.store.h[k];
-      store_.rho[i] = h.store.rho[k];
-      store_.grad_h[i] = h.store.grad_h[k];
-      store_.div_v[i] = h.store.div_v[k];
-      store_.curl_v[i] = h.store.curl_v[k];
-    }
-  };
-  // Time bins (time.refresh_neighbours, as compute_forces): the active
-  // particles' pass marks the particles within their h, here or as ghosts on
-  // other processes, and its results go to the store; then a work store for
-  // the active and the marked inactive locals, which reaches the latter's
-  // neighbours, and the density of the marked ones.
-  std::vector<std::uint8_t> targets(active.begin(), active.end());
-  std::uint64_t refreshed = 0;
+  // Ghosts for h up to (1 + margin) times the current; a particle whose h
+  // grew beyond that may have missed neighbours, and the passes are repeated
+  // with a margin that covers it (GADGET-2 repeats such particles).
+  double margin = 0.5;
   Halo h;
-  if (refresh_neighbours) {
-    std::vector<std::uint8_t> near;
-    const Halo marking = density(active, {}, &near);
-    take_density(marking);
-    const sph::DensityStats first_pass = density_stats_;
-    const std::vector<std::uint8_t> mine = owners_marks(marking, near);
-    std::vector<std::uint8_t> solve(store_.size(), 0);
-    for (std::size_t i = 0; i < targets.size(); ++i) {
-      solve[i] = mine[i] && !active[i] && store_.type[i] == ParticleType::Gas;
-      refreshed += solve[i];
-      targets[i] = targets[i] || solve[i];
+  std::vector<std::uint8_t> solved;  // per row: its density computed here
+  std::uint64_t refreshed = 0;
+  for (int attempt = 0;; ++attempt) {
+    ScopedTimer t(times_.density);
+    const bool last = attempt >= 8;
+    const std::vector<std::uint8_t> targets =
+        refresh ? markable_gas(margin, active)
+                : std::vector<std::uint8_t>(active.begin(), active.end());
+    h = with_ghosts(margin, targets);
+    solved.assign(h.store.size(), 0);
+    for (std::size_t k = 0; k < solved.size(); ++k)
+      solved[k] = h.target[k] && is_active(h.at[k]) && h.local[k];
+    std::vector<std::uint8_t> near(refresh ? h.store.size() : 0, 0);
+    density_stats_ = hydro_->density(h.store, h.tree, box_, solved, near);
+    double grow = growth(h, solved);
+    if (grow > 1 + margin && !last) {
+      margin = 1.25 * grow - 1;
+      continue;
     }
-    h = density(targets, solve, nullptr);
-    // The step's clamps and caps are both passes' (as compute_forces counts them).
-    const sph::DensityStats second = density_stats_;
-    density_stats_ = first_pass;
-    density_stats_.n_grad_h_clamped += second.n_grad_h_clamped;
-    density_stats_.n_capped += second.n_capped;
-    density_stats_.n_floored += second.n_floored;
-  } else {
-    h = density(targets, {}, nullptr);
+    if (!refresh) break;
+    // The marks, at their owners: the marked inactive gas is among this work
+    // store's local targets (within h_i <= (1 + margin) h_i(old) of an active i).
+    const std::vector<std::uint8_t> mine = owners_marks(h, near);
+    std::vector<std::uint8_t> marked(h.store.size(), 0);
+    std::uint64_t in_store = 0, wanted = 0;
+    for (std::size_t k = 0; k < marked.size(); ++k) {
+      if (!h.local[k] || !h.target[k]) continue;
+      const std::uint32_t i = h.at[k];
+      marked[k] = mine[i] && !active[i];
+      in_store += marked[k];
+    }
+    for (std::size_t i = 0; i < mine.size(); ++i)
+      wanted += mine[i] && !active[i] && store_.type[i] == ParticleType::Gas;
+    if (in_store != wanted)
+      throw RuntimeFailure("distributed SPH: a marked neighbour outside the work store");
+    refreshed = in_store;
+    if (in_store > 0)
+      sph::add_warning_counts(density_stats_, hydro_->density(h.store, h.tree, box_, marked));
+    for (std::size_t k = 0; k < solved.size(); ++k) solved[k] = solved[k] || marked[k];
+    grow = growth(h, marked);
+    if (grow <= 1 + margin || last) break;
+    margin = 1.25 * grow - 1;
   }
   neighbour_refreshes_ += refreshed;
-  take_density(h);
   ParticleStore<Dim>& w = h.store;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    if (!solved[k]) continue;
+    const std::uint32_t i = h.at[k];
+    store_.h[i] = w.h[k];
+    store_.rho[i] = w.rho[k];
+    store_.grad_h[i] = w.grad_h[k];
+    store_.div_v[i] = w.div_v[k];
+    store_.curl_v[i] = w.curl_v[k];
+  }
   density_stats_.n_grad_h_clamped = static_cast<std::size_t>(
       comm_->allreduce(std::uint64_t{density_stats_.n_grad_h_clamped}, parallel::Op::Sum));
   if (first) hydro_->entropy_from_internal_energy(store_);
@@ -420,10 +439,9 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
   // and no h grew beyond the density pass's margin, so the density halo
   // holds them all. Their targets: the active particles only.
   refresh_ghosts(h);
-  std::vector<std::uint8_t> force_target = h.target;
-  if (refresh_neighbours)
-    for (std::size_t k = 0; k < w.size(); ++k)
-      force_target[k] = h.target[k] && h.local[k] && (active.empty() || active[h.at[k]]);
+  std::vector<std::uint8_t> force_target(w.size(), 0);
+  for (std::size_t k = 0; k < w.size(); ++k)
+    force_target[k] = h.target[k] && h.local[k] && is_active(h.at[k]);
   const bool limit = !active.empty() && params_.time.limiter;
   if (!limit) {
     hydro_->forces(w, h.tree, box_, force_target, nullptr);
@@ -494,6 +512,8 @@ void Simulation<Dim>::return_wake_ups(const Halo& h) {
       double, std::span<const std::uint8_t>);                                                      \
   template void Simulation<Dim>::refresh_ghosts(Halo&);                                            \
   template void Simulation<Dim>::distributed_hydro(bool, std::span<const std::uint8_t>, bool);     \
+  template std::vector<std::uint8_t> Simulation<Dim>::markable_gas(double,                         \
+                                                                   std::span<const std::uint8_t>); \
   template std::vector<std::uint8_t> Simulation<Dim>::owners_marks(const Halo&,                    \
                                                                    std::span<const std::uint8_t>); \
   template void Simulation<Dim>::return_wake_ups(const Halo&);

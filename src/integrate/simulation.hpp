@@ -194,6 +194,11 @@ class Simulation {
   //! Between the passes: the owners' new h, rho, f, div v, |curl v| and A of
   //! the target ghosts, then the pressures (EOS) and the tree's h_max.
   void refresh_ghosts(Halo& h);
+  //! Per particle of this process: 1 for the gas that the density pass of
+  //! the `active` particles can mark (within their h, for h up to (1 +
+  //! margin) times the current), here or as ghosts elsewhere; active gas
+  //! included. Collective.
+  std::vector<std::uint8_t> markable_gas(double margin, std::span<const std::uint8_t> active);
   //! Per particle of this process: 1 where `marks` (per row of h.store)
   //! marks it here or, as a ghost, on another process.
   std::vector<std::uint8_t> owners_marks(const Halo& h, std::span<const std::uint8_t> marks);

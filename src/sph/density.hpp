@@ -48,6 +48,15 @@ struct DensityStats {
   std::size_t n_grad_h_clamped = 0;  //!< grad-h factor limited to f <= 10 (see grad_h_clamped)
 };
 
+//! A further pass of the same step (the neighbour refresh): its clamps, caps
+//! and floors count in the step's warnings; the other figures stay the first
+//! pass's.
+inline void add_warning_counts(DensityStats& step, const DensityStats& pass) {
+  step.n_grad_h_clamped += pass.n_grad_h_clamped;
+  step.n_capped += pass.n_capped;
+  step.n_floored += pass.n_floored;
+}
+
 //! Computes rho, h, grad_h, div_v and curl_v of every gas particle (non-gas
 //! particles are ignored), or only of the gas particles with active[i] != 0
 //! when `active` is not empty (individual time steps: the others keep their
