@@ -354,8 +354,34 @@ std::vector<std::uint8_t> Simulation<Dim>::markable_gas(double margin,
 }
 
 template <int Dim>
+void Simulation<Dim>::guess_missing_h() {
+  // ICs without h (GADGET ICs usually have none): one process guesses h in
+  // the density pass from its tree's leaf, but here the halo is sized by h
+  // before that pass, and h = 0 would bring no ghosts. The same guess from
+  // this process's local tree (in the global root cell: the one-process
+  // leaves away from the domain's edge); the margin loop then covers any
+  // growth, and h converges to the one-process value within
+  // hydro.h_tolerance rather than bit for bit.
+  std::uint64_t missing = 0;
+  for (std::size_t i = 0; i < store_.size(); ++i)
+    missing += store_.type[i] == ParticleType::Gas && !(store_.h[i] > 0);
+  if (comm_->allreduce(missing, parallel::Op::Sum) == 0) return;
+  const double n_ngb = hydro_->params().neighbours(Dim);
+  // The density pass's cap (sph/density_pass.hpp, cap_h).
+  const double h_cap =
+      box_.periodic ? 0.5 * box_.size.minCoeff() * (1.0 - 1e-6) : 2.0 * tree_.root_size;
+  for (const std::int32_t n : tree_.leaves)
+    for (std::uint32_t i = tree_.begin[n]; i < tree_.end[n]; ++i)
+      if (store_.type[i] == ParticleType::Gas && !(store_.h[i] > 0))
+        store_.h[i] =
+            sph::leaf_guess_h<Dim>(tree_.count(n), 2.0 * tree_.half_size[n], n_ngb, h_cap);
+  tree::update_h_max(tree_, store_);
+}
+
+template <int Dim>
 void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t> active,
                                         bool refresh_neighbours) {
+  if (first) guess_missing_h();
   // Time bins with time.refresh_neighbours (as compute_forces): the active
   // particles' density pass marks the gas within their h, here or as ghosts
   // on other processes, and the marked inactive particles get their density
@@ -511,6 +537,7 @@ void Simulation<Dim>::return_wake_ups(const Halo& h) {
   template typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(                            \
       double, std::span<const std::uint8_t>);                                                      \
   template void Simulation<Dim>::refresh_ghosts(Halo&);                                            \
+  template void Simulation<Dim>::guess_missing_h();                                                \
   template void Simulation<Dim>::distributed_hydro(bool, std::span<const std::uint8_t>, bool);     \
   template std::vector<std::uint8_t> Simulation<Dim>::markable_gas(double,                         \
                                                                    std::span<const std::uint8_t>); \

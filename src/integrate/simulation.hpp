@@ -171,6 +171,9 @@ class Simulation {
   //! the trees stay the one-process tree's.
   void rebalance();
   void distributed_hydro(bool first, std::span<const std::uint8_t> active, bool refresh_neighbours);
+  //! Gas without h (h <= 0): the density pass's starting guess, made before
+  //! the first halo is sized by h. Collective.
+  void guess_missing_h();
   //! The work store of the SPH passes on several processes: the gas
   //! particles that this process's targets can reach, its own and the other
   //! processes' (ghosts), with only the fields the passes read and write

@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <span>
 
@@ -47,6 +48,16 @@ struct DensityStats {
   std::size_t n_recollected = 0;     //!< candidate re-collections (h outgrew the search radius)
   std::size_t n_grad_h_clamped = 0;  //!< grad-h factor limited to f <= 10 (see grad_h_clamped)
 };
+
+//! A starting h for a particle without one (h <= 0 in the ICs): the h that
+//! holds n_ngb neighbours at the number density of its tree leaf, `count`
+//! particles in a cell of side `side`; at most h_cap.
+template <int Dim>
+double leaf_guess_h(std::uint32_t count, double side, double n_ngb, double h_cap) {
+  if (!(side > 0)) return h_cap;
+  const double ndens = count / std::pow(side, Dim);
+  return std::min(h_cap, std::pow(n_ngb / (kVolumeFactor<Dim> * ndens), 1.0 / Dim));
+}
 
 //! A further pass of the same step (the neighbour refresh): its clamps, caps
 //! and floors count in the step's warnings; the other figures stay the first

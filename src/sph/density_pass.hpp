@@ -188,12 +188,7 @@ class DensitySolver {
 
   //! Starting h for a particle without one: from the leaf's number density.
   double guess_h(std::int32_t n, double h_cap) const {
-    const double side = 2.0 * t_.half_size[n];
-    if (side > 0) {
-      const double ndens = t_.count(n) / std::pow(side, Dim);
-      return std::min(h_cap, std::pow(p_.n_ngb / (kVolumeFactor<Dim> * ndens), 1.0 / Dim));
-    }
-    return h_cap;
+    return leaf_guess_h<Dim>(t_.count(n), 2.0 * t_.half_size[n], p_.n_ngb, h_cap);
   }
 
   DensityStats run() {
