@@ -3,7 +3,7 @@
 //! the record a node travels in and key-cell geometry with tree::build's
 //! arithmetic, so that the assembled tree's values are bitwise the
 //! one-process tree's (its moments: tree/moments.hpp, shared with
-//! tree::refit). Internal to let_gravity.cpp.
+//! tree::refit). Internal to the LET's files (parallel/let_detail.hpp).
 #include <cstdint>
 #include <vector>
 
