@@ -3,7 +3,7 @@
 //! bounding box, h_max): a leaf's from its particles, an inner node's from
 //! its children by the parallel-axis theorem. One copy of the arithmetic for
 //! tree::refit (tree/octree.cpp) and the locally essential tree of several
-//! processes (parallel/let_gravity.cpp), which must agree bit for bit: the
+//! processes (parallel/let_assembly.cpp), which must agree bit for bit: the
 //! assembled tree's moments are then the one-process tree's
 //! (docs/notes/parallel.md "Gravity: the locally essential tree").
 #include <algorithm>
