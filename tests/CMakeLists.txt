@@ -73,6 +73,14 @@ if(TARGET test_gravity AND EXISTS ${PROJECT_SOURCE_DIR}/ics/plummer.cpp)
   target_sources(test_gravity PRIVATE ${PROJECT_SOURCE_DIR}/ics/plummer.cpp)
 endif()
 
+# Set-ups several test executables share (tests/support): the cold lattice
+# ball of the sink tests.
+foreach(t test_integrate test_mpi)
+  if(TARGET ${t})
+    target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  endif()
+endforeach()
+
 # test_ics also checks the files `virial ic` writes (test_cli.cpp reads them
 # back), so it needs the reader; virial_ics itself does not write files.
 if(TARGET test_ics)

@@ -1,6 +1,6 @@
 //! Sinks on several processes against one process (integrate/distributed_sinks.cpp):
-//! a cold collapsing lattice ball (the set-up of tests/unit/integrate/
-//! test_sink_run.cpp) forms sinks and they accrete; every process also runs
+//! a cold collapsing lattice ball (tests/support/cold_ball.hpp, as in
+//! tests/unit/integrate/test_sink_run.cpp) forms sinks and they accrete; every process also runs
 //! the one-process reference itself (552 particles; the whole file takes
 //! ~1.5 s of one core per process on 3 processes).
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <unordered_map>
 
+#include "cold_ball.hpp"
 #include "integrate/distributed_sinks.hpp"
 #include "integrate/simulation.hpp"
 #include "mpi_test_util.hpp"
@@ -21,30 +22,12 @@
 namespace virial::parallel::test {
 namespace {
 
-//! A lattice ball of radius 1 and mass 1, falling in (v = -x / 2), cold.
+//! The cold lattice ball (tests/support/cold_ball.hpp) with a first guess of
+//! the kernel support (~50 neighbours): with h = 0 the first density pass on
+//! several processes sends no ghosts (the halo is sized by h) and converges
+//! on the local particles alone.
 ParticleStore<3> ball() {
-  ParticleStore<3> s;
-  std::vector<Vec<3>> x;
-  for (int i = -5; i < 5; ++i)
-    for (int j = -5; j < 5; ++j)
-      for (int k = -5; k < 5; ++k) {
-        const Vec<3> p = 0.2 * Vec<3>(i + 0.5, j + 0.5, k + 0.5);
-        if (p.norm() < 1) x.push_back(p);
-      }
-  s.resize(x.size(), true);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    s.pos[i] = x[i];
-    s.vel[i] = -0.5 * x[i];
-    s.mass[i] = 1.0 / x.size();
-    s.id[i] = i + 1;
-    s.type[i] = ParticleType::Gas;
-    s.u[i] = 1e-3;
-    // A first guess of the kernel support (~50 neighbours): with h = 0 the
-    // first density pass on several processes sends no ghosts (the halo is
-    // sized by h) and converges on the local particles alone.
-    s.h[i] = 0.45;
-  }
-  return s;
+  return test_support::cold_lattice_ball(0.45);
 }
 
 integrate::SimulationParams sink_params(bool bins) {

@@ -6,33 +6,17 @@
 #include <cmath>
 #include <string>
 
+#include "cold_ball.hpp"
 #include "core/errors.hpp"
 #include "integrate/simulation.hpp"
 
 namespace virial::integrate {
 namespace {
 
-//! A lattice ball of 8^3-cut gas particles, radius 1, mass 1, at rest, cold.
+//! The cold lattice ball (tests/support/cold_ball.hpp), h found by the first
+//! density pass.
 ParticleStore<3> ball() {
-  ParticleStore<3> s;
-  std::vector<Vec<3>> x;
-  for (int i = -5; i < 5; ++i)
-    for (int j = -5; j < 5; ++j)
-      for (int k = -5; k < 5; ++k) {
-        const Vec<3> p = 0.2 * Vec<3>(i + 0.5, j + 0.5, k + 0.5);
-        if (p.norm() < 1) x.push_back(p);
-      }
-  s.resize(x.size(), true);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    s.pos[i] = x[i];
-    s.vel[i] = -0.5 * x[i];
-    s.mass[i] = 1.0 / x.size();
-    s.id[i] = i + 1;
-    s.type[i] = ParticleType::Gas;
-    s.u[i] = 1e-3;
-    s.h[i] = 0;
-  }
-  return s;
+  return test_support::cold_lattice_ball(0);
 }
 
 SimulationParams sink_params(double threshold, double r_acc) {
