@@ -1,11 +1,15 @@
 #pragma once
 //! Shared helpers of the multi-process tests: the communicator, a global
-//! particle set that every process generates alike, byte comparison.
+//! particle set that every process generates alike, byte comparison, the
+//! particle-by-particle comparison of a run against its one-process reference.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "core/particle_store.hpp"
@@ -123,6 +127,53 @@ void append(ParticleStore<Dim>& a, const ParticleStore<Dim>& b) {
     });
     ++f;
   });
+}
+
+}  // namespace virial::parallel::test
+
+namespace virial::parallel::test {
+
+//! The largest differences of a run's particles from its one-process
+//! reference's (compare_by_id).
+struct WorstDiff {
+  double pos = 0, vel = 0, acc = 0, rho = 0, entropy = 0;
+  //! Keeps the larger of each difference.
+  void take(const WorstDiff& w) {
+    pos = std::max(pos, w.pos);
+    vel = std::max(vel, w.vel);
+    acc = std::max(acc, w.acc);
+    rho = std::max(rho, w.rho);
+    entropy = std::max(entropy, w.entropy);
+  }
+};
+
+//! Largest differences of this process's particles from the reference's
+//! particle of the same ID, over all processes (collective): positions over
+//! `length` (the problem's scale), velocities and accelerations relative to
+//! the reference's largest, densities and entropies relative (gas).
+inline WorstDiff compare_by_id(const ParticleStore<3>& s, const ParticleStore<3>& ref,
+                               double length) {
+  std::unordered_map<std::uint64_t, std::size_t> at;
+  for (std::size_t i = 0; i < ref.size(); ++i) at[ref.id[i]] = i;
+  double v_max = 0, a_max = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    v_max = std::max(v_max, ref.vel[i].norm());
+    a_max = std::max(a_max, ref.acc[i].norm());
+  }
+  WorstDiff w;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const std::size_t j = at.at(s.id[i]);
+    w.pos = std::max(w.pos, (s.pos[i] - ref.pos[j]).norm() / length);
+    w.vel = std::max(w.vel, (s.vel[i] - ref.vel[j]).norm() / v_max);
+    w.acc = std::max(w.acc, (s.acc[i] - ref.acc[j]).norm() / a_max);
+    if (s.type[i] == ParticleType::Gas) {
+      w.rho = std::max(w.rho, std::fabs(s.rho[i] / ref.rho[j] - 1));
+      w.entropy = std::max(w.entropy, std::fabs(s.entropy[i] / ref.entropy[j] - 1));
+    }
+  }
+  double v[5] = {w.pos, w.vel, w.acc, w.rho, w.entropy};
+  world().allreduce(std::span<double>(v, 5), Op::Max);
+  return {v[0], v[1], v[2], v[3], v[4]};
 }
 
 }  // namespace virial::parallel::test

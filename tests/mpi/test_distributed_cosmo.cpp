@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "ics/cosmo/cosmo_ic.hpp"
 #include "integrate/simulation.hpp"
@@ -14,37 +13,6 @@
 
 namespace virial::parallel::test {
 namespace {
-
-struct Worst {
-  double pos = 0, vel = 0, acc = 0, rho = 0, entropy = 0;
-};
-
-//! Largest differences of this process's particles from the reference's
-//! particle of the same ID (positions relative to the box, the rest to the
-//! reference's largest value), over all processes.
-Worst compare(const ParticleStore<3>& s, const ParticleStore<3>& ref, double box) {
-  std::unordered_map<std::uint64_t, std::size_t> at;
-  for (std::size_t i = 0; i < ref.size(); ++i) at[ref.id[i]] = i;
-  double v_max = 0, a_max = 0;
-  for (std::size_t i = 0; i < ref.size(); ++i) {
-    v_max = std::max(v_max, ref.vel[i].norm());
-    a_max = std::max(a_max, ref.acc[i].norm());
-  }
-  Worst w;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const std::size_t j = at.at(s.id[i]);
-    w.pos = std::max(w.pos, (s.pos[i] - ref.pos[j]).norm() / box);
-    w.vel = std::max(w.vel, (s.vel[i] - ref.vel[j]).norm() / v_max);
-    w.acc = std::max(w.acc, (s.acc[i] - ref.acc[j]).norm() / a_max);
-    if (s.type[i] == ParticleType::Gas) {
-      w.rho = std::max(w.rho, std::fabs(s.rho[i] / ref.rho[j] - 1));
-      w.entropy = std::max(w.entropy, std::fabs(s.entropy[i] / ref.entropy[j] - 1));
-    }
-  }
-  double v[5] = {w.pos, w.vel, w.acc, w.rho, w.entropy};
-  world().allreduce(std::span<double>(v, 5), Op::Max);
-  return {v[0], v[1], v[2], v[3], v[4]};
-}
 
 // 2 x 8^3 particles in 8 Mpc/h from z = 49 (examples/cluster's cosmology:
 // Omega_m 1, Omega_b 0.1, h 0.5), GADGET units (kpc/h, 1e10 Msun/h, km/s:
@@ -93,7 +61,7 @@ TEST(DistributedCosmo, ComovingBoxMatchesOneProcess) {
   const double box = c.ic.box.size[0];
   double worst_e = 0;
   int bin_steps = 0;
-  Worst worst;
+  WorstDiff worst;
   for (int seg = 0; seg <= 8; ++seg) {
     if (seg > 0) {
       const double target = t0 + 0.025 * seg;
@@ -110,12 +78,8 @@ TEST(DistributedCosmo, ComovingBoxMatchesOneProcess) {
     const double e = std::fabs(a.E_pot);
     worst_e = std::max({worst_e, std::fabs(a.E_kin - b.E_kin) / e, std::fabs(a.E_int - b.E_int) / e,
                         std::fabs(a.E_pot - b.E_pot) / e});
-    const Worst w = compare(sim.store(), ref.store(), box);
-    worst.pos = std::max(worst.pos, w.pos);
-    worst.vel = std::max(worst.vel, w.vel);
-    worst.acc = std::max(worst.acc, w.acc);
-    worst.rho = std::max(worst.rho, w.rho);
-    worst.entropy = std::max(worst.entropy, w.entropy);
+    // Positions relative to the box.
+    worst.take(compare_by_id(sim.store(), ref.store(), box));
     EXPECT_EQ(sim.global_count(), all.size());
   }
   if (comm.is_root())

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <unordered_map>
 
 #include "ics/evrard.hpp"
 #include "integrate/simulation.hpp"
@@ -33,37 +32,6 @@ integrate::SimulationParams evrard_params(bool bins, int leaf_size, bool refit) 
   // between, on one process and on all).
   if (!refit) p.tree.rebuild_fraction = 1e-12;
   return p;
-}
-
-struct Worst {
-  double pos = 0, vel = 0, acc = 0, rho = 0, u = 0;
-};
-
-//! Largest differences of this process's particles from the reference's
-//! particles of the same ID, relative to the reference's scale of each field.
-Worst compare_particles(const ParticleStore<3>& s, const ParticleStore<3>& ref) {
-  std::unordered_map<std::uint64_t, std::size_t> at;
-  for (std::size_t i = 0; i < ref.size(); ++i) at[ref.id[i]] = i;
-  double v_max = 0, a_max = 0;
-  for (std::size_t i = 0; i < ref.size(); ++i) {
-    v_max = std::max(v_max, ref.vel[i].norm());
-    a_max = std::max(a_max, ref.acc[i].norm());
-  }
-  Worst w;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const std::size_t j = at.at(s.id[i]);
-    w.pos = std::max(w.pos, (s.pos[i] - ref.pos[j]).norm());  // R = 1
-    w.vel = std::max(w.vel, (s.vel[i] - ref.vel[j]).norm() / v_max);
-    w.acc = std::max(w.acc, (s.acc[i] - ref.acc[j]).norm() / a_max);
-    if (s.type[i] == ParticleType::Gas) {
-      w.rho = std::max(w.rho, std::fabs(s.rho[i] / ref.rho[j] - 1));
-      w.u = std::max(w.u, std::fabs(s.entropy[i] / ref.entropy[j] - 1));
-    }
-  }
-  const Communicator& comm = world();
-  double v[5] = {w.pos, w.vel, w.acc, w.rho, w.u};
-  comm.allreduce(std::span<double>(v, 5), Op::Max);
-  return {v[0], v[1], v[2], v[3], v[4]};
 }
 
 //! Runs `steps` steps (global, or of the time bins, segments of 0.05) on one
@@ -96,7 +64,7 @@ void evrard_against_one_process(bool bins, int steps, int leaf_size = 16, bool r
   sim.start();
   double worst_e = 0, worst_p = 0;
   std::size_t fewest_active = n;
-  Worst worst;
+  WorstDiff worst;
   for (int step = 0; step <= steps; ++step) {
     if (step > 0 && bins) {
       // Segments of 0.05: a few bin steps each.
@@ -124,12 +92,7 @@ void evrard_against_one_process(bool bins, int steps, int leaf_size = 16, bool r
     for (int d = 0; d < 3; ++d)
       worst_p = std::max({worst_p, std::fabs(a.p[d] - b.p[d]) / std::max(mv, 1e-300),
                           std::fabs(a.L[d] - b.L[d]) / std::max(mv, 1e-300)});
-    const Worst w = compare_particles(sim.store(), ref.store());
-    worst.pos = std::max(worst.pos, w.pos);
-    worst.vel = std::max(worst.vel, w.vel);
-    worst.acc = std::max(worst.acc, w.acc);
-    worst.rho = std::max(worst.rho, w.rho);
-    worst.u = std::max(worst.u, w.u);
+    worst.take(compare_by_id(sim.store(), ref.store(), 1.0));  // R = 1
     // No particle lost or duplicated.
     EXPECT_EQ(sim.global_count(), n);
     EXPECT_NO_THROW(check_unique_ids(comm, std::span<const std::uint64_t>(sim.store().id), "run"));
@@ -139,7 +102,7 @@ void evrard_against_one_process(bool bins, int steps, int leaf_size = 16, bool r
         "  %s, %d processes: worst |dE|/|E_pot| %.2e, momenta %.2e; per particle: pos %.2e, "
         "vel %.2e, acc %.2e, rho %.2e, entropy %.2e; fewest active %zu of %zu\n",
         bins ? "time bins" : "global steps", comm.size(), worst_e, worst_p, worst.pos, worst.vel,
-        worst.acc, worst.rho, worst.u, fewest_active, n);
+        worst.acc, worst.rho, worst.entropy, fewest_active, n);
   // The bins are exercised: some steps move only part of the particles.
   if (bins) {
     EXPECT_LT(fewest_active, n / 2);
@@ -178,7 +141,7 @@ void evrard_against_one_process(bool bins, int steps, int leaf_size = 16, bool r
   EXPECT_LT(worst.vel, 1e-10);
   EXPECT_LT(worst.acc, 1e-10);
   EXPECT_LT(worst.rho, 1e-12);
-  EXPECT_LT(worst.u, 1e-12);
+  EXPECT_LT(worst.entropy, 1e-12);
 }
 
 TEST(DistributedRun, EvrardGlobalStepsMatchOneProcess) {
@@ -256,7 +219,7 @@ void periodic_box_against_one_process(const std::string& method, bool bins = fal
   sim.distribute(comm);
   sim.start();
   double worst_e = 0;
-  Worst worst;
+  WorstDiff worst;
   for (int step = 0; step <= (bins ? 8 : 3); ++step) {
     if (step > 0 && bins) {
       const double target = 0.05 * (std::floor(ref.time() / 0.05 + 1e-9) + 1);
@@ -272,10 +235,7 @@ void periodic_box_against_one_process(const std::string& method, bool bins = fal
     const integrate::Conserved a = ref.conserved(), b = sim.conserved();
     worst_e = std::max({worst_e, std::fabs(a.E_kin - b.E_kin) / std::fabs(a.E_pot),
                         std::fabs(a.E_pot - b.E_pot) / std::fabs(a.E_pot)});
-    const Worst w = compare_particles(sim.store(), ref.store());
-    worst.pos = std::max(worst.pos, w.pos);
-    worst.vel = std::max(worst.vel, w.vel);
-    worst.acc = std::max(worst.acc, w.acc);
+    worst.take(compare_by_id(sim.store(), ref.store(), 1.0));  // the box's side
     EXPECT_EQ(sim.global_count(), n);
   }
   if (comm.is_root())
