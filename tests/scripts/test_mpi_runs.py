@@ -13,7 +13,8 @@
    periodic gas box with TreePM gravity (time bins) gives the same
    statistics, a cosmological box (gas + dark matter, comoving) the same gas
    and statistics to round-off; a cold sphere forms a sink that accretes, on
-   2 processes as on one.
+   2 processes as on one, and that run stopped after the sink formed and
+   restarted on 2 processes ends bit-identical to the uninterrupted one.
 
 Skipped (exit 0) when mpirun is missing. ~17-20 s wall, ~10 s of CPU time.
 
@@ -255,6 +256,44 @@ a, b = stats(os.path.join(work, "sinks1", "statistics.txt")), stats(
     os.path.join(work, "sinks2", "statistics.txt"))
 check(a.shape == b.shape and np.allclose(a, b, rtol=1e-12, atol=1e-13),
       "sinks on 2 processes: statistics.txt (mass, n_sinks too) as one process's to round-off")
+# A 2-process sink run stopped (SIGTERM) after the sink formed and restarted
+# on 2 processes ends bit-identical to the uninterrupted one: the sinks and
+# their accretion history are in the checkpoint pieces. To t = 0.6 the run
+# takes ~1.5 s of wall time, the sink forms after ~0.15 s.
+sink_long = [o if o != "time.t_end=0.4" else "time.t_end=0.6" for o in sink_opts]
+sink_long = [o if o != "output.interval=0.4" else "output.interval=0.6" for o in sink_long]
+whole = os.path.join(work, "sinks_whole")
+r = run(2, "run", PARAMS, *sink_long, "--out", whole)
+check(r.returncode == 0, "the uninterrupted 2-process sink run succeeds: " + r.stderr.strip()[-200:])
+stopped = os.path.join(work, "sinks_stopped")
+proc = subprocess.Popen(launch(2, "run", PARAMS, *sink_long, "--out", stopped),
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+stats_path = os.path.join(stopped, "statistics.txt")
+deadline = time.time() + 120
+formed = False
+while time.time() < deadline and proc.poll() is None and not formed:
+    if os.path.exists(stats_path):
+        rows = [l.split() for l in open(stats_path) if l[:1].isdigit()]
+        formed = len(rows) > 1 and len(rows[-2]) > 16 and int(rows[-2][16]) > 0
+    time.sleep(0.01)
+kids = subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True, text=True).stdout.split()
+if kids:
+    os.kill(int(kids[-1]), signal.SIGTERM)
+out, err = proc.communicate(timeout=120)
+check(formed and "stopped by signal" in out + err,
+      "SIGTERM stops the 2-process sink run after the sink formed, with a checkpoint")
+r = run(2, "restart", stopped)
+check(r.returncode == 0, "mpirun -np 2 virial restart of the sink run succeeds: "
+      + r.stderr.strip()[-300:])
+for kind in ("PartType0", "PartType3"):
+    pa = particles(os.path.join(whole, "snapshot_0001.h5"), kind)
+    pb = particles(os.path.join(stopped, "snapshot_0001.h5"), kind)
+    check(len(pa) > 0 and pa.keys() == pb.keys()
+          and all(np.array_equal(pa[k], pb[k]) for k in pa),
+          f"sink run stopped + restarted on 2 processes: {kind} bit-identical to the "
+          "uninterrupted run")
+check(np.array_equal(stats(os.path.join(whole, "statistics.txt")), stats(stats_path)),
+      "sink run stopped + restarted: statistics.txt bit-identical (apart from the wall clock)")
 r = run(2, "info", ics)
 check(r.returncode == 2 and "only `virial run`" in r.stderr, "other commands refuse mpirun")
 
