@@ -142,13 +142,25 @@ std::size_t exchange_particles(const Communicator& comm, ParticleStore<Dim>& sto
   if (leave.empty() && got.size() == 0) return 0;
   std::size_t below = 0;
   for (int r = 0; r < comm.rank(); ++r) below += from[static_cast<std::size_t>(r)];
-  std::vector<std::uint32_t> lower(below), upper(got.size() - below);
-  std::iota(lower.begin(), lower.end(), 0u);
-  std::iota(upper.begin(), upper.end(), static_cast<std::uint32_t>(below));
-  ParticleStore<Dim> out = select_rows(got, lower);
-  append_store(out, select_rows(store, stay));
-  append_store(out, select_rows(got, upper));
-  store = std::move(out);
+  // In place, field by field: the staying particles move up (stable), then
+  // right past the arrivals from lower ranks. A rebuild moves only the few
+  // particles that crossed a cut, and the whole store is not copied (it
+  // was: 2 % of an Evrard 1e5 run on 2 processes, docs/benchmarks.md).
+  const std::size_t n_stay = stay.size(), m = got.size() + n_stay;
+  std::vector<const void*> arrived;
+  got.for_each_field([&](const FieldInfo&, const auto& v) { arrived.push_back(&v); });
+  std::size_t f = 0;
+  store.for_each_field([&](const FieldInfo& info, auto& v) {
+    using Vt = std::decay_t<decltype(v)>;
+    const Vt& g = *static_cast<const Vt*>(arrived[f++]);
+    if (!carried(store, info)) return;
+    std::size_t w = 0;
+    for (const std::uint32_t i : stay) v[w++] = v[i];
+    v.resize(m);
+    std::move_backward(v.begin(), v.begin() + n_stay, v.begin() + below + n_stay);
+    std::copy(g.begin(), g.begin() + below, v.begin());
+    std::copy(g.begin() + below, g.end(), v.begin() + below + n_stay);
+  });
   return leave.size();
 }
 
