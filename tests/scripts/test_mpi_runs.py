@@ -94,6 +94,33 @@ def stats(path):
     return data[:, [k for k, n in enumerate(names) if n != "wall"]]
 
 
+def run_stopped(out_dir, opts, ready):
+    """A 2-process run stopped by SIGTERM once ready(rows of its
+    statistics.txt, the last complete one last) holds; returns (ready held,
+    its output)."""
+    proc = subprocess.Popen(launch(2, "run", PARAMS, *opts, "--out", out_dir),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    path = os.path.join(out_dir, "statistics.txt")
+    deadline = time.time() + 120
+    held = False
+    while time.time() < deadline and proc.poll() is None and not held:
+        if os.path.exists(path):
+            rows = [l.split() for l in open(path) if l[:1].isdigit()][:-1]
+            held = ready(rows)
+        time.sleep(0.01)
+    # The signal to one virial process only (mpirun's children): the stop is
+    # collective, so all stop at the same step (and mpirun, which would pass
+    # a signal on with some delay, is not involved).
+    kids = subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True,
+                          text=True).stdout.split()
+    if kids:
+        os.kill(int(kids[-1]), signal.SIGTERM)
+    else:
+        proc.send_signal(signal.SIGTERM)
+    out, err = proc.communicate(timeout=120)
+    return held, out + err
+
+
 work = tempfile.mkdtemp(prefix="virial-mpi-runs-")
 ics = os.path.join(work, "ics.h5")
 r = run(1, "ic", "evrard", "--n", "2000", "--seed", "5", "-o", ics)
@@ -130,24 +157,9 @@ whole = os.path.join(work, "whole")
 r = run(2, "run", PARAMS, *longer, "--out", whole)
 check(r.returncode == 0, "the uninterrupted 2-process run succeeds: " + r.stderr.strip()[-300:])
 stopped = os.path.join(work, "stopped")
-proc = subprocess.Popen(launch(2, "run", PARAMS, *longer, "--out", stopped),
-                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+held, out = run_stopped(stopped, longer, lambda rows: len(rows) > 2)
 stats_path = os.path.join(stopped, "statistics.txt")
-deadline = time.time() + 120
-while time.time() < deadline and proc.poll() is None:
-    if os.path.exists(stats_path) and sum(1 for _ in open(stats_path)) > 3:
-        break
-    time.sleep(0.02)
-# The signal to one virial process only (mpirun's children): the stop is
-# collective, so all stop at the same step (and mpirun, which would pass a
-# signal on with some delay, is not involved).
-kids = subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True, text=True).stdout.split()
-if kids:
-    os.kill(int(kids[-1]), signal.SIGTERM)
-else:
-    proc.send_signal(signal.SIGTERM)
-out, err = proc.communicate(timeout=120)
-check("stopped by signal" in out + err, "SIGTERM stops the 2-process run with a checkpoint")
+check(held and "stopped by signal" in out, "SIGTERM stops the 2-process run with a checkpoint")
 check(os.path.isdir(os.path.join(stopped, "restart", "process-1-of-2")),
       "each process wrote its checkpoint piece")
 r = run(3, "restart", stopped)
@@ -266,21 +278,10 @@ whole = os.path.join(work, "sinks_whole")
 r = run(2, "run", PARAMS, *sink_long, "--out", whole)
 check(r.returncode == 0, "the uninterrupted 2-process sink run succeeds: " + r.stderr.strip()[-200:])
 stopped = os.path.join(work, "sinks_stopped")
-proc = subprocess.Popen(launch(2, "run", PARAMS, *sink_long, "--out", stopped),
-                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+# n_sinks is column 16 of statistics.txt.
+held, out = run_stopped(stopped, sink_long, lambda rows: len(rows) > 0 and int(rows[-1][16]) > 0)
 stats_path = os.path.join(stopped, "statistics.txt")
-deadline = time.time() + 120
-formed = False
-while time.time() < deadline and proc.poll() is None and not formed:
-    if os.path.exists(stats_path):
-        rows = [l.split() for l in open(stats_path) if l[:1].isdigit()]
-        formed = len(rows) > 1 and len(rows[-2]) > 16 and int(rows[-2][16]) > 0
-    time.sleep(0.01)
-kids = subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True, text=True).stdout.split()
-if kids:
-    os.kill(int(kids[-1]), signal.SIGTERM)
-out, err = proc.communicate(timeout=120)
-check(formed and "stopped by signal" in out + err,
+check(held and "stopped by signal" in out,
       "SIGTERM stops the 2-process sink run after the sink formed, with a checkpoint")
 r = run(2, "restart", stopped)
 check(r.returncode == 0, "mpirun -np 2 virial restart of the sink run succeeds: "
