@@ -447,15 +447,18 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
   }
   neighbour_refreshes_ += refreshed;
   ParticleStore<Dim>& w = h.store;
-  for (std::size_t k = 0; k < w.size(); ++k) {
-    if (!solved[k]) continue;
-    const std::uint32_t i = h.at[k];
+  // The results of the rows in `mask` to the store: f(row, index in store_).
+  auto to_store = [&](std::span<const std::uint8_t> mask, auto&& f) {
+    for (std::size_t k = 0; k < w.size(); ++k)
+      if (mask[k]) f(k, h.at[k]);
+  };
+  to_store(solved, [&](std::size_t k, std::uint32_t i) {
     store_.h[i] = w.h[k];
     store_.rho[i] = w.rho[k];
     store_.grad_h[i] = w.grad_h[k];
     store_.div_v[i] = w.div_v[k];
     store_.curl_v[i] = w.curl_v[k];
-  }
+  });
   density_stats_.n_grad_h_clamped = static_cast<std::size_t>(
       comm_->allreduce(std::uint64_t{density_stats_.n_grad_h_clamped}, parallel::Op::Sum));
   if (first) hydro_->entropy_from_internal_energy(store_);
@@ -478,14 +481,12 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
     const sph::StepLimiterData lim{h.step, params_.time.limiter_factor, w.dt_neighbours, w.dt_wake};
     hydro_->forces(w, h.tree, box_, force_target, &lim);
   }
-  for (std::size_t k = 0; k < w.size(); ++k) {
-    if (!force_target[k]) continue;
-    const std::uint32_t i = h.at[k];
+  to_store(force_target, [&](std::size_t k, std::uint32_t i) {
     store_.acc[i] = w.acc[k];
     store_.v_sig[i] = w.v_sig[k];
     store_.dentropy_dt[i] = w.dentropy_dt[k];
     if (limit) store_.dt_neighbours[i] = w.dt_neighbours[k];
-  }
+  });
   if (limit) return_wake_ups(h);
 }
 
