@@ -436,7 +436,10 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
     for (std::size_t i = 0; i < mine.size(); ++i)
       wanted += mine[i] && !active[i] && store_.type[i] == ParticleType::Gas;
     if (in_store != wanted)
-      throw RuntimeFailure("distributed SPH: a marked neighbour outside the work store");
+      throw RuntimeFailure(
+          "distributed SPH: a neighbour marked for time.refresh_neighbours lies outside the work "
+          "store (h grew beyond the halo's margin in 8 attempts); time.refresh_neighbours = false "
+          "avoids this pass");
     refreshed = in_store;
     if (in_store > 0)
       sph::add_warning_counts(density_stats_, hydro_->density(h.store, h.tree, box_, marked));
