@@ -1,5 +1,7 @@
 //! virial: SPH + self-gravity. Entry point: parses the subcommand and maps
 //! failures to exit codes (docs/interface.md §2: 0 ok, 1 runtime failure, 2 bad input).
+#include <malloc.h>
+
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -20,9 +22,23 @@ int fail(int status, const char* kind, const std::exception& e) {
   std::fflush(stdout);
   std::_Exit(status);
 }
+
+//! glibc's allocator by default hands large freed blocks back to the system
+//! and maps fresh pages for the next ones: the work stores and the locally
+//! essential tree, rebuilt at every bin step, then page-fault their way in
+//! again (Evrard 1e5 on 2 processes: 1.6e5 minor faults and 0.6-1 s of
+//! system time on one process, against 2e4 with this; docs/benchmarks.md).
+//! Blocks up to 32 MB (glibc's upper limit) come from the heap and up to
+//! 1 GB of freed heap is kept for reuse; the peak memory is unchanged.
+void keep_freed_memory() {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
+  keep_freed_memory();
   // A file-size limit (ulimit -f) or quota should fail a write with EFBIG, which
   // the I/O layer reports and recovers from, not kill the process mid-write.
   std::signal(SIGXFSZ, SIG_IGN);
