@@ -86,6 +86,9 @@ struct LoopState {
   int next_snapshot = 0;
   double E_tot0 = 0;
   double t_begin = 0;
+  //! omp_get_wtime() before the first forces (start or resume): the phase
+  //! times include them, so the wall clock does too.
+  double wall0 = 0;
   //! The processes of the run (one for restarts and plain runs).
   std::optional<parallel::Communicator> comm;
 };
@@ -151,8 +154,8 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     }
   } progress{progress_line};
   const std::uint64_t n_total = sim.global_count();
-  const double wall0 = omp_get_wtime();
-  double last_checkpoint = wall0;
+  const double wall0 = st.wall0;
+  double last_checkpoint = omp_get_wtime();
   io::SnapshotMeta meta{0, 0, p.gravity.enabled ? p.gravity.softening : 0, {}, {}};
   meta.parameters = parameter_attributes(p);
   meta.gamma = p.hydro.gamma;  // the units of the Entropy field depend on it
@@ -412,6 +415,7 @@ int run_new_dim(const RunParams& params_in, const std::string& out_dir,
                      " is before the IC file's Time = " + std::to_string(st.t_begin) +
                      " (t_end = Time writes only snapshot_0000 with densities and forces)");
   }
+  st.wall0 = omp_get_wtime();
   sim.start();
   return run_loop(sim, params, st, /*appending=*/false);
 }
@@ -458,8 +462,10 @@ int run_restart_dim(const std::string& dir, const parallel::Communicator& comm) 
   sim.set_timeline(
       {cs.segment_open, {cs.segment_begin, cs.segment_end}, cs.tick_now, cs.pm_begin, cs.pm_end});
   sim.set_sink_counts(cs.sinks_formed, cs.sink_accretions);
+  const double wall0 = omp_get_wtime();
   sim.resume();
   LoopState st;
+  st.wall0 = wall0;
   st.out_dir = dir;
   st.step = cs.step;
   st.next_snapshot = cs.next_snapshot;
