@@ -78,6 +78,12 @@ class ParticleStore {
   std::vector<V> acc_long;
   std::vector<double> potential_long;
   std::vector<V> drift_since_pm;
+  //! The cost of the particle's last force evaluation, in interactions:
+  //! its gravity walk's particle-particle and particle-node interactions plus
+  //! its SPH force pass's neighbour pairs times sph::kPairCost (0: never
+  //! measured). Times the evaluation rate it is the decomposition's work
+  //! weight (GADGET-4's GravCost; docs/notes/parallel.md "Decomposition by work").
+  std::vector<double> force_cost;
   // --- gas-only fields ---
   std::vector<double> h;             //!< smoothing length = kernel support radius [L]
   std::vector<double> rho;           //!< SPH density [M/L^Dim]
@@ -191,6 +197,8 @@ class ParticleStore {
       s.potential_long);
     f(FieldInfo{"drift_since_pm", "", "Displacement since the last mesh solve", {1, 0, 0}, FS::All},
       s.drift_since_pm);
+    f(FieldInfo{"force_cost", "", "Interactions of the last force evaluation", {0, 0, 0}, FS::All},
+      s.force_cost);
     f(FieldInfo{"h",
                 "SmoothingLength",
                 "Kernel support radius (W = 0 for r > h)",

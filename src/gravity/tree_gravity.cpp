@@ -450,6 +450,7 @@ GravityStats tree_gravity(ParticleStore<3>& store, const tree::Octree<3>& tree,
                          " opening criterion needs the previous accelerations");
   store.acc_grav.resize(n, V::Zero());
   store.potential.resize(n, 0.0);
+  store.force_cost.resize(n, 0.0);
   if (n == 0) return stats;
   if (tree.size() == 0 || tree.count(0) != n)
     throw RuntimeFailure("tree_gravity: the tree does not cover the particle store (rebuild it)");
@@ -513,6 +514,17 @@ GravityStats tree_gravity(ParticleStore<3>& store, const tree::Octree<3>& tree,
         const std::uint64_t own = L.own_begin == Lists<T>::npos ? nl : 0;  // not in soft_p
         n_part += nl * (L.far_p.size() + L.soft_p.size() + L.exact_p.size() + own - 1);
         n_node += nl * (L.far_n.size() + L.soft_n.size() + L.exact_n.size());
+        // Each target's cost: the whole list, its group's other members
+        // included (the decomposition's weights, GADGET-4's GravCost). The
+        // list is the group's, whatever thread walks it: thread-count
+        // independent.
+        const std::size_t members =
+            L.own_begin == Lists<T>::npos ? std::size_t{grp.end - grp.begin} : 0;
+        const double cost =
+            static_cast<double>(L.far_p.size() + L.soft_p.size() + L.exact_p.size() + members - 1 +
+                                L.far_n.size() + L.soft_n.size() + L.exact_n.size());
+        for (std::uint32_t i = grp.begin; i < grp.end; ++i)
+          if (!act || act[i]) store.force_cost[i] += cost;
       }
     }
   };

@@ -52,6 +52,10 @@ enum class FarField { Single, Double };
 //! With a non-empty `active` (one entry per particle), only the particles
 //! with active[i] != 0 are targets (individual time steps): the others keep
 //! their acc_grav and potential; all particles are sources.
+//! Each target's interactions in the walk (particle-particle plus
+//! particle-node, the same for every member of its group) are added to
+//! store.force_cost (sized to the store, new entries 0): the cost of its
+//! force evaluation for the decomposition (integrate/distributed.cpp).
 template <class Opening, class Law = OpenLaw>
 GravityStats tree_gravity(ParticleStore<3>& store, const tree::Octree<3>& tree,
                           const GravityParams& params, const Opening& opening,

@@ -65,22 +65,30 @@ constexpr double kImbalance = 1.25;
 
 template <int Dim>
 std::vector<double> Simulation<Dim>::work_weights() const {
-  if (!block_steps()) return {};
-  // The steps are powers of two of the segment: evaluations per unit time
-  // go as 1 / step (a step of the whole segment, or none assigned yet: 1).
-  // A function of the particles alone (checkpointed), so a restarted run
-  // cuts as the uninterrupted one.
+  // Measured cost times rate (GADGET-4's GravCost scheme): a particle's cost
+  // is the interactions of its last force evaluation (store_.force_cost: the
+  // gravity walk's plus the SPH force pass's pairs, sph::kPairCost each), and
+  // with time bins its evaluations per unit time go as 1 / step (the steps are
+  // powers of two of the segment; a step of the whole segment, none assigned
+  // yet, or global steps: 1). Never measured (0: before the first force
+  // computation, checkpoints of format 4): cost 1. A function of the
+  // particles alone (checkpointed), so a restarted run cuts as the
+  // uninterrupted one.
   std::vector<double> w(store_.size(), 1.0);
+  const bool bins = block_steps();
   for (std::size_t i = 0; i < store_.size(); ++i) {
+    const double cost = store_.force_cost[i];
+    if (cost > 0) w[i] = cost;
+    if (!bins) continue;
     const Tick len = store_.ti_end[i] - store_.ti_begin[i];
-    if (len > 0) w[i] = static_cast<double>(kSegmentTicks) / static_cast<double>(len);
+    if (len > 0) w[i] *= static_cast<double>(kSegmentTicks) / static_cast<double>(len);
   }
   return w;
 }
 
 template <int Dim>
 bool Simulation<Dim>::imbalanced() const {
-  if (!block_steps()) return false;  // unit weights: the counts stay as cut
+  // Global steps too: the costs change as the particles move.
   const std::vector<double> w = work_weights();
   // One collective: every process's work, the largest against the mean.
   const std::vector<double> all = comm_->allgather(parallel::total_weight(w, w.size()));
@@ -440,6 +448,7 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
     store_.acc[i] = w.acc[k];
     store_.v_sig[i] = w.v_sig[k];
     store_.dentropy_dt[i] = w.dentropy_dt[k];
+    store_.force_cost[i] += w.force_cost[k];  // the force pass's pairs (work weights)
     if (limit) store_.dt_neighbours[i] = w.dt_neighbours[k];
   }
   if (limit) return_wake_ups(h);

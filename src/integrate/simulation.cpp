@@ -52,6 +52,7 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   if (store_.acc_long.size() != n) store_.acc_long.assign(n, Vec<Dim>::Zero());
   if (store_.potential_long.size() != n) store_.potential_long.assign(n, 0.0);
   if (store_.drift_since_pm.size() != n) store_.drift_since_pm.assign(n, Vec<Dim>::Zero());
+  if (store_.force_cost.size() != n) store_.force_cost.assign(n, 0.0);
   if (store_.has_gas_fields() && store_.entropy_half.size() != n)
     store_.entropy_half = store_.entropy;
   const double inf = std::numeric_limits<double>::infinity();
@@ -278,6 +279,7 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
   for (std::int64_t i = 0; i < n; ++i) {
     if (!is_active(i)) continue;
     store_.acc[i].setZero();
+    store_.force_cost[i] = 0;  // the passes and the walk add this evaluation's cost
     ++n_active;
   }
   force_evaluations_ += n_active;

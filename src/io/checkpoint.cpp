@@ -19,8 +19,11 @@ namespace virial::io {
 namespace {
 
 using h5::Handle;
-// 2: the time bins' state; 3: the PM step; 4: the sink counters.
-constexpr std::int64_t kFormatVersion = 4;
+// 2: the time bins' state; 3: the PM step; 4: the sink counters; 5: the
+// particles' force_cost (the decomposition's weights). Format 4 is read too,
+// its force_cost 0 (never measured: unit cost until the next evaluation).
+constexpr std::int64_t kFormatVersion = 5;
+constexpr std::int64_t kOldestReadable = 4;
 
 std::string restart_dir(const std::string& dir) {
   return (std::filesystem::path(dir) / "restart").string();
@@ -114,9 +117,10 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
       if (!v || v->size() != 1) throw std::runtime_error(std::string("missing attribute ") + name);
       return (*v)[0];
     };
-    if (one_int("FormatVersion") != kFormatVersion)
-      fail("was written by an incompatible version of virial (format " +
-           std::to_string(one_int("FormatVersion")) + ")");
+    const std::int64_t version = one_int("FormatVersion");
+    if (version < kOldestReadable || version > kFormatVersion)
+      fail("was written by an incompatible version of virial (format " + std::to_string(version) +
+           ")");
     const std::int64_t dim = one_int("Dimension");
     if (dim != Dim)
       fail("is " + std::to_string(dim) + "-dimensional, not " + std::to_string(Dim) +
@@ -157,8 +161,10 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
     s.for_each_field([&](const FieldInfo& info, auto& v) {
       using T = detail::elem_t<decltype(v)>;
       const std::string name(info.member);
-      if (!h5::exists(grp.get(), name))
+      if (!h5::exists(grp.get(), name)) {
+        if (version < 5 && info.member == "force_cost") return;  // resized: 0, never measured
         fail("has no field " + name + " (written by an older virial? restart from a snapshot)");
+      }
       auto di = h5::dataset_info(grp.get(), name);
       const bool ok =
           !di.dims.empty() && di.dims[0] == v.size() &&

@@ -572,10 +572,12 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
                                    gravity::OpenLaw{}, act);
   const auto walk_end = Clock::now();
   store.potential.resize(nl, 0.0);
+  store.force_cost.resize(nl, 0.0);
   for (std::size_t k = 0; k < cs.size(); ++k) {
     if (pick[k] >= nl || !act[k]) continue;
     store.acc_grav[pick[k]] = cs.acc_grav[k];
     store.potential[pick[k]] = cs.potential[k];
+    store.force_cost[pick[k]] += cs.force_cost[k];  // the walk's interactions (work weights)
   }
   if (stats) {
     stats->top_cells = ncells;

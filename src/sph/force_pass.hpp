@@ -52,6 +52,7 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
   };
   if (s.count(ParticleType::Gas) == 0) return;
   const std::size_t n = s.size();
+  s.force_cost.resize(n, 0.0);
   std::vector<HydroState> state(n);
   const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
@@ -129,6 +130,7 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
                                            std::span<const std::uint32_t>(pair.data(), np));
               s.acc[i] = acc;
               s.v_sig[i] = vsig;
+              s.force_cost[i] += kPairCost * static_cast<double>(np);
               s.dentropy_dt[i] = evolves_entropy ? 0.5 * gm1 / std::pow(a.rho, gm1) * dA : 0.0;
             }
           });

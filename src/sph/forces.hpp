@@ -40,6 +40,17 @@ struct StepLimiterData {
   std::span<double> wake;
 };
 
+//! The cost of one neighbour pair of the force pass, in gravity walk
+//! interactions (store.force_cost's unit, gravity/tree_gravity.hpp): it
+//! stands for the pair's share of both SPH passes, the density pass's
+//! neighbours within h_i being about the same pairs as the force pass's
+//! within max(h_i, h_j). Measured on Evrard 1e5 (one thread, 8 force
+//! computations of every particle): density + force passes 3.8 s for
+//! 4.2e7 pairs (91 ns a pair: the h iterations, the candidates' filter),
+//! the gravity walk 1.5 s for 1.28e9 interactions (1.2 ns: float SIMD),
+//! 76 times as much; the same ratio (75) on the loaded machine.
+inline constexpr double kPairCost = 75.0;
+
 //! Sets, for every gas particle, acc (overwritten with the hydro acceleration),
 //! dentropy_dt (0 unless `evolves_entropy`) and v_sig (max over neighbours, at
 //! least the sound speed). Non-gas particles are untouched. Uses store.vel,
@@ -50,6 +61,8 @@ struct StepLimiterData {
 //! `active`, only the gas particles with active[i] != 0 get new values (their
 //! neighbours are all gas particles, with the predicted state the store
 //! holds). With `limiter`, also fills its outputs (pairs as for the force).
+//! Adds kPairCost times each target's pairs to store.force_cost (sized to
+//! the store, new entries 0): the decomposition's measured work.
 //! Instantiated for every kernel and viscosity variant.
 template <Kernel K, Viscosity V>
 void compute_hydro_forces(ParticleStore<K::dim>& store, const tree::Octree<K::dim>& tree,

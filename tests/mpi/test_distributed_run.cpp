@@ -76,14 +76,14 @@ void evrard_against_one_process(bool bins, int steps, int leaf_size = 16, bool r
   auto ic = ics::evrard(o);
   if (skew) {
     // The particles of one octant (x, y, z > 0, an eighth of the sphere)
-    // squeezed to 0.2 times their spread (125 times denser): their steps are
+    // squeezed to 0.1 times their spread (1000 times denser): their steps are
     // several times shorter, and all this work lies in one top cell of the
     // curve, on one side of every cut.
     const Vec<3> c(0.4, 0.4, 0.4);
     for (std::size_t i = 0; i < ic.store.size(); ++i) {
       if (ic.store.pos[i].minCoeff() <= 0) continue;
-      ic.store.pos[i] = c + 0.2 * (ic.store.pos[i] - c);
-      ic.store.h[i] *= 0.2;
+      ic.store.pos[i] = c + 0.1 * (ic.store.pos[i] - c);
+      ic.store.h[i] *= 0.1;
     }
   }
   const std::size_t n = ic.store.size();
@@ -201,12 +201,15 @@ TEST(DistributedRun, EvrardRefitsMatchOneProcess) {
   evrard_against_one_process(true, 12, 16, true);
 }
 
-// Work off the curve's middle: the decomposition by work weights and its
-// redecomposition when a process's work exceeds the mean by 25 %, between
-// the drift rebuilds (trees built at the build positions, then refitted),
-// still give the one-process run. Measured: 2 processes 1 rebalance,
-// particles per process 407 .. 1601; 3 processes 2 rebalances, 194 .. 1065;
-// energies <= 3.3e-15, per particle <= 7.8e-16 (rho), acc 4.3e-16. Mutations:
+// Work off the curve's middle: the decomposition by work weights (measured
+// cost x rate) and its redecomposition when a process's work exceeds the
+// mean by 25 %, between the drift rebuilds (trees built at the build
+// positions, then refitted), still give the one-process run. Measured: 2
+// processes 1 rebalance (at 1.34 x the mean), particles per process 199 ..
+// 1809; 3 processes 2 rebalances, 149 .. 1626; energies <= 3.1e-15, per
+// particle <= 6.7e-16 (rho), acc 3.4e-16. (Squeezed to 0.2, as before the
+// measured costs, the 2-process work peaked at 1.248 x the mean: no
+// rebalance.) Mutations:
 // the rebalance's trees built at the current positions fail with 1.7e-2 in
 // acc; shared walk groups given only their active particles' box (the
 // LET's first active-only version) fail on 3 processes with 1.2e-3. ~1.5 s

@@ -11,6 +11,7 @@
 
 #include "core/errors.hpp"
 #include "io/checkpoint.hpp"
+#include "io/hdf5_util.hpp"
 #include "io_test_util.hpp"
 
 namespace virial::io {
@@ -162,6 +163,47 @@ TEST(Checkpoint, MissingOrWrongDimensionIsInputError) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("2-dimensional"), std::string::npos) << e.what();
+  }
+}
+
+// Format 4 (before force_cost, the decomposition's measured costs) still
+// restarts, with every cost 0 (never measured: unit weights until the next
+// force evaluation); formats before 4 and after 5 are refused.
+TEST(Checkpoint, FormatFourRestartsWithoutCosts) {
+  TempDir dir;
+  const auto s = test::random_store<3>(6, 4, 3);
+  ASSERT_GT(s.force_cost[0], 0.0);  // random_store sets every field
+  write_checkpoint(dir.str(), s, Box<3>::open(), state(1.0, 1));
+  const std::string path = dir.file("restart/checkpoint.h5");
+  auto set_version = [&](std::int64_t v, bool drop_costs) {
+    h5::QuietErrors q;
+    h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    ASSERT_TRUE(f.valid());
+    if (drop_costs) {
+      ASSERT_GE(H5Ldelete(f.get(), "Store/force_cost", H5P_DEFAULT), 0);
+    }
+    h5::Handle hdr(H5Gopen2(f.get(), "Header", H5P_DEFAULT));
+    ASSERT_GE(H5Adelete(hdr.get(), "FormatVersion"), 0);
+    h5::write_attr(hdr.get(), "FormatVersion", v);
+  };
+  set_version(4, true);
+  ParticleStore<3> r;
+  Box<3> b;
+  EXPECT_EQ(read_checkpoint(dir.str(), r, b).time, 1.0);
+  ASSERT_EQ(r.force_cost.size(), s.size());
+  for (const double c : r.force_cost) EXPECT_EQ(c, 0.0);
+  EXPECT_EQ(r.mass, s.mass);
+  // Only format 4 may lack the costs: a format-5 file without them is damaged.
+  set_version(5, false);
+  EXPECT_THROW(read_checkpoint(dir.str(), r, b), InputError);
+  for (const std::int64_t v : {3, 6}) {
+    set_version(v, false);
+    try {
+      read_checkpoint(dir.str(), r, b);
+      FAIL() << "format " << v;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("incompatible version"), std::string::npos) << e.what();
+    }
   }
 }
 
