@@ -199,6 +199,8 @@ TEST_F(TreeVsDirect, SoftenedMatchesSoftenedDirect) {
     ParticleStore<3> t = *store_;
     const auto st = gravity::tree_gravity(t, *tree_, p, gravity::GeometricOpening::from(p), prec);
     EXPECT_EQ(st.particle_interactions, 20000ull * 19999ull);
+    // Each particle's cost (the decomposition's weight): every other particle.
+    for (std::size_t i = 0; i < t.size(); ++i) ASSERT_EQ(t.force_cost[i], 19999.0) << i;
     const double tol = prec == gravity::FarField::Double ? 1e-11 : 2e-5;
     for (std::size_t i = 0; i < t.size(); ++i) {
       ASSERT_LT((t.acc_grav[i] - d.acc_grav[i]).norm(), tol * d.acc_grav[i].norm()) << i;
@@ -218,10 +220,16 @@ TEST_F(TreeVsDirect, ThreadCountIndependent) {
   omp_set_num_threads(nt);
   EXPECT_EQ(a.particle_interactions, b.particle_interactions);
   EXPECT_EQ(a.node_interactions, b.node_interactions);
+  // The per-particle costs (store.force_cost) too, and they add up to the
+  // walk's counts.
+  double cost = 0;
   for (std::size_t i = 0; i < s1.size(); ++i) {
     ASSERT_EQ(s1.acc_grav[i], s2.acc_grav[i]);
     ASSERT_EQ(s1.potential[i], s2.potential[i]);
+    ASSERT_EQ(s1.force_cost[i], s2.force_cost[i]);
+    cost += s1.force_cost[i];
   }
+  EXPECT_EQ(cost, static_cast<double>(a.particle_interactions + a.node_interactions));
 }
 
 // The exact answers below hold to round-off in the double twin and to float

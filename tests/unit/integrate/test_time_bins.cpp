@@ -125,7 +125,8 @@ TEST(TimeBins, ResultsDoNotDependOnTheThreadCount) {
   std::size_t differ = 0;
   for (std::size_t i = 0; i < one.size(); ++i)
     differ += one.id[i] != two.id[i] || one.pos[i] != two.pos[i] || one.vel[i] != two.vel[i] ||
-              one.entropy[i] != two.entropy[i] || one.ti_end[i] != two.ti_end[i];
+              one.entropy[i] != two.entropy[i] || one.ti_end[i] != two.ti_end[i] ||
+              one.force_cost[i] != two.force_cost[i];  // the decomposition's measured costs
   EXPECT_EQ(differ, 0u);
 }
 

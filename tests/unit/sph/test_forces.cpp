@@ -244,6 +244,7 @@ TEST(HydroForces, ThreadCountDoesNotChangeResults) {
     ASSERT_EQ(s1.acc[i], s2.acc[i]);
     ASSERT_EQ(s1.dentropy_dt[i], s2.dentropy_dt[i]);
     ASSERT_EQ(s1.v_sig[i], s2.v_sig[i]);
+    ASSERT_EQ(s1.force_cost[i], s2.force_cost[i]);  // the decomposition's measured cost
   }
 }
 
