@@ -537,6 +537,7 @@ gravity::GravityStats let_walk(const O& opening, const Communicator& comm, const
   cs.mass.resize(pick.size());
   cs.acc_grav.resize(pick.size());
   cs.potential.assign(pick.size(), 0.0);
+  cs.force_cost.assign(pick.size(), 0.0);  // the walk adds its interactions (work weights)
   for (std::size_t k = 0; k < pick.size(); ++k) {
     cs.pos[k] = S.pos[pick[k]];
     cs.mass[k] = S.mass[pick[k]];
