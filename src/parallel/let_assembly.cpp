@@ -60,6 +60,7 @@ class Assembly {
     cs.mass.resize(pick_.size());
     cs.acc_grav.resize(pick_.size());
     cs.potential.assign(pick_.size(), 0.0);
+    cs.force_cost.assign(pick_.size(), 0.0);  // the walk adds its interactions (work weights)
     for (std::size_t k = 0; k < pick_.size(); ++k) {
       cs.pos[k] = S_.pos[pick_[k]];
       cs.mass[k] = S_.mass[pick_[k]];
