@@ -60,6 +60,12 @@ namespace {
 //! Rebalance when a process's work exceeds the mean by this factor (the
 //! waits at every collective grow with the slowest process).
 constexpr double kImbalance = 1.25;
+//! The cuts go along the coarsest key cells that keep each process's work
+//! within 1 % of the mean (parallel::find_splitters): the measured costs
+//! would otherwise move a cut off a compact boundary for a balance their
+//! own noise exceeds (Evrard 1e5 on 2 processes: 23 % more ghosts for an
+//! exact cut 0.2 % of the work off the octant plane, docs/benchmarks.md).
+constexpr double kCutTolerance = 0.01;
 
 }  // namespace
 
@@ -108,7 +114,7 @@ void Simulation<Dim>::rebalance() {
   ++dist_times_.rebalances;
   std::swap(store_.pos, store_.pos_at_build);
   const std::vector<double> w = work_weights();
-  domain_ = parallel::decompose(*comm_, store_, box_, w);
+  domain_ = parallel::decompose(*comm_, store_, box_, w, kCutTolerance);
   parallel::redistribute(*comm_, domain_, store_);
   tree_ = tree::build_in_cell(store_, tree::TreeParams{params_.tree.leaf_size, 0}, domain_.root.lo,
                               domain_.root.size);
@@ -123,7 +129,7 @@ void Simulation<Dim>::decompose_and_build() {
     ScopedTimer d(dist_times_.decompose);
     ++dist_times_.decompositions;
     const std::vector<double> w = work_weights();
-    domain_ = parallel::decompose(*comm_, store_, box_, w);
+    domain_ = parallel::decompose(*comm_, store_, box_, w, kCutTolerance);
     parallel::redistribute(*comm_, domain_, store_);
   }
   tree_ = tree::build_in_cell(store_, tree::TreeParams{params_.tree.leaf_size, 0}, domain_.root.lo,

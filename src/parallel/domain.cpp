@@ -94,12 +94,80 @@ std::vector<std::uint64_t> integer_weights(const Communicator& comm,
   return q;
 }
 
+//! Moves each exact splitter s[r] (target weight below: target[r - 1]) to
+//! the boundary of the coarsest key cell that keeps the weight below it
+//! within tolerance / 2 of W / P of the target, so that a piece differs
+//! from W / P by at most `tolerance` of it: a cut along a coarse cell is a
+//! compact surface, a cut anywhere along the curve a ragged one with more
+//! ghosts and exports (docs/notes/parallel.md "Decomposition"). The levels
+//! by bisection (finer cells bracket the target at least as tightly): five
+//! reductions of 2 (P - 1) integers in 3D. Then each splitter becomes 1 +
+//! the largest key below it, the value the resume's domain_of_pieces
+//! reconstructs. Collective; `below(x)` is this process's weight below key x.
+template <int Dim, class Below>
+void snap_to_cells(const Communicator& comm, const std::vector<std::uint64_t>& sorted,
+                   const Below& below, const std::vector<std::uint64_t>& target, std::uint64_t mean,
+                   double tolerance, std::vector<std::uint64_t>& s) {
+  constexpr int bits = tree::kKeyBits<Dim>;
+  const std::size_t m = target.size();  // P - 1 splitters
+  const auto slack = static_cast<std::uint64_t>(0.5 * tolerance * static_cast<double>(mean));
+  auto span_of = [](int level) { return std::uint64_t{1} << ((bits - level) * Dim); };
+  // Per splitter: the coarsest level known to work (bits: the exact key's
+  // own cell) and the finest known to fail, and the chosen key.
+  std::vector<int> good(m, bits), bad(m, 0);
+  std::vector<std::uint64_t> best(s.begin() + 1, s.end() - 1);
+  for (;;) {
+    std::vector<int> level(m, -1);
+    bool open = false;
+    for (std::size_t j = 0; j < m; ++j)
+      if (good[j] - bad[j] > 1) {
+        level[j] = (good[j] + bad[j]) / 2;
+        open = true;
+      }
+    if (!open) break;  // alike on every process
+    std::vector<std::uint64_t> w(2 * m, 0), x(2 * m, 0);
+    for (std::size_t j = 0; j < m; ++j) {
+      if (level[j] < 0) continue;
+      const std::uint64_t span = span_of(level[j]);
+      x[2 * j] = s[j + 1] / span * span;
+      x[2 * j + 1] = std::min(x[2 * j] + span, kKeyEnd<Dim>);
+      w[2 * j] = below(x[2 * j]);
+      w[2 * j + 1] = below(x[2 * j + 1]);
+    }
+    comm.allreduce(std::span<std::uint64_t>(w), Op::Sum);
+    for (std::size_t j = 0; j < m; ++j) {
+      if (level[j] < 0) continue;
+      const std::uint64_t t = target[j];
+      const std::uint64_t d_lo = t - std::min(t, w[2 * j]),
+                          d_hi = w[2 * j + 1] - std::min(t, w[2 * j + 1]);
+      if (std::min(d_lo, d_hi) <= slack) {
+        good[j] = level[j];
+        best[j] = d_lo <= d_hi ? x[2 * j] : x[2 * j + 1];
+      } else {
+        bad[j] = level[j];
+      }
+    }
+  }
+  // 1 + the largest key below each chosen splitter (at least 1), in order.
+  std::vector<std::uint64_t> past(m, 0);
+  for (std::size_t j = 0; j < m; ++j) {
+    const auto it = std::lower_bound(sorted.begin(), sorted.end(), best[j]);
+    if (it != sorted.begin()) past[j] = *(it - 1) + 1;
+  }
+  comm.allreduce(std::span<std::uint64_t>(past), Op::Max);
+  std::uint64_t run = 1;
+  for (std::size_t j = 0; j < m; ++j) {
+    run = std::max(run, past[j]);
+    s[j + 1] = run;
+  }
+}
+
 }  // namespace
 
 template <int Dim>
 std::vector<std::uint64_t> find_splitters(const Communicator& comm,
                                           std::span<const std::uint64_t> keys,
-                                          std::span<const double> weights) {
+                                          std::span<const double> weights, double tolerance) {
   const auto P = static_cast<std::uint64_t>(comm.size());
   const std::size_t n = keys.size();
   if (!weights.empty() && weights.size() != n)
@@ -173,6 +241,7 @@ std::vector<std::uint64_t> find_splitters(const Communicator& comm,
     }
   }
   for (std::uint64_t r = 1; r < P; ++r) s[r] = hi[r - 1];
+  if (tolerance > 0) snap_to_cells<Dim>(comm, sorted, below, target, total / P, tolerance, s);
   return s;
 }
 
@@ -227,12 +296,12 @@ Balance balance(const Communicator& comm, double local_weight) {
 
 template <int Dim>
 Domain<Dim> decompose(const Communicator& comm, const ParticleStore<Dim>& store,
-                      const Box<Dim>& box, std::span<const double> weights) {
+                      const Box<Dim>& box, std::span<const double> weights, double tolerance) {
   Domain<Dim> d;
   d.root = global_root_cell<Dim>(comm, store.pos, box);
   std::vector<std::uint64_t> keys;
   tree::compute_keys<Dim>(store.pos, d.root.lo, d.root.size, keys);
-  d.splitters = find_splitters<Dim>(comm, keys, weights);
+  d.splitters = find_splitters<Dim>(comm, keys, weights, tolerance);
   return d;
 }
 
@@ -265,9 +334,9 @@ Domain<Dim> domain_of_pieces(const Communicator& comm, const ParticleStore<Dim>&
   template std::vector<KeyCell> cover_key_range<D>(std::uint64_t, std::uint64_t);              \
   template std::pair<Vec<D>, double> cell_geometry<D>(const RootCell<D>&, const KeyCell&);     \
   template std::vector<std::uint64_t> find_splitters<D>(                                       \
-      const Communicator&, std::span<const std::uint64_t>, std::span<const double>);           \
+      const Communicator&, std::span<const std::uint64_t>, std::span<const double>, double);   \
   template Domain<D> decompose<D>(const Communicator&, const ParticleStore<D>&, const Box<D>&, \
-                                  std::span<const double>);                                    \
+                                  std::span<const double>, double);                            \
   template Domain<D> domain_of_pieces<D>(const Communicator&, const ParticleStore<D>&,         \
                                          const Box<D>&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)

@@ -80,11 +80,14 @@ std::pair<Vec<Dim>, double> cell_geometry(const RootCell<Dim>& root, const KeyCe
 //! weight (with weight 1 and distinct keys: by less than one particle).
 //! A K-way search over the key bits, one reduction of (P - 1)(K - 1) values
 //! per round (K = 2^12 for a few processes: 6 rounds for 63 bits; fewer bits
-//! a round for many, 2 bits at 1e4); deterministic. Collective.
+//! a round for many, 2 bits at 1e4); deterministic. With `tolerance` > 0
+//! each splitter then moves to the boundary of the coarsest key cell that
+//! keeps every piece within `tolerance` of W / P (compact cuts, fewer
+//! ghosts), written as 1 + the largest key below it. Collective.
 template <int Dim>
 std::vector<std::uint64_t> find_splitters(const Communicator& comm,
                                           std::span<const std::uint64_t> keys,
-                                          std::span<const double> weights);
+                                          std::span<const double> weights, double tolerance = 0);
 
 //! Load statistics over processes.
 struct Balance {
@@ -100,10 +103,12 @@ Balance balance(const Communicator& comm, double local_weight);
 double total_weight(std::span<const double> weights, std::size_t n);
 
 //! Computes the global root cell, the keys and the splitters for this
-//! process's particles. Collective. `weights` as in find_splitters.
+//! process's particles. Collective. `weights` and `tolerance` as in
+//! find_splitters.
 template <int Dim>
 Domain<Dim> decompose(const Communicator& comm, const ParticleStore<Dim>& store,
-                      const Box<Dim>& box, std::span<const double> weights = {});
+                      const Box<Dim>& box, std::span<const double> weights = {},
+                      double tolerance = 0);
 
 //! The decomposition whose pieces the processes hold: every process has the
 //! particles of its key range (redistributed at these positions, e.g.

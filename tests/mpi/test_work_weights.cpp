@@ -82,7 +82,8 @@ double cost_when_cut(const ParticleStore<3>& store, const Box<3>& box, bool by_c
 // ~2.3x the background's): by counts max / mean of the per-process cost
 // 1.30 on 2 processes, 1.36 on 3; by the costs 1.0003 and 1.0005 (the
 // heaviest particle's share). After one global step with refits the
-// rebalance (global steps too) has cut by the costs: 1.0008 / 1.0007. The
+// rebalance (global steps too) has cut by the costs along coarse cells
+// within the simulation's 1 % cut tolerance: 1.0043 / 1.0042. The
 // bounds (1.15 against 1.01) separate the two cuts; a work_weights() that
 // ignored the costs (the rate only) keeps 1.30 and fails. Positions and
 // accelerations after the rebalance against one process: 0 / 0 (2 and 3
