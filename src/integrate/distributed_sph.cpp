@@ -1,0 +1,442 @@
+//! The SPH passes of a Simulation on several processes (docs/notes/parallel.md
+//! "SPH passes"): a work store of the reachable local gas and the other
+//! processes' ghosts, the density pass (with the neighbour refresh of the
+//! time bins), the ghosts' update, the force pass, and what goes back to the
+//! ghosts' owners (refresh marks, the limiter's wake-ups).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <utility>
+
+#include "core/dims.hpp"
+#include "core/errors.hpp"
+#include "integrate/simulation.hpp"
+#include "parallel/halo.hpp"
+#include "tree/keys.hpp"
+#include "tree/neighbours.hpp"
+
+namespace virial::integrate {
+
+namespace {
+
+//! Ghosts to each destination are consecutive in the routes (dest ascending):
+//! the counts per process.
+std::vector<std::size_t> per_destination(std::span<const int> dest, int P) {
+  std::vector<std::size_t> n(static_cast<std::size_t>(P), 0);
+  for (const int r : dest) ++n[static_cast<std::size_t>(r)];
+  return n;
+}
+
+//! Values for some ghosts, back to the processes they came from: for each
+//! arrival g (ghosts in arrival order, `from[r]` of them from process r)
+//! with value(g) set, the value goes to its source; returns, on the source,
+//! (the route entry that sent the ghost, value) for everything received.
+template <class T, class Value>
+std::vector<std::pair<std::size_t, T>> back_to_sources(const parallel::Communicator& comm,
+                                                       const std::vector<std::size_t>& from,
+                                                       const parallel::HaloRoutes& routes,
+                                                       std::size_t n_arrivals, Value&& value) {
+  struct Entry {
+    std::uint64_t at;  // position among what the source sent here
+    T value;
+  };
+  const int P = comm.size();
+  std::vector<std::size_t> first(static_cast<std::size_t>(P) + 1, 0);
+  for (int r = 0; r < P; ++r) first[r + 1] = first[r] + from[static_cast<std::size_t>(r)];
+  std::vector<Entry> send;
+  std::vector<std::size_t> count(static_cast<std::size_t>(P), 0);
+  int r = 0;
+  for (std::size_t g = 0; g < n_arrivals; ++g) {
+    while (g >= first[static_cast<std::size_t>(r) + 1]) ++r;
+    const std::optional<T> v = value(g);
+    if (!v) continue;
+    send.push_back({g - first[static_cast<std::size_t>(r)], *v});
+    ++count[static_cast<std::size_t>(r)];
+  }
+  std::vector<std::size_t> got_from;
+  const std::vector<Entry> got = comm.alltoallv<Entry>(send, count, &got_from);
+  // Route entries to process q are consecutive (dest ascending).
+  std::vector<std::size_t> route_first(static_cast<std::size_t>(P) + 1, 0);
+  const std::vector<std::size_t> n = per_destination(routes.dest, P);
+  for (int q = 0; q < P; ++q) route_first[q + 1] = route_first[q] + n[static_cast<std::size_t>(q)];
+  std::vector<std::pair<std::size_t, T>> out;
+  out.reserve(got.size());
+  std::size_t k = 0;
+  for (int q = 0; q < P; ++q)
+    for (std::size_t c = 0; c < got_from[static_cast<std::size_t>(q)]; ++c, ++k) {
+      const std::size_t e = route_first[static_cast<std::size_t>(q)] + got[k].at;
+      if (e >= route_first[static_cast<std::size_t>(q) + 1])
+        throw RuntimeFailure("distributed SPH: a value for an unknown ghost");
+      out.emplace_back(e, got[k].value);
+    }
+  return out;
+}
+
+}  // namespace
+
+template <int Dim>
+typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
+                                                            std::span<const std::uint8_t> active) {
+  ScopedTimer t(dist_times_.halo);
+  auto is_target = [&](std::size_t i) { return active.empty() || active[i] != 0; };
+  auto step_of = [&](std::size_t i) { return line_.span(store_.ti_end[i] - store_.ti_begin[i]); };
+  Halo h;
+  parallel::TargetHalo th = parallel::target_halo(*comm_, store_, tree_, box_, active, margin);
+  h.routes = std::move(th.routes);
+  // The ghosts: only the fields the passes read.
+  using Rec = parallel::GhostRecord<Dim>;
+  std::vector<Rec> send(h.routes.idx.size());
+  for (std::size_t k = 0; k < send.size(); ++k) {
+    const std::uint32_t i = h.routes.idx[k];
+    Rec& r = send[k];
+    for (int d = 0; d < Dim; ++d) {
+      r.pos[d] = store_.pos[i][d];
+      r.vel[d] = store_.vel[i][d];
+    }
+    r.mass = store_.mass[i];
+    r.h = store_.h[i];
+    r.rho = store_.rho[i];
+    r.entropy = store_.entropy[i];
+    r.grad_h = store_.grad_h[i];
+    r.div_v = store_.div_v[i];
+    r.curl_v = store_.curl_v[i];
+    r.step = step_of(i);
+    r.id = store_.id[i];
+    r.target = is_target(i) ? 1 : 0;
+  }
+  h.route_target.resize(send.size());
+  for (std::size_t k = 0; k < send.size(); ++k) h.route_target[k] = send[k].target;
+  const std::vector<Rec> got =
+      comm_->alltoallv<Rec>(send, per_destination(h.routes.dest, comm_->size()), &h.from);
+  const std::size_t nl = th.local.size(), ng = got.size(), n = nl + ng;
+  dist_times_.ghosts += ng;
+
+  // Rows in curve order (key, then locals before ghosts in arrival order):
+  // tree::build_in_cell then keeps that order, and the passes sum the
+  // neighbours in the one-process order.
+  std::vector<Vec<Dim>> pos(n);
+  for (std::size_t k = 0; k < nl; ++k) pos[k] = store_.pos[th.local[k]];
+  for (std::size_t g = 0; g < ng; ++g)
+    for (int d = 0; d < Dim; ++d) pos[nl + g][d] = got[g].pos[d];
+  std::vector<std::uint64_t> keys;
+  tree::compute_keys<Dim>(pos, domain_.root.lo, domain_.root.size, keys);
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<std::uint32_t>(k);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return keys[a] < keys[b] || (keys[a] == keys[b] && a < b);
+  });
+
+  ParticleStore<Dim>& w = h.store;
+  w.resize(0, true);  // every field empty; the passes' ones sized below
+  w.pos.resize(n);
+  w.vel.resize(n);
+  w.acc.assign(n, Vec<Dim>::Zero());
+  w.mass.resize(n);
+  w.id.resize(n);
+  w.type.assign(n, ParticleType::Gas);
+  for (auto* v : {&w.h, &w.rho, &w.entropy, &w.u, &w.pressure, &w.grad_h, &w.div_v, &w.curl_v,
+                  &w.v_sig, &w.dentropy_dt, &w.dt_neighbours, &w.dt_wake})
+    v->assign(n, 0.0);
+  h.local.assign(n, 0);
+  h.at.assign(n, 0);
+  h.target.assign(n, 0);
+  h.step.assign(n, 0.0);
+  h.ghost_row.assign(ng, 0);
+  h.ghost_target.assign(ng, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t o = order[k];
+    w.pos[k] = pos[o];
+    if (o < nl) {
+      const std::uint32_t i = th.local[o];
+      w.vel[k] = store_.vel[i];
+      w.mass[k] = store_.mass[i];
+      w.id[k] = store_.id[i];
+      w.h[k] = store_.h[i];
+      w.rho[k] = store_.rho[i];
+      w.entropy[k] = store_.entropy[i];
+      w.pressure[k] = store_.pressure[i];
+      w.u[k] = store_.u[i];
+      w.grad_h[k] = store_.grad_h[i];
+      w.div_v[k] = store_.div_v[i];
+      w.curl_v[k] = store_.curl_v[i];
+      w.v_sig[k] = store_.v_sig[i];
+      w.dt_neighbours[k] = store_.dt_neighbours[i];
+      h.local[k] = 1;
+      h.at[k] = i;
+      h.target[k] = is_target(i) ? 1 : 0;
+      h.step[k] = step_of(i);
+    } else {
+      const std::uint32_t g = o - static_cast<std::uint32_t>(nl);
+      const Rec& r = got[g];
+      for (int d = 0; d < Dim; ++d) w.vel[k][d] = r.vel[d];
+      w.mass[k] = r.mass;
+      w.id[k] = r.id;
+      w.h[k] = r.h;
+      w.rho[k] = r.rho;
+      w.entropy[k] = r.entropy;
+      w.grad_h[k] = r.grad_h;
+      w.div_v[k] = r.div_v;
+      w.curl_v[k] = r.curl_v;
+      h.at[k] = g;
+      h.step[k] = r.step;
+      h.ghost_row[g] = static_cast<std::uint32_t>(k);
+      h.ghost_target[g] = r.target;
+    }
+  }
+  h.tree = tree::build_in_cell(w, tree::TreeParams{params_.tree.leaf_size, 0}, domain_.root.lo,
+                               domain_.root.size);
+  return h;
+}
+
+template <int Dim>
+void Simulation<Dim>::refresh_ghosts(Halo& h) {
+  ScopedTimer t(dist_times_.halo);
+  using parallel::GhostUpdate;
+  // The owners' targets among the ghosts, in route order (the receivers'
+  // arrival order, filtered alike by the flags they got).
+  std::vector<GhostUpdate> send;
+  std::vector<std::size_t> count(static_cast<std::size_t>(comm_->size()), 0);
+  for (std::size_t k = 0; k < h.routes.idx.size(); ++k) {
+    const std::uint32_t i = h.routes.idx[k];
+    if (!h.route_target[k]) continue;
+    send.push_back({store_.h[i], store_.rho[i], store_.grad_h[i], store_.div_v[i], store_.curl_v[i],
+                    store_.entropy[i]});
+    ++count[static_cast<std::size_t>(h.routes.dest[k])];
+  }
+  const std::vector<GhostUpdate> got = comm_->alltoallv<GhostUpdate>(send, count);
+  ParticleStore<Dim>& w = h.store;
+  std::size_t u = 0;
+  for (std::size_t g = 0; g < h.ghost_row.size(); ++g) {
+    if (!h.ghost_target[g]) continue;
+    if (u == got.size()) throw RuntimeFailure("distributed SPH: ghost updates lost");
+    const GhostUpdate& x = got[u++];
+    const std::uint32_t k = h.ghost_row[g];
+    w.h[k] = x.h;
+    w.rho[k] = x.rho;
+    w.grad_h[k] = x.grad_h;
+    w.div_v[k] = x.div_v;
+    w.curl_v[k] = x.curl_v;
+    w.entropy[k] = x.entropy;
+  }
+  if (u != got.size()) throw RuntimeFailure("distributed SPH: ghost updates for no ghost");
+  // The locals' A (the first pass derives it from u); then P by the EOS for
+  // every row, the arithmetic store_ had.
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (h.local[k]) w.entropy[k] = store_.entropy[h.at[k]];
+  hydro_->update_eos(w);
+  tree::update_h_max(h.tree, w);
+}
+
+template <int Dim>
+std::vector<std::uint8_t> Simulation<Dim>::markable_gas(double margin,
+                                                        std::span<const std::uint8_t> active) {
+  ScopedTimer t(dist_times_.halo);
+  // The gas within (1 + margin) max(h_j, h_max(box)) of the active
+  // particles' boxes, here (local) and on the other processes (the routes):
+  // everything their density pass can mark, r_ij < h_i, while no h_i grows
+  // beyond (1 + margin) times the current.
+  const parallel::TargetHalo th =
+      parallel::target_halo(*comm_, store_, tree_, box_, active, margin);
+  std::vector<std::uint8_t> out(active.begin(), active.end());
+  for (const std::uint32_t i : th.local) out[i] = 1;
+  for (const std::uint32_t i : th.routes.idx) out[i] = 1;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = out[i] && store_.type[i] == ParticleType::Gas;
+  return out;
+}
+
+template <int Dim>
+void Simulation<Dim>::guess_missing_h() {
+  // ICs without h (GADGET ICs usually have none): one process guesses h in
+  // the density pass from its tree's leaf, but here the halo is sized by h
+  // before that pass, and h = 0 would bring no ghosts. The same guess from
+  // this process's local tree (in the global root cell: the one-process
+  // leaves away from the domain's edge); the margin loop then covers any
+  // growth, and h converges to the one-process value within
+  // hydro.h_tolerance rather than bit for bit.
+  std::uint64_t missing = 0;
+  for (std::size_t i = 0; i < store_.size(); ++i)
+    missing += store_.type[i] == ParticleType::Gas && !(store_.h[i] > 0);
+  if (comm_->allreduce(missing, parallel::Op::Sum) == 0) return;
+  const double n_ngb = hydro_->params().neighbours(Dim);
+  // The density pass's cap (sph/density_pass.hpp, cap_h).
+  const double h_cap =
+      box_.periodic ? 0.5 * box_.size.minCoeff() * (1.0 - 1e-6) : 2.0 * tree_.root_size;
+  for (const std::int32_t n : tree_.leaves)
+    for (std::uint32_t i = tree_.begin[n]; i < tree_.end[n]; ++i)
+      if (store_.type[i] == ParticleType::Gas && !(store_.h[i] > 0))
+        store_.h[i] =
+            sph::leaf_guess_h<Dim>(tree_.count(n), 2.0 * tree_.half_size[n], n_ngb, h_cap);
+  tree::update_h_max(tree_, store_);
+}
+
+template <int Dim>
+void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t> active,
+                                        bool refresh_neighbours) {
+  if (first) guess_missing_h();
+  // Time bins with time.refresh_neighbours (as compute_forces): the active
+  // particles' density pass marks the gas within their h, here or as ghosts
+  // on other processes, and the marked inactive particles get their density
+  // in a second pass. One work store serves both: its targets are the active
+  // particles and all the gas these can mark, so it holds the neighbours of
+  // either (and the force pass's).
+  const bool refresh = refresh_neighbours && !active.empty();
+  auto is_active = [&](std::size_t i) { return active.empty() || active[i] != 0; };
+  // The largest h_new / h_old of the rows in `mask`, over all processes.
+  auto growth = [&](const Halo& h, std::span<const std::uint8_t> mask) {
+    double grow = 0;
+    for (std::size_t k = 0; k < h.store.size(); ++k)
+      if (mask[k] && store_.h[h.at[k]] > 0) grow = std::max(grow, h.store.h[k] / store_.h[h.at[k]]);
+    return comm_->allreduce(grow, parallel::Op::Max);
+  };
+  // Ghosts for h up to (1 + margin) times the current; a particle whose h
+  // grew beyond that may have missed neighbours, and the passes are repeated
+  // with a margin that covers it (GADGET-2 repeats such particles).
+  double margin = 0.5;
+  Halo h;
+  std::vector<std::uint8_t> solved;  // per row: its density computed here
+  std::uint64_t refreshed = 0;
+  for (int attempt = 0;; ++attempt) {
+    ScopedTimer t(times_.density);
+    const bool last = attempt >= 8;
+    const std::vector<std::uint8_t> targets =
+        refresh ? markable_gas(margin, active)
+                : std::vector<std::uint8_t>(active.begin(), active.end());
+    h = with_ghosts(margin, targets);
+    solved.assign(h.store.size(), 0);
+    for (std::size_t k = 0; k < solved.size(); ++k)
+      solved[k] = h.target[k] && is_active(h.at[k]) && h.local[k];
+    std::vector<std::uint8_t> near(refresh ? h.store.size() : 0, 0);
+    density_stats_ = hydro_->density(h.store, h.tree, box_, solved, near);
+    double grow = growth(h, solved);
+    if (grow > 1 + margin && !last) {
+      margin = 1.25 * grow - 1;
+      continue;
+    }
+    if (!refresh) break;
+    // The marks, at their owners: the marked inactive gas is among this work
+    // store's local targets (within h_i <= (1 + margin) h_i(old) of an active i).
+    const std::vector<std::uint8_t> mine = owners_marks(h, near);
+    std::vector<std::uint8_t> marked(h.store.size(), 0);
+    std::uint64_t in_store = 0, wanted = 0;
+    for (std::size_t k = 0; k < marked.size(); ++k) {
+      if (!h.local[k] || !h.target[k]) continue;
+      const std::uint32_t i = h.at[k];
+      marked[k] = mine[i] && !active[i];
+      in_store += marked[k];
+    }
+    for (std::size_t i = 0; i < mine.size(); ++i)
+      wanted += mine[i] && !active[i] && store_.type[i] == ParticleType::Gas;
+    if (in_store != wanted)
+      throw RuntimeFailure(
+          "distributed SPH: a neighbour marked for time.refresh_neighbours lies outside the work "
+          "store (h grew beyond the halo's margin in 8 attempts); time.refresh_neighbours = false "
+          "avoids this pass");
+    refreshed = in_store;
+    if (in_store > 0)
+      sph::add_warning_counts(density_stats_, hydro_->density(h.store, h.tree, box_, marked));
+    for (std::size_t k = 0; k < solved.size(); ++k) solved[k] = solved[k] || marked[k];
+    grow = growth(h, marked);
+    if (grow <= 1 + margin || last) break;
+    margin = 1.25 * grow - 1;
+  }
+  neighbour_refreshes_ += refreshed;
+  ParticleStore<Dim>& w = h.store;
+  // The results of the rows in `mask` to the store: f(row, index in store_).
+  auto to_store = [&](std::span<const std::uint8_t> mask, auto&& f) {
+    for (std::size_t k = 0; k < w.size(); ++k)
+      if (mask[k]) f(k, h.at[k]);
+  };
+  to_store(solved, [&](std::size_t k, std::uint32_t i) {
+    store_.h[i] = w.h[k];
+    store_.rho[i] = w.rho[k];
+    store_.grad_h[i] = w.grad_h[k];
+    store_.div_v[i] = w.div_v[k];
+    store_.curl_v[i] = w.curl_v[k];
+  });
+  density_stats_.n_grad_h_clamped = static_cast<std::size_t>(
+      comm_->allreduce(std::uint64_t{density_stats_.n_grad_h_clamped}, parallel::Op::Sum));
+  if (first) hydro_->entropy_from_internal_energy(store_);
+  ScopedTimer t(times_.hydro);
+  hydro_->update_eos(store_);
+  // Forces: the same ghosts, updated: the pairs are within max(h_i, h_j),
+  // and no h grew beyond the density pass's margin, so the density halo
+  // holds them all. Their targets: the active particles only.
+  refresh_ghosts(h);
+  std::vector<std::uint8_t> force_target(w.size(), 0);
+  for (std::size_t k = 0; k < w.size(); ++k)
+    force_target[k] = h.target[k] && h.local[k] && is_active(h.at[k]);
+  const bool limit = !active.empty() && params_.time.limiter;
+  if (!limit) {
+    hydro_->forces(w, h.tree, box_, force_target, nullptr);
+  } else {
+    // The limiter (as compute_forces): the steps of locals and ghosts alike;
+    // wake-ups of ghosts go back to their owners.
+    std::fill(w.dt_wake.begin(), w.dt_wake.end(), std::numeric_limits<double>::infinity());
+    const sph::StepLimiterData lim{h.step, params_.time.limiter_factor, w.dt_neighbours, w.dt_wake};
+    hydro_->forces(w, h.tree, box_, force_target, &lim);
+  }
+  to_store(force_target, [&](std::size_t k, std::uint32_t i) {
+    store_.acc[i] = w.acc[k];
+    store_.v_sig[i] = w.v_sig[k];
+    store_.dentropy_dt[i] = w.dentropy_dt[k];
+    store_.force_cost[i] += w.force_cost[k];  // the force pass's pairs (work weights)
+    if (limit) store_.dt_neighbours[i] = w.dt_neighbours[k];
+  });
+  if (limit) return_wake_ups(h);
+}
+
+template <int Dim>
+std::vector<std::uint8_t> Simulation<Dim>::owners_marks(const Halo& h,
+                                                        std::span<const std::uint8_t> marks) {
+  std::vector<std::uint8_t> mine(store_.size(), 0);
+  for (std::size_t k = 0; k < h.store.size(); ++k)
+    if (h.local[k] && marks[k]) mine[h.at[k]] = 1;
+  const auto got = back_to_sources<std::uint8_t>(*comm_, h.from, h.routes, h.ghost_row.size(),
+                                                 [&](std::size_t g) -> std::optional<std::uint8_t> {
+                                                   if (!marks[h.ghost_row[g]]) return std::nullopt;
+                                                   return std::uint8_t{1};
+                                                 });
+  for (const auto& [e, v] : got) mine[h.routes.idx[e]] = 1;
+  return mine;
+}
+
+template <int Dim>
+void Simulation<Dim>::return_wake_ups(const Halo& h) {
+  ScopedTimer t(dist_times_.halo);
+  // Locals: the pass's values (infinity: not woken), as one process's fill.
+  for (std::size_t i = 0; i < store_.size(); ++i)
+    if (store_.type[i] == ParticleType::Gas)
+      store_.dt_wake[i] = std::numeric_limits<double>::infinity();
+  const ParticleStore<Dim>& w = h.store;
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (h.local[k]) store_.dt_wake[h.at[k]] = w.dt_wake[k];
+  // Ghosts: back to their owners, each keeps the smallest.
+  const auto got = back_to_sources<double>(*comm_, h.from, h.routes, h.ghost_row.size(),
+                                           [&](std::size_t g) -> std::optional<double> {
+                                             const double dt = w.dt_wake[h.ghost_row[g]];
+                                             if (!std::isfinite(dt)) return std::nullopt;
+                                             return dt;
+                                           });
+  for (const auto& [e, dt] : got) {
+    const std::uint32_t i = h.routes.idx[e];
+    store_.dt_wake[i] = std::min(store_.dt_wake[i], dt);
+  }
+}
+
+#define VIRIAL_INSTANTIATE(Dim)                                                                    \
+  template typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(                            \
+      double, std::span<const std::uint8_t>);                                                      \
+  template void Simulation<Dim>::refresh_ghosts(Halo&);                                            \
+  template void Simulation<Dim>::guess_missing_h();                                                \
+  template void Simulation<Dim>::distributed_hydro(bool, std::span<const std::uint8_t>, bool);     \
+  template std::vector<std::uint8_t> Simulation<Dim>::markable_gas(double,                         \
+                                                                   std::span<const std::uint8_t>); \
+  template std::vector<std::uint8_t> Simulation<Dim>::owners_marks(const Halo&,                    \
+                                                                   std::span<const std::uint8_t>); \
+  template void Simulation<Dim>::return_wake_ups(const Halo&);
+VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
+#undef VIRIAL_INSTANTIATE
+
+}  // namespace virial::integrate
