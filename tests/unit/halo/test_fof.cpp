@@ -122,7 +122,9 @@ TEST(Fof, GroupsAcrossTheBoundaryAndTheirOrder) {
   EXPECT_NEAR(g.vel[1], -1.0, 1e-12);
   for (std::size_t k = 1; k < groups.size(); ++k) {
     EXPECT_GE(groups[k - 1].mass, groups[k].mass);
-    if (groups[k - 1].mass == groups[k].mass) EXPECT_LT(groups[k - 1].min_id, groups[k].min_id);
+    if (groups[k - 1].mass == groups[k].mass) {
+      EXPECT_LT(groups[k - 1].min_id, groups[k].min_id);
+    }
     EXPECT_GE(groups[k].len, 20u);
   }
   std::size_t members = 0;
