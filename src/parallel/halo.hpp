@@ -79,7 +79,7 @@ TargetHalo target_halo(const Communicator& comm, const ParticleStore<Dim>& store
 //! What the SPH passes read of a gas particle of another process (the
 //! density pass: pos, vel, mass, h; the force pass also rho, grad-h f, div v,
 //! |curl v| and A, whose pressure the receiver computes with the same EOS;
-//! the limiter the step length), as it travels: 128 B in 3D against the ~313 B
+//! the limiter the step length), as it travels: 128 B in 3D against the ~321 B
 //! of a whole record.
 template <int Dim>
 struct GhostRecord {

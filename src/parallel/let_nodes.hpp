@@ -101,7 +101,7 @@ inline std::int32_t add_node(Tree& t, int level, const V& c, double half) {
 }
 
 //! A particle of another process as the LET sends it: the fields the walk
-//! and the moments read (80 B against the ~313 B of a whole record).
+//! and the moments read (80 B against the ~321 B of a whole record).
 struct ParticleRec {
   double pos[3], acc_grav[3], mass, h;
   std::uint64_t ti_end;
