@@ -14,11 +14,24 @@
 
 #include "core/particle_store.hpp"
 #include "parallel/communicator.hpp"
+#include "parallel/store_ops.hpp"
 
 namespace virial::parallel::test {
 
 //! The communicator of all test processes (set by main).
 const Communicator& world(const Communicator* set = nullptr);
+
+//! n particles with every field zero (gas fields when `gas`): the start of
+//! a hand-made set.
+template <int Dim>
+ParticleStore<Dim> zeroed_store(std::size_t n, bool gas) {
+  ParticleStore<Dim> s;
+  s.resize(n, gas);
+  s.for_each_field([](const FieldInfo&, auto& v) {
+    std::fill(v.begin(), v.end(), zero_value<typename std::decay_t<decltype(v)>::value_type>());
+  });
+  return s;
+}
 
 //! n particles with random bits in every field, IDs 0 .. n-1, positions a
 //! uniform cube [0, 1)^Dim plus (cluster) a dense clump of a third of them

@@ -188,11 +188,7 @@ TEST(DistributedRun, SkewedWorkRebalancesAndMatchesOneProcess) {
 void periodic_box_against_one_process(const std::string& method, bool bins = false) {
   const Communicator& comm = world();
   const std::size_t n = 1000;
-  ParticleStore<3> all;
-  all.resize(n, false);
-  all.for_each_field([](const FieldInfo&, auto& v) {
-    std::fill(v.begin(), v.end(), zero_value<typename std::decay_t<decltype(v)>::value_type>());
-  });
+  ParticleStore<3> all = zeroed_store<3>(n, false);
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   for (std::size_t i = 0; i < n; ++i) {

@@ -188,11 +188,7 @@ namespace {
 
 //! One gas particle with the fields the creation test reads, the rest zero.
 void put_gas(ParticleStore<3>& s, std::uint64_t id, const Vec<3>& x, double m, double rho) {
-  ParticleStore<3> one;
-  one.resize(1, true);
-  one.for_each_field([](const FieldInfo&, auto& v) {
-    std::fill(v.begin(), v.end(), zero_value<typename std::decay_t<decltype(v)>::value_type>());
-  });
+  ParticleStore<3> one = zeroed_store<3>(1, true);
   one.id[0] = id;
   one.type[0] = ParticleType::Gas;
   one.pos[0] = x;

@@ -31,11 +31,7 @@ namespace {
 //! opening criterion is scale-free). The clump lies in the curve's last
 //! octant (Morton keys), on one side of every cut by counts.
 ParticleStore<3> clump_and_background(std::size_t n) {
-  ParticleStore<3> s;
-  s.resize(n, true);
-  s.for_each_field([](const FieldInfo&, auto& v) {
-    std::fill(v.begin(), v.end(), zero_value<typename std::decay_t<decltype(v)>::value_type>());
-  });
+  ParticleStore<3> s = zeroed_store<3>(n, true);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   for (std::size_t i = 0; i < n; ++i) {
