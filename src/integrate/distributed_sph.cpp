@@ -84,12 +84,11 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
   Halo h;
   parallel::TargetHalo th = parallel::target_halo(*comm_, store_, tree_, box_, active, margin);
   h.routes = std::move(th.routes);
-  // The ghosts: only the fields the passes read.
+  // The ghosts: only the fields the passes read (the locals' rows below are
+  // filled from the same records).
   using Rec = parallel::GhostRecord<Dim>;
-  std::vector<Rec> send(h.routes.idx.size());
-  for (std::size_t k = 0; k < send.size(); ++k) {
-    const std::uint32_t i = h.routes.idx[k];
-    Rec& r = send[k];
+  auto record_of = [&](std::uint32_t i) {
+    Rec r{};
     for (int d = 0; d < Dim; ++d) {
       r.pos[d] = store_.pos[i][d];
       r.vel[d] = store_.vel[i][d];
@@ -104,7 +103,10 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
     r.step = step_of(i);
     r.id = store_.id[i];
     r.target = is_target(i) ? 1 : 0;
-  }
+    return r;
+  };
+  std::vector<Rec> send(h.routes.idx.size());
+  for (std::size_t k = 0; k < send.size(); ++k) send[k] = record_of(h.routes.idx[k]);
   h.route_target.resize(send.size());
   for (std::size_t k = 0; k < send.size(); ++k) h.route_target[k] = send[k].target;
   const std::vector<Rec> got =
@@ -144,44 +146,38 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
   h.step.assign(n, 0.0);
   h.ghost_row.assign(ng, 0);
   h.ghost_target.assign(ng, 0);
+  auto put_row = [&](std::size_t k, const Rec& r) {
+    for (int d = 0; d < Dim; ++d) w.vel[k][d] = r.vel[d];
+    w.mass[k] = r.mass;
+    w.id[k] = r.id;
+    w.h[k] = r.h;
+    w.rho[k] = r.rho;
+    w.entropy[k] = r.entropy;
+    w.grad_h[k] = r.grad_h;
+    w.div_v[k] = r.div_v;
+    w.curl_v[k] = r.curl_v;
+    h.step[k] = r.step;
+  };
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t o = order[k];
     w.pos[k] = pos[o];
     if (o < nl) {
+      // A local row: its record, and what the passes read only of locals.
       const std::uint32_t i = th.local[o];
-      w.vel[k] = store_.vel[i];
-      w.mass[k] = store_.mass[i];
-      w.id[k] = store_.id[i];
-      w.h[k] = store_.h[i];
-      w.rho[k] = store_.rho[i];
-      w.entropy[k] = store_.entropy[i];
+      put_row(k, record_of(i));
       w.pressure[k] = store_.pressure[i];
       w.u[k] = store_.u[i];
-      w.grad_h[k] = store_.grad_h[i];
-      w.div_v[k] = store_.div_v[i];
-      w.curl_v[k] = store_.curl_v[i];
       w.v_sig[k] = store_.v_sig[i];
       w.dt_neighbours[k] = store_.dt_neighbours[i];
       h.local[k] = 1;
       h.at[k] = i;
       h.target[k] = is_target(i) ? 1 : 0;
-      h.step[k] = step_of(i);
     } else {
       const std::uint32_t g = o - static_cast<std::uint32_t>(nl);
-      const Rec& r = got[g];
-      for (int d = 0; d < Dim; ++d) w.vel[k][d] = r.vel[d];
-      w.mass[k] = r.mass;
-      w.id[k] = r.id;
-      w.h[k] = r.h;
-      w.rho[k] = r.rho;
-      w.entropy[k] = r.entropy;
-      w.grad_h[k] = r.grad_h;
-      w.div_v[k] = r.div_v;
-      w.curl_v[k] = r.curl_v;
+      put_row(k, got[g]);
       h.at[k] = g;
-      h.step[k] = r.step;
       h.ghost_row[g] = static_cast<std::uint32_t>(k);
-      h.ghost_target[g] = r.target;
+      h.ghost_target[g] = got[g].target;
     }
   }
   h.tree = tree::build_in_cell(w, tree::TreeParams{params_.tree.leaf_size, 0}, domain_.root.lo,
