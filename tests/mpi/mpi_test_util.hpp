@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/particle_store.hpp"
+#include "integrate/simulation_params.hpp"
 #include "parallel/communicator.hpp"
 #include "parallel/store_ops.hpp"
 
@@ -20,6 +21,25 @@ namespace virial::parallel::test {
 
 //! The communicator of all test processes (set by main).
 const Communicator& world(const Communicator* set = nullptr);
+
+//! The MPI tests' Evrard sphere: SPH + tree gravity (G = 1, eps = 0.04,
+//! theta = 0.5), time bins when `bins`, leaves of `leaf_size`.
+inline integrate::SimulationParams evrard_params(bool bins, int leaf_size, bool refit) {
+  integrate::SimulationParams p;
+  p.tree.leaf_size = leaf_size;
+  p.time.block_steps = bins;
+  p.hydro.enabled = true;
+  p.hydro.gamma = 5.0 / 3;
+  p.hydro.n_ngb = 50;
+  p.gravity.enabled = true;
+  p.gravity.G = 1;
+  p.gravity.softening = 0.04;
+  p.gravity.theta = 0.5;
+  // Rebuilt at every step unless `refit` (the default fraction: refits in
+  // between, on one process and on all).
+  if (!refit) p.tree.rebuild_fraction = 1e-12;
+  return p;
+}
 
 //! n particles with every field zero (gas fields when `gas`): the start of
 //! a hand-made set.

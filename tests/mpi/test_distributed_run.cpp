@@ -17,23 +17,6 @@
 namespace virial::parallel::test {
 namespace {
 
-integrate::SimulationParams evrard_params(bool bins, int leaf_size, bool refit) {
-  integrate::SimulationParams p;
-  p.tree.leaf_size = leaf_size;
-  p.time.block_steps = bins;
-  p.hydro.enabled = true;
-  p.hydro.gamma = 5.0 / 3;
-  p.hydro.n_ngb = 50;
-  p.gravity.enabled = true;
-  p.gravity.G = 1;
-  p.gravity.softening = 0.04;
-  p.gravity.theta = 0.5;
-  // Rebuilt at every step unless `refit` (the default fraction: refits in
-  // between, on one process and on all).
-  if (!refit) p.tree.rebuild_fraction = 1e-12;
-  return p;
-}
-
 //! Runs `steps` steps (global, or of the time bins, segments of 0.05) on one
 //! process and on all, comparing after each.
 void evrard_against_one_process(bool bins, int steps, int leaf_size = 16, bool refit = false,

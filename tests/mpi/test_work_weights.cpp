@@ -164,18 +164,9 @@ class PieceDir {
   std::filesystem::path path_;
 };
 
+//! Time bins, the default rebuild fraction: rebalances between rebuilds.
 integrate::SimulationParams evrard_bins() {
-  integrate::SimulationParams p;
-  p.tree.leaf_size = 16;
-  p.time.block_steps = true;
-  p.hydro.enabled = true;
-  p.hydro.gamma = 5.0 / 3;
-  p.hydro.n_ngb = 50;
-  p.gravity.enabled = true;
-  p.gravity.G = 1;
-  p.gravity.softening = 0.04;
-  p.gravity.theta = 0.5;
-  return p;  // the default rebuild fraction: rebalances between rebuilds
+  return evrard_params(true, 16, true);
 }
 
 void bin_step(integrate::Simulation<3>& s) {
