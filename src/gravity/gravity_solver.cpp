@@ -19,12 +19,9 @@ class TreeGravitySolver final : public GravitySolver {
   const GravityParams& params() const override { return params_; }
   GravityStats accelerations(ParticleStore<3>& store, const tree::Octree<3>& tree, bool first,
                              std::span<const std::uint8_t> active) const override {
-    if constexpr (O::needs_old_acceleration) {
-      if (first || store.acc_grav.size() != store.size())
-        return tree_gravity(store, tree, params_, GeometricOpening::from(params_), FarField::Single,
-                            OpenLaw{}, active);
-    }
-    return tree_gravity(store, tree, params_, opening_, FarField::Single, OpenLaw{}, active);
+    return with_usable_opening(opening_, params_, first, store, [&](const auto& opening) {
+      return tree_gravity(store, tree, params_, opening, FarField::Single, OpenLaw{}, active);
+    });
   }
 
  private:

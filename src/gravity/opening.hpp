@@ -5,9 +5,11 @@
 //! - geometric (Barnes & Hut 1986, Nature 324, 446): l / d < theta;
 //! - relative (Springel 2005, MNRAS 364, 1105, eq. 18): G M l^2 / d^4 <=
 //!   alpha |a_old|, with a_old the group's smallest acceleration of the
-//!   previous step (so it needs one: the first step uses geometric).
+//!   previous step (so it needs one: the first step uses geometric,
+//!   `with_usable_opening`).
 #include <string_view>
 
+#include "core/particle_store.hpp"
 #include "core/type_list.hpp"
 #include "gravity/gravity_params.hpp"
 
@@ -43,5 +45,17 @@ struct RelativeOpening {
 
 //! Every opening criterion (gravity.opening), default first.
 using OpeningCriteria = TypeList<GeometricOpening, RelativeOpening>;
+
+//! Returns walk(opening), or walk(the geometric criterion of `p`) when
+//! `opening` needs the previous step's accelerations and `store` has none:
+//! the first force computation (`first`), or no acc_grav per particle.
+template <class O, class Walk>
+auto with_usable_opening(const O& opening, const GravityParams& p, bool first,
+                         const ParticleStore<3>& store, Walk&& walk) {
+  if constexpr (O::needs_old_acceleration) {
+    if (first || store.acc_grav.size() != store.size()) return walk(GeometricOpening::from(p));
+  }
+  return walk(opening);
+}
 
 }  // namespace virial::gravity

@@ -2,10 +2,7 @@
 #include "halo/group_file.hpp"
 
 #include <cstdint>
-#include <stdexcept>
 
-#include "core/errors.hpp"
-#include "io/file_util.hpp"
 #include "io/hdf5_util.hpp"
 
 namespace virial::halo {
@@ -82,26 +79,8 @@ void write_all(hid_t file, const CatalogueHeader& h, const std::vector<Group>& g
 
 void write_catalogue(const std::string& path, const CatalogueHeader& header,
                      const std::vector<Group>& groups) {
-  io::check_output_folder(path, "group catalogue");
-  h5::QuietErrors quiet;
-  io::TmpFile tmp(path + ".tmp");
-  try {
-    {
-      h5::Handle file = h5::create_file(tmp.path());
-      if (!file.valid()) throw std::runtime_error("cannot create '" + tmp.path() + "'");
-      write_all(file.get(), header, groups);
-      if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)
-        throw std::runtime_error("cannot flush the file (disk full?)");
-      if (!file.reset()) throw std::runtime_error("cannot close the file (disk full?)");
-    }
-    io::commit_file(tmp.path(), path);
-    tmp.commit();
-  } catch (const RuntimeFailure&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw RuntimeFailure("cannot write group catalogue '" + path + "': " + e.what() +
-                         "; nothing was written");
-  }
+  h5::write_file_atomically(path, "group catalogue",
+                            [&](hid_t file) { write_all(file, header, groups); });
 }
 
 }  // namespace virial::halo

@@ -93,13 +93,8 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
       r.pos[d] = store_.pos[i][d];
       r.vel[d] = store_.vel[i][d];
     }
-    r.mass = store_.mass[i];
-    r.h = store_.h[i];
-    r.rho = store_.rho[i];
-    r.entropy = store_.entropy[i];
-    r.grad_h = store_.grad_h[i];
-    r.div_v = store_.div_v[i];
-    r.curl_v = store_.curl_v[i];
+    for (std::size_t f = 0; f < parallel::kGhostFieldCount; ++f)
+      r.field[f] = (store_.*parallel::kGhostFields<Dim>[f])[i];
     r.step = step_of(i);
     r.id = store_.id[i];
     r.target = is_target(i) ? 1 : 0;
@@ -148,14 +143,9 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
   h.ghost_target.assign(ng, 0);
   auto put_row = [&](std::size_t k, const Rec& r) {
     for (int d = 0; d < Dim; ++d) w.vel[k][d] = r.vel[d];
-    w.mass[k] = r.mass;
+    for (std::size_t f = 0; f < parallel::kGhostFieldCount; ++f)
+      (w.*parallel::kGhostFields<Dim>[f])[k] = r.field[f];
     w.id[k] = r.id;
-    w.h[k] = r.h;
-    w.rho[k] = r.rho;
-    w.entropy[k] = r.entropy;
-    w.grad_h[k] = r.grad_h;
-    w.div_v[k] = r.div_v;
-    w.curl_v[k] = r.curl_v;
     h.step[k] = r.step;
   };
   for (std::size_t k = 0; k < n; ++k) {
@@ -188,7 +178,8 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
 template <int Dim>
 void Simulation<Dim>::refresh_ghosts(Halo& h) {
   ScopedTimer t(dist_times_.halo);
-  using parallel::GhostUpdate;
+  using parallel::GhostUpdate, parallel::kGhostFields, parallel::kGhostFieldCount,
+      parallel::kGhostUpdatedFrom;
   // The owners' targets among the ghosts, in route order (the receivers'
   // arrival order, filtered alike by the flags they got).
   std::vector<GhostUpdate> send;
@@ -196,8 +187,9 @@ void Simulation<Dim>::refresh_ghosts(Halo& h) {
   for (std::size_t k = 0; k < h.routes.idx.size(); ++k) {
     const std::uint32_t i = h.routes.idx[k];
     if (!h.route_target[k]) continue;
-    send.push_back({store_.h[i], store_.rho[i], store_.grad_h[i], store_.div_v[i], store_.curl_v[i],
-                    store_.entropy[i]});
+    GhostUpdate& x = send.emplace_back();
+    for (std::size_t f = kGhostUpdatedFrom; f < kGhostFieldCount; ++f)
+      x.field[f - kGhostUpdatedFrom] = (store_.*kGhostFields<Dim>[f])[i];
     ++count[static_cast<std::size_t>(h.routes.dest[k])];
   }
   const std::vector<GhostUpdate> got = comm_->alltoallv<GhostUpdate>(send, count);
@@ -208,12 +200,8 @@ void Simulation<Dim>::refresh_ghosts(Halo& h) {
     if (u == got.size()) throw RuntimeFailure("distributed SPH: ghost updates lost");
     const GhostUpdate& x = got[u++];
     const std::uint32_t k = h.ghost_row[g];
-    w.h[k] = x.h;
-    w.rho[k] = x.rho;
-    w.grad_h[k] = x.grad_h;
-    w.div_v[k] = x.div_v;
-    w.curl_v[k] = x.curl_v;
-    w.entropy[k] = x.entropy;
+    for (std::size_t f = kGhostUpdatedFrom; f < kGhostFieldCount; ++f)
+      (w.*kGhostFields<Dim>[f])[k] = x.field[f - kGhostUpdatedFrom];
   }
   if (u != got.size()) throw RuntimeFailure("distributed SPH: ghost updates for no ghost");
   // The locals' A (the first pass derives it from u); then P by the EOS for
@@ -345,11 +333,8 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
       if (mask[k]) f(k, h.at[k]);
   };
   to_store(solved, [&](std::size_t k, std::uint32_t i) {
-    store_.h[i] = w.h[k];
-    store_.rho[i] = w.rho[k];
-    store_.grad_h[i] = w.grad_h[k];
-    store_.div_v[i] = w.div_v[k];
-    store_.curl_v[i] = w.curl_v[k];
+    for (std::size_t f = parallel::kGhostUpdatedFrom; f < parallel::kGhostResultsEnd; ++f)
+      (store_.*parallel::kGhostFields<Dim>[f])[i] = (w.*parallel::kGhostFields<Dim>[f])[k];
   });
   density_stats_.n_grad_h_clamped = static_cast<std::size_t>(
       comm_->allreduce(std::uint64_t{density_stats_.n_grad_h_clamped}, parallel::Op::Sum));

@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "core/errors.hpp"
+#include "io/file_util.hpp"
+
 namespace virial::io::h5 {
 
 bool Handle::reset() {
@@ -64,6 +67,30 @@ namespace {
 // Up to this many links/attributes stay in the object header (HDF5's default is 8).
 constexpr unsigned kMaxCompact = 256, kMinDense = 200;
 }  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& what,
+                           const std::function<void(hid_t file)>& fill) {
+  check_output_folder(path, what);
+  QuietErrors quiet;
+  TmpFile tmp(path + ".tmp");
+  try {
+    {
+      Handle file = create_file(tmp.path());
+      if (!file.valid()) throw std::runtime_error("cannot create '" + tmp.path() + "'");
+      fill(file.get());
+      if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)
+        throw std::runtime_error("cannot flush the file (disk full?)");
+      if (!file.reset()) throw std::runtime_error("cannot close the file (disk full?)");
+    }
+    commit_file(tmp.path(), path);
+    tmp.commit();
+  } catch (const RuntimeFailure&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw RuntimeFailure("cannot write " + what + " '" + path + "': " + e.what() +
+                         "; nothing was written");
+  }
+}
 
 Handle create_group(hid_t loc, const std::string& name) {
   Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));

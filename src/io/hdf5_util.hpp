@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,6 +63,17 @@ Handle open_readonly(const std::string& path);
 //! that a damaged file is rejected by the library instead of being misread.
 //! The handle is invalid when the file cannot be created.
 Handle create_file(const std::string& path);
+
+//! Writes the HDF5 file `path` so that it is either whole or absent:
+//! `fill(file)` writes a new `path`.tmp (create_file), which is flushed,
+//! closed, fsync'ed and renamed over `path` (io::commit_file). `what` names
+//! the output in messages (e.g. "snapshot"). Throws InputError when the
+//! folder cannot hold the file (io::check_output_folder), RuntimeFailure
+//! "cannot write WHAT 'PATH': REASON; nothing was written" for any other
+//! failure (fill's exceptions included); then the temporary is removed and
+//! an earlier `path` is left as it was.
+void write_file_atomically(const std::string& path, const std::string& what,
+                           const std::function<void(hid_t file)>& fill);
 
 //! Creates a group whose links and attributes are stored compactly in its
 //! (checksummed) object header rather than in an unchecksummed fractal heap.

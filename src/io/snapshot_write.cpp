@@ -6,7 +6,6 @@
 
 #include "core/dims.hpp"
 #include "core/errors.hpp"
-#include "io/file_util.hpp"
 #include "io/snapshot.hpp"
 #include "io/snapshot_detail.hpp"
 
@@ -169,32 +168,14 @@ template <int Dim>
 void write_snapshot_piece(const std::string& path, const ParticleStore<Dim>& store,
                           const Box<Dim>& box, const SnapshotMeta& meta, const FilePiece& piece) {
   if (piece.num_files < 1) throw std::invalid_argument("write_snapshot_piece: num_files < 1");
-  check_output_folder(path, "snapshot");
   if (store.type.size() != store.size())
     throw RuntimeFailure("cannot write snapshot '" + path +
                          "': the particle store is inconsistent");
   if (store.count(ParticleType::Gas) > 0 && !store.has_gas_fields())
     throw RuntimeFailure("cannot write snapshot '" + path +
                          "': the store holds gas but no gas fields");
-  h5::QuietErrors quiet;
-  TmpFile tmp(path + ".tmp");
-  try {
-    {
-      Handle file = h5::create_file(tmp.path());
-      if (!file.valid()) throw std::runtime_error("cannot create '" + tmp.path() + "'");
-      write_all(file.get(), store, box, meta, piece);
-      if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)
-        throw std::runtime_error("cannot flush the file (disk full?)");
-      if (!file.reset()) throw std::runtime_error("cannot close the file (disk full?)");
-    }
-    commit_file(tmp.path(), path);
-    tmp.commit();
-  } catch (const RuntimeFailure&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw RuntimeFailure("cannot write snapshot '" + path + "': " + e.what() +
-                         "; nothing was written");
-  }
+  h5::write_file_atomically(path, "snapshot",
+                            [&](hid_t file) { write_all(file, store, box, meta, piece); });
 }
 
 #define VIRIAL_INSTANTIATE(D)                                                                 \

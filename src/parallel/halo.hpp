@@ -24,36 +24,15 @@ struct GasBox {
   double h_max = 0;                    //!< largest h inside [L]
 };
 
-//! Boxes around this process's gas: runs of `per_box` consecutive gas
-//! particles in store order (curve order after redistribute, so each run is
-//! compact). Empty without gas.
-template <int Dim>
-std::vector<GasBox<Dim>> gas_boxes(const ParticleStore<Dim>& store, std::size_t per_box = 64);
-
-//! The ghosts of this process: every gas particle j of another process whose
-//! distance to one of this process's gas boxes b (minimum image when periodic)
-//! is below (1 + margin) max(h_j, b.h_max), i.e. every particle that can lie
-//! within h_i of a local gas particle i (gather) or have i within its own h_j
-//! (scatter, the forces' symmetric pairs), for h up to (1 + margin) times the
-//! current ones. All fields, by source rank, then source order. Boxes go to
-//! every process (P copies; a top tree would trim this). Collective.
-//! Which of this process's gas particles exchange_halo sends where
-//! (particle idx[k] to process dest[k]): sending the same particles again
-//! later (send_copies) updates the ghosts they became. Collective.
+//! Gas particles of this process to send as ghosts: particle idx[k] to
+//! process dest[k]. Sending the same particles again later updates the
+//! ghosts they became.
 struct HaloRoutes {
   std::vector<std::uint32_t> idx;
   std::vector<int> dest;
 };
-template <int Dim>
-HaloRoutes halo_routes(const Communicator& comm, const ParticleStore<Dim>& store,
-                       const Box<Dim>& box, double margin = 0.0, std::size_t per_box = 64);
 
-template <int Dim>
-ParticleStore<Dim> exchange_halo(const Communicator& comm, const ParticleStore<Dim>& store,
-                                 const Box<Dim>& box, double margin = 0.0,
-                                 std::size_t per_box = 64);
-
-//! The SPH halo of the target particles only (time bins: the active ones;
+//! The SPH halo of the target particles (time bins: the active ones;
 //! docs/notes/parallel.md "SPH passes"): boxes of runs of `per_box`
 //! consecutive targets go to every process, and each process finds with its
 //! tree the gas particles j with gap(j, b) < (1 + margin) max(h_j, h_max(b))
@@ -76,24 +55,42 @@ TargetHalo target_halo(const Communicator& comm, const ParticleStore<Dim>& store
                        std::span<const std::uint8_t> targets, double margin,
                        std::size_t per_box = 64);
 
-//! What the SPH passes read of a gas particle of another process (the
-//! density pass: pos, vel, mass, h; the force pass also rho, grad-h f, div v,
-//! |curl v| and A, whose pressure the receiver computes with the same EOS;
-//! the limiter the step length), as it travels: 128 B in 3D against the ~321 B
-//! of a whole record.
+//! The scalar gas fields the SPH passes read of a gas particle of another
+//! process besides pos and vel, each named once: the density pass reads
+//! mass and h, the force pass also rho, grad-h f, div v, |curl v| and A,
+//! whose pressure the receiver computes with the same EOS. GhostRecord, the
+//! work store's rows, the density results copied back and the ghosts' update
+//! between the passes walk this list, in three ranges:
+//! [0, kGhostUpdatedFrom) travel once (mass); [kGhostUpdatedFrom,
+//! kGhostResultsEnd) are the density pass's results (h, rho, f, div v,
+//! |curl v|); from kGhostUpdatedFrom on (the results and A, which the first
+//! pass derives from u) they travel again as a GhostUpdate.
+inline constexpr std::size_t kGhostFieldCount = 7;
+inline constexpr std::size_t kGhostUpdatedFrom = 1;
+inline constexpr std::size_t kGhostResultsEnd = 6;
+template <int Dim>
+inline constexpr std::array<std::vector<double> ParticleStore<Dim>::*, kGhostFieldCount>
+    kGhostFields = {&ParticleStore<Dim>::mass,   &ParticleStore<Dim>::h,
+                    &ParticleStore<Dim>::rho,    &ParticleStore<Dim>::grad_h,
+                    &ParticleStore<Dim>::div_v,  &ParticleStore<Dim>::curl_v,
+                    &ParticleStore<Dim>::entropy};
+
+//! A gas particle of another process as it travels: pos, vel, the
+//! kGhostFields in their order, the limiter's step length; 128 B in 3D
+//! against the ~321 B of a whole record.
 template <int Dim>
 struct GhostRecord {
   double pos[Dim], vel[Dim];
-  double mass, h, rho, entropy, grad_h, div_v, curl_v;
-  double step;  //!< the particle's step length [T] (the limiter's)
+  double field[kGhostFieldCount];  //!< kGhostFields<Dim>[f] of the particle
+  double step;                     //!< the particle's step length [T] (the limiter's)
   std::uint64_t id;
   std::uint8_t target;  //!< a target of its owner's density pass (gets a GhostUpdate)
 };
 
-//! The density pass's results of a target ghost, sent between the density
-//! and the force pass (and A, which the first pass derives from u).
+//! A target ghost's fields from kGhostFields[kGhostUpdatedFrom] on, sent
+//! between the density and the force pass.
 struct GhostUpdate {
-  double h, rho, grad_h, div_v, curl_v, entropy;
+  double field[kGhostFieldCount - kGhostUpdatedFrom];
 };
 
 }  // namespace virial::parallel

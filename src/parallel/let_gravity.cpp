@@ -103,13 +103,11 @@ gravity::GravityStats let_gravity(const Communicator& comm, const Domain<3>& dom
   const gravity::GravityStats gs =
       gravity::OpeningCriteria::select(params.opening, "gravity.opening", [&](auto o) {
         using O = typename decltype(o)::type;
-        if constexpr (O::needs_old_acceleration) {
-          if (first)
-            return let_walk(gravity::GeometricOpening::from(params), comm, domain, store, tree,
-                            leaf_size, params, active, ti_now, periodic, walk, open_above, stats);
-        }
-        return let_walk(O::from(params), comm, domain, store, tree, leaf_size, params, active,
-                        ti_now, periodic, walk, open_above, stats);
+        return gravity::with_usable_opening(
+            O::from(params), params, first, store, [&](const auto& opening) {
+              return let_walk(opening, comm, domain, store, tree, leaf_size, params, active, ti_now,
+                              periodic, walk, open_above, stats);
+            });
       });
   if (stats) stats->seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return gs;

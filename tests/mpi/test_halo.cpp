@@ -18,6 +18,16 @@ namespace {
 
 using test::world;
 
+// The ghosts of every gas particle of this process, whole records: the
+// routes of target_halo (all gas as targets, the local tree in the global
+// root cell, as the distributed SPH passes find them) sent by send_copies.
+ParticleStore<3> ghosts_of_all_gas(const Communicator& c, const Domain<3>& dom, ParticleStore<3>& s,
+                                   const Box<3>& box, double margin) {
+  const auto tree = tree::build_in_cell(s, tree::TreeParams{}, dom.root.lo, dom.root.size);
+  const TargetHalo th = target_halo(c, s, tree, box, {}, margin);
+  return send_copies(c, s, th.routes.idx, th.routes.dest);
+}
+
 // Periodic unit box: a jittered lattice of spacing a for x < 0.5 and 2a for
 // x >= 0.5 (density contrast 8, as a 3D Sod tube's), equal masses, h the
 // lattice's for n_ngb neighbours, random small velocities.
@@ -81,7 +91,7 @@ double distributed_density_difference(const Box<3>& box, bool from_converged, bo
   auto s = test::share_of(all, c);
   const auto dom = decompose<3>(c, s, box);
   redistribute(c, dom, s);
-  const auto ghosts = exchange_halo(c, s, box, 0.5);
+  const auto ghosts = ghosts_of_all_gas(c, dom, s, box, 0.5);
   std::vector<std::uint8_t> local_id(all.size(), 0);
   for (auto id : s.id) local_id[id] = 1;
   std::size_t bad_ghost = 0;
@@ -159,7 +169,7 @@ TEST(Halo, GhostsAreForeignGasOnce) {
   auto s = test::share_of(all, c);
   const auto dom = decompose<3>(c, s, box);
   redistribute(c, dom, s);
-  const auto g = exchange_halo(c, s, box);
+  const auto g = ghosts_of_all_gas(c, dom, s, box, 0.0);
   std::vector<std::uint8_t> seen(all.size(), 0), mine(all.size(), 0);
   for (auto id : s.id) mine[id] = 1;
   std::size_t bad = 0;

@@ -16,17 +16,14 @@
 namespace virial::gravity {
 namespace {
 
-//! The walk with opening criterion O and pair law `law`; the geometric
-//! criterion when O needs accelerations that do not exist yet.
+//! The walk with opening criterion O (gravity::with_usable_opening) and pair law `law`.
 template <class O, class Law>
 GravityStats walk(ParticleStore<3>& store, const tree::Octree<3>& tree, const GravityParams& p,
                   const O& opening, bool first, const Law& law,
                   std::span<const std::uint8_t> active) {
-  if constexpr (O::needs_old_acceleration) {
-    if (first || store.acc_grav.size() != store.size())
-      return tree_gravity(store, tree, p, GeometricOpening::from(p), FarField::Single, law, active);
-  }
-  return tree_gravity(store, tree, p, opening, FarField::Single, law, active);
+  return with_usable_opening(opening, p, first, store, [&](const auto& usable) {
+    return tree_gravity(store, tree, p, usable, FarField::Single, law, active);
+  });
 }
 
 //! TreePM: the mesh's long-range field plus the tree's short-range sum.
@@ -75,9 +72,6 @@ class TreePmSolver final : public GravitySolver {
     n_total_ = n_total;
     pm_.reset();
   }
-
-  //! The mesh in use (null before the first force computation).
-  const PmSolver* mesh() const { return pm_.get(); }
 
  private:
   GravityParams params_;
