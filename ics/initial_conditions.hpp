@@ -1,5 +1,5 @@
 #pragma once
-//! The result of every initial-condition generator, and the gas-field helpers
+//! The result of every initial-condition generator, and the gas-field functions
 //! they share. Conventions (docs/physics.md §13): h is the kernel support
 //! radius, set from the intended density by c_D h^D rho = N_ngb m (c_D =
 //! sph::kVolumeFactor, docs/physics.md §3); the entropic function

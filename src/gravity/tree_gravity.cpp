@@ -221,7 +221,7 @@ template <bool Soft, class T, class Law>
   for (std::size_t k = k0; k < k1; ++k) {
     T dx = fx - x[k], dy = fy - y[k], dz = fz - z[k];
     law.wrap(dx, dy, dz);
-    if constexpr (!Law::kShortRange) {  // summed straight in (as before the laws)
+    if constexpr (!Law::kShortRange) {  // Newtonian: summed straight in
       if constexpr (Soft)
         softened_point_field_simd<T>(dx, dy, dz, m[k], hs2, hinv, hs, bx, by, bz, bp);
       else
@@ -264,7 +264,7 @@ template <bool Quad, bool Soft, class T, class Law>
   for (std::size_t k = 0; k < n; ++k) {
     T dx = fx - x[k], dy = fy - y[k], dz = fz - z[k];
     law.wrap(dx, dy, dz);
-    if constexpr (!Soft && !Law::kShortRange) {  // summed straight in (as before the laws)
+    if constexpr (!Soft && !Law::kShortRange) {  // Newtonian: summed straight in
       node_field<Quad, T>(dx, dy, dz, m[k], q0[k], q1[k], q2[k], q3[k], q4[k], q5[k], bx, by, bz,
                           bp);
     } else {

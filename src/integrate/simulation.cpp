@@ -358,7 +358,7 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
         }
       } else if (pm_split_) {
         // TreePM on its own PM step (integrate/pm_step.cpp): the mesh at its
-        // ends, where every particle is active; the tree's short range now.
+        // ends, where every particle is active; the tree's short range at every step.
         if (active.empty() || ti_now_ == pm_end_) long_range_forces();
         gravity_->short_range(store_, tree_, first, active);
       } else {

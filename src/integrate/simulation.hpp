@@ -59,8 +59,7 @@ class Simulation {
   //! together (docs/notes/parallel.md); call before start(), on every
   //! process, each holding any share of the particles. With one process
   //! nothing changes. Throws InputError (on every process) for what is not
-  //! distributed yet: periodic boxes, individual time steps, sinks,
-  //! comoving runs.
+  //! distributed: tree.leaf_size = 1.
   void distribute(const parallel::Communicator& comm);
   //! True when several processes share the particles.
   bool distributed() const { return comm_.has_value() && comm_->size() > 1; }

@@ -1,8 +1,8 @@
 #pragma once
 //! The integration variable of a run and its drift and kick factors between
 //! two values of it (docs/physics.md §22). Newtonian runs: the time t, every
-//! factor is the interval itself (the callers keep their plain arithmetic, so
-//! those runs are unchanged bit for bit). Comoving runs (Springel 2005, MNRAS
+//! factor is the interval itself (the callers keep the plain leapfrog's
+//! arithmetic for them). Comoving runs (Springel 2005, MNRAS
 //! 364, 1105, sec. 3-4): the variable is tau = ln a, the velocity variable is
 //! p = a^2 dx/dt (x comoving), and over [tau0, tau1]
 //!   x += p int dt / a^2,  p += g int dt / a,  p += f_sph int dt / a^(3 (gamma - 1)),

@@ -1,5 +1,5 @@
 #pragma once
-//! File-system helpers for atomic outputs: check the target folder, fsync,
+//! File-system functions for atomic outputs: check the target folder, fsync,
 //! and a guard that removes a temporary file unless the write was committed.
 #include <string>
 

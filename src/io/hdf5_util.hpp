@@ -1,5 +1,5 @@
 #pragma once
-//! Thin RAII and helper layer over the HDF5 C API used by snapshots and
+//! Thin RAII and function layer over the HDF5 C API used by snapshots and
 //! checkpoints: owning handles, a guard that silences HDF5's error stacks,
 //! typed attribute and dataset access that throws instead of printing.
 #include <hdf5.h>

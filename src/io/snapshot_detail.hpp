@@ -1,5 +1,5 @@
 #pragma once
-//! Internal helpers shared by the snapshot writer, reader and checkpoints.
+//! Internal functions shared by the snapshot writer, reader and checkpoints.
 #include <string>
 #include <type_traits>
 

@@ -46,32 +46,6 @@ GroupEnergies group_energies(const ParticleStore<3>& s, const Box<3>& box,
   return e;
 }
 
-const char* verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::Formed:
-      return "formed";
-    case Verdict::NotDense:
-      return "not dense";
-    case Verdict::Unresolved:
-      return "h >= r_acc";
-    case Verdict::Diverging:
-      return "div v >= 0";
-    case Verdict::NotActive:
-      return "step not ending";
-    case Verdict::InsideSink:
-      return "inside a sink";
-    case Verdict::NotDensest:
-      return "a member is denser";
-    case Verdict::Hot:
-      return "alpha > 1/2";
-    case Verdict::Rotating:
-      return "alpha + beta > 1";
-    case Verdict::Unbound:
-      return "E_tot >= 0";
-  }
-  return "?";
-}
-
 Verdict judge(const ParticleStore<3>& s, const Box<3>& box, std::size_t i,
               std::span<const std::uint32_t> members, const SinkParams& p, const Physics& g,
               std::span<const std::uint8_t> active) {

@@ -84,9 +84,6 @@ enum class Verdict {
   Unbound
 };
 
-//! The name of a verdict (diagnostics).
-const char* verdict_name(Verdict v);
-
 //! The verdict on gas particle i with its group `members` (i included).
 Verdict judge(const ParticleStore<3>& s, const Box<3>& box, std::size_t i,
               std::span<const std::uint32_t> members, const SinkParams& p, const Physics& g,

@@ -67,7 +67,7 @@ WalkGroups<Dim> walk_groups(const Octree<Dim>& t, std::uint32_t max_particles) {
     sorted.hi.push_back(g.hi[k]);
   }
   g = std::move(sorted);
-  // Leaves and groups are both in curve order now: each group owns the leaves
+  // Leaves and groups are both in curve order: each group owns the leaves
   // whose particles start before its end.
   const auto& leaves = t.leaves;
   g.first_leaf.assign(g.size() + 1, 0);

@@ -1,5 +1,5 @@
 #pragma once
-//! Shared helpers of the multi-process tests: the communicator, a global
+//! Shared code of the multi-process tests: the communicator, a global
 //! particle set that every process generates alike, byte comparison, the
 //! particle-by-particle comparison of a run against its one-process reference.
 #include <gtest/gtest.h>

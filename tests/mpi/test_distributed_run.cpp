@@ -153,13 +153,11 @@ TEST(DistributedRun, EvrardRefitsMatchOneProcess) {
 // positions, then refitted), still give the one-process run. Measured: 2
 // processes 1 rebalance (at 1.34 x the mean), particles per process 199 ..
 // 1809; 3 processes 2 rebalances, 149 .. 1626; energies <= 3.1e-15, per
-// particle <= 6.7e-16 (rho), acc 3.4e-16. (Squeezed to 0.2, as before the
-// measured costs, the 2-process work peaked at 1.248 x the mean: no
-// rebalance.) Mutations:
-// the rebalance's trees built at the current positions fail with 1.7e-2 in
-// acc; shared walk groups given only their active particles' box (the
-// LET's first active-only version) fail on 3 processes with 1.2e-3. ~1.5 s
-// of CPU per process count.
+// particle <= 6.7e-16 (rho), acc 3.4e-16. (Squeezed to 0.2 with unit work
+// weights, the 2-process work peaks at 1.248 x the mean: no rebalance.)
+// Mutations: the rebalance's trees built at the current positions fail with
+// 1.7e-2 in acc; shared walk groups given only their active particles' box
+// fail on 3 processes with 1.2e-3. ~1.5 s of CPU per process count.
 TEST(DistributedRun, SkewedWorkRebalancesAndMatchesOneProcess) {
   evrard_against_one_process(true, 12, 16, true, true);
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""`mpirun -np P virial run` as a user runs it (issue 15), checked with h5py:
+"""`mpirun -np P virial run` as a user runs it, checked with h5py:
 
 1. An Evrard sphere (gas + tree gravity, time bins) on 2 and 3 processes
    writes snapshot sets (NAME.0.h5 ...) whose particles are bit-identical to

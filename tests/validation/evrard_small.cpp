@@ -36,7 +36,7 @@ TEST(EvrardSmall, EnergyConservedAndCollapseTimedRight) {
   // inactive neighbours' densities (1790 steps, 663 force and 198 neighbour
   // density evaluations per particle), 1.37e-3 without the refresh, 5.0e-4
   // with global steps (1103 steps; docs/validation.md). Bound 1.3e-3, under
-  // the 2e-3 goal: 12 % margin, and a run without the refresh (or
+  // the required 2e-3: 12 % margin, and a run without the refresh (or
   // with a refresh that misses neighbours) fails it.
   EXPECT_LT(max_err, 1.3e-3);
   const auto i_kin = std::max_element(s["E_kin"].begin(), s["E_kin"].end()) - s["E_kin"].begin();

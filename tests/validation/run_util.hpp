@@ -1,5 +1,5 @@
 #pragma once
-//! Helpers for validation problems that drive the built `virial` binary the
+//! Functions for validation problems that drive the built `virial` binary the
 //! way a user does: make ICs, run a parameter file, read the outputs.
 #include <gtest/gtest.h>
 

@@ -65,7 +65,7 @@ TEST(SedovCold, TimeBinsKeepTheShockAndTheEnergyAtAFifthOfTheCost) {
   // wake-up's cut kicks must return what the blast gives the cold gas.
   EXPECT_LT(bins.max_energy_error, 2e-3);
   // Measured: without the limiter E_tot is off by 1.71 E_tot(0) by t = 0.05
-  // (2.0 before the neighbour refresh): cold particles in the longest bin are kicked only at
+  // (2.0 without the neighbour refresh): cold particles in the longest bin are kicked only at
   // their step's end, long after the shock has passed them. Asserted > 0.1,
   // so that a limiter that does nothing cannot pass the test above unnoticed.
   EXPECT_GT(loose.max_energy_error, 0.1);

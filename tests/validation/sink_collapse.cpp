@@ -124,7 +124,7 @@ TEST(SinkCollapse, ColdSphereFallsInOnTheFreeFallTime) {
       target, t_hit, t_theory, t_ff, 100 * (t_hit / t_theory - 1), sim.time() / t_ff,
       static_cast<unsigned long long>(sim.sinks_formed()), m_sinks,
       static_cast<unsigned long long>(sim.sink_accretions()), std::abs(M1 - M0), L0, L1);
-  // Measured +0.38 % (t = 1.0288 against 1.0249); the issue asks for 5 %.
+  // Measured +0.38 % (t = 1.0288 against 1.0249); bound 5 %.
   EXPECT_NEAR(t_hit / t_theory, 1.0, 0.05);
   // Sinks (threshold 100 rho0) form only after this time; the mass is that
   // of the initial conditions to round-off.

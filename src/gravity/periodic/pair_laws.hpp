@@ -2,7 +2,7 @@
 //! Pair laws the gravity tree walk is instantiated with (one type per
 //! boundary treatment, resolved at compile time; docs/physics.md "Periodic
 //! gravity"):
-//!  - OpenLaw: open boundaries, Newtonian pairs (the walk as before);
+//!  - OpenLaw: open boundaries, Newtonian pairs;
 //!  - EwaldLaw: periodic cube, every pair and node at its nearest image,
 //!    Newtonian, plus the tabulated Ewald correction per interaction
 //!    (GADGET-2's non-TreePM periodic mode; Hernquist, Bouchet & Suto 1991);

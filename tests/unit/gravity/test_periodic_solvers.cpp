@@ -123,20 +123,20 @@ double lattice_residual(const ParticleStore<3>& lat, const gravity::GravityParam
 }  // namespace
 
 TEST(PeriodicSolversLattice, PerfectLatticeFeelsNoForceWithDefaults) {
-  // The goal: below 1e-3 of typical forces, round-off when the mesh
+  // Required: below 1e-3 of typical forces, round-off when the mesh
   // is commensurate. TreePM with every default (theta = 0.5 geometric).
   // 16^3: commensurate with the default 32^3 mesh and with the octree;
-  // measured 1.2e-7 (the float sums of the walk), bound 1e-6 (8x). Before
-  // the walk opened nodes larger than r_s within the cut (short_range.hpp,
-  // kMaxNodeOverSplit), 2.4e-2: 8-particle nodes (l = a = 1.6 r_s) accepted
+  // measured 1.2e-7 (the float sums of the walk), bound 1e-6 (8x). A walk
+  // that does not open nodes larger than r_s within the cut (short_range.hpp,
+  // kMaxNodeOverSplit) gives 2.4e-2: 8-particle nodes (l = a = 1.6 r_s) accepted
   // at d = 2 l, whose hexadecapole error nothing cancels on a lattice.
   const ParticleStore<3> lat16 = lattice(16, 0.5);
   const double r16 = lattice_residual(lat16, periodic_params("treepm"), typical_force(4096));
   std::printf("treepm defaults, 16^3 lattice: max |a| = %.2e of typical\n", r16);
   EXPECT_LT(r16, 1e-6);
   // 12^3 (default mesh 32^3): commensurate with neither mesh nor octree. The
-  // mesh's aliasing is what is left: measured 3.9e-4 (2.7e-2 before the
-  // fix), bound the goal 1e-3 (2.6x).
+  // mesh's aliasing is what is left: measured 3.9e-4 (2.7e-2 without the
+  // opening of nodes larger than r_s), bound 1e-3 (2.6x).
   const double r12 =
       lattice_residual(lattice(12, 0.5), periodic_params("treepm"), typical_force(1728));
   std::printf("treepm defaults, 12^3 lattice: max |a| = %.2e of typical\n", r12);

@@ -117,7 +117,7 @@ TEST(TurbulentSphere, MomentumAndVirialRatio) {
   // Net momentum: round-off of the mean's subtraction (measured 3e-17 of sum m |v|).
   EXPECT_LT(p.norm() / p_scale, 1e-13);
   // Against the measured (unsoftened) E_pot of the particles: measured 0.7059
-  // (E_pot -0.5950 for N = 4032, lattice surface); the issue asks for 3 %.
+  // (E_pot -0.5950 for N = 4032, lattice surface); bound 3 %.
   const double ratio = 2 * e_kin / std::abs(potential_energy(s));
   EXPECT_NEAR(ratio, 0.7, 0.03 * 0.7);
 }

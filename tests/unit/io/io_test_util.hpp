@@ -1,5 +1,5 @@
 #pragma once
-//! Shared helpers of the io tests: temporary folders, random stores filled
+//! Shared code of the io tests: temporary folders, random stores filled
 //! through for_each_field, file corruption.
 #include <gtest/gtest.h>
 #include <unistd.h>

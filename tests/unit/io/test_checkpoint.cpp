@@ -119,7 +119,7 @@ TEST(Checkpoint, RoundTripWithoutGas) {
 }
 
 TEST(Checkpoint, DetectsAComparisonThatShouldFail) {
-  // Guard for the helper itself: a one-bit change in a derived field is seen.
+  // Guard for the comparison itself: a one-bit change in a derived field is seen.
   auto a = test::random_store<3>(5, 5, 1);
   auto b = a;
   std::uint64_t bits;

@@ -79,7 +79,7 @@ TEST(EntropyUnits, FromGammaIn3D) {
     write_snapshot(files[k], random_store<3>(5, 2, 3), Box<3>::open(), meta);
     expect_entropy_units<3>(files[k], gammas[k], meta.units);
   }
-  // 3D, gamma 5/3: L^4 M^(-2/3) t^-2, the L^(3 gamma - 1) M^(1 - gamma) t^-2.
+  // 3D, gamma 5/3: L^4 M^(-2/3) t^-2, i.e. L^(3 gamma - 1) M^(1 - gamma) t^-2.
   const Units a = read_units(files[0], "/PartType0/Entropy");
   EXPECT_NEAR(a.L, 4.0, kTol);
   EXPECT_NEAR(a.M, -2.0 / 3.0, kTol);

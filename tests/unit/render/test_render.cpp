@@ -37,7 +37,7 @@ const KernelTables& cubic() {
 // column density is rho L = 1. Pixels 12 (h = 1.1 dx: exact pixel
 // integrals), 64 (h = 6.1 dx: centre sampling) and 300 (h = 29 dx), each
 // line of sight. Measured rms 2e-15 (12), 1.0e-3 (64), 1.0e-3 (300): the
-// lattice's own ripple; 3 % is the bound. Without periodic images
+// lattice's own ripple; bound 3 %. Without periodic images
 // the edge pixels drop to ~0.5 and the rms is 0.07-0.11 (checked). Mass: measured
 // errors 6e-8 (12 pixels), 9e-9 (64); bound 1e-6.
 TEST(Render, UniformBoxColumnDensityIsRhoL) {
@@ -109,7 +109,7 @@ TEST(Render, WeightedProjectionOfConstantField) {
 // map holds the particles' mass when the window covers them all. Measured
 // relative errors (cubic): 4e-15 for h < 4 pixels (exact pixel integrals),
 // 2e-8 for h = 15 pixels (centre sampling); every kernel: at most 4.5e-8.
-// Bound 1e-3 (the issue's).
+// Bound 1e-3.
 TEST(Render, MapHoldsTheMass) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
