@@ -59,12 +59,12 @@ TargetHalo target_halo(const Communicator& comm, const ParticleStore<Dim>& store
 //! process besides pos and vel, each named once: the density pass reads
 //! mass and h, the force pass also rho, grad-h f, div v, |curl v| and A,
 //! whose pressure the receiver computes with the same EOS. GhostRecord, the
-//! work store's rows, the density results copied back and the ghosts' update
-//! between the passes walk this list, in three ranges:
-//! [0, kGhostUpdatedFrom) travel once (mass); [kGhostUpdatedFrom,
-//! kGhostResultsEnd) are the density pass's results (h, rho, f, div v,
-//! |curl v|); from kGhostUpdatedFrom on (the results and A, which the first
-//! pass derives from u) they travel again as a GhostUpdate.
+//! work store's rows, the density results copied back and the ghosts'
+//! update between the passes walk this list: [0, kGhostUpdatedFrom) travel
+//! once (mass); [kGhostUpdatedFrom, kGhostResultsEnd) are the density pass's
+//! results (h, rho, f, div v, |curl v|), copied back to the owner's store;
+//! everything from kGhostUpdatedFrom on (the results and A, which the first
+//! pass derives from u) travels again as a GhostUpdate.
 inline constexpr std::size_t kGhostFieldCount = 7;
 inline constexpr std::size_t kGhostUpdatedFrom = 1;
 inline constexpr std::size_t kGhostResultsEnd = 6;
@@ -92,5 +92,8 @@ struct GhostRecord {
 struct GhostUpdate {
   double field[kGhostFieldCount - kGhostUpdatedFrom];
 };
+
+static_assert(sizeof(GhostRecord<3>) == 128 && sizeof(GhostUpdate) == 48,
+              "the message sizes docs/notes/parallel.md quotes");
 
 }  // namespace virial::parallel

@@ -88,9 +88,9 @@ Periodic lattice_sum(const Vec<3>& d, double L, bool self) {
   I *= hstep / 3;
   const double L3 = L * L * L;
   phi += I / L3 - 2 * M_PI / 3 * d.squaredNorm() / L3;
-  const Vec<3> acc = Vec<3>(static_cast<double>(ax), static_cast<double>(ay),
-                            static_cast<double>(az)) +
-                     (4 * M_PI / 3) * d / L3;
+  const Vec<3> acc =
+      Vec<3>(static_cast<double>(ax), static_cast<double>(ay), static_cast<double>(az)) +
+      (4 * M_PI / 3) * d / L3;
   return {static_cast<double>(phi), acc};
 }
 
