@@ -9,7 +9,7 @@
 
 namespace virial::app {
 
-void add_restart_command(CLI::App& root, const parallel::Communicator& world) {
+void add_restart_command(CLI::App& root, const parallel::Communicator& world, int& status) {
   auto* cmd = root.add_subcommand(
       "restart",
       "Continue a run from the checkpoint in DIR/restart/ (DIR: the run's output folder)");
@@ -18,10 +18,9 @@ void add_restart_command(CLI::App& root, const parallel::Communicator& world) {
   cmd->add_option("dir", *dir, "Output directory of the run")->required();
   cmd->add_option("--threads", *threads, "OpenMP threads (default: all cores)")
       ->check(CLI::PositiveNumber);
-  cmd->callback([dir, threads, world] {
+  cmd->callback([dir, threads, world, &status] {
     if (*threads > 0) omp_set_num_threads(*threads);
-    const int status = driver::run_restart(*dir, world);
-    if (status != 0) throw RuntimeFailure("run ended with status " + std::to_string(status));
+    status = driver::run_restart(*dir, world);
   });
 }
 

@@ -1,4 +1,4 @@
-//! `virial run PARAMS.toml [--set KEY=VALUE]... [--out DIR] [--threads N]`
+//! `virial run PARAMS.toml [--set KEY=VALUE]... [--out DIR] [--threads N] [--overwrite]`
 #include <omp.h>
 
 #include <string>
@@ -11,7 +11,7 @@
 
 namespace virial::app {
 
-void add_run_command(CLI::App& root, const parallel::Communicator& world) {
+void add_run_command(CLI::App& root, const parallel::Communicator& world, int& status) {
   auto* cmd = root.add_subcommand(
       "run", "Run a simulation described by a TOML parameter file (docs/parameters.md)");
   struct Options {
@@ -19,6 +19,7 @@ void add_run_command(CLI::App& root, const parallel::Communicator& world) {
     std::vector<std::string> overrides;
     std::string out;
     int threads = 0;
+    bool overwrite = false;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("params", opt->params, "Parameter file (TOML)")->required();
@@ -27,13 +28,16 @@ void add_run_command(CLI::App& root, const parallel::Communicator& world) {
   cmd->add_option("--out", opt->out, "Output directory (overrides [output] dir)");
   cmd->add_option("--threads", opt->threads, "OpenMP threads (default: all cores)")
       ->check(CLI::PositiveNumber);
-  cmd->callback([opt, world] {
+  cmd->add_flag("--overwrite", opt->overwrite,
+                "Start even if the output directory holds another run's outputs, deleting those "
+                "first (snapshots, statistics.txt, sinks.txt, params-used.toml, restart/; other "
+                "files are kept)");
+  cmd->callback([opt, world, &status] {
     if (opt->threads > 0) omp_set_num_threads(opt->threads);
     driver::RunParams params = driver::parse_params(opt->params, opt->overrides);
     const std::string out = opt->out.empty() ? params.output.dir : opt->out;
     params.output.dir = out;
-    const int status = driver::run_new(params, out, world);
-    if (status != 0) throw RuntimeFailure("run ended with status " + std::to_string(status));
+    status = driver::run_new(params, out, world, opt->overwrite);
   });
 }
 

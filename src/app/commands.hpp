@@ -11,11 +11,12 @@ namespace virial::app {
 
 //! `virial ic PROBLEM [options] -o FILE.h5`
 void add_ic_command(CLI::App& root);
-//! `virial run PARAMS.toml [--set KEY=VALUE]... [--out DIR] [--threads N]`, on
-//! the processes of `world` (one without mpirun).
-void add_run_command(CLI::App& root, const parallel::Communicator& world);
-//! `virial restart DIR` (with as many processes as the run had)
-void add_restart_command(CLI::App& root, const parallel::Communicator& world);
+//! `virial run PARAMS.toml [--set KEY=VALUE]... [--out DIR] [--threads N] [--overwrite]`,
+//! on the processes of `world` (one without mpirun). The run's exit status (0,
+//! or driver::kStoppedBySignal after a stop by signal) goes to `status`.
+void add_run_command(CLI::App& root, const parallel::Communicator& world, int& status);
+//! `virial restart DIR` (with as many processes as the run had); `status` as for run.
+void add_restart_command(CLI::App& root, const parallel::Communicator& world, int& status);
 //! `virial forces IN.h5 -o OUT.h5 [--direct] [--theta X] [--softening EPS] [--G G]`
 void add_forces_command(CLI::App& root);
 //! `virial info FILE.h5`

@@ -1,5 +1,6 @@
 //! virial: SPH + self-gravity. Entry point: parses the subcommand and maps
-//! failures to exit codes (docs/interface.md §2: 0 ok, 1 runtime failure, 2 bad input).
+//! failures to exit codes (docs/interface.md §2: 0 ok, 1 runtime failure, 2 bad input,
+//! 3 stopped by a signal with a checkpoint).
 #include <malloc.h>
 
 #include <csignal>
@@ -14,12 +15,27 @@
 #include "parallel/communicator.hpp"
 
 namespace {
+//! How long a failing process waits for the others to fail too before it
+//! ends them (Session::all_failing): an error agreed collectively reaches
+//! every process within milliseconds of the first.
+constexpr double kFailureAgreementSeconds = 3.0;
+
 //! Prints the error and ends the process without the library exit handlers:
 //! after a failed write (disk full) libhdf5 1.10 can crash while closing the
 //! half-written file at exit. Our own files are closed by then (RAII).
-int fail(int status, const char* kind, const std::exception& e) {
-  std::cerr << "virial: " << kind << ": " << e.what() << std::endl;
+//! Several processes: when every process failed (an error agreed on by all,
+//! or the same bad input), process 0 prints it and each exits with `status`;
+//! when this one failed alone, the others wait for it in their next
+//! collective call, so it prints its message and ends them all (MPI_Abort
+//! with `status`).
+int fail(const virial::parallel::Session& session, int status, const char* kind,
+         const std::exception& e) {
+  const virial::parallel::Communicator world = session.world();
+  const bool together = world.size() == 1 || session.all_failing(kFailureAgreementSeconds);
+  if (!together || world.is_root())
+    std::cerr << "virial: " << kind << ": " << e.what() << std::endl;
   std::fflush(stdout);
+  if (!together) world.abort(status);
   std::_Exit(status);
 }
 
@@ -58,8 +74,9 @@ int main(int argc, char** argv) {
   root.require_subcommand(1);
   root.set_version_flag("--version", "virial 0.1.0");
   virial::app::add_ic_command(root);
-  virial::app::add_run_command(root, world);
-  virial::app::add_restart_command(root, world);
+  int run_status = 0;  // 0, or driver::kStoppedBySignal
+  virial::app::add_run_command(root, world, run_status);
+  virial::app::add_restart_command(root, world, run_status);
   virial::app::add_forces_command(root);
   virial::app::add_info_command(root);
   virial::app::add_render_command(root);
@@ -70,9 +87,9 @@ int main(int argc, char** argv) {
     const int code = root.exit(e);
     return code == 0 ? 0 : 2;
   } catch (const virial::InputError& e) {
-    return fail(2, "error", e);
+    return fail(session, 2, "error", e);
   } catch (const std::exception& e) {  // RuntimeFailure and anything unexpected
-    return fail(1, "failed", e);
+    return fail(session, 1, "failed", e);
   }
-  return 0;
+  return run_status;
 }

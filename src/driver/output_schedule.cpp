@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace virial::driver {
 namespace {
@@ -22,6 +23,13 @@ OutputSchedule::OutputSchedule(double t_begin, double t_end, double interval,
   for (double t : extra) {
     if (t > t_begin && !same_time(t, t_begin) && (t < t_end || same_time(t, t_end))) {
       times_.push_back(t);
+    } else {
+      char w[256];
+      std::snprintf(w, sizeof w,
+                    "output.extra_times: %.9g is %s, so it has no snapshot (the run covers "
+                    "t = %.9g to %.9g; snapshot_0000 is the start)",
+                    t, t > t_end ? "after time.t_end" : "not after the start", t_begin, t_end);
+      warnings_.emplace_back(w);
     }
   }
   times_.push_back(t_end);

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <string>
 
@@ -16,14 +15,17 @@
 #include "core/units_params.hpp"
 #include "driver/cosmological_run.hpp"
 #include "driver/distributed_summary.hpp"
+#include "driver/output_dir.hpp"
 #include "driver/output_schedule.hpp"
 #include "driver/params_file.hpp"
 #include "driver/progress.hpp"
+#include "driver/resume.hpp"
 #include "driver/statistics_log.hpp"
 #include "driver/stop_request.hpp"
 #include "integrate/diagnostics.hpp"
 #include "integrate/simulation.hpp"
 #include "io/checkpoint.hpp"
+#include "io/file_util.hpp"
 #include "io/snapshot.hpp"
 #include "parallel/collective.hpp"
 #include "parallel/snapshot_set.hpp"
@@ -32,51 +34,10 @@ namespace virial::driver {
 namespace fs = std::filesystem;
 namespace {
 
-//! Where process r of P keeps its checkpoint: DIR/restart/process-R-of-P
-//! (io::write_checkpoint adds its own restart/checkpoint.h5 below).
-std::string checkpoint_piece(const std::string& dir, int r, int P) {
-  return (fs::path(dir) / "restart" / ("process-" + std::to_string(r) + "-of-" + std::to_string(P)))
-      .string();
-}
-
 std::string snapshot_name(const std::string& dir, int index) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "snapshot_%04d.h5", index);
   return (fs::path(dir) / buf).string();
-}
-
-//! Writes text to path atomically (temporary file, then rename).
-void write_text_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw RuntimeFailure("cannot write '" + path +
-                           "' (is the disk full or the folder read-only?)");
-    }
-  }
-  fs::rename(tmp, path);
-}
-
-void make_output_dir(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    throw InputError("output directory '" + dir + "' cannot be created: " + ec.message() +
-                     " (set [output] dir or --out to a writable folder)");
-  }
-  const std::string probe = (fs::path(dir) / ".virial-write-test").string();
-  std::FILE* f = std::fopen(probe.c_str(), "w");
-  if (!f) {
-    throw InputError("output directory '" + dir +
-                     "' is not writable (set [output] dir or --out to a writable folder)");
-  }
-  std::fclose(f);
-  fs::remove(probe, ec);
 }
 
 //! Everything the loop needs besides the Simulation itself.
@@ -153,6 +114,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
       if (line) line->update(time, step, dt, err, wall, n);
     }
   } progress{progress_line};
+  for (const std::string& w : schedule.warnings()) progress.message("virial: warning: " + w);
   const std::uint64_t n_total = sim.global_count();
   const double wall0 = st.wall0;
   double last_checkpoint = omp_get_wtime();
@@ -308,7 +270,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
       progress.message("virial: stopped by signal " + std::to_string(stop_signal()) +
                        " at t = " + std::to_string(sim.time()) +
                        "; checkpoint written, continue with: virial restart " + st.out_dir);
-      return 0;
+      return kStoppedBySignal;
     }
     // Several processes: process 0's clock decides, for all.
     bool due = omp_get_wtime() - last_checkpoint > p.output.restart_interval;
@@ -380,7 +342,7 @@ void resolve_ic_units(RunParams& p, const UnitSystem& file) {
 
 template <int Dim>
 int run_new_dim(const RunParams& params_in, const std::string& out_dir,
-                const parallel::Communicator& comm) {
+                const parallel::Communicator& comm, bool overwrite) {
   const bool several = comm.size() > 1;
   // Several processes: each reads its share of the file (or of the set).
   io::Loaded<Dim> ic = several ? parallel::read_snapshot_set<Dim>(comm, params_in.ic.file)
@@ -399,7 +361,8 @@ int run_new_dim(const RunParams& params_in, const std::string& out_dir,
   auto prepare = [&] {
     if (comm.is_root()) {
       make_output_dir(out_dir);
-      write_text_atomically((fs::path(out_dir) / "params-used.toml").string(), to_toml(params));
+      if (overwrite) clear_run_outputs(out_dir, {params_in.ic.file});
+      io::write_text_atomically((fs::path(out_dir) / "params-used.toml").string(), to_toml(params));
     }
   };
   if (several)
@@ -420,42 +383,11 @@ int run_new_dim(const RunParams& params_in, const std::string& out_dir,
   return run_loop(sim, params, st, /*appending=*/false);
 }
 
-//! Drops the rows of DIR/statistics.txt written after the checkpoint's step
-//! (a run killed without warning may have logged steps past its last
-//! checkpoint; the restarted run logs them again).
-void truncate_statistics(const std::string& dir, std::uint64_t step) {
-  const std::string path = (fs::path(dir) / "statistics.txt").string();
-  std::ifstream in(path);
-  if (!in) return;
-  std::string text, line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line[0] != '#' && std::stoull(line) > step) break;
-    text += line + "\n";
-  }
-  in.close();
-  write_text_atomically(path, text);
-}
-
 template <int Dim>
 int run_restart_dim(const std::string& dir, const parallel::Communicator& comm) {
   ParticleStore<Dim> store;
   Box<Dim> box;
-  const bool several = comm.size() > 1;
-  io::CheckpointState cs;
-  if (several) {
-    const std::string piece = checkpoint_piece(dir, comm.rank(), comm.size());
-    parallel::run_collectively(comm, [&] { cs = io::read_checkpoint(piece, store, box); });
-    // The pieces must be of one moment (a crash between two processes'
-    // writes could leave one a step behind).
-    const std::uint64_t lo = comm.allreduce(std::uint64_t{cs.step}, parallel::Op::Min);
-    const std::uint64_t hi = comm.allreduce(std::uint64_t{cs.step}, parallel::Op::Max);
-    if (lo != hi)
-      throw InputError("the checkpoint pieces in '" + dir + "/restart' are from different steps (" +
-                       std::to_string(lo) + " to " + std::to_string(hi) +
-                       "): a process's last write failed; the run cannot continue from them");
-  } else {
-    cs = io::read_checkpoint(dir, store, box);
-  }
+  const io::CheckpointState cs = read_run_checkpoint(dir, comm, store, box);
   RunParams params = parse_params_text(cs.params_toml, dir + "/restart (checkpoint parameters)");
   Simulation<Dim> sim(params.simulation(), std::move(store), box, cs.time);
   sim.distribute(comm);
@@ -472,15 +404,26 @@ int run_restart_dim(const std::string& dir, const parallel::Communicator& comm) 
   st.E_tot0 = cs.E_tot0;
   st.t_begin = cs.t_begin;
   st.comm = comm;
-  if (comm.is_root()) truncate_statistics(dir, cs.step);
+  parallel::run_collectively(comm, [&] {
+    if (comm.is_root()) truncate_statistics((fs::path(dir) / "statistics.txt").string(), cs.step);
+  });
   return run_loop(sim, params, st, /*appending=*/true);
 }
 
 }  // namespace
 
-int run_new(const RunParams& params, const std::string& out_dir,
-            const parallel::Communicator& comm) {
+int run_new(const RunParams& params, const std::string& out_dir, const parallel::Communicator& comm,
+            bool overwrite) {
   install_stop_handlers();
+  // A forgotten ic.file would otherwise run the default's file, if one of that name exists.
+  if (!params.was_given("ic.file"))
+    throw InputError(
+        "no IC file: ic.file is required by `virial run` (the initial conditions, "
+        "HDF5 or GADGET binary, e.g. from `virial ic`); give [ic] file = \"PATH\" "
+        "in the parameter file or --set ic.file=PATH");
+  parallel::run_collectively(comm, [&] {
+    if (comm.is_root()) check_output_dir_unused(out_dir, overwrite);
+  });
   // A set of files is inspected by its first piece.
   const int dim =
       comm.size() > 1
@@ -488,11 +431,11 @@ int run_new(const RunParams& params, const std::string& out_dir,
           : io::inspect(params.ic.file).dimension;
   switch (dim) {
     case 1:
-      return run_new_dim<1>(params, out_dir, comm);
+      return run_new_dim<1>(params, out_dir, comm, overwrite);
     case 2:
-      return run_new_dim<2>(params, out_dir, comm);
+      return run_new_dim<2>(params, out_dir, comm, overwrite);
     case 3:
-      return run_new_dim<3>(params, out_dir, comm);
+      return run_new_dim<3>(params, out_dir, comm, overwrite);
     default:
       throw InputError("IC file '" + params.ic.file + "': Dimension must be 1, 2 or 3");
   }

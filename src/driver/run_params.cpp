@@ -14,7 +14,8 @@ namespace {
 const std::array kIcRows{
   param_row<&IcParams::file>("file", any_value(),
       "IC file, HDF5 or GADGET format-1/-2 binary; a relative path is relative to the parameter "
-      "file's folder"),
+      "file's folder; required: `virial run` refuses a parameter file without it (the default "
+      "shown is never used)"),
 };
 const std::array kOutputRows{
   param_row<&OutputParams::dir>("dir", any_value(),

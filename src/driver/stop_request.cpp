@@ -1,5 +1,7 @@
 #include "driver/stop_request.hpp"
 
+#include <unistd.h>
+
 #include <csignal>
 
 namespace virial::driver {
@@ -9,6 +11,14 @@ namespace {
 volatile std::sig_atomic_t g_stop_signal = 0;
 
 extern "C" void on_stop_signal(int sig) {
+  if (sig == SIGINT && g_stop_signal != 0) {
+    // write(2) and _exit(2) are async-signal-safe; nothing else may be called here.
+    static const char msg[] =
+        "\nvirial: second SIGINT: ended at once, no checkpoint was written for this step "
+        "(`virial restart` continues from the last one, if any)\n";
+    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+    ::_exit(kSecondInterruptStatus);
+  }
   g_stop_signal = sig;
 }
 }  // namespace

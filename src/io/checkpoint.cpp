@@ -233,16 +233,59 @@ void write_checkpoint(const std::string& dir, const ParticleStore<Dim>& store, c
   }
 }
 
+std::string checkpoint_path(const std::string& dir, CheckpointFile which) {
+  return which == CheckpointFile::Main ? main_file(dir) : prev_file(dir);
+}
+
 template <int Dim>
-CheckpointState read_checkpoint(const std::string& dir, ParticleStore<Dim>& store, Box<Dim>& box) {
+CheckpointState read_checkpoint_file(const std::string& dir, CheckpointFile which,
+                                     ParticleStore<Dim>& store, Box<Dim>& box) {
   h5::QuietErrors quiet;
+  return read_file(checkpoint_path(dir, which), store, box);
+}
+
+bool is_dimension_mismatch(const InputError& e) {
+  return std::string(e.what()).find("-dimensional") != std::string::npos;
+}
+
+std::optional<std::uint64_t> checkpoint_step(const std::string& path) {
+  h5::QuietErrors quiet;
+  if (!file_exists(path)) return std::nullopt;
+  Handle file = h5::open_readonly(path);
+  if (!file.valid()) return std::nullopt;
+  Handle hdr(H5Gopen2(file.get(), "Header", H5P_DEFAULT));
+  if (!hdr.valid()) return std::nullopt;
   try {
-    return read_file(main_file(dir), store, box);
+    auto v = h5::read_attr_ints(hdr.get(), "Step");
+    if (v && v->size() == 1 && (*v)[0] >= 0) return static_cast<std::uint64_t>((*v)[0]);
+  } catch (const std::runtime_error&) {
+  }
+  return std::nullopt;
+}
+
+std::string fallback_warning(const std::string& reason, const std::string& main,
+                             std::optional<std::uint64_t> main_step, const std::string& prev,
+                             std::uint64_t prev_step) {
+  const std::string main_at = main_step ? "step " + std::to_string(*main_step) : "step unreadable";
+  return "virial: warning: " + reason + "; continuing from " + prev + " (step " +
+         std::to_string(prev_step) + ") instead of " + main + " (" + main_at +
+         "): the steps after " + std::to_string(prev_step) + " are run again";
+}
+
+template <int Dim>
+CheckpointState read_checkpoint(const std::string& dir, ParticleStore<Dim>& store, Box<Dim>& box,
+                                std::string* warning) {
+  if (warning) warning->clear();
+  try {
+    return read_checkpoint_file(dir, CheckpointFile::Main, store, box);
   } catch (const InputError& e) {
-    if (!file_exists(prev_file(dir))) throw;
-    const std::string msg = e.what();
-    if (msg.find("-dimensional") != std::string::npos) throw;
-    return read_file(prev_file(dir), store, box);
+    if (!file_exists(prev_file(dir)) || is_dimension_mismatch(e)) throw;
+    CheckpointState st = read_checkpoint_file(dir, CheckpointFile::Previous, store, box);
+    if (warning)
+      *warning =
+          fallback_warning(e.what(), "'" + main_file(dir) + "'", checkpoint_step(main_file(dir)),
+                           "'" + prev_file(dir) + "'", st.step);
+    return st;
   }
 }
 
@@ -267,7 +310,10 @@ int checkpoint_dimension(const std::string& dir) {
 #define VIRIAL_INSTANTIATE(D)                                                                   \
   template void write_checkpoint<D>(const std::string&, const ParticleStore<D>&, const Box<D>&, \
                                     const CheckpointState&);                                    \
-  template CheckpointState read_checkpoint<D>(const std::string&, ParticleStore<D>&, Box<D>&);
+  template CheckpointState read_checkpoint_file<D>(const std::string&, CheckpointFile,          \
+                                                   ParticleStore<D>&, Box<D>&);                 \
+  template CheckpointState read_checkpoint<D>(const std::string&, ParticleStore<D>&, Box<D>&,   \
+                                              std::string*);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

@@ -6,9 +6,11 @@
 //! checkpoint.prev.h5, then the new one is renamed over checkpoint.h5, so a
 //! crash at any moment leaves a complete checkpoint.h5.
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/box.hpp"
+#include "core/errors.hpp"
 #include "core/particle_store.hpp"
 
 namespace virial::io {
@@ -41,11 +43,39 @@ template <int Dim>
 void write_checkpoint(const std::string& dir, const ParticleStore<Dim>& store, const Box<Dim>& box,
                       const CheckpointState& state);
 
-//! Reads DIR/restart/checkpoint.h5 (or, if that is unreadable, checkpoint.prev.h5)
-//! into store and box; throws InputError when there is no readable checkpoint
-//! or its dimension is not Dim.
+//! The two files of DIR/restart/: the last checkpoint and the one before it.
+enum class CheckpointFile { Main, Previous };
+//! DIR/restart/checkpoint.h5 or DIR/restart/checkpoint.prev.h5.
+std::string checkpoint_path(const std::string& dir, CheckpointFile which);
+
+//! Reads one of the two files into store and box; throws InputError when it
+//! is missing, damaged or its dimension is not Dim.
 template <int Dim>
-CheckpointState read_checkpoint(const std::string& dir, ParticleStore<Dim>& store, Box<Dim>& box);
+CheckpointState read_checkpoint_file(const std::string& dir, CheckpointFile which,
+                                     ParticleStore<Dim>& store, Box<Dim>& box);
+
+//! True when the InputError of read_checkpoint_file says the file is of
+//! another dimension (readable, so no reason to fall back to the previous one).
+bool is_dimension_mismatch(const InputError& e);
+
+//! The Step of a checkpoint file, when its header can be read.
+std::optional<std::uint64_t> checkpoint_step(const std::string& path);
+
+//! The warning of a restart that falls back to the previous checkpoint: why
+//! the main file was refused (`reason`), both files (`main`, `prev`: their
+//! names as the message gives them) and their steps (the main's when its
+//! header is readable), and that the steps between are run again.
+std::string fallback_warning(const std::string& reason, const std::string& main,
+                             std::optional<std::uint64_t> main_step, const std::string& prev,
+                             std::uint64_t prev_step);
+
+//! Reads DIR/restart/checkpoint.h5 or, if that is unreadable and
+//! checkpoint.prev.h5 exists, the previous one; `warning` (when given) then
+//! gets fallback_warning's text, and is empty otherwise. Throws InputError
+//! when there is no readable checkpoint or its dimension is not Dim.
+template <int Dim>
+CheckpointState read_checkpoint(const std::string& dir, ParticleStore<Dim>& store, Box<Dim>& box,
+                                std::string* warning = nullptr);
 
 //! The dimension (1, 2 or 3) of the checkpoint in DIR/restart/; InputError if none is readable.
 int checkpoint_dimension(const std::string& dir);

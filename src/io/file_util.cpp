@@ -67,6 +67,25 @@ void commit_file(const std::string& tmp, const std::string& path) {
   }
 }
 
+void write_text_atomically(const std::string& path, const std::string& text) {
+  TmpFile tmp(path + ".tmp");
+  std::FILE* f = std::fopen(tmp.path().c_str(), "w");
+  if (!f)
+    throw RuntimeFailure("cannot write '" + path + "': cannot create '" + tmp.path() +
+                         "': " + std::strerror(errno) + " (is the folder writable?)");
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const int err = errno;
+  if (std::fclose(f) != 0 || !written)
+    throw RuntimeFailure("cannot write '" + path + "': " + std::strerror(written ? errno : err) +
+                         " (is the disk full?)");
+  try {
+    commit_file(tmp.path(), path);
+  } catch (const RuntimeFailure& e) {
+    throw RuntimeFailure("cannot write '" + path + "': " + e.what());
+  }
+  tmp.commit();
+}
+
 TmpFile::TmpFile(std::string path) : path_(std::move(path)) {}
 
 TmpFile::~TmpFile() {

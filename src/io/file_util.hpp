@@ -18,6 +18,12 @@ void fsync_path(const std::string& path);
 //! Renames `tmp` over `path` (atomic on POSIX) and fsyncs the folder.
 void commit_file(const std::string& tmp, const std::string& path);
 
+//! Writes `text` to `path` so that a crash leaves either the old file or the
+//! whole new one: PATH.tmp is written and fsync'ed, renamed over `path`, and
+//! the folder fsync'ed (the rename reaches the disk). Throws RuntimeFailure
+//! naming `path` when any of it fails; `path` is then untouched.
+void write_text_atomically(const std::string& path, const std::string& text);
+
 //! Removes a temporary file when destroyed unless commit() was called.
 class TmpFile {
  public:

@@ -148,9 +148,21 @@ class Session {
   //! True when this build talks to other processes (MPI), false for the serial backend.
   static bool distributed_build();
 
+  //! Called by a process that is ending on an error: waits up to `seconds`
+  //! for every process of world() to call it too. True when all did (the
+  //! error was raised on every process: an error agreed collectively, or the
+  //! same bad input read by each); false when some did not come within the
+  //! time (they wait in other calls for this process, which must then end
+  //! them: Communicator::abort). It uses a communicator of its own, so that it
+  //! never matches a call the other processes are waiting in. True at once
+  //! for one process.
+  bool all_failing(double seconds) const;
+
  private:
   Communicator world_{0, 0, 1};  //!< handle 0: no MPI (one process, plain copies)
-  bool started_ = false;         //!< MPI was initialised here
+  std::uintptr_t failures_ =
+      0;                  //!< the backend's communicator of all_failing (a duplicate of world's)
+  bool started_ = false;  //!< MPI was initialised here
 };
 
 //! True when `ok` holds on every process (one reduction): the collective way

@@ -16,6 +16,13 @@
    2 processes as on one, and that run stopped after the sink formed and
    restarted on 2 processes ends bit-identical to the uninterrupted one.
 
+4. An error raised on one process only (the h iteration of rank 1's
+   particles) ends every process within seconds, even under a launcher that
+   does not end the others itself, and the message is printed once.
+5. A restart whose process-1 checkpoint.h5 is damaged continues every
+   process from its checkpoint.prev.h5 (pieces of one step), with one
+   warning, and ends bit-identical to the uninterrupted run.
+
 Skipped (exit 0) when mpirun is missing. ~17-20 s wall, ~10 s of CPU time.
 
 usage: test_mpi_runs.py VIRIAL_BINARY SOURCE_DIR
@@ -96,8 +103,8 @@ def stats(path):
 
 def run_stopped(out_dir, opts, ready):
     """A 2-process run stopped by SIGTERM once ready(rows of its
-    statistics.txt, the last complete one last) holds; returns (ready held,
-    its output)."""
+    statistics.txt, the last complete one last) holds; returns (ready held
+    and the run exited with status 3 (stopped with a checkpoint), its output)."""
     proc = subprocess.Popen(launch(2, "run", PARAMS, *opts, "--out", out_dir),
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
     path = os.path.join(out_dir, "statistics.txt")
@@ -118,7 +125,9 @@ def run_stopped(out_dir, opts, ready):
     else:
         proc.send_signal(signal.SIGTERM)
     out, err = proc.communicate(timeout=120)
-    return held, out + err
+    if proc.returncode != 3:
+        print(f"     exit status {proc.returncode}, not 3")
+    return held and proc.returncode == 3, out + err
 
 
 work = tempfile.mkdtemp(prefix="virial-mpi-runs-")
@@ -153,7 +162,7 @@ for np_ in (2, 3):
 # 2. Stop and restart on 2 processes, against the same run uninterrupted.
 longer = common + ["--set", "time.t_end=0.6", "--set", "output.interval=0.6", "--set",
                    "tree.rebuild_fraction=0.1"]  # refits between rebuilds, as by default
-whole = os.path.join(work, "whole")
+whole = whole_longer = os.path.join(work, "whole")
 r = run(2, "run", PARAMS, *longer, "--out", whole)
 check(r.returncode == 0, "the uninterrupted 2-process run succeeds: " + r.stderr.strip()[-300:])
 stopped = os.path.join(work, "stopped")
@@ -297,6 +306,81 @@ check(np.array_equal(stats(os.path.join(whole, "statistics.txt")), stats(stats_p
       "sink run stopped + restarted: statistics.txt bit-identical (apart from the wall clock)")
 r = run(2, "info", ics)
 check(r.returncode == 2 and "only `virial run`" in r.stderr, "other commands refuse mpirun")
+
+# 4. An error on rank 1 only: ICs whose smoothing lengths are converged
+# (snapshot_0000 of a 2-process run) except on rank 1's particles (3 times
+# too large), with hydro.h_max_iterations = 2: rank 0's particles converge
+# in one iteration, rank 1's do not (rank 1 alone throws in its density
+# pass; rank 0 waits in the next reduction). The launcher is told not to end
+# the job when one process exits non-zero (as srun does by default): the
+# failing process itself must end the others (MPI_Abort). Measured: ~3.5 s
+# (the 3 s wait for the others to fail too, then the abort); without the
+# abort the run never ends.
+z0 = os.path.join(work, "converged")
+r = run(2, "run", PARAMS, "--set", f"ic.file={ics}", "--set", "time.t_end=0", "--threads", "1",
+        "--out", z0)
+check(r.returncode == 0, "2-process run to t = 0 writes converged smoothing lengths")
+fields = {}
+for k in (0, 1):
+    with h5py.File(os.path.join(z0, f"snapshot_0000.{k}.h5"), "r") as h:
+        header = dict(h["Header"].attrs)
+        for name in ("Coordinates", "Velocities", "Masses", "ParticleIDs", "InternalEnergy",
+                     "SmoothingLength"):
+            fields.setdefault(name, []).append(h["PartType0"][name][:])
+on_rank1 = np.concatenate([np.zeros(len(fields["Masses"][0]), bool),
+                           np.ones(len(fields["Masses"][1]), bool)])
+data = {k: np.concatenate(v) for k, v in fields.items()}
+data["SmoothingLength"][on_rank1] *= 3
+bad_h = os.path.join(work, "bad_h.h5")
+with h5py.File(bad_h, "w") as f:
+    h = f.create_group("Header")
+    for k, v in header.items():
+        h.attrs[k] = v
+    n = len(data["Masses"])
+    h.attrs["NumPart_ThisFile"] = np.array([n, 0, 0, 0, 0, 0], dtype=np.uint32)
+    h.attrs["NumPart_Total"] = np.array([n, 0, 0, 0, 0, 0], dtype=np.uint32)
+    h.attrs["NumFilesPerSnapshot"] = 1
+    for k, v in data.items():
+        f.create_dataset(f"PartType0/{k}", data=v)
+t0 = time.time()
+# A session of its own, so that a hang can be ended with every process of it.
+proc = subprocess.Popen([MPIRUN, "--mca", "orte_abort_on_non_zero_status", "0", "-np", "2", VIRIAL,
+                         "run", PARAMS, "--set", f"ic.file={bad_h}", "--set", "time.t_end=0.1",
+                         "--set", "hydro.h_max_iterations=2", "--threads", "1", "--out",
+                         os.path.join(work, "one_fails")],
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV,
+                        start_new_session=True)
+try:
+    out, err = proc.communicate(timeout=30)
+    code, text = proc.returncode, out + err
+except subprocess.TimeoutExpired:
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.communicate()
+    code, text = None, "(timed out)"
+elapsed = time.time() - t0
+check(code is not None and code != 0 and elapsed < 10,
+      f"an error on rank 1 only ends both processes, exit {code} in {elapsed:.1f} s")
+check(text.count("did not converge") == 1,
+      "the failing process's message is printed once: " + text.strip()[:300])
+
+# 5. Process 1's checkpoint.h5 damaged: both processes continue from their
+# checkpoint.prev.h5 (a checkpoint at every step, so prev is one step back).
+fallback = os.path.join(work, "fallback")
+held, out = run_stopped(fallback, longer + ["--set", "output.restart_interval=1e-9"],
+                        lambda rows: len(rows) > 3)
+check(held, "2-process run with a checkpoint at every step stopped by SIGTERM")
+piece1 = os.path.join(fallback, "restart", "process-1-of-2", "restart", "checkpoint.h5")
+with open(piece1, "r+b") as f:
+    f.truncate(os.path.getsize(piece1) // 3)
+r = run(2, "restart", fallback)
+check(r.returncode == 0, "restart with process 1's checkpoint.h5 damaged succeeds: "
+      + r.stderr.strip()[-300:])
+check(r.stderr.count("virial: warning") == 1 and "process 1: checkpoint" in r.stderr
+      and "checkpoint.prev.h5 in" in r.stderr,
+      "one warning names the fallback: " + r.stderr.strip()[:400])
+check(same_particles(os.path.join(whole_longer, "snapshot_0001.h5"),
+                     os.path.join(fallback, "snapshot_0001.h5")),
+      "restarted from the previous checkpoints: bit-identical to the uninterrupted run")
 
 shutil.rmtree(work, ignore_errors=True)
 if failures:

@@ -7,7 +7,15 @@ can trust), checked the way a user would with h5py:
    bit-identical to an uninterrupted run (same thread count), statistics too.
 3. A write that fails (file-size limit, as on a full disk) ends the run with
    exit status 1 and a message naming the file, and loses no earlier snapshot.
-4. Bad parameters are rejected before the run with exit 2, naming the key.
+4. Bad parameters are rejected before the run with exit 2, naming the key;
+   so is a parameter file without ic.file.
+5. A new run into a folder that holds another run's outputs is refused
+   (exit 2, naming the folder and --overwrite); with --overwrite the old
+   run's files are deleted, and that run stopped and restarted continues
+   the new run, not the old one.
+6. A stop by SIGTERM exits with status 3; a second SIGINT during the step
+   ends the run at once (status 130, no checkpoint); output.extra_times
+   outside the run are named in a warning.
 
 usage: test_runs.py VIRIAL_BINARY SOURCE_DIR
 """
@@ -93,8 +101,12 @@ common = ["--set", f"ic.file={ics}", "--threads", "1"]
 
 # 1. Zero steps: the initial snapshot carries the IC fields unchanged.
 out0 = os.path.join(work, "zero")
-r = virial("run", PARAMS, *common, "--set", "time.t_end=0", "--out", out0)
+r = virial("run", PARAMS, *common, "--set", "time.t_end=0", "--set", "output.extra_times=[0.0, 2.5]",
+           "--out", out0)
 check(r.returncode == 0, "run with t_end = 0 succeeds: " + r.stderr.strip()[-200:])
+check("warning: output.extra_times: 0 is not after the start" in r.stdout
+      and "2.5 is after time.t_end" in r.stdout,
+      "extra times outside the run are named in warnings: " + r.stdout.strip()[:300])
 with h5py.File(ics, "r") as fi, h5py.File(os.path.join(out0, "snapshot_0000.h5"), "r") as fs:
     a, b = by_id(fi["PartType0"]), by_id(fs["PartType0"])
     for name in ("Coordinates", "Velocities", "Masses", "ParticleIDs", "InternalEnergy"):
@@ -123,7 +135,7 @@ check(r.returncode == 0, "uninterrupted run succeeds")
 cut = os.path.join(work, "cut")
 status, out = run_and_stop([PARAMS, *opts], cut, 40)
 stats = os.path.join(cut, "statistics.txt")
-check(status == 0, f"SIGTERM: run exits cleanly (status {status})")
+check(status == 3, f"SIGTERM: run exits with status 3, stopped with a checkpoint (status {status})")
 check("checkpoint written" in out, "SIGTERM: says a checkpoint was written")
 check(os.path.exists(os.path.join(cut, "restart", "checkpoint.h5")), "SIGTERM: checkpoint exists")
 final = "snapshot_0003.h5"
@@ -249,6 +261,80 @@ for setting, word in (("hydro.gama=1.4", "gama"), ("hydro.n_ngb=abc", "n_ngb"),
     r = virial("run", PARAMS, *common, "--set", setting, "--out", bad)
     check(r.returncode == 2 and word in r.stderr, f"bad parameter {setting}: exit 2 naming it")
 check(not os.path.exists(os.path.join(bad, "snapshot_0000.h5")), "bad parameters: no output")
+no_ic = os.path.join(work, "no_ic.toml")
+with open(no_ic, "w") as f:
+    f.write("[time]\nt_end = 0.0\n")
+r = virial("run", no_ic, "--out", bad)
+check(r.returncode == 2 and "ic.file" in r.stderr, "no ic.file: exit 2 naming it: " + r.stderr.strip())
+
+# 5. A new run into another run's folder. Run A (other ICs) to its end, then
+# B (the ICs of `ref`) into the same folder: refused; with --overwrite,
+# stopped by SIGTERM and restarted, it ends as `ref` does. Without the
+# clearing, A's snapshot_0003 and checkpoint would stay, and a restart before
+# B's first checkpoint would continue A.
+other = os.path.join(work, "other.h5")
+r = virial("ic", "evrard", "--n", "2000", "--seed", "4", "-o", other)
+check(r.returncode == 0, "virial ic evrard writes other ICs")
+shared = os.path.join(work, "shared")
+r = virial("run", PARAMS, "--set", f"ic.file={other}", "--threads", "1", "--set", "time.t_end=0.6",
+           "--set", "output.interval=0.2", "--out", shared)
+check(r.returncode == 0, "run A succeeds: " + r.stderr.strip()[-200:])
+with open(os.path.join(shared, "notes.txt"), "w") as f:
+    f.write("not a run's file\n")
+r = virial("run", PARAMS, *opts, "--out", shared)
+check(r.returncode == 2 and shared in r.stderr and "--overwrite" in r.stderr,
+      "run B into A's folder: exit 2 naming the folder and --overwrite: " + r.stderr.strip())
+check(os.path.exists(os.path.join(shared, "snapshot_0003.h5")), "refused run B deletes nothing")
+with open(os.path.join(shared, "statistics.txt")) as f:
+    a_rows = f.read()
+proc = subprocess.Popen([VIRIAL, "run", PARAMS, *opts, "--overwrite", "--out", shared],
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+shared_stats = os.path.join(shared, "statistics.txt")
+deadline = time.time() + 120
+while time.time() < deadline and proc.poll() is None:  # until B has logged two steps
+    if os.path.exists(shared_stats):
+        rows = open(shared_stats).read()
+        if rows[:200] != a_rows[:200] and rows.count("\n") > 3:
+            break
+    time.sleep(0.01)
+proc.send_signal(signal.SIGTERM)
+proc.communicate(timeout=120)
+check(proc.returncode == 3, f"run B with --overwrite stopped by SIGTERM (status {proc.returncode})")
+check(not os.path.exists(os.path.join(shared, "snapshot_0003.h5")),
+      "--overwrite: run A's later snapshots are gone")
+check(os.path.exists(os.path.join(shared, "notes.txt")), "--overwrite keeps files that are not a run's")
+r = virial("restart", shared, "--threads", "1")
+check(r.returncode == 0, "restart of run B: " + r.stderr.strip()[-200:])
+check(same_snapshot(os.path.join(ref, final), os.path.join(shared, final)),
+      "restart of run B continues B (final snapshot bit-identical to B's uninterrupted run)")
+b = statistics_rows(os.path.join(shared, "statistics.txt"))
+check(a.shape == b.shape and np.array_equal(a, b), "restart of run B: statistics are B's alone")
+
+# 6. A second SIGINT while the step runs: the run ends at once, without a
+# checkpoint. A 20000-particle step takes ~0.5 s on one thread, the two
+# signals are 1 ms apart.
+big = os.path.join(work, "big.h5")
+r = virial("ic", "evrard", "--n", "20000", "--seed", "1", "-o", big)
+check(r.returncode == 0, "virial ic evrard writes 20000 particles")
+twice = os.path.join(work, "twice")
+proc = subprocess.Popen([VIRIAL, "run", PARAMS, "--set", f"ic.file={big}", "--threads", "1",
+                         "--out", twice], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+twice_stats = os.path.join(twice, "statistics.txt")
+deadline = time.time() + 120
+while time.time() < deadline and proc.poll() is None:
+    if os.path.exists(twice_stats) and sum(1 for _ in open(twice_stats)) > 2:
+        break
+    time.sleep(0.01)
+t0 = time.time()
+proc.send_signal(signal.SIGINT)
+time.sleep(0.001)
+proc.send_signal(signal.SIGINT)
+out, err = proc.communicate(timeout=120)
+check(proc.returncode == 130, f"second SIGINT: exit status 130 (got {proc.returncode})")
+check("no checkpoint" in err, "second SIGINT: says no checkpoint was written: " + err.strip()[-200:])
+check(not os.path.exists(os.path.join(twice, "restart", "checkpoint.h5")),
+      "second SIGINT: no checkpoint written")
+check(time.time() - t0 < 0.5, f"second SIGINT: ended within the step ({time.time() - t0:.2f} s)")
 
 print(f"{len(failures)} failed" if failures else "all run checks passed")
 sys.exit(1 if failures else 0)

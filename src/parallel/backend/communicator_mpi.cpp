@@ -1,6 +1,7 @@
 //! The MPI implementation of parallel::Communicator and Session (linked when
 //! CMake finds MPI; backend/communicator_serial.cpp otherwise).
 #include <mpi.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -203,6 +204,9 @@ Session::Session(int& argc, char**& argv, Start start) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   world_ = Communicator(opaque(MPI_COMM_WORLD), rank, size);
+  MPI_Comm failures = MPI_COMM_NULL;
+  check(MPI_Comm_dup(MPI_COMM_WORLD, &failures), "Comm_dup");
+  failures_ = opaque(failures);
   started_ = true;
 }
 
@@ -210,7 +214,24 @@ Session::~Session() {
   if (!started_) return;
   int finalised = 0;
   MPI_Finalized(&finalised);
-  if (!finalised) MPI_Finalize();
+  if (finalised) return;
+  MPI_Comm failures = native(failures_);
+  MPI_Comm_free(&failures);
+  MPI_Finalize();
+}
+
+bool Session::all_failing(double seconds) const {
+  if (!started_ || world_.size() == 1) return true;
+  MPI_Request request = MPI_REQUEST_NULL;
+  if (MPI_Ibarrier(native(failures_), &request) != MPI_SUCCESS) return false;
+  const double t0 = MPI_Wtime();
+  for (;;) {
+    int done = 0;
+    if (MPI_Test(&request, &done, MPI_STATUS_IGNORE) != MPI_SUCCESS) return false;
+    if (done) return true;
+    if (MPI_Wtime() - t0 > seconds) return false;
+    usleep(1000);  // the others' arrival, not this loop, sets the pace
+  }
 }
 
 bool Session::distributed_build() {

@@ -55,4 +55,8 @@ bool Session::distributed_build() {
   return false;
 }
 
+bool Session::all_failing(double) const {
+  return true;
+}
+
 }  // namespace virial::parallel

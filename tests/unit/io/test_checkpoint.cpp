@@ -143,12 +143,36 @@ TEST(Checkpoint, KeepsPreviousAndFallsBackWhenMainIsDamaged) {
   Box<3> b;
   EXPECT_EQ(read_checkpoint(dir.str(), r, b).time, 2.0);
   EXPECT_EQ(r.size(), 14u);
-  // Damage the main file: the previous one is used.
+  std::string warning = "(not cleared)";
+  read_checkpoint(dir.str(), r, b, &warning);
+  EXPECT_EQ(warning, "") << "a readable main file is no fallback";
+  // Damage the main file: the previous one is used, with a warning that
+  // names both files and their steps (the main's header is lost with the
+  // truncation: "step unreadable").
   auto bytes = test::read_bytes(dir.file("restart/checkpoint.h5"));
   bytes.resize(bytes.size() / 3);
   test::write_bytes(dir.file("restart/checkpoint.h5"), bytes);
-  EXPECT_EQ(read_checkpoint(dir.str(), r, b).time, 1.0);
+  EXPECT_EQ(read_checkpoint(dir.str(), r, b, &warning).time, 1.0);
   EXPECT_EQ(r.size(), 10u);
+  EXPECT_NE(warning.find("warning"), std::string::npos) << warning;
+  EXPECT_NE(warning.find(dir.file("restart/checkpoint.h5") + "' (step"), std::string::npos)
+      << warning;
+  EXPECT_NE(warning.find(dir.file("restart/checkpoint.prev.h5") + "' (step 1)"), std::string::npos)
+      << warning;
+  EXPECT_NE(warning.find("damaged"), std::string::npos) << warning;
+}
+
+// The main file's step, when its header is readable, goes into the warning.
+TEST(Checkpoint, FallbackWarningNamesTheMainFilesStep) {
+  TempDir dir;
+  write_checkpoint(dir.str(), test::random_store<3>(5, 5, 1), Box<3>::open(), state(1.0, 1));
+  write_checkpoint(dir.str(), test::random_store<3>(7, 7, 2), Box<3>::open(), state(2.0, 2));
+  EXPECT_EQ(checkpoint_step(dir.file("restart/checkpoint.h5")), std::optional<std::uint64_t>(2));
+  EXPECT_EQ(checkpoint_step(dir.file("restart/missing.h5")), std::nullopt);
+  const std::string w = fallback_warning("it is damaged", "'main'", 2, "'prev'", 1);
+  EXPECT_EQ(w,
+            "virial: warning: it is damaged; continuing from 'prev' (step 1) instead of 'main' "
+            "(step 2): the steps after 1 are run again");
 }
 
 TEST(Checkpoint, MissingOrWrongDimensionIsInputError) {
