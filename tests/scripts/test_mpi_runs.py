@@ -313,9 +313,10 @@ check(r.returncode == 2 and "only `virial run`" in r.stderr, "other commands ref
 # in one iteration, rank 1's do not (rank 1 alone throws in its density
 # pass; rank 0 waits in the next reduction). The launcher is told not to end
 # the job when one process exits non-zero (as srun does by default): the
-# failing process itself must end the others (MPI_Abort). Measured: ~3.5 s
-# (the 3 s wait for the others to fail too, then the abort); without the
-# abort the run never ends.
+# failing process itself must end the others (MPI_Abort). Measured: exit 1
+# after 4.7 s (start-up, the 3 s wait for the others to fail too, the
+# abort); with every process only exiting on its own error, rank 0 waits
+# forever (the 30 s timeout). The bound of 10 s leaves 5 s for a loaded machine.
 z0 = os.path.join(work, "converged")
 r = run(2, "run", PARAMS, "--set", f"ic.file={ics}", "--set", "time.t_end=0", "--threads", "1",
         "--out", z0)

@@ -22,6 +22,7 @@ usage: test_runs.py VIRIAL_BINARY SOURCE_DIR
 import glob
 import os
 import resource
+import shutil
 import signal
 import subprocess
 import sys
@@ -309,32 +310,55 @@ check(same_snapshot(os.path.join(ref, final), os.path.join(shared, final)),
       "restart of run B continues B (final snapshot bit-identical to B's uninterrupted run)")
 b = statistics_rows(os.path.join(shared, "statistics.txt"))
 check(a.shape == b.shape and np.array_equal(a, b), "restart of run B: statistics are B's alone")
+# Run C (A's ICs) over B's finished run with --overwrite, killed (SIGKILL)
+# before its first checkpoint: B's checkpoint is gone with its other files,
+# so a restart is refused instead of continuing B.
+with open(shared_stats) as f:
+    b_rows = f.read()
+proc = subprocess.Popen([VIRIAL, "run", PARAMS, "--set", f"ic.file={other}", "--threads", "1",
+                         "--set", "time.t_end=0.6", "--overwrite", "--out", shared],
+                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+deadline = time.time() + 120
+while time.time() < deadline and proc.poll() is None:  # until C has logged two steps
+    if os.path.exists(shared_stats):
+        rows = open(shared_stats).read()
+        if rows[:200] != b_rows[:200] and rows.count("\n") > 3:
+            break
+    time.sleep(0.01)
+proc.kill()
+proc.wait()
+r = virial("restart", shared, "--threads", "1")
+check(r.returncode == 2 and "no readable checkpoint" in r.stderr,
+      "run C killed before its first checkpoint: restart refused, not continuing B: "
+      + r.stderr.strip()[-200:])
 
 # 6. A second SIGINT while the step runs: the run ends at once, without a
-# checkpoint. A 20000-particle step takes ~0.5 s on one thread, the two
-# signals are 1 ms apart.
+# checkpoint. A global step of 20000 particles takes ~0.3 s on one thread
+# (measured), the two signals are 50 ms apart (closer ones may merge into
+# one pending signal).
 big = os.path.join(work, "big.h5")
 r = virial("ic", "evrard", "--n", "20000", "--seed", "1", "-o", big)
 check(r.returncode == 0, "virial ic evrard writes 20000 particles")
 twice = os.path.join(work, "twice")
 proc = subprocess.Popen([VIRIAL, "run", PARAMS, "--set", f"ic.file={big}", "--threads", "1",
-                         "--out", twice], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         "--set", "time.block_steps=false", "--out", twice], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 twice_stats = os.path.join(twice, "statistics.txt")
 deadline = time.time() + 120
 while time.time() < deadline and proc.poll() is None:
     if os.path.exists(twice_stats) and sum(1 for _ in open(twice_stats)) > 2:
         break
     time.sleep(0.01)
-t0 = time.time()
 proc.send_signal(signal.SIGINT)
-time.sleep(0.001)
+time.sleep(0.05)
+t0 = time.time()
 proc.send_signal(signal.SIGINT)
 out, err = proc.communicate(timeout=120)
 check(proc.returncode == 130, f"second SIGINT: exit status 130 (got {proc.returncode})")
 check("no checkpoint" in err, "second SIGINT: says no checkpoint was written: " + err.strip()[-200:])
 check(not os.path.exists(os.path.join(twice, "restart", "checkpoint.h5")),
       "second SIGINT: no checkpoint written")
-check(time.time() - t0 < 0.5, f"second SIGINT: ended within the step ({time.time() - t0:.2f} s)")
+check(time.time() - t0 < 0.2, f"second SIGINT: ended at once ({time.time() - t0:.2f} s)")
 
+shutil.rmtree(work, ignore_errors=True)
 print(f"{len(failures)} failed" if failures else "all run checks passed")
 sys.exit(1 if failures else 0)
