@@ -4,7 +4,9 @@ can trust), checked the way a user would with h5py:
 
 1. IC -> run 0 steps -> snapshot_0000: every field of the IC bit-identical.
 2. A run stopped by SIGTERM mid-way and continued with `virial restart` ends
-   bit-identical to an uninterrupted run (same thread count), statistics too.
+   bit-identical to an uninterrupted run (same thread count), statistics too;
+   also after SIGKILL, and from checkpoint.prev.h5 (with a warning) when
+   checkpoint.h5 is damaged.
 3. A write that fails (file-size limit, as on a full disk) ends the run with
    exit status 1 and a message naming the file, and loses no earlier snapshot.
 4. Bad parameters are rejected before the run with exit 2, naming the key;
@@ -172,6 +174,17 @@ check(same_snapshot(os.path.join(ref, final), os.path.join(hard, final)),
       "restart after SIGKILL: final snapshot bit-identical")
 b = statistics_rows(hard_stats)
 check(a.shape == b.shape and np.array_equal(a, b), "restart after SIGKILL: statistics rows identical")
+# A damaged checkpoint.h5: the restart continues from checkpoint.prev.h5 and
+# says so, naming both files (the last steps are run again, to the same end).
+main_ck = os.path.join(hard, "restart", "checkpoint.h5")
+with open(main_ck, "r+b") as f:
+    f.truncate(os.path.getsize(main_ck) // 3)
+r = virial("restart", hard, "--threads", "1")
+check(r.returncode == 0 and "warning" in r.stderr and f"'{main_ck}'" in r.stderr
+      and os.path.join(hard, "restart", "checkpoint.prev.h5") in r.stderr,
+      "restart from a damaged checkpoint.h5 warns, naming both files: " + r.stderr.strip()[-300:])
+check(same_snapshot(os.path.join(ref, final), os.path.join(hard, final)),
+      "restart from checkpoint.prev.h5: final snapshot bit-identical")
 
 # 2c. A periodic box with gas and dark matter (TreePM with its PM step on
 # the time bins: mesh fields and the PM step's ticks live in the checkpoint):
