@@ -160,8 +160,8 @@ class Session {
 
  private:
   Communicator world_{0, 0, 1};  //!< handle 0: no MPI (one process, plain copies)
-  std::uintptr_t failures_ =
-      0;                  //!< the backend's communicator of all_failing (a duplicate of world's)
+  //! The backend's communicator of all_failing (a duplicate of world's).
+  std::uintptr_t failures_ = 0;
   bool started_ = false;  //!< MPI was initialised here
 };
 
