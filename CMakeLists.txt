@@ -115,15 +115,16 @@ virial_module(gravity src/gravity virial_tree ${FFTW3_OMP_LIBRARY} PkgConfig::FF
 target_compile_options(virial_gravity PRIVATE -fno-math-errno -mprefer-vector-width=512)
 virial_module(sph src/sph virial_tree)
 virial_module(io src/io virial_core hdf5::hdf5)
-# The generators include core/, sph/ (kernels, EOS helpers, the n_ngb
-# default) and tree/ (the glass's neighbour search) and nothing else; writing
-# files is the caller's. ics/cosmo uses FFTW (single-threaded plans run from
-# OpenMP loops, so the fields do not depend on the thread count).
-virial_module(ics ics virial_core virial_tree virial_sph PkgConfig::FFTW3)
-# integrate: the physics of a step (no files); driver: the run loop and its
-# files around it (docs/architecture.md).
 # cosmology: the Friedmann background and the comoving drift/kick integrals.
 virial_module(cosmology src/cosmology virial_core)
+# The generators include core/, sph/ (kernels, EOS helpers, the n_ngb
+# default), tree/ (the glass's neighbour search) and cosmology/ (E(a), H0 and
+# rho_crit of ics/cosmo) and nothing else; writing files is the caller's.
+# ics/cosmo uses FFTW (single-threaded plans run from OpenMP loops, so the
+# fields do not depend on the thread count).
+virial_module(ics ics virial_core virial_tree virial_sph virial_cosmology PkgConfig::FFTW3)
+# integrate: the physics of a step (no files); driver: the run loop and its
+# files around it (docs/architecture.md).
 # Sink particles (creation, accretion): gas neighbours from the tree, the
 # softened pair potential from gravity.
 virial_module(sinks src/sinks virial_gravity virial_tree)

@@ -22,7 +22,6 @@ TurbulenceMode turbulence_mode(const std::string& name, const std::string& optio
 std::array<cosmo::Grid, 3> turbulent_velocity_modes(int n, double power_index, TurbulenceMode mode,
                                                     std::uint64_t seed) {
   std::array<cosmo::Grid, 3> v{cosmo::Grid(n), cosmo::Grid(n), cosmo::Grid(n)};
-  const int nyq = n / 2;
   for (int c = 0; c < 3; ++c) {
     cosmo::Grid& g = v[c];
 #pragma omp parallel for schedule(static)
@@ -31,12 +30,11 @@ std::array<cosmo::Grid, 3> turbulent_velocity_modes(int n, double power_index, T
       const int mx = g.freq(kx);
       for (int ky = 0; ky < n; ++ky) {
         const int my = g.freq(ky);
-        for (int kz = 0; kz <= nyq; ++kz) {
+        for (int kz = 0; kz < g.nzc(); ++kz) {
           // Both numbers are drawn for every mode, so the sequence is fixed.
           const double u1 = 1.0 - uniform(), u2 = uniform();
           std::complex<double> a = 0.0;
-          const bool nyquist = std::abs(mx) == nyq || std::abs(my) == nyq || kz == nyq;
-          if (!nyquist && (mx != 0 || my != 0 || kz != 0)) {
+          if (!g.has_nyquist(kx, ky, kz) && (mx != 0 || my != 0 || kz != 0)) {
             const double m2 = double(mx) * mx + double(my) * my + double(kz) * kz;
             // Each component gets a third of |m|^-p; |a|^2 exponential (Gaussian Re, Im).
             const double power = std::pow(m2, -0.5 * power_index) / 3.0;
@@ -54,7 +52,7 @@ std::array<cosmo::Grid, 3> turbulent_velocity_modes(int n, double power_index, T
 #pragma omp parallel for schedule(static)
   for (int kx = 0; kx < n; ++kx)
     for (int ky = 0; ky < n; ++ky)
-      for (int kz = 0; kz <= nyq; ++kz) {
+      for (int kz = 0; kz < v[0].nzc(); ++kz) {
         const double m[3] = {double(v[0].freq(kx)), double(v[0].freq(ky)), double(kz)};
         const double m2 = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];
         if (m2 == 0) continue;

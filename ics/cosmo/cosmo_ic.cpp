@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/gadget_units.hpp"
+#include "cosmology/background.hpp"
 #include "ics/cosmo/fft3d.hpp"
 #include "ics/cosmo/gaussian_field.hpp"
 #include "ics/cosmo/lpt.hpp"
@@ -33,13 +35,16 @@ int glass_tile(int n) {
 }
 
 Cosmology cosmology_of(const CosmoOptions& o) {
-  return {o.omega_m, o.omega_lambda, o.omega_b, o.h};
+  Cosmology c;
+  c.omega_m = o.omega_m, c.omega_lambda = o.omega_lambda, c.omega_b = o.omega_b, c.h = o.h;
+  return c;
 }
 
-//! Smallest and largest |k| [h/Mpc] of the modes the field uses.
+//! Smallest and largest |k| [h/Mpc] of the modes the field uses: up to
+//! (n - 1) / 2 k_f per axis (the Nyquist plane of an even grid is left out).
 std::pair<double, double> k_range(const CosmoOptions& o) {
   const double kf = 2.0 * kPi / o.box;
-  return {kf, kf * std::sqrt(3.0) * std::max(1, o.grid / 2 - 1)};
+  return {kf, kf * std::sqrt(3.0) * std::max(1, (o.grid - 1) / 2)};
 }
 
 PowerSpectrum spectrum_of(const CosmoOptions& o, const Cosmology& c) {
@@ -160,8 +165,7 @@ void validate(const CosmoOptions& o) {
   const double a0 = 1.0 / (1.0 + o.z_start);
   for (int i = 0; i <= 200; ++i) {
     const double a = a0 + (1.0 - a0) * i / 200.0;
-    const double e2 = c.omega_m / (a * a * a) + c.omega_k() / (a * a) + c.omega_lambda;
-    require(e2 > 0,
+    require(c.e2_of_a(a) > 0,
             "--omega-m and --omega-lambda give H^2 <= 0 between --z-start and z = 0 "
             "(a bouncing universe); choose other values");
   }
@@ -183,7 +187,9 @@ CosmoIc cosmo(const CosmoOptions& o) {
   const double d1 = growth_factor(c, a) / growth_factor(c, 1.0);
   const double c2 = second_order_growth(c, a, 1.0);  // D2 / D1^2
   const double f1 = growth_rate(c, a), f2 = second_order_rate(c, a);
-  const double vfac = std::sqrt(a) * c.hubble(a);  // km/s per kpc/h, GADGET velocities
+  const UnitSystem units = gadget_units();
+  const cosmology::Background background(c, units.hubble_100());
+  const double vfac = std::sqrt(a) * background.hubble(a);  // km/s per kpc/h, GADGET velocities
 
   const Fft3d fft(n);
   const Lpt lpt(gaussian_modes(n, o.box, p, d1, o.seed), box, o.lpt == 2, fft);
@@ -191,7 +197,8 @@ CosmoIc cosmo(const CosmoOptions& o) {
   ParticleStore<3>& s = out.ic.store;
   const std::size_t total = gas ? 2 * count : count;
   s.resize(total, gas);
-  const double rho_crit = kRhoCritGadget, volume = box * box * box;
+  const double rho_crit = background.critical_density(units.gravitational_constant());
+  const double volume = box * box * box;
   const double m_gas = o.omega_b * rho_crit * volume / count;
   const double m_dm = (o.omega_m - o.omega_b) * rho_crit * volume / count;
   const double u = internal_energy_of_temperature(gas_temperature(c, a), kGamma);

@@ -44,6 +44,12 @@ class Grid {
   }
   //! Signed frequency m of index i: i for i <= n/2, else i - n.
   int freq(int i) const { return i <= n_ / 2 ? i : i - n_; }
+  //! True for the mode (kx, ky, kz) with a Nyquist frequency |m| = n/2 on
+  //! any axis. Only even grids have one: on an odd grid every mode up to
+  //! |m| = (n - 1)/2 is a real pair of waves and is kept.
+  bool has_nyquist(int kx, int ky, int kz) const {
+    return 2 * kx == n_ || 2 * ky == n_ || 2 * kz == n_;
+  }
   //! The in-place buffer (n^2 * 2 (n/2 + 1) doubles, fftw_malloc'ed).
   double* data() { return data_; }
 

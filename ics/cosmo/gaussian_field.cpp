@@ -36,19 +36,17 @@ Grid gaussian_modes(int n, double box_mpc, const PowerSpectrum& p, double scale,
   Grid g(n);
   const double pi = 3.14159265358979323846;
   const double kf = 2.0 * pi / box_mpc, volume = box_mpc * box_mpc * box_mpc;
-  const int nyq = n / 2;
 #pragma omp parallel for schedule(static)
   for (int kx = 0; kx < n; ++kx) {
     Uniform01 uniform(plane_seed(seed, kx));
     const int mx = g.freq(kx);
     for (int ky = 0; ky < n; ++ky) {
       const int my = g.freq(ky);
-      for (int kz = 0; kz <= nyq; ++kz) {
+      for (int kz = 0; kz < g.nzc(); ++kz) {
         // Both numbers are drawn for every mode, so the sequence is fixed.
         const double u1 = 1.0 - uniform(), u2 = uniform();  // u1 in (0, 1]
         std::complex<double> delta = 0.0;
-        const bool nyquist = std::abs(mx) == nyq || std::abs(my) == nyq || kz == nyq;
-        if (!nyquist && (mx != 0 || my != 0 || kz != 0)) {
+        if (!g.has_nyquist(kx, ky, kz) && (mx != 0 || my != 0 || kz != 0)) {
           const double k = kf * std::sqrt(double(mx) * mx + double(my) * my + double(kz) * kz);
           // |delta|^2 exponential with mean P / V: Re and Im Gaussian, variance P / (2 V).
           const double amplitude = scale * std::sqrt(-std::log(u1) * p(k) / volume);

@@ -2,7 +2,7 @@
 //! A Gaussian random density field in a periodic box (docs/physics.md
 //! §19.3): independent complex modes delta_k with <|delta_k|^2> = P(k) / V,
 //! Hermitian (delta_-k = conj delta_k) so that delta(x) is real, the k = 0
-//! and the Nyquist modes (any |m| = n/2) zero. The random numbers are drawn
+//! and the Nyquist modes (any |m| = n/2, on even grids only) zero. The random numbers are drawn
 //! per x-plane of k space from a generator seeded with (seed, plane), modes
 //! in a fixed order inside the plane, so the field is the same for a seed
 //! whatever the thread count (the idea of N-GenIC's per-column seeds;

@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include "core/gadget_units.hpp"
+#include "core/primordial_gas.hpp"
+
 namespace virial::ics::cosmo {
 namespace {
 
@@ -45,11 +48,8 @@ double gas_temperature(const Cosmology& c, double a) {
 }
 
 double internal_energy_of_temperature(double temperature, double gamma) {
-  constexpr double kBoltzmann = 1.380649e-16;     // erg/K
-  constexpr double kProtonMass = 1.67262192e-24;  // g
-  constexpr double kHydrogen = 0.76;              // hydrogen mass fraction X
-  const double mu = 4.0 / (1.0 + 3.0 * kHydrogen);
-  return kBoltzmann * temperature / ((gamma - 1.0) * mu * kProtonMass) / 1e10;  // (km/s)^2
+  const double mu = mean_molecular_weight(Ionisation::Neutral);
+  return temperature / kelvin_per_specific_energy(gadget_units(), gamma, mu);
 }
 
 }  // namespace virial::ics::cosmo

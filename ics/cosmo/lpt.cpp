@@ -10,7 +10,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 //! A copy of the modes of `src` times f(mx, my, mz) (signed frequencies),
-//! transformed back to real space. Modes with any |m| = n/2 are zeroed.
+//! transformed back to real space. Nyquist modes (Grid::has_nyquist) are zeroed.
 template <class F>
 Grid filtered_to_real(const Grid& src, const Fft3d& fft, F&& f) {
   const int n = src.n(), nzc = src.nzc();
@@ -20,8 +20,8 @@ Grid filtered_to_real(const Grid& src, const Fft3d& fft, F&& f) {
     for (int ky = 0; ky < n; ++ky)
       for (int kz = 0; kz < nzc; ++kz) {
         const int mx = src.freq(kx), my = src.freq(ky);
-        const bool nyquist = 2 * std::abs(mx) == n || 2 * std::abs(my) == n || 2 * kz == n;
-        out.mode(kx, ky, kz) = nyquist ? 0.0 : src.mode(kx, ky, kz) * f(mx, my, kz);
+        out.mode(kx, ky, kz) =
+            src.has_nyquist(kx, ky, kz) ? 0.0 : src.mode(kx, ky, kz) * f(mx, my, kz);
       }
   fft.backward(out);
   return out;

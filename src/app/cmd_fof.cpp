@@ -13,6 +13,8 @@
 
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+#include "core/gadget_units.hpp"
+#include "cosmology/background.hpp"
 #include "halo/fof.hpp"
 #include "halo/group_file.hpp"
 #include "halo/groups.hpp"
@@ -33,15 +35,12 @@ struct FofOptions {
 //! M/h: H0 = 100 km/s/Mpc there). Files without units (all factors 1) are
 //! taken to be in GADGET units (kpc/h, 1e10 Msun/h, km/s).
 double so_density(const io::SnapshotMeta& m) {
-  UnitSystem u = m.units;
-  if (u.length_in_cm == 1.0 && u.mass_in_g == 1.0 && u.velocity_in_cm_per_s == 1.0)
-    u = UnitSystem{3.085678e21, 1.989e43, 1e5};
-  const double h0 = 1e7 * u.length_in_cm / (3.085678e24 * u.velocity_in_cm_per_s);
-  const double g =
-      6.6743e-8 * u.mass_in_g / (u.length_in_cm * u.velocity_in_cm_per_s * u.velocity_in_cm_per_s);
-  const double a = m.time, om = m.omega0, ol = m.omega_lambda;
-  const double e2 = om / (a * a * a) + (1.0 - om - ol) / (a * a) + ol;
-  return 200.0 * 3.0 * h0 * h0 * e2 / (8.0 * M_PI * g) * a * a * a;
+  const UnitSystem u = m.units.is_code_units() ? gadget_units() : m.units;
+  cosmology::CosmologyParams c;
+  c.omega_m = m.omega0, c.omega_lambda = m.omega_lambda;
+  const cosmology::Background background(c, u.hubble_100());
+  const double a = m.time;
+  return 200.0 * background.critical_density(u.gravitational_constant()) * c.e2_of_a(a) * a * a * a;
 }
 
 void run_fof(const FofOptions& o) {
@@ -66,9 +65,12 @@ void run_fof(const FofOptions& o) {
   const io::Loaded<3> f = io::read_particles<3>(o.in);
   const auto& s = f.store;
   const bool cosmological = f.meta.omega0 > 0;
+  std::size_t linked_of_type[2] = {0, 0};
   halo::Particles p;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (!want[s.type[i] == ParticleType::Gas ? 0 : 1]) continue;
+    const int type = s.type[i] == ParticleType::Gas ? 0 : 1;
+    if (!want[type]) continue;
+    ++linked_of_type[type];
     p.pos.push_back(s.pos[i]);
     p.vel.push_back(s.vel[i]);
     p.mass.push_back(s.mass[i]);
@@ -81,8 +83,12 @@ void run_fof(const FofOptions& o) {
     if (!f.box.periodic)
       throw InputError("fof: '" + o.in +
                        "' has open boundaries (BoxSize = 0): give --linking-length-abs L");
+    // The mean spacing of the primary type alone, as GADGET-4's
+    // FOF_PRIMARY_LINK_TYPES (fof_get_comoving_linking_length): the
+    // collisionless particles (type 1) when linked, else the gas.
+    const std::size_t n_primary = linked_of_type[1] > 0 ? linked_of_type[1] : linked_of_type[0];
     const double volume = f.box.size[0] * f.box.size[1] * f.box.size[2];
-    link = o.b * std::cbrt(volume / p.pos.size());
+    link = o.b * std::cbrt(volume / double(n_primary));
   }
   if (f.box.periodic && 2.0 * link >= f.box.size.minCoeff())
     throw InputError("fof: the linking length " + std::to_string(link) +
@@ -134,7 +140,9 @@ void add_fof_command(CLI::App& root) {
   cmd->add_option("SNAPSHOT", o->in, "Snapshot (HDF5 or GADGET binary)")->required();
   cmd->add_option("-o,--output", o->out, "Group catalogue (HDF5)")->required();
   cmd->add_option("--linking-length", o->b,
-                  "b: link particles closer than or at b (BoxSize^3 / N)^(1/3) (default 0.2)");
+                  "b: link particles closer than or at b (BoxSize^3 / N)^(1/3), N the number of "
+                  "type-1 particles when --types has 1 (GADGET-4's primary type), else of the gas "
+                  "(default 0.2)");
   cmd->add_option("--linking-length-abs", o->b_abs,
                   "Absolute linking length (required for open boundaries; overrides b)");
   cmd->add_option("--min-members", o->min_members, "Smallest group kept (default 20)");

@@ -24,6 +24,7 @@
 
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+#include "core/gadget_units.hpp"
 #include "core/units.hpp"
 #include "ics/boss_bodenheimer.hpp"
 #include "ics/cosmo/cosmo_ic.hpp"
@@ -362,7 +363,7 @@ void generate_cosmo(const ics::cosmo::CosmoOptions& o, const std::string& output
   meta.redshift = o.z_start;
   meta.softening = c.ic.softening;
   meta.gamma = c.ic.gamma;
-  meta.units = UnitSystem{3.085678e21, 1.989e43, 1e5};
+  meta.units = gadget_units();
   meta.omega0 = c.cosmology.omega_m;
   meta.omega_lambda = c.cosmology.omega_lambda;
   meta.hubble_param = c.cosmology.h;

@@ -189,7 +189,8 @@ void add_render_command(CLI::App& root) {
                   "kernel to use (" + kernel_names +
                       "); default: the snapshot's hydro:kernel parameter, else cubic");
   cmd->add_option("--mu", a->mu,
-                  "mean molecular weight for temperatures in K (physical units only)")
+                  "mean molecular weight for temperatures in K (physical units only); default "
+                  "fully ionised primordial gas (X = 0.76), 1.22 for neutral gas")
       ->capture_default_str();
   cmd->callback([a] { run_render(*a); });
 }

@@ -44,10 +44,6 @@ Background::Background(const CosmologyParams& p, double hubble0) : p_(p), hubble
                      format_double(hubble0) + "): give [units] or an IC file with physical /Units");
 }
 
-double Background::e_of_a(double a) const {
-  return std::sqrt(p_.omega_m / (a * a * a) + p_.omega_k() / (a * a) + p_.omega_lambda);
-}
-
 void Background::check_range(double a_begin, double a_end) const {
   if (!(a_begin > 0) || !(a_end > a_begin))
     throw InputError(
@@ -57,8 +53,7 @@ void Background::check_range(double a_begin, double a_end) const {
   // E^2 a^3 = Om + Ok a + OL a^3 is a cubic in a: sample it densely.
   for (int k = 0; k <= 4096; ++k) {
     const double a = a_begin * std::pow(a_end / a_begin, k / 4096.0);
-    const double e2 = p_.omega_m + p_.omega_k() * a + p_.omega_lambda * a * a * a;
-    if (!(e2 > 0))
+    if (!(p_.e2_of_a(a) > 0))
       throw InputError("cosmology.omega_m = " + format_double(p_.omega_m) +
                        " and cosmology.omega_lambda = " + format_double(p_.omega_lambda) +
                        " give a universe that stops expanding before a = " + format_double(a) +
@@ -77,7 +72,7 @@ double Background::integral(double a0, double a1, double n) const {
 
 double Background::cosmic_time(double a) const {
   // a = s^2: dt = da / (a H) = (2 / H0) s^2 ds / sqrt(Om + Ok s^2 + OL s^6),
-  // smooth from s = 0.
+  // with the root a^3 E(a)^2 multiplied out so that it is smooth from s = 0.
   const auto f = [&](double s) {
     const double s2 = s * s;
     return s2 / std::sqrt(p_.omega_m + p_.omega_k() * s2 + p_.omega_lambda * s2 * s2 * s2);

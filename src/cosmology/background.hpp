@@ -26,8 +26,8 @@ class Background {
   //! throws InputError naming the keys.
   void check_range(double a_begin, double a_end) const;
 
-  //! E(a) = H(a) / H0.
-  double e_of_a(double a) const;
+  //! E(a) = H(a) / H0 (CosmologyParams::e_of_a).
+  double e_of_a(double a) const { return p_.e_of_a(a); }
   //! H(a) [1/T].
   double hubble(double a) const { return hubble0_ * e_of_a(a); }
   //! H0 [1/T].

@@ -9,15 +9,12 @@
 #include <cstdlib>
 
 #include "core/errors.hpp"
+#include "core/primordial_gas.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/snapshot.hpp"
 
 namespace virial::render {
 namespace {
-
-// Boltzmann constant [erg/K] and proton mass [g] (CODATA 2018).
-constexpr double kBoltzmann = 1.380649e-16;
-constexpr double kProtonMass = 1.67262192e-24;
 
 [[noreturn]] void fail(const std::string& path, const std::string& msg) {
   throw InputError("render: snapshot '" + path + "': " + msg);
@@ -242,11 +239,9 @@ GasInput read_gas(const std::string& path, const std::string& quantity, const st
   }
 
   if (quantity == "temperature") {
-    const bool physical = g.units.length_in_cm != 1.0 || g.units.mass_in_g != 1.0 ||
-                          g.units.velocity_in_cm_per_s != 1.0;
-    const double v2 = g.units.velocity_in_cm_per_s * g.units.velocity_in_cm_per_s;
+    const bool physical = !g.units.is_code_units();
     const double factor =
-        physical ? (g.gamma - 1.0) * v2 * mu * kProtonMass / kBoltzmann : (g.gamma - 1.0);
+        physical ? kelvin_per_specific_energy(g.units, g.gamma, mu) : (g.gamma - 1.0);
     g.field.resize(n);
     for (std::size_t i = 0; i < n; ++i) g.field[i] = factor * u[i];
     g.field_units = physical ? "K" : "(gamma - 1) u, code units";

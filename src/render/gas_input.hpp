@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/box.hpp"
+#include "core/primordial_gas.hpp"
 #include "core/units.hpp"
 #include "core/vec.hpp"
 
@@ -32,14 +33,18 @@ struct GasInput {
   bool field_dims_known = false;  //!< field_dims is meaningful
 };
 
-//! The mean molecular weight of fully ionised primordial gas with hydrogen
-//! mass fraction 0.76: 4 / (3 + 5 X) = 0.588 (used for temperatures in K).
-inline constexpr double kDefaultMu = 4.0 / (3.0 + 5.0 * 0.76);
+//! The default mean molecular weight of temperatures in K: fully ionised
+//! primordial gas, 4 / (3 + 5 X) = 0.588 (core/primordial_gas.hpp). It is
+//! the state of the hot gas of halos and shocks that maps show (hydrogen and
+//! helium collisionally ionised above ~1e5 K); a run without cooling carries
+//! no ionisation state to read, and `--mu 1.22` gives neutral gas instead.
+inline constexpr double kDefaultMu = mean_molecular_weight(Ionisation::FullyIonised);
 
 //! Reads the gas of `path` for `quantity` (column-density, density,
 //! temperature, or the name of any scalar PartType0 dataset). `kernel` non-empty
 //! overrides the file's kernel. Temperatures: with physical /Units
-//! T = (gamma - 1) u mu m_H / k_B in K; in code units (gamma - 1) u.
+//! T = (gamma - 1) mu m_p u V^2 / k_B in K (V the velocity unit); in code
+//! units (gamma - 1) u.
 //! Throws InputError (naming the file and the field, and the fix) for a file
 //! that is not 3D, has no gas, lacks Density or SmoothingLength, has h <= 0 or
 //! rho <= 0, or has no such field.

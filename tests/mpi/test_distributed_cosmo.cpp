@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/gadget_units.hpp"
 #include "ics/cosmo/cosmo_ic.hpp"
 #include "integrate/simulation.hpp"
 #include "mpi_test_util.hpp"
@@ -42,7 +43,7 @@ TEST(DistributedCosmo, ComovingBoxMatchesOneProcess) {
   p.hydro.gamma = 5.0 / 3;
   p.hydro.n_ngb = 50;
   p.gravity.enabled = true;
-  p.gravity.G = ics::cosmo::kGravityGadget;
+  p.gravity.G = gadget_units().gravitational_constant();
   p.gravity.softening = 60;
   p.gravity.max_physical_softening = 1;
   p.cosmology.enabled = true;
@@ -50,7 +51,7 @@ TEST(DistributedCosmo, ComovingBoxMatchesOneProcess) {
   p.cosmology.omega_lambda = 0;
   p.cosmology.omega_b = 0.1;
   p.cosmology.h = 0.5;
-  p.hubble0 = ics::cosmo::kHubbleGadget;
+  p.hubble0 = gadget_units().hubble_100();
   const double t0 = std::log(c.a);
   integrate::Simulation<3> ref(p, all, c.ic.box, t0);
   ref.start();

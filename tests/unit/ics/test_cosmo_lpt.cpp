@@ -116,7 +116,7 @@ TEST(CosmoLpt, TwoWavesSecondOrderIsAnalytic) {
   const int m1 = 2, m2 = 5;
   const double k1 = 2 * M_PI * m1 / kBox, k2 = 2 * M_PI * m2 / kBox, kk = k1 * k1 + k2 * k2;
   const Lpt lpt(waves({{{m1, 0, 0}, A}, {{0, m2, 0}, B}}), kBox, true, fft);
-  const Cosmology eds{1.0, 0.0, 0.0, 0.5};
+  const Cosmology eds{.omega_m = 1.0, .omega_lambda = 0.0, .omega_b = 0.0, .h = 0.5};
   const double d1 = 0.7;
   const double d2 = second_order_growth(eds, d1, d1);
   ASSERT_NEAR(d2, -3.0 / 7.0 * d1 * d1, 1e-15);
@@ -155,7 +155,7 @@ TEST(CosmoLpt, CicInterpolationIsExactForLinearFields) {
 }
 
 TEST(CosmoField, ModesAreHermitianAndSeeded) {
-  const Cosmology c{0.3, 0.7, 0.0, 0.7};
+  const Cosmology c{.omega_m = 0.3, .omega_lambda = 0.7, .omega_b = 0.0, .h = 0.7};
   const PowerSpectrum p = PowerSpectrum::eisenstein_hu(c, 1.0);
   const Grid a = gaussian_modes(16, 100.0, p, 1.0, 7), b = gaussian_modes(16, 100.0, p, 1.0, 7),
              other = gaussian_modes(16, 100.0, p, 1.0, 8);
@@ -164,6 +164,24 @@ TEST(CosmoField, ModesAreHermitianAndSeeded) {
   EXPECT_EQ(a.mode(3, 5, 0), std::conj(a.mode(13, 11, 0)));
   EXPECT_EQ(a.mode(0, 0, 0), 0.0);
   EXPECT_EQ(a.mode(8, 1, 1), 0.0);  // Nyquist
+  // An odd grid has none: on 33^3 the modes with |m_d| = 16 are drawn with
+  // <|delta|^2> = P / V. Their mean of V |delta|^2 / P over the 3137 such
+  // modes (kz >= 0) is measured 1.0339 (exponential variates: 1.8 % noise;
+  // tolerance 10 %); taken for Nyquist modes they would be 0.
+  const Grid odd = gaussian_modes(33, 100.0, p, 1.0, 7);
+  double sum = 0, count = 0;
+  for (int kx = 0; kx < 33; ++kx)
+    for (int ky = 0; ky < 33; ++ky)
+      for (int kz = 0; kz <= 16; ++kz) {
+        const int mx = odd.freq(kx), my = odd.freq(ky);
+        if (std::abs(mx) != 16 && std::abs(my) != 16 && kz != 16) continue;
+        const double k = 2 * M_PI / 100.0 * std::sqrt(double(mx) * mx + double(my) * my + kz * kz);
+        sum += std::norm(odd.mode(kx, ky, kz)) * 1e6 / p(k);
+        count += 1;
+      }
+  std::printf("33^3: mean V |delta|^2 / P of the |m_d| = 16 modes %.4f (%g modes)\n", sum / count,
+              count);
+  EXPECT_NEAR(sum / count, 1.0, 0.1);
   EXPECT_NE(plane_seed(1, 0), plane_seed(1, 1));
   EXPECT_NE(plane_seed(1, 0), plane_seed(2, 0));
 }

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -93,6 +94,33 @@ TEST(TurbulentField, Projections) {
       EXPECT_LT(transverse / total, 1e-26);
     } else {
       EXPECT_NEAR(longitudinal / total, 1.0 / 3, 0.02);
+    }
+  }
+}
+
+TEST(TurbulentField, OddGridKeepsItsTopModes) {
+  // An odd grid has no Nyquist frequency: on 33^3 the modes with |m_d| = 16
+  // on some axis are real waves and carry <sum_c |v_c|^2> = |m|^-p (white
+  // field, p = 0: 1). Their mean over the 3137 such modes (kz >= 0) is
+  // measured 1.0152 (gamma variates of mean 1: 1 % noise; tolerance 10 %);
+  // zeroing them as Nyquist modes gives 0. On 32^3 they are Nyquist modes: 0.
+  for (const int n : {33, 32}) {
+    const auto v = turbulent_velocity_modes(n, 0, TurbulenceMode::Mixed, 5);
+    double sum = 0, count = 0;
+    for (int kx = 0; kx < n; ++kx)
+      for (int ky = 0; ky < n; ++ky)
+        for (int kz = 0; kz <= n / 2; ++kz) {
+          const int mx = v[0].freq(kx), my = v[0].freq(ky);
+          if (std::abs(mx) != 16 && std::abs(my) != 16 && kz != 16) continue;
+          for (const auto& g : v) sum += std::norm(g.mode(kx, ky, kz));
+          count += 1;
+        }
+    std::printf("%d^3: mean power of the |m_d| = 16 modes %.4f (%g modes)\n", n, sum / count,
+                count);
+    if (n == 33) {
+      EXPECT_NEAR(sum / count, 1.0, 0.1);
+    } else {
+      EXPECT_EQ(sum, 0.0);
     }
   }
 }
