@@ -62,6 +62,26 @@ void write_box(const std::string& path, bool cosmological) {
   io::write_snapshot<3>(path, s, cosmological ? Box<3>::cubic(L) : Box<3>::open(), m);
 }
 
+//! Writes a GADGET-units file of side 10000 kpc/h at a = 0.5 (Omega_m = 0.3,
+//! Omega_Lambda = 0.7) holding `s` (masses, types and positions set).
+void write_cosmological(const std::string& path, ParticleStore<3>& s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.vel[i].setZero();
+    s.acc[i].setZero();
+    s.acc_grav[i].setZero();
+    s.id[i] = i + 1;
+    if (s.type[i] == ParticleType::Gas) s.h[i] = 10, s.rho[i] = 1, s.u[i] = 1;
+  }
+  io::SnapshotMeta m;
+  m.time = 0.5;
+  m.redshift = 1.0;
+  m.units = UnitSystem{3.085678e21, 1.989e43, 1e5};
+  m.omega0 = 0.3;
+  m.omega_lambda = 0.7;
+  m.hubble_param = 0.7;
+  io::write_snapshot<3>(path, s, Box<3>::cubic(10000), m);
+}
+
 std::vector<double> read_doubles(hid_t f, const std::string& name) {
   const auto info = io::h5::dataset_info(f, name);
   std::size_t n = 1;
@@ -123,4 +143,81 @@ TEST_F(FofCli, BadInputExitsTwo) {
   EXPECT_EQ(run(path("open.h5") + " -o " + path("g2.h5") + " --linking-length -1", out), 2);
   EXPECT_NE(out.find("--linking-length"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(path("g2.h5")));
+}
+
+TEST_F(FofCli, SphericalOverdensityOfAUniformSphere) {
+  // A uniform sphere of radius 50 kpc/h (a cubic lattice of spacing 5 with
+  // its centre at (5000, 5000, 5000), 0.01 each) in a sparse background (a
+  // 1000 kpc/h lattice, nearest point 866 kpc/h from the centre). The
+  // sphere's density is far above 200 rho_crit(z) a^3 and the next particle
+  // beyond it lies outside R200, so M200 is the sphere's mass M and R200 =
+  // (3 M / (4 pi 200 rho_crit(z) a^3))^(1/3) comoving, with rho_crit(z) =
+  // rho_crit0 E(a)^2, E^2(0.5) = 0.3 * 8 + 0.7 = 3.1 and rho_crit0 =
+  // 1.87834e-29 h^2 g/cm^3 (PDG) = 2.77450e-8 (1e10 Msun/h) / (kpc/h)^3:
+  // R200 = 166.7 kpc/h. Without the a^3 it would be half, with E for E^2
+  // 1.21 times it. Measured relative difference 2e-7; tolerance 1e-4 (the PDG
+  // value's 5 digits).
+  std::vector<Vec<3>> x;
+  for (int i = -10; i <= 10; ++i)
+    for (int j = -10; j <= 10; ++j)
+      for (int k = -10; k <= 10; ++k)
+        if (i * i + j * j + k * k <= 100)
+          x.push_back(Vec<3>(5000 + 5 * i, 5000 + 5 * j, 5000 + 5 * k));
+  const std::size_t sphere = x.size();
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 10; ++k) x.push_back(Vec<3>(i + 0.5, j + 0.5, k + 0.5) * 1000.0);
+  ParticleStore<3> s;
+  s.resize(x.size(), false);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    s.pos[i] = x[i];
+    s.mass[i] = 0.01;
+    s.type[i] = ParticleType::Collisionless;
+  }
+  write_cosmological(path("sphere.h5"), s);
+  std::string out;
+  ASSERT_EQ(run(path("sphere.h5") + " -o " + path("groups.h5"), out), 0) << out;
+  io::h5::Handle f = io::h5::open_readonly(path("groups.h5"));
+  ASSERT_TRUE(f.valid());
+  const auto len = read_doubles(f.get(), "/Group/GroupLen");
+  const auto m200 = read_doubles(f.get(), "/Group/Group_M_Crit200");
+  const auto r200 = read_doubles(f.get(), "/Group/Group_R_Crit200");
+  ASSERT_EQ(len.size(), 1u);
+  EXPECT_EQ(len[0], double(sphere));
+  const double mass = 0.01 * sphere;
+  const double rho_crit0 = 1.87834e-29 * std::pow(3.085678e21, 3) / 1.989e43;
+  const double threshold = 200 * rho_crit0 * 3.1 * 0.125;
+  const double r_expected = std::cbrt(3 * mass / (4 * M_PI * threshold));
+  std::printf("sphere of %zu particles: M200 %.6g (M %.6g), R200 %.6f (expected %.6f)\n", sphere,
+              m200[0], mass, r200[0], r_expected);
+  EXPECT_NEAR(m200[0], mass, 1e-12 * mass);
+  EXPECT_NEAR(r200[0] / r_expected, 1.0, 1e-4);
+}
+
+TEST_F(FofCli, LinkingLengthFromThePrimaryTypeOnly) {
+  // 1000 collisionless and 7000 gas particles, uniform in a 10000 kpc/h box.
+  // GADGET-4 takes the mean spacing of the primary (type 1) particles only:
+  // b (L^3 / 1000)^(1/3) = 200 for --types 1 and --types 0,1; counting every
+  // linked particle would give 100 for 0,1. Gas alone: 0.2 (L^3 / 7000)^(1/3)
+  // = 104.56.
+  std::mt19937_64 g(5);
+  const auto u = [&] { return double(g() >> 11) * 0x1.0p-53; };
+  ParticleStore<3> s;
+  s.resize(8000, true);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.pos[i] = Vec<3>(u(), u(), u()) * 10000.0;
+    s.mass[i] = 0.01;
+    s.type[i] = i < 7000 ? ParticleType::Gas : ParticleType::Collisionless;
+  }
+  write_cosmological(path("two.h5"), s);
+  const auto linking_length = [&](const std::string& types) {
+    std::string out;
+    EXPECT_EQ(run(path("two.h5") + " -o " + path("g.h5") + " --types " + types, out), 0) << out;
+    io::h5::Handle f = io::h5::open_readonly(path("g.h5"));
+    io::h5::Handle hdr(H5Gopen2(f.get(), "/Header", H5P_DEFAULT));
+    return (*io::h5::read_attr_doubles(hdr.get(), "LinkingLength"))[0];
+  };
+  EXPECT_NEAR(linking_length("0,1"), 200.0, 1e-9);
+  EXPECT_NEAR(linking_length("1"), 200.0, 1e-9);
+  EXPECT_NEAR(linking_length("0"), 0.2 * std::cbrt(1e12 / 7000), 1e-9);
 }

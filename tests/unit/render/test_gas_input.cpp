@@ -61,6 +61,30 @@ TEST(GasInput, SameGasAsTheFullReader) {
   for (std::size_t i = 0; i < 40; ++i) EXPECT_EQ(p.field[i], ref.store.pressure[i]) << i;
 }
 
+// Physical /Units (kpc, 1e10 Msun, km/s): T = (gamma - 1) mu m_p u V^2 / k_B
+// by hand, with k_B = 1.380649e-16 erg/K, m_p = 1.67262192e-24 g, V = 1e5
+// cm/s: 47.5088 K per (km/s)^2 at mu = 4 / (3 + 5 0.76) = 0.588235 (fully
+// ionised, the default), 98.4939 K at mu = 1 / (0.76 + 0.24 / 4) = 1.219512
+// (neutral), for gamma = 5/3. Measured relative differences < 1e-6 (the
+// hand values are rounded to 6 digits); tolerance 1e-5.
+TEST(GasInput, TemperatureInKelvinFromTheUnits) {
+  TempDir dir;
+  ParticleStore<3> s = random_store<3>(40, 15, 77);
+  io::SnapshotMeta meta;
+  meta.units = UnitSystem{3.085678e21, 1.989e43, 1e5};
+  const std::string path = dir.file("physical.h5");
+  io::write_snapshot(path, s, Box<3>::cubic(0.7), meta);
+  const auto ref = io::read_particles<3>(path);
+  EXPECT_NEAR(kDefaultMu, 0.588235, 1e-6);
+  for (const auto& [mu, kelvin] : {std::pair{kDefaultMu, 47.5088}, std::pair{1.219512, 98.4939}}) {
+    const GasInput t = read_gas(path, "temperature", "", mu);
+    EXPECT_EQ(t.field_units, "K");
+    ASSERT_EQ(t.field.size(), 40u);
+    for (std::size_t i = 0; i < 40; ++i)
+      EXPECT_NEAR(t.field[i] / (kelvin * ref.store.u[i]), 1.0, 1e-5) << i << " mu " << mu;
+  }
+}
+
 // Without PartType0/Masses the masses come from /Header/MassTable[0].
 TEST(GasInput, MassesFromTheMassTable) {
   TempDir dir;
