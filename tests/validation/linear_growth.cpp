@@ -1,7 +1,7 @@
 //! Linear growth in a comoving run: the power spectrum of a dark-matter box
 //! from `virial ic cosmo` (z = 49) grows as D(a)^2 at low k up to z = 9
 //! (flat LCDM, Omega_m = 0.3; D from the integral form, docs/physics.md
-//! §19.1), within 10 % (docs/physics.md §22).
+//! §19.1), within 3 % below 3 k_f and 5 % in [3, 4) k_f (docs/physics.md §22).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,11 +43,17 @@ TEST(LinearGrowth, LowKPowerGrowsAsDSquared) {
   c.omega_m = 0.3, c.omega_lambda = 0.7, c.h = 0.7;
   const double expected = std::pow(
       ics::cosmo::growth_factor(c, s1.meta.time) / ics::cosmo::growth_factor(c, s0.meta.time), 2);
+  // Measured (seed 5, one thread): 0.9943, 0.9905, 0.9701 in the three bins.
+  // With G 4 % too large in the run's forces 1.0536, 1.0495, 1.0272; 4 % too
+  // small 0.9378, 0.9343, 0.9156. The two lowest bins must be within 3 % of 1
+  // (margins 2.4 % and 2 %; either error in G fails both by 2 % or more); the
+  // third, 3 % low at the start of mode coupling, within 5 %.
+  const double tolerance[3] = {0.03, 0.03, 0.05};
   for (std::size_t b = 0; b < p0.size(); ++b) {
     const double ratio = p1[b] / p0[b] / expected;
     std::printf("k in [%g, %g) k_f: P(z = 9) / P(z = 49) / (D9 / D49)^2 = %.4f\n", edges[b],
                 edges[b + 1], ratio);
-    EXPECT_NEAR(ratio, 1.0, 0.10);  // measured: see the print
+    EXPECT_NEAR(ratio, 1.0, tolerance[b]);
   }
 }
 

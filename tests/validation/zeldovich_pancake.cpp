@@ -2,9 +2,9 @@
 //! Commun. 89, 149): one plane wave in an Einstein-de Sitter box of side
 //! 64 Mpc/h (h = 0.5, Omega_b = 0.1), caustic at z_c = 1, dark matter and
 //! gas from z = 20; `virial run` with [cosmology] to a = 0.8 a_c (z = 1.5),
-//! where the dark matter must lie within 5e-3 of the box of the analytic
+//! where the dark matter must lie within 3.5e-3 of the box of the analytic
 //! positions x(q, a) = q - (a / a_c) sin(k q) / k and the gas velocities be
-//! within 5 % rms of v_pec = a H(a) (x - q) (docs/physics.md §22). The run
+//! within 4.5 % rms of v_pec = a H(a) (x - q) (docs/physics.md §22). The run
 //! continues to z = 0 (a = 2 a_c): by then the gas has shocked, and the test
 //! describes the shock: a hot slab centred on the pancake plane x = 0, cold
 //! gas far from it.
@@ -128,8 +128,13 @@ TEST(ZeldovichPancake, AnalyticBeforeTheCausticShockAfter) {
       "pancake at a = %.4f (0.8 a_c): max |x - x_ana| / L of the dark matter %.3e, "
       "gas rms velocity error %.3e\n",
       a, max_dm, rms_v);
-  EXPECT_LT(max_dm, 5e-3);  // measured: see the print
-  EXPECT_LT(rms_v, 0.05);   // measured: see the print
+  // Measured (16^3 per type, one thread): max |x - x_ana| / L = 2.238e-3,
+  // gas rms velocity error 3.436e-2. With G 4 % too large in the run's
+  // forces 5.985e-3 and 5.297e-2, 4 % too small 4.838e-3 and 8.309e-2: the
+  // bounds 3.5e-3 (margin 1.3e-3 either side) and 4.5e-2 (margin 1.1e-2
+  // below, 0.8e-2 above) fail both.
+  EXPECT_LT(max_dm, 3.5e-3);
+  EXPECT_LT(rms_v, 0.045);
 
   // After the caustic (z = 0, a = 2 a_c): temperatures T = (2/3) u mu m_p / k
   // (mu = 1.22 as the ICs) against the distance from the pancake plane.
