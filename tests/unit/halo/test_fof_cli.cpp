@@ -120,9 +120,17 @@ TEST_F(FofCli, CatalogueNamesOrderAndUnits) {
     EXPECT_LT(std::min(pos[d], 10000.0 - pos[d]), 20.0);
   }
   EXPECT_NEAR(vel[0], 10.0 * std::sqrt(0.5), 1e-9);  // peculiar = sqrt(a) Velocities
-  EXPECT_GT(m200[0], 0.0);
-  EXPECT_GT(r200[0], 0.0);
-  EXPECT_LT(r200[0], 1000.0);
+  // M200 and R200 of each group lie on 200 rho_crit(z) a^3 = 2.150e-6 with
+  // rho_crit from independent constants (see SphericalOverdensityOfAUniform-
+  // Sphere): M200 = (4 pi / 3) 200 rho_crit0 E^2(0.5) a^3 R200^3. The clumps'
+  // central densities (1.3e-6 and 1.2e-6) are below it, so their spheres
+  // hold 1 and 3 particles (M200 0.01, 0.03). Expected relative difference
+  // 6e-7 (the PDG rho_crit against G = 6.6743e-8); tolerance 1e-4.
+  const double threshold = 200 * 1.87834e-29 * std::pow(3.085678e21, 3) / 1.989e43 * 3.1 * 0.125;
+  for (std::size_t g = 0; g < 2; ++g) {
+    EXPECT_GT(m200[g], 0.0) << g;
+    EXPECT_NEAR(m200[g] / (4 * M_PI / 3 * threshold * std::pow(r200[g], 3)), 1.0, 1e-4) << g;
+  }
   const auto ids = read_doubles(f.get(), "/IDs/ID");
   EXPECT_EQ(ids.size(), std::size_t(len[0] + len[1]));
 }
@@ -153,7 +161,7 @@ TEST_F(FofCli, SphericalOverdensityOfAUniformSphere) {
   // beyond it lies outside R200, so M200 is the sphere's mass M and R200 =
   // (3 M / (4 pi 200 rho_crit(z) a^3))^(1/3) comoving, with rho_crit(z) =
   // rho_crit0 E(a)^2, E^2(0.5) = 0.3 * 8 + 0.7 = 3.1 and rho_crit0 =
-  // 1.87834e-29 h^2 g/cm^3 (PDG) = 2.77450e-8 (1e10 Msun/h) / (kpc/h)^3:
+  // 1.87834e-29 h^2 g/cm^3 (PDG) = 2.77454e-8 (1e10 Msun/h) / (kpc/h)^3:
   // R200 = 166.7 kpc/h. Without the a^3 it would be half, with E for E^2
   // 1.21 times it. Measured relative difference 2e-7; tolerance 1e-4 (the PDG
   // value's 5 digits).

@@ -100,8 +100,8 @@ TEST(CosmoIc, MassesVelocitiesAndGas) {
   }
   EXPECT_EQ(ids.size(), s.size());
   // Omega_m rho_crit L^3 with rho_crit = 1.87834e-29 h^2 g/cm^3 (PDG, 5
-  // digits) = 2.77450e-8 (1.989e43 g / h) per (kpc/h)^3: measured relative
-  // difference 1e-6, tolerance 3e-5 (the PDG value's last digit).
+  // digits) = 2.77454e-8 (1.989e43 g / h) per (kpc/h)^3: measured relative
+  // difference 6e-7, tolerance 3e-5 (the PDG value's last digit).
   const double rho_crit = kRhoCritPdg * std::pow(3.085678e21, 3) / 1.989e43;
   const double expect = 0.3 * rho_crit * std::pow(20000.0, 3);
   EXPECT_NEAR(m_tot / expect, 1.0, 3e-5);
