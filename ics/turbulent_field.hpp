@@ -4,8 +4,9 @@
 //! an n^3 periodic grid, independent complex modes with <|v_k|^2> summed over
 //! the components proportional to k^-p (the 3D power spectrum; p = 4 gives
 //! the energy spectrum E(k) ~ k^-2 of supersonic turbulence), the k = 0 and
-//! Nyquist modes (even grids only: Grid::has_nyquist) zero, optionally projected onto the divergence-free
-//! (solenoidal) or curl-free (compressive) part. Random numbers are drawn per
+//! Nyquist modes (even grids only: Grid::has_nyquist) zero, optionally
+//! projected onto the divergence-free (solenoidal) or curl-free
+//! (compressive) part. Random numbers are drawn per
 //! component and x-plane of k space (ics/cosmo/gaussian_field.hpp), so the
 //! field is the same for a seed whatever the thread count.
 #include <array>

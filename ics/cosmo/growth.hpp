@@ -47,7 +47,7 @@ double gas_temperature(const Cosmology& c, double a);
 //! temperature T [K] with adiabatic index gamma: u = k T / ((gamma - 1) mu
 //! m_p) with the neutral mu = 1.22 (core/primordial_gas.hpp): after
 //! recombination (z ~ 1100) and before reionisation (z < 15) the gas is
-//! atomic, its residual ionisation ~1e-4.
+//! atomic, its residual ionisation fraction ~2e-4.
 double internal_energy_of_temperature(double temperature, double gamma);
 
 }  // namespace virial::ics::cosmo
