@@ -13,12 +13,14 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "core/dims.hpp"
 #include "core/errors.hpp"
 #include "gravity/timestep.hpp"
 #include "integrate/simulation.hpp"
+#include "sph/wake_up.hpp"
 
 namespace virial::integrate {
 template <int Dim>
@@ -109,9 +111,19 @@ double Simulation<Dim>::assign_steps() {
   // synchronised there); no particle's step is longer (pm_step.cpp).
   const bool new_pm_step = pm_split_ && ti_now_ == pm_end_;
   const Tick pm_len = new_pm_step ? choose_pm_step() : pm_end_ - pm_begin_;
-  if (pm_split_ && pm_len == 0) return std::max(line_.tick(), std::numeric_limits<double>::min());
+  if (pm_split_ && pm_len == 0) {  // alike on every process
+    const double dt = pm_step_limit();
+    if (dt < params_.time.dt_min) return std::max(dt, std::numeric_limits<double>::min());
+    throw RuntimeFailure("TreePM's PM step of " + format_double(dt) + " at t = " +
+                         format_double(time_) + " is shorter than one tick of the time bins' " +
+                         "timeline (" + format_double(line_.tick()) + " = the time to the next " +
+                         "output / 2^56); set time.dt_max to 0 or above one tick, or write " +
+                         "outputs more often (output.interval, output.extra_times)");
+  }
   std::vector<Tick> steps(n, 0);
   double shortest = std::numeric_limits<double>::infinity();
+  double below_tick = std::numeric_limits<double>::infinity();  // the shortest step of 0 ticks
+  std::uint64_t below_tick_id = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (store_.ti_end[i] != ti_now_) continue;
     double dt = crit[i];
@@ -121,11 +133,17 @@ double Simulation<Dim>::assign_steps() {
     steps[i] = choose_step(dt, tick, ti_now_);
     if (pm_split_) steps[i] = std::min(steps[i], pm_len);
     shortest = std::min(shortest, steps[i] > 0 ? line_.span(steps[i]) : dt);
+    if (steps[i] == 0 && dt < below_tick) {
+      below_tick = dt;
+      below_tick_id = store_.id[i];
+    }
   }
   // Too short a step: report it before anything changes (the run loop
   // writes a checkpoint of this state and stops); on every process alike.
   if (distributed()) shortest = comm_->allreduce(shortest, parallel::Op::Min);
   if (shortest < params_.time.dt_min) return std::max(shortest, std::numeric_limits<double>::min());
+  refuse_steps_below_tick(below_tick, below_tick_id);
+  if (limiter) wake_up(steps);
 
   ScopedTimer t(times_.integrate);
   if (new_pm_step) {
@@ -179,6 +197,96 @@ double Simulation<Dim>::assign_steps() {
     }
   }
   return 0.0;
+}
+
+template <int Dim>
+void Simulation<Dim>::refuse_steps_below_tick(double dt, std::uint64_t id) const {
+  // A step of 0 ticks would not advance the timeline: no time bin holds it.
+  // Every process throws the same error: the particle's step and ID are
+  // reduced over all of them.
+  if (distributed()) {
+    const double shortest = comm_->allreduce(dt, parallel::Op::Min);
+    id = comm_->allreduce(std::isfinite(shortest) && dt == shortest ? id : std::uint64_t{0},
+                          parallel::Op::Max);
+    dt = shortest;
+  }
+  if (!std::isfinite(dt)) return;
+  const std::string var = coord_.comoving() ? "ln a" : "t";
+  throw RuntimeFailure(
+      "particle ID " + std::to_string(id) + " needs a time step of " + format_double(dt) + " (in " +
+      var + ") at " + var + " = " + format_double(time_) +
+      ", shorter than one tick of the time bins' timeline (" + format_double(line_.tick()) +
+      " = the time to the next output, " + format_double(line_.t_end - line_.t_begin) +
+      ", / 2^56): no time bin can hold it. Set time.dt_min above one tick to stop such a run "
+      "with a checkpoint, write outputs more often (output.interval, output.extra_times, "
+      "output.redshifts) for shorter ticks, or check the ICs, gravity.softening and "
+      "hydro.courant");
+}
+
+template <int Dim>
+void Simulation<Dim>::wake_up(std::span<Tick> steps) {
+  // The limiter's wake-up with the steps just chosen (Saitoh & Makino 2009;
+  // SWIFT's limiter loop after its time-step task): every gas particle i
+  // that starts a step now asks its neighbours for steps within F Delta_i.
+  // Only those can ask anything whose step got shorter (a neighbour that
+  // starts a step now had its step capped by i's old one) or whose longest
+  // neighbour step, gathered by the force pass just done (dt_wake), exceeds
+  // F Delta_i.
+  ScopedTimer t(times_.hydro);
+  const std::size_t n = store_.size();
+  const double factor = params_.time.limiter_factor;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::uint8_t> wakers(n, 0);
+  std::vector<double> cap(n, inf);
+  std::uint64_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (store_.ti_end[i] != ti_now_ || store_.type[i] != ParticleType::Gas) continue;
+    cap[i] = factor * line_.span(steps[i]);
+    wakers[i] = steps[i] < store_.ti_end[i] - store_.ti_begin[i] || cap[i] < store_.dt_wake[i];
+    count += wakers[i];
+  }
+  if (distributed()) count = comm_->allreduce(count, parallel::Op::Sum);
+  // The requests to the particles in mid-step, the smallest of all rounds
+  // (+inf: none); assign_steps reads them from dt_wake.
+  std::vector<double> requests(n, inf);
+  // A neighbour that starts a step now takes one within the cap (SWIFT's
+  // timestep_limiter task), and then asks its own neighbours in turn: rounds
+  // until no step changes, so that the condition holds for the steps taken.
+  while (count > 0) {
+    std::fill(store_.dt_wake.begin(), store_.dt_wake.end(), inf);
+    if (distributed()) {
+      Halo h = with_ghosts(0.0, wakers);  // the wakers' neighbours, here and elsewhere
+      std::vector<std::uint8_t> row_wakers(h.store.size(), 0);
+      std::vector<double> row_cap(h.store.size(), inf);
+      for (std::size_t k = 0; k < h.store.size(); ++k) {
+        if (!h.local[k] || !wakers[h.at[k]]) continue;
+        row_wakers[k] = 1;
+        row_cap[k] = cap[h.at[k]];
+      }
+      h.store.dt_wake.assign(h.store.size(), inf);
+      sph::wake_neighbours(h.store, h.tree, box_, row_wakers, row_cap, h.store.dt_wake);
+      return_wake_ups(h);
+    } else {
+      sph::wake_neighbours(store_, tree_, box_, wakers, cap, store_.dt_wake);
+    }
+    count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      wakers[i] = 0;
+      if (!std::isfinite(store_.dt_wake[i])) continue;
+      if (store_.ti_end[i] != ti_now_) {
+        requests[i] = std::min(requests[i], store_.dt_wake[i]);
+        continue;
+      }
+      const Tick w = choose_step(store_.dt_wake[i], line_.tick(), ti_now_);
+      if (w == 0 || w >= steps[i]) continue;
+      steps[i] = w;
+      cap[i] = factor * line_.span(w);
+      wakers[i] = 1;
+      ++count;
+    }
+    if (distributed()) count = comm_->allreduce(count, parallel::Op::Sum);
+  }
+  std::copy(requests.begin(), requests.end(), store_.dt_wake.begin());
 }
 
 template <int Dim>
@@ -269,14 +377,16 @@ std::uint64_t Simulation<Dim>::refresh_neighbour_density(ParticleStore<Dim>& sto
   return refreshed;
 }
 
-#define VIRIAL_INSTANTIATE(Dim)                                                      \
-  template std::uint64_t Simulation<Dim>::refresh_neighbour_density(                 \
-      ParticleStore<Dim>&, const tree::Octree<Dim>&, std::span<const std::uint8_t>); \
-  template void Simulation<Dim>::set_timeline(const TimeLineState&);                 \
-  template BinStep Simulation<Dim>::step_bins(double);                               \
-  template void Simulation<Dim>::open_segment(double);                               \
-  template double Simulation<Dim>::assign_steps();                                   \
-  template void Simulation<Dim>::drift_bins(Tick);                                   \
+#define VIRIAL_INSTANTIATE(Dim)                                                        \
+  template std::uint64_t Simulation<Dim>::refresh_neighbour_density(                   \
+      ParticleStore<Dim>&, const tree::Octree<Dim>&, std::span<const std::uint8_t>);   \
+  template void Simulation<Dim>::set_timeline(const TimeLineState&);                   \
+  template BinStep Simulation<Dim>::step_bins(double);                                 \
+  template void Simulation<Dim>::open_segment(double);                                 \
+  template double Simulation<Dim>::assign_steps();                                     \
+  template void Simulation<Dim>::refuse_steps_below_tick(double, std::uint64_t) const; \
+  template void Simulation<Dim>::wake_up(std::span<Tick>);                             \
+  template void Simulation<Dim>::drift_bins(Tick);                                     \
   template void Simulation<Dim>::close_kicks();
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE

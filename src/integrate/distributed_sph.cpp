@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include "core/dims.hpp"
@@ -293,9 +294,19 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
   Halo h;
   std::vector<std::uint8_t> solved;  // per row: its density computed here
   std::uint64_t refreshed = 0;
+  // grow is alike on every process (a reduction): all retry, or all throw.
+  auto halo_too_small = [&](double grow) {
+    return RuntimeFailure(
+        "distributed SPH: a smoothing length grew by a factor " + format_double(grow) +
+        " in the density pass at t = " + format_double(time_) + ", beyond the halo margin (" +
+        format_double(1 + margin) + ") after " + std::to_string(halo_attempts_ + 1) +
+        (halo_attempts_ == 0 ? " try" : " tries") +
+        ", so its neighbours on other processes may be missing; check the ICs' "
+        "SmoothingLength (without it h is guessed) and hydro.n_ngb, or run on fewer processes");
+  };
   for (int attempt = 0;; ++attempt) {
     ScopedTimer t(times_.density);
-    const bool last = attempt >= 8;
+    const bool last = attempt >= halo_attempts_;
     const std::vector<std::uint8_t> targets =
         refresh ? markable_gas(margin, active)
                 : std::vector<std::uint8_t>(active.begin(), active.end());
@@ -306,7 +317,8 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
     std::vector<std::uint8_t> near(refresh ? h.store.size() : 0, 0);
     density_stats_ = hydro_->density(h.store, h.tree, box_, solved, near);
     double grow = growth(h, solved);
-    if (grow > 1 + margin && !last) {
+    if (grow > 1 + margin) {
+      if (last) throw halo_too_small(grow);
       margin = 1.25 * grow - 1;
       continue;
     }
@@ -324,7 +336,7 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
     }
     for (std::size_t i = 0; i < mine.size(); ++i)
       wanted += mine[i] && !active[i] && store_.type[i] == ParticleType::Gas;
-    if (in_store != wanted)
+    if (!parallel::all_true(*comm_, in_store == wanted))  // every process alike
       throw RuntimeFailure(
           "distributed SPH: a neighbour marked for time.refresh_neighbours lies outside the work "
           "store (h grew beyond the halo's margin in 8 attempts); time.refresh_neighbours = false "
@@ -334,7 +346,8 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
       sph::add_warning_counts(density_stats_, hydro_->density(h.store, h.tree, box_, marked));
     for (std::size_t k = 0; k < solved.size(); ++k) solved[k] = solved[k] || marked[k];
     grow = growth(h, marked);
-    if (grow <= 1 + margin || last) break;
+    if (grow <= 1 + margin) break;
+    if (last) throw halo_too_small(grow);
     margin = 1.25 * grow - 1;
   }
   neighbour_refreshes_ += refreshed;
@@ -368,8 +381,7 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
     hydro_->forces(w, h.tree, box_, force_target, nullptr);
   } else {
     // The limiter (as compute_forces): the steps of locals and ghosts alike;
-    // wake-ups of ghosts go back to their owners.
-    std::fill(w.dt_wake.begin(), w.dt_wake.end(), std::numeric_limits<double>::infinity());
+    // the wake-ups follow once the new steps are chosen (block_step.cpp).
     const sph::StepLimiterData lim{h.step, params_.time.limiter_factor, w.dt_neighbours, w.dt_wake};
     hydro_->forces(w, h.tree, box_, force_target, &lim);
   }
@@ -378,9 +390,11 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
     store_.v_sig[i] = w.v_sig[k];
     store_.dentropy_dt[i] = w.dentropy_dt[k];
     store_.force_cost[i] += w.force_cost[k];  // the force pass's pairs (work weights)
-    if (limit) store_.dt_neighbours[i] = w.dt_neighbours[k];
+    if (limit) {
+      store_.dt_neighbours[i] = w.dt_neighbours[k];
+      store_.dt_wake[i] = w.dt_wake[k];  // the longest neighbour step, until the wake-up pass
+    }
   });
-  if (limit) return_wake_ups(h);
 }
 
 template <int Dim>

@@ -21,13 +21,15 @@ namespace virial::integrate {
 namespace {
 
 //! No particle moves more than this fraction of min(r_s, mean spacing) at its
-//! type's rms speed in one PM step (GADGET-2's MaxRMSDisplacementFac).
+//! type's rms speed in one PM step (GADGET-2's MaxRMSDisplacementFac), nor
+//! more than this fraction of r_s from rest under its long-range
+//! acceleration.
 constexpr double kMaxRmsDisplacement = 0.2;
 
 }  // namespace
 
 template <int Dim>
-Tick Simulation<Dim>::choose_pm_step() const {
+double Simulation<Dim>::pm_step_limit() const {
   double dt = std::numeric_limits<double>::infinity();
   if constexpr (Dim == 3) {
     const std::size_t n = store_.size();
@@ -36,7 +38,9 @@ Tick Simulation<Dim>::choose_pm_step() const {
     constexpr int kTypes = 6;  // GADGET's particle types
     double v2[kTypes] = {};
     std::uint64_t count[kTypes] = {};
+    double a_long_max = 0;
     for (std::size_t i = 0; i < n; ++i) {
+      a_long_max = std::max(a_long_max, store_.acc_long[i].norm());
       const int t = static_cast<int>(store_.type[i]);
       if (t >= kTypes) continue;
       v2[t] += store_.vel[i].squaredNorm();
@@ -45,7 +49,12 @@ Tick Simulation<Dim>::choose_pm_step() const {
     if (distributed()) {  // the sums over all processes
       comm_->allreduce(std::span<double>(v2, kTypes), parallel::Op::Sum);
       comm_->allreduce(std::span<std::uint64_t>(count, kTypes), parallel::Op::Sum);
+      a_long_max = comm_->allreduce(a_long_max, parallel::Op::Max);
     }
+    // From rest too (a cold start, where every v_rms is 0): 1/2 |a_L| dt^2
+    // <= 0.2 r_s for the largest long-range acceleration, the field of the
+    // last mesh solve (here: the one just done).
+    if (a_long_max > 0) dt = std::sqrt(2 * kMaxRmsDisplacement * rs / a_long_max);
     // Per type, as GADGET-2: the rms speed against the smaller of the split
     // scale and the type's mean particle spacing.
     for (int t = 0; t < kTypes; ++t) {
@@ -56,7 +65,12 @@ Tick Simulation<Dim>::choose_pm_step() const {
     }
   }
   if (params_.time.dt_max > 0) dt = std::min(dt, params_.time.dt_max);
-  return choose_step(dt, line_.tick(), ti_now_);
+  return dt;
+}
+
+template <int Dim>
+Tick Simulation<Dim>::choose_pm_step() const {
+  return choose_step(pm_step_limit(), line_.tick(), ti_now_);
 }
 
 template <int Dim>
@@ -77,6 +91,7 @@ void Simulation<Dim>::long_range_forces() {
 }
 
 #define VIRIAL_INSTANTIATE(Dim)                                                  \
+  template double Simulation<Dim>::pm_step_limit() const;                        \
   template Tick Simulation<Dim>::choose_pm_step() const;                         \
   template Vec<Dim> Simulation<Dim>::long_range_offset(std::size_t, Tick) const; \
   template void Simulation<Dim>::long_range_forces();

@@ -76,6 +76,9 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
 
 template <int Dim>
 void Simulation<Dim>::start() {
+  // No force pass has gathered the limiter's longest neighbour steps yet:
+  // every gas particle may wake its neighbours at the first steps.
+  std::fill(store_.dt_wake.begin(), store_.dt_wake.end(), std::numeric_limits<double>::infinity());
   if (distributed())
     decompose_and_build();
   else
@@ -309,12 +312,12 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
       if (active.empty() || !params_.time.limiter) {
         hydro_->forces(store_, tree_, box_, active, nullptr);
       } else {
-        // The limiter's data for the next assignment of steps (block_step.cpp).
+        // The limiter's data for the next assignment of steps (block_step.cpp):
+        // the targets' shortest and longest neighbour steps (the latter in
+        // dt_wake until the wake-up pass).
         std::vector<double> len(store_.size());
         for (std::size_t i = 0; i < len.size(); ++i)
           len[i] = line_.span(store_.ti_end[i] - store_.ti_begin[i]);
-        std::fill(store_.dt_wake.begin(), store_.dt_wake.end(),
-                  std::numeric_limits<double>::infinity());
         const sph::StepLimiterData lim{len, params_.time.limiter_factor, store_.dt_neighbours,
                                        store_.dt_wake};
         hydro_->forces(store_, tree_, box_, active, &lim);

@@ -66,6 +66,10 @@ class Simulation {
   bool distributed() const { return comm_.has_value() && comm_->size() > 1; }
   //! Particles over all processes.
   std::uint64_t global_count() const;
+  //! Several processes: the density pass's tries with a wider halo margin
+  //! when some h grew beyond it (8) before every process throws; a test
+  //! lowers it to reach that failure.
+  void set_halo_attempts(int n) { halo_attempts_ = n; }
 
   //! New run: builds the tree, solves for h and rho, converts the ICs'
   //! internal energy u to entropy A, and computes the first forces.
@@ -205,8 +209,8 @@ class Simulation {
   //! Per particle of this process: 1 where `marks` (per row of h.store)
   //! marks it here or, as a ghost, on another process.
   std::vector<std::uint8_t> owners_marks(const Halo& h, std::span<const std::uint8_t> marks);
-  //! The wake-ups that this process's targets gave ghosts, to their owners
-  //! (each keeps the smallest).
+  //! The wake-ups that the wake-up pass gave the rows of `h` (w.dt_wake), to
+  //! the owners of the particles (each keeps the smallest).
   void return_wake_ups(const Halo& h);
   // Comoving runs (integrate/comoving.cpp).
   void setup_comoving();
@@ -229,10 +233,21 @@ class Simulation {
   // Time bins (integrate/block_step.cpp).
   void open_segment(double target);
   double assign_steps();
+  //! Throws RuntimeFailure (on every process) naming the particle when some
+  //! step is shorter than one tick: dt (+inf: none here) and its ID.
+  void refuse_steps_below_tick(double dt, std::uint64_t id) const;
+  //! The limiter's wake-up with the new `steps` of the particles starting one
+  //! now (Saitoh & Makino 2009): lowers those of their neighbours that start
+  //! one too, and leaves in dt_wake the requests for those in mid-step.
+  //! Collective.
+  void wake_up(std::span<Tick> steps);
   void drift_bins(Tick ti_next);
   void close_kicks();
   // TreePM's PM step with individual steps (integrate/pm_step.cpp).
   bool splits_long_range() const { return pm_split_; }
+  //! The PM step's length from its criteria [T]. Collective.
+  double pm_step_limit() const;
+  //! The PM step on the timeline: pm_step_limit() in ticks (0: below one tick).
   Tick choose_pm_step() const;
   Vec<Dim> long_range_offset(std::size_t i, Tick ti) const;
   void long_range_forces();
@@ -266,6 +281,7 @@ class Simulation {
   std::uint64_t pm_steps_ = 0;
   // Several processes: the group and the current decomposition.
   std::optional<parallel::Communicator> comm_;
+  int halo_attempts_ = 8;
   parallel::Domain<Dim> domain_;
 };
 

@@ -6,7 +6,6 @@
 //! (no scatter), so the result does not depend on the thread count.
 //! The definition of compute_hydro_forces (sph/forces.hpp), included where it
 //! is instantiated: the hydro schemes (sph/hydro_scheme.hpp) and tests.
-#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -19,23 +18,18 @@ namespace virial::sph {
 
 namespace detail_forces {
 
-//! The limiter's share of target i's pairs (sph/forces.hpp, StepLimiterData);
-//! targets (active) are not woken: they start new steps now anyway.
-inline void limit_pairs(const StepLimiterData& lim, std::span<const std::uint8_t> active,
-                        std::uint32_t i, std::span<const std::uint32_t> pairs) {
-  double smallest = std::numeric_limits<double>::infinity();
-  const double cap = lim.factor * lim.step[i];
+//! The limiter's share of target i's pairs (sph/forces.hpp, StepLimiterData):
+//! the shortest and the longest current step among them.
+inline void limit_pairs(const StepLimiterData& lim, std::uint32_t i,
+                        std::span<const std::uint32_t> pairs) {
+  double smallest = std::numeric_limits<double>::infinity(), longest = 0;
   for (const std::uint32_t j : pairs) {
     const double sj = lim.step[j];
     if (sj > 0) smallest = std::min(smallest, sj);
-    if (!(cap > 0) || !(sj > cap) || (!active.empty() && active[j])) continue;
-    // The minimum over all targets: the order of the updates does not matter.
-    std::atomic_ref<double> slot(lim.wake[j]);
-    double cur = slot.load(std::memory_order_relaxed);
-    while (cap < cur && !slot.compare_exchange_weak(cur, cap, std::memory_order_relaxed)) {
-    }
+    longest = std::max(longest, sj);
   }
   lim.min_neighbour_step[i] = smallest;
+  lim.max_neighbour_step[i] = longest;
 }
 
 }  // namespace detail_forces
@@ -126,7 +120,7 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
                 vsig = std::max(vsig, pt.v_sig);
               }
               if (limiter)
-                detail_forces::limit_pairs(*limiter, active, i,
+                detail_forces::limit_pairs(*limiter, i,
                                            std::span<const std::uint32_t>(pair.data(), np));
               s.acc[i] = acc;
               s.v_sig[i] = vsig;

@@ -28,16 +28,16 @@ namespace virial::sph {
 //! What the force pass gathers for the time-step limiter of individual time
 //! steps (Saitoh & Makino 2009, ApJ 697, L99; wake-up: Durier & Dalla Vecchia
 //! 2012, MNRAS 419, 465; docs/physics.md §18), in the pair loop it runs
-//! anyway, as SWIFT does: each target's smallest neighbour step, and the
-//! wake-up of neighbours whose step is too long for the target's.
+//! anyway, as SWIFT does: each target's smallest neighbour step (the cap of
+//! its next step) and its longest one (whether its next step can need a
+//! wake-up pass, sph/wake_up.hpp, once it is chosen).
 struct StepLimiterData {
   std::span<const double> step;  //!< length of each particle's current step [T] (0: none yet)
   double factor = 4;             //!< no step longer than factor x a neighbour's
   //! Out, per target: the smallest step of its neighbours [T] (+inf if none).
   std::span<double> min_neighbour_step;
-  //! In/out, per non-target neighbour j with step[j] > factor x step[i]:
-  //! lowered to factor x step[i] (its step must end within that) [T].
-  std::span<double> wake;
+  //! Out, per target: the longest step of its neighbours [T] (0 if none).
+  std::span<double> max_neighbour_step;
 };
 
 //! The cost of one neighbour pair of the force pass, in gravity walk

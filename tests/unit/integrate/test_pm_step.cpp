@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "integrate/simulation.hpp"
 #include "integrate/time_bins.hpp"
@@ -133,6 +134,76 @@ TEST(PmStep, MeshOnItsOwnStepConvergesToTheGlobalStepOrbit) {
   EXPECT_GT(sep_err[0] / sep_err[1], 12.0);
   EXPECT_LT(sep_err[1], 3e-3);
   EXPECT_LT(e_err[1], 1.5 * e_global);
+}
+
+//! 8^3 particles of total mass 1 (G = 1: 4 pi G rho = 4 pi) on a lattice in a
+//! periodic box of side 1, displaced by the plane wave 0.05 sin(2 pi x), at
+//! rest: the wave collapses, growing about as cosh(sqrt(4 pi) t) while
+//! linear, and by t = 0.4 has moved particles by 0.74 r_s (the 16^3 mesh's
+//! r_s = 1.25 / 16 = 0.078).
+ParticleStore<3> cold_wave() {
+  const int n = 8;
+  ParticleStore<3> s;
+  s.resize(n * n * n, false);
+  std::size_t k = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int l = 0; l < n; ++l, ++k) {
+        const Vec<3> q = (Vec<3>(i, j, l) + Vec<3>::Constant(0.5)) / n;
+        s.pos[k] = q + Vec<3>(0.05 * std::sin(2 * M_PI * q[0]), 0, 0);
+        s.vel[k].setZero();
+        s.mass[k] = 1.0 / (n * n * n);
+        s.id[k] = k + 1;
+        s.type[k] = ParticleType::Collisionless;
+      }
+  return s;
+}
+
+//! Runs to t = 0.4 in one segment (no time.dt_max): global steps, or bins.
+Simulation<3> collapse(bool block_steps) {
+  SimulationParams p = box_params(block_steps);
+  p.gravity.softening = 0.01;
+  p.gravity.eta = 0.025;
+  Simulation<3> sim(p, cold_wave(), Box<3>::cubic(1.0), 0.0);
+  sim.start();
+  const double t_end = 0.4;
+  if (block_steps) {
+    while (!sim.step_bins(t_end).synchronised) {
+    }
+  } else {
+    while (sim.time() < t_end - 1e-12) sim.step(std::min(sim.timestep(), t_end - sim.time()));
+    sim.set_time(t_end);
+  }
+  return sim;
+}
+
+TEST(PmStep, ColdCollapseFollowsTheGlobalStep) {
+  // At rest every v_rms is 0 and the velocity rule gives no PM step: the
+  // acceleration rule 1/2 |a_L| dt^2 <= 0.2 r_s must, or the mesh force of
+  // t = 0 drives the whole segment.
+  const Simulation<3> global = collapse(false);
+  const Simulation<3> bins = collapse(true);
+  const auto& g = global.store();
+  const auto& b = bins.store();
+  const ParticleStore<3> ics = cold_wave();
+  double moved = 0, off = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    std::size_t j = 0;
+    while (b.id[j] != g.id[i]) ++j;
+    const std::size_t k = g.id[i] - 1;
+    moved = std::max(moved, global.box().separation(g.pos[i], ics.pos[k]).norm());
+    off = std::max(off, bins.box().separation(b.pos[j], g.pos[i]).norm());
+  }
+  std::printf(
+      "cold collapse: %llu mesh solves; largest displacement %.4f, bins off the global "
+      "step by %.2e (%.2f %%)\n",
+      static_cast<unsigned long long>(bins.pm_steps()), moved, off, 100 * off / moved);
+  // Measured: displacement 0.0574; 5 mesh solves, the bins' positions off
+  // the global step's by 6.3e-4 (1.1 % of it). Without the acceleration
+  // rule: 2 solves (t = 0 and the end) and 5.9e-3 (10.3 %). The bound, 3 %,
+  // is 2.7x the measured value and a third of the frozen mesh's.
+  EXPECT_GT(moved, 0.05);
+  EXPECT_LT(off, 0.03 * moved);
 }
 
 }  // namespace
