@@ -9,7 +9,8 @@
 
 namespace virial::sinks {
 
-std::vector<std::int64_t> accretion_targets(const ParticleStore<3>& s, const Box<3>& box, double G,
+std::vector<std::int64_t> accretion_targets(const ParticleStore<3>& s, const Box<3>& box,
+                                            const Physics& g,
                                             std::span<const std::uint8_t> active,
                                             std::span<const std::uint8_t> removed) {
   const std::size_t n = s.size();
@@ -29,10 +30,11 @@ std::vector<std::int64_t> accretion_targets(const ParticleStore<3>& s, const Box
       const Vec<3> dx = box.separation(s.pos[j], s.pos[k]), dv = s.vel[j] - s.vel[k];
       const double r2 = dx.squaredNorm(), racc = s.accretion_radius[k];
       if (!(r2 < racc * racc)) continue;
-      const double r = std::sqrt(r2);
-      const double e = 0.5 * dv.squaredNorm() - G * (s.mass[k] + s.mass[j]) / r;
+      // The pair's relative orbit in the potential gravity moves it in.
+      const double M = s.mass[k] + s.mass[j];
+      const double e = 0.5 * dv.squaredNorm() + g.G * M * g.pair_potential(std::sqrt(r2));
       const double l2 = dx.cross(dv).squaredNorm();
-      if (e < best && l2 < G * s.mass[k] * racc) {
+      if (e < best && l2 < g.circular_j2(M, racc)) {
         best = e;
         target[j] = k;
       }
@@ -41,10 +43,10 @@ std::vector<std::int64_t> accretion_targets(const ParticleStore<3>& s, const Box
   return target;
 }
 
-std::size_t accrete(ParticleStore<3>& s, const Box<3>& box, double G,
+std::size_t accrete(ParticleStore<3>& s, const Box<3>& box, const Physics& g,
                     std::span<const std::uint8_t> active, std::vector<std::uint8_t>& removed) {
   removed.resize(s.size(), 0);
-  const auto target = accretion_targets(s, box, G, active, removed);
+  const auto target = accretion_targets(s, box, g, active, removed);
   std::size_t count = 0;
   for (std::size_t j = 0; j < s.size(); ++j) {
     if (target[j] < 0) continue;

@@ -4,8 +4,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
-#include "gravity/softening.hpp"
 #include "sinks/merge.hpp"
 #include "tree/neighbours.hpp"
 
@@ -30,7 +30,6 @@ GroupEnergies group_energies(const ParticleStore<3>& s, const Box<3>& box,
   }
   xc /= M;
   vc /= M;
-  const double h_s = gravity::spline_radius(g.softening);
   for (std::size_t a = 0; a < members.size(); ++a) {
     const auto j = members[a];
     const Vec<3> dx = r[a] - xc, dv = s.vel[j] - vc;
@@ -40,10 +39,25 @@ GroupEnergies group_energies(const ParticleStore<3>& s, const Box<3>& box,
     const double r2 = dx.squaredNorm();
     if (r2 > 0) e.rot += 0.5 * s.mass[j] * dx.cross(dv).squaredNorm() / r2;
     for (std::size_t b = a + 1; b < members.size(); ++b)
-      e.grav += g.G * s.mass[j] * s.mass[members[b]] *
-                gravity::softened_potential((r[a] - r[b]).norm(), h_s);
+      e.grav += g.G * s.mass[j] * s.mass[members[b]] * g.pair_potential((r[a] - r[b]).norm());
   }
   return e;
+}
+
+double acceleration_divergence(const ParticleStore<3>& s, const Box<3>& box, std::size_t i,
+                               std::span<const std::uint32_t> members, const Physics& g) {
+  if (g.kernel_gradient == nullptr)
+    throw std::invalid_argument("sinks::acceleration_divergence: Physics::kernel_gradient not set");
+  const double h = s.h[i];
+  double sum = 0;
+  for (const auto j : members) {
+    if (j == i) continue;
+    const Vec<3> dx = box.separation(s.pos[i], s.pos[j]);
+    const double r = dx.norm();
+    if (!(r < h) || r == 0) continue;
+    sum += s.mass[j] * (s.acc[i] - s.acc[j]).dot(dx) * g.kernel_gradient(r, h) / r;
+  }
+  return -s.grad_h[i] / s.rho[i] * sum;
 }
 
 const char* verdict_name(Verdict v) {
@@ -56,6 +70,8 @@ const char* verdict_name(Verdict v) {
       return "h >= r_acc";
     case Verdict::Diverging:
       return "div v >= 0";
+    case Verdict::AccelerationDiverging:
+      return "div a >= 0";
     case Verdict::NotActive:
       return "step not ending";
     case Verdict::InsideSink:
@@ -80,6 +96,10 @@ Verdict judge(const ParticleStore<3>& s, const Box<3>& box, std::size_t i,
   // test asks 2h < h_acc, its h half our kernel support).
   if (!(s.h[i] < p.accretion_radius)) return Verdict::Unresolved;
   if (!(s.div_v[i] < 0)) return Verdict::Diverging;
+  // BBP95's div a < 0: the gas is not only converging but its accelerations
+  // converge too, so pressure is not about to halt the collapse (a bounce).
+  if (!(acceleration_divergence(s, box, i, members, g) < 0))
+    return Verdict::AccelerationDiverging;
   // The candidate's own step ends now (its velocity is a full-step value);
   // members in mid-step enter with the state drift_bins predicted for this
   // tick (position, velocity, density, pressure: integrate/block_step.cpp).

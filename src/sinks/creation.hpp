@@ -8,6 +8,9 @@
 //!     2h < h_acc with its h half our support radius);
 //!   - is converging: div v < 0 at the candidate, whose step ends now
 //!     (members in mid-step count with the state the drift predicted);
+//!   - is collapsing, not bouncing: div a < 0 at the candidate (the SPH
+//!     estimate over its neighbours of the total accelerations' divergence;
+//!     BBP95's fourth test);
 //!   - is thermally bound enough: alpha = E_therm / |E_grav| <= 1/2;
 //!   - with rotation: alpha + beta <= 1, beta = E_rot / |E_grav|;
 //!   - is bound: E_kin + E_therm + E_grav < 0 (kinetic about its centre of mass);
@@ -28,6 +31,7 @@
 #include "core/box.hpp"
 #include "core/particle_store.hpp"
 #include "sinks/sink_params.hpp"
+#include "sinks/sink_physics.hpp"
 #include "tree/octree.hpp"
 
 namespace virial::sinks {
@@ -43,32 +47,18 @@ struct GroupEnergies {
   double total() const { return kin + therm + grav; }
 };
 
-//! Where the thermal energy of a member comes from.
-enum class ThermalEnergy {
-  //! u, evolved with the entropy (adiabatic gas).
-  Evolved,
-  //! 3/2 P / rho: the thermal energy of gas at the temperature kT / (mu m_H) =
-  //! P / rho with three degrees of freedom. For isothermal and barotropic gas
-  //! the store's u = P / ((gamma - 1) rho) is a bookkeeping value of the
-  //! high-density gamma (sph/eos.hpp), 5/3 too large for gamma = 1.4; BBP95's
-  //! alpha <= 1/2 is the Jeans criterion with E_therm = 3/2 M c_s^2 (a
-  //! uniform sphere has alpha = 5 R c_s^2 / (2 G M)); Phantom's creation
-  //! test uses 3/2 P / rho for isothermal gas too.
-  FromPressure
-};
-
-//! Physics the creation tests need: G, the Plummer-equivalent softening, the
-//! thermal energy's source.
-struct Physics {
-  double G = 1;
-  double softening = 0;
-  ThermalEnergy thermal = ThermalEnergy::Evolved;
-};
-
 //! The energies of the particles `members` of the store, offsets taken from
 //! members[0] (the candidate) to the nearest periodic image of each.
 GroupEnergies group_energies(const ParticleStore<3>& s, const Box<3>& box,
                              std::span<const std::uint32_t> members, const Physics& g);
+
+//! The SPH estimate of the divergence of the total acceleration at particle
+//! i over its neighbours j in `members` (those within its kernel support
+//! h_i), grad-h consistent like div v (sph/density.hpp):
+//! div a_i = -(f_i / rho_i) sum_j m_j (a_i - a_j) . (x_i - x_j) dW/dr(r_ij, h_i) / r_ij,
+//! offsets minimum-image. Needs g.kernel_gradient (std::invalid_argument otherwise).
+double acceleration_divergence(const ParticleStore<3>& s, const Box<3>& box, std::size_t i,
+                               std::span<const std::uint32_t> members, const Physics& g);
 
 //! Why a candidate did or did not become a sink (tests, diagnostics).
 enum class Verdict {
@@ -76,6 +66,7 @@ enum class Verdict {
   NotDense,
   Unresolved,
   Diverging,
+  AccelerationDiverging,
   NotActive,
   InsideSink,
   NotDensest,

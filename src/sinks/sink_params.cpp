@@ -16,8 +16,9 @@ const std::array kRows{
   param_row<&P::enabled>("enabled", any_value(),
       "sink particles (Bate, Bonnell & Price 1995): creation and accretion"),
   param_row<&P::density_threshold>("density_threshold", at_least(0),
-      "creation density: a gas particle denser than this may become a sink (> 0 and above the "
-      "initial maximum density when enabled)"),
+      "creation density in code units M/L^3 (from g/cm^3: times length_in_cm^3 / mass_in_g of "
+      "[units] or of the IC file's /Units): a gas particle denser than this may become a sink "
+      "(> 0 and above the initial maximum density when enabled)"),
   param_row<&P::accretion_radius>("accretion_radius", at_least(0),
       "accretion radius of new sinks (>= gravity.softening when enabled)"),
 };
@@ -34,8 +35,10 @@ void SinkParams::validate() const {
   if (!enabled) return;
   if (!(density_threshold > 0))
     throw InputError(
-        "sinks.density_threshold must be > 0 with sinks.enabled = true (the density above "
-        "which gas forms sinks, e.g. 1e-13 g/cm^3 in code units)");
+        "sinks.density_threshold must be > 0 with sinks.enabled = true: the density above which "
+        "gas forms sinks, in code units M/L^3 (the mass and length units of [units], or of the "
+        "IC file's /Units); a density in g/cm^3 times length_in_cm^3 / mass_in_g is the code "
+        "value (1e-12 g/cm^3 is 503 in the Boss-Bodenheimer ICs' units)");
   if (!(accretion_radius > 0))
     throw InputError("sinks.accretion_radius must be > 0 with sinks.enabled = true");
 }
@@ -58,8 +61,8 @@ void SinkParams::check_initial_density(double max_rho) const {
   if (!(density_threshold > max_rho))
     throw InputError("sinks.density_threshold = " + format_double(density_threshold) +
                      " is not above the largest initial gas density " + format_double(max_rho) +
-                     ": sinks would form at once in the initial conditions; raise "
-                     "sinks.density_threshold");
+                     " (both in code units M/L^3): sinks would form at once in the initial "
+                     "conditions; raise sinks.density_threshold");
 }
 
 }  // namespace virial::sinks

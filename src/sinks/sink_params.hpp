@@ -12,7 +12,7 @@ namespace virial::sinks {
 struct SinkParams {
   static constexpr std::string_view section = "sinks";
   bool enabled = false;
-  double density_threshold = 0;  //!< creation density [M/L^3]; > 0 when enabled
+  double density_threshold = 0;  //!< creation density [M/L^3, code units]; > 0 when enabled
   double accretion_radius = 0;   //!< accretion radius [L]; >= gravity.softening when enabled
 
   //! The rows of [sinks].

@@ -4,6 +4,7 @@
 //! the absorbed gas leaves the store; and the sinks' own time-step criterion.
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "core/box.hpp"
 #include "core/particle_store.hpp"
@@ -31,11 +32,25 @@ SinkPass form_and_accrete(ParticleStore<3>& s, const NeighbourSearch& near, cons
                           const SinkParams& p, const Physics& g,
                           std::span<const std::uint8_t> active);
 
-//! Lowers dt[i] of every sink to a fraction (kOrbitFraction) of the shortest
-//! two-body orbital time 2 pi sqrt(r^3 / (G (m_a + m_b))) to another sink, r
-//! no less than the softening's spline radius (the sinks' orbits in the time
-//! bins).
-void sink_timesteps(const ParticleStore<3>& s, const Physics& g, std::span<double> dt);
+//! A sink as its orbital time step needs it (plain data, so that every
+//! process's sinks can be gathered: integrate/distributed_sinks.cpp).
+struct SinkPoint {
+  double x[3];
+  double m;
+  std::uint64_t id;
+};
+
+//! The sinks of the store, in store order.
+std::vector<SinkPoint> sink_points(const ParticleStore<3>& s);
+
+//! Lowers dt[i] of every sink of the store to a fraction (kOrbitFraction) of
+//! the shortest two-body orbital time 2 pi sqrt(r^3 / (G (m_a + m_b))) to
+//! another sink of `sinks` (told apart by ID), r the minimum-image separation
+//! in a periodic box and no less than the softening's spline radius (the
+//! sinks' orbits in the time bins). One process: `sinks` are the store's own
+//! (sink_points); several: every process's.
+void sink_timesteps(const ParticleStore<3>& s, std::span<const SinkPoint> sinks, const Box<3>& box,
+                    const Physics& g, std::span<double> dt);
 
 //! Steps per two-body orbit of the closest sink pair: 1 / 50.
 inline constexpr double kOrbitFraction = 0.02;

@@ -5,6 +5,8 @@
 
 #include "core/particle_store.hpp"
 #include "gravity/softening.hpp"
+#include "sinks/sink_physics.hpp"
+#include "sph/kernels.hpp"
 
 namespace virial::sinks::testing {
 
@@ -44,13 +46,16 @@ inline ParticleStore<3> gas_store(std::size_t n) {
     s.u[i] = 0;
     s.rho[i] = 1;
     s.div_v[i] = 0;
+    s.grad_h[i] = 1;
     s.h[i] = 0.1;
   }
   return s;
 }
 
 //! A uniform ball of n gas particles of radius R, mass M, collapsing
-//! homologously (v = -c x), cold (u), potentials by direct (softened) sum.
+//! homologously (v = -c x), cold (u), potentials by direct (softened) sum,
+//! accelerations those of the uniform sphere, a = -G M x / R^3 (G = 1), and
+//! kernel supports h = 0.4 R (~20-25 neighbours for n = 300-400).
 inline ParticleStore<3> collapsing_ball(std::size_t n, double R, double M, double c, double u,
                                         double softening, std::uint64_t seed) {
   ParticleStore<3> s = gas_store(n);
@@ -68,6 +73,8 @@ inline ParticleStore<3> collapsing_ball(std::size_t n, double R, double M, doubl
     s.u[i] = u;
     s.rho[i] = M / (4.0 / 3 * 3.14159265358979 * R * R * R);
     s.div_v[i] = -3 * c;
+    s.acc[i] = -M / (R * R * R) * s.pos[i];
+    s.h[i] = 0.4 * R;
   }
   const double h_s = gravity::spline_radius(softening);
   for (std::size_t i = 0; i < n; ++i) {
@@ -77,6 +84,13 @@ inline ParticleStore<3> collapsing_ball(std::size_t n, double R, double M, doubl
     s.potential[i] = phi;
   }
   return s;
+}
+
+//! The physics of the tests: G, softening, thermal energy, and the cubic
+//! spline's gradient for the creation test's div a.
+inline Physics physics(double G, double softening,
+                       ThermalEnergy thermal = ThermalEnergy::Evolved) {
+  return Physics{G, softening, thermal, &sph::CubicSpline<3>::dW_dr};
 }
 
 }  // namespace virial::sinks::testing

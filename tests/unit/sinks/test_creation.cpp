@@ -54,7 +54,7 @@ TEST(SinkCreation, GroupEnergies) {
   s.u[0] = s.u[1] = 0.1;
   const std::vector<std::uint32_t> m{0, 1};
   const Box<3> open = Box<3>::open();
-  GroupEnergies e = group_energies(s, open, m, Physics{1.0, 0.0});
+  GroupEnergies e = group_energies(s, open, m, physics(1.0, 0.0));
   EXPECT_DOUBLE_EQ(e.grav, -0.25);
   EXPECT_DOUBLE_EQ(e.kin, 0.02);
   EXPECT_DOUBLE_EQ(e.therm, 0.1);
@@ -62,11 +62,11 @@ TEST(SinkCreation, GroupEnergies) {
   // Isothermal / barotropic gas: E_therm = sum 3/2 m P / rho, not the
   // bookkeeping u (here P / rho = 0.04: 2 x 0.5 x 1.5 x 0.04 = 0.06).
   s.pressure[0] = s.pressure[1] = 0.04;
-  e = group_energies(s, open, m, Physics{1.0, 0.0, ThermalEnergy::FromPressure});
+  e = group_energies(s, open, m, physics(1.0, 0.0, ThermalEnergy::FromPressure));
   EXPECT_DOUBLE_EQ(e.therm, 0.06);
   // Rotating instead: all of E_kin is rotational.
   s.vel[0] = Vec<3>(0, -0.2, 0), s.vel[1] = Vec<3>(0, 0.2, 0);
-  e = group_energies(s, open, m, Physics{1.0, 0.0});
+  e = group_energies(s, open, m, physics(1.0, 0.0));
   EXPECT_DOUBLE_EQ(e.rot, 0.02);
 }
 
@@ -85,7 +85,7 @@ TEST(SinkCreation, GroupEnergiesAcrossAPeriodicBoundary) {
   std::vector<std::uint32_t> m(s.size());
   std::iota(m.begin(), m.end(), 0u);
   const Box<3> box = Box<3>::cubic(1.0);
-  const Physics g{1.0, 0.001};
+  const Physics g = physics(1.0, 0.001);
   const GroupEnergies e0 = group_energies(s, box, m, g);
   ParticleStore<3> t = s;
   for (auto& x : t.pos) x = box.wrap(x + Vec<3>::Constant(0.5));
@@ -100,7 +100,7 @@ TEST(SinkCreation, GroupEnergiesAcrossAPeriodicBoundary) {
 
 TEST(SinkCreation, EachTestCanRefuse) {
   const SinkParams p = params();
-  const Physics g{1.0, 0.01};
+  const Physics g = physics(1.0, 0.01);
   const Box<3> box = Box<3>::open();
   // Cold collapsing ball (R = 0.5): E_grav ~ -3/5 G M^2 / R = -1.2, u = 0.01: alpha ~ 0.01.
   ParticleStore<3> s = collapsing_ball(300, 0.5, 1.0, 0.1, 0.01, 0.01, 3);
@@ -116,6 +116,13 @@ TEST(SinkCreation, EachTestCanRefuse) {
     auto t = s;
     t.div_v[i] = 0.1;
     EXPECT_EQ(judge(t, box, i, m, p, g, {}), Verdict::Diverging);
+  }
+  {
+    // Bouncing: the accelerations point outwards (pressure winning, a =
+    // +0.5 x), while the gas still converges (div v < 0) and is cold and bound.
+    auto t = s;
+    for (std::size_t j = 0; j < t.size(); ++j) t.acc[j] = 0.5 * t.pos[j];
+    EXPECT_EQ(judge(t, box, i, m, p, g, {}), Verdict::AccelerationDiverging);
   }
   {
     auto t = s;
@@ -167,7 +174,7 @@ TEST(SinkCreation, EachTestCanRefuse) {
       t.u[j] = t.pressure[j] / (0.4 * t.rho[j]);
     }
     EXPECT_EQ(judge(t, box, i, m, p, g, {}), Verdict::Hot);
-    const Physics baro{1.0, 0.01, ThermalEnergy::FromPressure};
+    const Physics baro = physics(1.0, 0.01, ThermalEnergy::FromPressure);
     EXPECT_EQ(judge(t, box, i, m, p, baro, {}), Verdict::Formed);
   }
   {
@@ -190,13 +197,14 @@ TEST(SinkCreation, FormsOneSinkAndConserves) {
   std::vector<double> phi = s.potential;
   std::nth_element(phi.begin(), phi.begin() + 19, phi.end());
   for (std::size_t j = 0; j < s.size(); ++j) s.rho[j] = s.potential[j] <= phi[19] ? 2.0 : 0.5;
+  for (auto& h : s.h) h = 0.15;  // resolved: below r_acc = 0.2, ~10 neighbours
   const Box<3> box = Box<3>::open();
   const auto tree = tree::build(s, box, tree::TreeParams{8, 0});
   const Totals before = totals(s);
   SinkParams p = params();
   p.accretion_radius = 0.2;
   std::vector<std::uint8_t> removed;
-  const std::size_t formed = form_sinks(s, tree, box, p, Physics{1.0, 0.01}, {}, removed);
+  const std::size_t formed = form_sinks(s, tree, box, p, physics(1.0, 0.01), {}, removed);
   EXPECT_EQ(formed, 1u);  // the other dense particles are inside its radius
   const auto n_removed = std::accumulate(removed.begin(), removed.end(), std::size_t{0});
   EXPECT_GT(n_removed, 10u);
@@ -216,4 +224,25 @@ TEST(SinkCreation, FormsOneSinkAndConserves) {
     EXPECT_NEAR(s.mass[j], (n_removed + 1) * 1.0 / 400, 1e-14);
   }
   EXPECT_EQ(sinks, 1u);
+}
+
+TEST(SinkCreation, AccelerationDivergenceOfALinearField) {
+  // a = -(x - x_i) about the candidate: div a = -3 exactly. The SPH
+  // estimate of a linear field is exact only for a well sampled
+  // neighbourhood; measured -3.22 on the ball's deepest particle (n = 300,
+  // h = 0.2, ~20 neighbours, f = 1, rho the ball's mean). The bounds (-6,
+  // -1.5) allow that sampling error; the sign is what the creation test reads.
+  ParticleStore<3> s = collapsing_ball(300, 0.5, 1.0, 0.1, 0.01, 0.01, 3);
+  const std::size_t i = deepest(s);
+  const auto m = group(s, i, 0.6);
+  for (std::size_t j = 0; j < s.size(); ++j) s.acc[j] = -(s.pos[j] - s.pos[i]);
+  const Box<3> box = Box<3>::open();
+  const double div = acceleration_divergence(s, box, i, m, physics(1.0, 0.01));
+  EXPECT_LT(div, -1.5);
+  EXPECT_GT(div, -6.0);
+  // A uniform acceleration has no divergence (to round-off).
+  for (auto& a : s.acc) a = Vec<3>(0.3, -0.2, 0.1);
+  EXPECT_NEAR(acceleration_divergence(s, box, i, m, physics(1.0, 0.01)), 0.0, 1e-12);
+  // Without the kernel gradient the test cannot be made: an error, not a pass.
+  EXPECT_THROW(acceleration_divergence(s, box, i, m, Physics{1.0, 0.01}), std::invalid_argument);
 }
