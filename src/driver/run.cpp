@@ -19,6 +19,7 @@
 #include "driver/output_schedule.hpp"
 #include "driver/params_file.hpp"
 #include "driver/progress.hpp"
+#include "driver/sink_log.hpp"
 #include "driver/statistics_log.hpp"
 #include "driver/stop_request.hpp"
 #include "integrate/diagnostics.hpp"
@@ -132,10 +133,15 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   const bool root = !several || st.comm->is_root();
   std::optional<StatisticsLog> stats;
   std::optional<ProgressLine> progress_line;
+  std::optional<SinkLog> sink_log;
+  const parallel::Communicator* comm = st.comm ? &*st.comm : nullptr;
   auto open_logs = [&] {
     if (!root) return;
     stats.emplace((fs::path(st.out_dir) / "statistics.txt").string(), appending, cosmo,
                   p.sinks.enabled);
+    if (p.sinks.enabled)
+      sink_log.emplace((fs::path(st.out_dir) / "sinks.txt").string(), appending, st.step,
+                       p.units.given() ? std::optional(p.units.system()) : std::nullopt);
     progress_line.emplace(sim.time(), end);
   };
   if (several)
@@ -222,7 +228,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   // isothermal or barotropic gas (the EOS radiates the work of compression)
   // and not with sinks (accreted gas takes its internal energy along).
   const bool energy_conserved =
-      !cosmo && !p.sinks.enabled && (!p.hydro.enabled || p.hydro.eos == "adiabatic");
+      !cosmo && !p.sinks.enabled && (!sim.hydro() || sim.hydro()->evolves_entropy());
   auto rel_error = [&](const Conserved& c) {
     return st.E_tot0 != 0 ? std::abs(c.E_tot() - st.E_tot0) / std::abs(st.E_tot0) : 0.0;
   };
@@ -242,6 +248,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     if (stats)
       stats->write(st.step, clock.time(sim.time()), 0.0, c0, 0.0, n_total,
                    clock.scale_factor(sim.time()));
+    log_sinks(sink_log, sim, comm, st.step, true);
     const std::string path = write_snapshot();
     progress.message("virial: " + path + " at " +
                      (cosmo ? when() : "t = " + std::to_string(sim.time())) +
@@ -286,6 +293,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     } else {
       stats->write(st.step, sim.time(), dt, c, wall, n_active);
     }
+    log_sinks(sink_log, sim, comm, st.step, lands);
     if (root) clamps.check(sim.density_stats().n_grad_h_clamped, sim.time(), *progress_line);
     if (lands) {
       const std::string path = write_snapshot();

@@ -19,11 +19,8 @@
 #include "integrate/distributed_sinks.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <numbers>
 #include <vector>
 
-#include "gravity/softening.hpp"
 #include "parallel/exchange.hpp"
 #include "parallel/store_ops.hpp"
 #include "sinks/accretion.hpp"
@@ -44,13 +41,6 @@ struct Origin {
   std::int32_t rank;
   std::uint32_t index;
   std::uint8_t active;
-};
-
-//! A sink as the time-step criterion needs it.
-struct SinkPoint {
-  double x[3];
-  double m;
-  std::uint64_t id;
 };
 
 //! Every process's `mine`, concatenated in rank order, on every process.
@@ -133,7 +123,7 @@ sinks::SinkPass distributed_sink_pass(const parallel::Communicator& comm, Partic
   };
   std::vector<std::uint8_t> removed(all.size(), 0);
   r.formed = sinks::form_sinks(all, near, box, p, g, all_active, removed);
-  r.accreted = sinks::accrete(all, box, g.G, all_active, removed);
+  r.accreted = sinks::accrete(all, box, g, all_active, removed);
   for (const auto d : removed) r.removed += d != 0;
   // This process's outcome: its surviving rows back (sinks new or grown;
   // the rest unchanged, bit for bit), its absorbed particles out.
@@ -154,23 +144,9 @@ sinks::SinkPass distributed_sink_pass(const parallel::Communicator& comm, Partic
 }
 
 void distributed_sink_timesteps(const parallel::Communicator& comm, const ParticleStore<3>& s,
-                                const sinks::Physics& g, std::span<double> dt) {
-  std::vector<SinkPoint> mine;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (s.type[i] == ParticleType::Sink)
-      mine.push_back({{s.pos[i][0], s.pos[i][1], s.pos[i][2]}, s.mass[i], s.id[i]});
-  const std::vector<SinkPoint> all = to_all(comm, mine);
-  // sinks::sink_timesteps' arithmetic, pair for pair (a minimum: any order).
-  const double r_min = gravity::spline_radius(g.softening);
-  for (std::size_t a = 0; a < s.size(); ++a) {
-    if (s.type[a] != ParticleType::Sink) continue;
-    for (const SinkPoint& b : all) {
-      if (b.id == s.id[a]) continue;
-      const double r = std::max(r_min, (s.pos[a] - Vec<3>(b.x[0], b.x[1], b.x[2])).norm());
-      const double t_orb = 2 * std::numbers::pi * std::sqrt(r * r * r / (g.G * (s.mass[a] + b.m)));
-      dt[a] = std::min(dt[a], sinks::kOrbitFraction * t_orb);
-    }
-  }
+                                const Box<3>& box, const sinks::Physics& g, std::span<double> dt) {
+  const std::vector<sinks::SinkPoint> all = to_all(comm, sinks::sink_points(s));
+  sinks::sink_timesteps(s, all, box, g, dt);
 }
 
 }  // namespace virial::integrate

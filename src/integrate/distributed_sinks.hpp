@@ -27,6 +27,6 @@ sinks::SinkPass distributed_sink_pass(const parallel::Communicator& comm, Partic
 
 //! sinks::sink_timesteps for the local sinks against every process's sinks. Collective.
 void distributed_sink_timesteps(const parallel::Communicator& comm, const ParticleStore<3>& store,
-                                const sinks::Physics& g, std::span<double> dt);
+                                const Box<3>& box, const sinks::Physics& g, std::span<double> dt);
 
 }  // namespace virial::integrate

@@ -131,6 +131,8 @@ class Simulation {
   //! Sinks formed and gas particles accreted by sinks since the start (src/sinks).
   std::uint64_t sinks_formed() const { return sinks_formed_; }
   std::uint64_t sink_accretions() const { return sink_accretions_; }
+  //! The hydro solver, its variants resolved (null without hydro or gas).
+  const sph::HydroSolver<Dim>* hydro() const { return hydro_.get(); }
   //! Restores both counts (a restart from a checkpoint).
   void set_sink_counts(std::uint64_t formed, std::uint64_t accreted) {
     sinks_formed_ = formed;

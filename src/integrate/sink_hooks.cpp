@@ -15,10 +15,12 @@ void Simulation<Dim>::sink_pass(std::span<const std::uint8_t> active) {
     if (!params_.sinks.enabled) return;
     ScopedTimer t(times_.integrate);
     // Isothermal and barotropic gas carry a bookkeeping u (sph/eos.hpp): the
-    // creation test takes 3/2 P / rho instead (sinks/creation.hpp).
+    // creation test takes 3/2 P / rho instead (sinks/sink_physics.hpp).
+    // check_run made sure there are gravity and hydro.
     const sinks::Physics g{params_.gravity.G, params_.gravity.softening,
-                           params_.hydro.eos == "adiabatic" ? sinks::ThermalEnergy::Evolved
-                                                            : sinks::ThermalEnergy::FromPressure};
+                           hydro_->evolves_entropy() ? sinks::ThermalEnergy::Evolved
+                                                     : sinks::ThermalEnergy::FromPressure,
+                           hydro_->kernel_gradient()};
     // Several processes: the counts are over all of them, alike on each.
     const sinks::SinkPass r =
         distributed() ? distributed_sink_pass(*comm_, store_, tree_, box_, params_.sinks, g, active)
@@ -43,9 +45,9 @@ void Simulation<Dim>::sink_timesteps(std::span<double> dt) const {
     if (!params_.sinks.enabled) return;
     const sinks::Physics g{params_.gravity.G, params_.gravity.softening};
     if (distributed())
-      distributed_sink_timesteps(*comm_, store_, g, dt);
+      distributed_sink_timesteps(*comm_, store_, box_, g, dt);
     else
-      sinks::sink_timesteps(store_, g, dt);
+      sinks::sink_timesteps(store_, sinks::sink_points(store_), box_, g, dt);
   } else {
     (void)dt;
   }

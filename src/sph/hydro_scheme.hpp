@@ -41,6 +41,8 @@ class HydroScheme final : public HydroSolver<K::dim> {
     compute_hydro_forces<K>(s, t, b, viscosity_, std::span<const double>(c), E::evolves_entropy,
                             params_.gamma, active, limiter, this->hubble_flow_);
   }
+  bool evolves_entropy() const override { return E::evolves_entropy; }
+  typename HydroSolver<Dim>::KernelGradient kernel_gradient() const override { return &K::dW_dr; }
   void timesteps(const ParticleStore<Dim>& s, std::span<double> dt) const override {
     courant_timesteps(s, eos_, params_.courant, dt);
   }

@@ -54,6 +54,13 @@ class HydroSolver {
   void forces(ParticleStore<Dim>& store, const tree::Octree<Dim>& tree, const Box<Dim>& box) const {
     forces(store, tree, box, {}, nullptr);
   }
+  //! The chosen equation of state evolves the entropy (E::evolves_entropy,
+  //! sph/eos.hpp): adiabatic gas, whose u is its thermal energy and whose
+  //! E_tot is conserved; isothermal and barotropic gas carry a bookkeeping u.
+  virtual bool evolves_entropy() const = 0;
+  //! dW/dr(r, h) of the chosen kernel, support radius h [1/L^(Dim+1)].
+  using KernelGradient = double (*)(double r, double h);
+  virtual KernelGradient kernel_gradient() const = 0;
   //! Per-particle Courant steps (+infinity for non-gas; sph/timestep.hpp).
   virtual void timesteps(const ParticleStore<Dim>& store, std::span<double> dt) const = 0;
   //! The smallest Courant step (+infinity without gas).

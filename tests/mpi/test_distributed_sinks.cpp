@@ -17,6 +17,7 @@
 #include "mpi_test_util.hpp"
 #include "parallel/store_ops.hpp"
 #include "parallel/unique_ids.hpp"
+#include "sph/kernels.hpp"
 #include "tree/octree.hpp"
 
 namespace virial::parallel::test {
@@ -194,8 +195,10 @@ void put_gas(ParticleStore<3>& s, std::uint64_t id, const Vec<3>& x, double m, d
   one.pos[0] = x;
   one.mass[0] = m;
   one.rho[0] = rho;
-  one.h[0] = 0.1;       // below r_acc: resolved
+  one.h[0] = 0.29;      // below r_acc: resolved, the members at 0.25 its neighbours
+  one.grad_h[0] = 1;
   one.div_v[0] = -1;    // converging
+  one.acc[0] = -x;      // and accelerating inwards: div a < 0
   one.u[0] = 1e-6;      // cold: alpha ~ 0
   one.pressure[0] = 0;  // (Evolved thermal energy: u)
   append_store(s, one);
@@ -230,7 +233,7 @@ TEST(DistributedSinks, NewSinkAccretesAnotherProcessesGasBeyondItsCandidatesRadi
   p.enabled = true;
   p.density_threshold = 6;  // the members (5) are no candidates: no balls of their own
   p.accretion_radius = 0.3;
-  const sinks::Physics g{1, 0.01, sinks::ThermalEnergy::Evolved};
+  const sinks::Physics g{1, 0.01, sinks::ThermalEnergy::Evolved, &sph::CubicSpline<3>::dW_dr};
   const Box<3> box = Box<3>::open();
   // One process: the whole set.
   ParticleStore<3> ref = all;
