@@ -65,8 +65,8 @@ std::pair<double, double> mass_and_lz(const ParticleStore<3>& s) {
 TEST(SinkCollapse, ColdSphereFallsInOnTheFreeFallTime) {
   // M = R = G = 1, N ~ 8000 on a lattice, isothermal c_s = 0.05 (thermal over
   // gravitational energy 1.5 c_s^2 / 0.6 = 0.6 %), softening 0.005. Sinks on
-  // (threshold 100 rho0, r_acc 0.02), so the run carries their hooks; they
-  // would form after the measured time.
+  // (threshold 100 rho0, r_acc 0.02): they form after the measured time, and
+  // the run goes on until one has.
   std::string how;
   const auto pts = ics::uniform_sphere_points(8000, 1.0, false, 1, 50, how);
   const std::size_t n = pts.size();
@@ -100,7 +100,9 @@ TEST(SinkCollapse, ColdSphereFallsInOnTheFreeFallTime) {
   const auto [M0, L0] = mass_and_lz(sim.store());
   double t_prev = 0, r_prev = r0, t_hit = -1;
   const double dt_out = t_ff / 64;
-  while (t_hit < 0 && sim.time() < 1.2 * t_ff) {
+  // On past the measured time until the first sink forms (the centre
+  // passes 100 rho0 at r / r0 ~ 0.2), so that the run's mass check sees one.
+  while ((t_hit < 0 || sim.sinks_formed() == 0) && sim.time() < 1.2 * t_ff) {
     const double target_time = sim.time() + dt_out;
     integrate::BinStep b;
     do {
@@ -108,7 +110,8 @@ TEST(SinkCollapse, ColdSphereFallsInOnTheFreeFallTime) {
       ASSERT_EQ(b.too_short, 0.0);
     } while (!b.synchronised);
     const double r = lagrangian_radius(sim.store(), 0.5) / r0;
-    if (r <= target) t_hit = t_prev + (sim.time() - t_prev) * (r_prev - target) / (r_prev - r);
+    if (t_hit < 0 && r <= target)
+      t_hit = t_prev + (sim.time() - t_prev) * (r_prev - target) / (r_prev - r);
     t_prev = sim.time();
     r_prev = r;
   }
@@ -126,8 +129,12 @@ TEST(SinkCollapse, ColdSphereFallsInOnTheFreeFallTime) {
       static_cast<unsigned long long>(sim.sink_accretions()), std::abs(M1 - M0), L0, L1);
   // Measured +0.38 % (t = 1.0288 against 1.0249); the issue asks for 5 %.
   EXPECT_NEAR(t_hit / t_theory, 1.0, 0.05);
-  // Sinks (threshold 100 rho0) form only after this time; the mass is that
-  // of the initial conditions to round-off.
+  // Sinks (threshold 100 rho0) form after this time, as the centre passes
+  // 100 rho0: measured 14 sinks of total mass 0.151 with 140 accretions by
+  // t = t_ff, |dM| = 1.4e-14 (asserted 1e-12: round-off of the absorptions).
+  // Mutation: form_and_accrete doing nothing fails the first two.
+  EXPECT_GE(sim.sinks_formed(), 1u);
+  EXPECT_GT(m_sinks, 0.01);
   EXPECT_NEAR(M1, M0, 1e-12);
 }
 
@@ -195,10 +202,9 @@ TEST(SinkCollapse, SinkInAKeplerianDiscKeepsTheAngularMomentum) {
       "(%.2e of the disc's), sink drift %.2e, |dM| = %.1e\n",
       static_cast<unsigned long long>(sim.sink_accretions()), L0, L1, L1 / L0 - 1, spin,
       spin / L_disc0, st.pos[sink].norm(), std::abs(M1 - M0));
-  // Measured: 22 particles accreted (their L is the sink's spin, 2.35e-3 of
-  // the disc's), L_z about the centre of mass -8.75e-5 (asserted 1e-3: the
-  // tree's and the time bins' errors; about the origin it was +4.4e-3, the
-  // drift of the centre of mass), |dM| = 8.9e-16, sink 8.8e-3 from the
+  // Measured: 24 particles accreted (their L is the sink's spin, 2.62e-3 of
+  // the disc's), L_z about the centre of mass -3.66e-4 (asserted 1e-3: the
+  // tree's and the time bins' errors), |dM| = 1.1e-15, sink 3.6e-3 from the
   // origin (asserted 0.02: it stays at the centre).
   EXPECT_NEAR(M1, M0, 1e-12);
   EXPECT_NEAR(L1 / L0, 1.0, 1e-3);
