@@ -10,7 +10,7 @@
 //!     (members in mid-step count with the state the drift predicted);
 //!   - is collapsing, not bouncing: div a < 0 at the candidate (the SPH
 //!     estimate over its neighbours of the total accelerations' divergence;
-//!     BBP95's fourth test);
+//!     one of BBP95's tests);
 //!   - is thermally bound enough: alpha = E_therm / |E_grav| <= 1/2;
 //!   - with rotation: alpha + beta <= 1, beta = E_rot / |E_grav|;
 //!   - is bound: E_kin + E_therm + E_grav < 0 (kinetic about its centre of mass);
