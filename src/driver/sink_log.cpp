@@ -56,8 +56,7 @@ std::string header(const std::optional<UnitSystem>& units) {
 
 }  // namespace
 
-std::vector<SinkState> gather_sinks(const ParticleStore<3>& s,
-                                    const parallel::Communicator* comm) {
+std::vector<SinkState> gather_sinks(const ParticleStore<3>& s, const parallel::Communicator* comm) {
   std::vector<SinkState> mine;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s.type[i] == ParticleType::Sink)
@@ -119,8 +118,7 @@ void SinkLog::read_back(std::uint64_t step) {
   }
   std::error_code ec;
   fs::rename(tmp, path_, ec);
-  if (ec)
-    throw RuntimeFailure("cannot replace '" + path_ + "' for the restart: " + ec.message());
+  if (ec) throw RuntimeFailure("cannot replace '" + path_ + "' for the restart: " + ec.message());
 }
 
 void SinkLog::record(std::uint64_t step, double time, std::span<const SinkState> sinks, bool due) {
@@ -138,8 +136,8 @@ void SinkLog::record(std::uint64_t step, double time, std::span<const SinkState>
       rate = (k.mass - it->second.mass) / (time - it->second.time);
     n = std::fprintf(file_, "%llu %.17g %llu %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.10e\n",
                      static_cast<unsigned long long>(step), time,
-                     static_cast<unsigned long long>(k.id), k.mass, k.x[0], k.x[1], k.x[2],
-                     k.v[0], k.v[1], k.v[2], rate);
+                     static_cast<unsigned long long>(k.id), k.mass, k.x[0], k.x[1], k.x[2], k.v[0],
+                     k.v[1], k.v[2], rate);
     if (n < 0) break;
     last_[k.id] = {time, k.mass};
   }

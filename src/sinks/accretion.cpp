@@ -10,8 +10,7 @@
 namespace virial::sinks {
 
 std::vector<std::int64_t> accretion_targets(const ParticleStore<3>& s, const Box<3>& box,
-                                            const Physics& g,
-                                            std::span<const std::uint8_t> active,
+                                            const Physics& g, std::span<const std::uint8_t> active,
                                             std::span<const std::uint8_t> removed) {
   const std::size_t n = s.size();
   std::vector<std::uint32_t> sinks;

@@ -23,8 +23,7 @@ namespace virial::sinks {
 //! and gas as they are now (the order of accretion within a pass does not
 //! change who goes where).
 std::vector<std::int64_t> accretion_targets(const ParticleStore<3>& s, const Box<3>& box,
-                                            const Physics& g,
-                                            std::span<const std::uint8_t> active,
+                                            const Physics& g, std::span<const std::uint8_t> active,
                                             std::span<const std::uint8_t> removed);
 
 //! Absorbs the targets' gas into their sinks in store order and marks it in

@@ -39,9 +39,7 @@ struct Physics {
   double spline_radius() const { return gravity::spline_radius(softening); }
   //! The pair potential per G m_a m_b at distance r: w(r / h_s) / h_s, which
   //! is -1 / r beyond h_s (gravity/softening.hpp).
-  double pair_potential(double r) const {
-    return gravity::softened_potential(r, spline_radius());
-  }
+  double pair_potential(double r) const { return gravity::softened_potential(r, spline_radius()); }
   //! Squared specific angular momentum of a circular orbit of radius r about
   //! mass M in that potential: v_c^2 r^2 = G M g(r) r^4, G M r beyond h_s.
   double circular_j2(double M, double r) const {

@@ -195,7 +195,7 @@ void put_gas(ParticleStore<3>& s, std::uint64_t id, const Vec<3>& x, double m, d
   one.pos[0] = x;
   one.mass[0] = m;
   one.rho[0] = rho;
-  one.h[0] = 0.29;      // below r_acc: resolved, the members at 0.25 its neighbours
+  one.h[0] = 0.29;  // below r_acc: resolved, the members at 0.25 its neighbours
   one.grad_h[0] = 1;
   one.div_v[0] = -1;    // converging
   one.acc[0] = -x;      // and accelerating inwards: div a < 0

@@ -221,6 +221,14 @@ r = virial("restart", scut, "--threads", "1")
 check(r.returncode == 0, "sink run: restart continues: " + r.stderr.strip()[-200:])
 got = sink_counts(r.stdout)
 check(got == want, f"sink counts after a restart are the whole run's ({got} vs {want})")
+# sinks.txt: the restart cuts the rows after its checkpoint and continues,
+# so the file is the uninterrupted run's, row for row.
+with open(os.path.join(sref, "sinks.txt")) as f:
+    sinks_ref = f.read()
+with open(os.path.join(scut, "sinks.txt")) as f:
+    sinks_cut = f.read()
+check(sinks_ref.count("\n") > 3, "sink run: sinks.txt has rows")
+check(sinks_cut == sinks_ref, "sink run: sinks.txt after a restart is the uninterrupted run's")
 
 # 3. A failing write (file-size limit between a snapshot and a checkpoint).
 full = os.path.join(work, "full")

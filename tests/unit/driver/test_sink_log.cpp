@@ -45,8 +45,12 @@ struct Script {
 Script script() {
   auto at = [](std::uint64_t id, double m) { return SinkState{id, m, {0.1, 0.2, 0.3}, {1, 2, 3}}; };
   Script s;
-  s.sinks = {{at(7, 1.0)},           {at(7, 1.5)},           {at(7, 1.5)},
-             {at(3, 0.2), at(7, 1.8)}, {at(3, 0.2), at(7, 2.0)}, {at(3, 0.2), at(7, 2.0)}};
+  s.sinks = {{at(7, 1.0)},
+             {at(7, 1.5)},
+             {at(7, 1.5)},
+             {at(3, 0.2), at(7, 1.8)},
+             {at(3, 0.2), at(7, 2.0)},
+             {at(3, 0.2), at(7, 2.0)}};
   s.due = {false, false, true, false, false, true};
   return s;
 }
@@ -54,8 +58,9 @@ Script script() {
 class SinkLogFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("virial_sinklog_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("virial_sinklog_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -67,7 +72,8 @@ TEST_F(SinkLogFile, RowsWhenASinkFormsOrGrowsAndAtSnapshots) {
   const Script s = script();
   {
     SinkLog log(path("sinks.txt"), false, 0, std::nullopt);
-    for (std::size_t k = 0; k < s.sinks.size(); ++k) log.record(k + 1, 0.5 * (k + 1), s.sinks[k], s.due[k]);
+    for (std::size_t k = 0; k < s.sinks.size(); ++k)
+      log.record(k + 1, 0.5 * (k + 1), s.sinks[k], s.due[k]);
   }
   const std::string text = read_text(path("sinks.txt"));
   EXPECT_NE(text.find("# step time ID mass x y z vx vy vz dM_dt"), std::string::npos) << text;
@@ -139,13 +145,13 @@ TEST_F(SinkRunLog, FinalRowsMatchTheLastSnapshot) {
   const ParticleStore<3> ball = test_support::cold_lattice_ball(0);
   io::SnapshotMeta meta;
   io::write_snapshot(path("ball.h5"), ball, Box<3>::open(), meta);
-  std::ofstream(path("params.toml")) << "[ic]\nfile = \"" << path("ball.h5")
-                                      << "\"\n[output]\ndir = \"" << path("out")
-                                      << "\"\ninterval = 0.2\n[time]\nt_end = 0.6\n"
-                                         "[hydro]\neos = \"isothermal\"\nsound_speed = 0.03\n"
-                                         "[gravity]\nsoftening = 0.02\n"
-                                         "[sinks]\nenabled = true\ndensity_threshold = 0.3\n"
-                                         "accretion_radius = 0.3\n";
+  std::ofstream(path("params.toml"))
+      << "[ic]\nfile = \"" << path("ball.h5") << "\"\n[output]\ndir = \"" << path("out")
+      << "\"\ninterval = 0.2\n[time]\nt_end = 0.6\n"
+         "[hydro]\neos = \"isothermal\"\nsound_speed = 0.03\n"
+         "[gravity]\nsoftening = 0.02\n"
+         "[sinks]\nenabled = true\ndensity_threshold = 0.3\n"
+         "accretion_radius = 0.3\n";
   std::string out;
   ASSERT_EQ(run(path("params.toml"), out), 0) << out;
   const std::string text = read_text(path("out/sinks.txt"));

@@ -88,8 +88,7 @@ inline ParticleStore<3> collapsing_ball(std::size_t n, double R, double M, doubl
 
 //! The physics of the tests: G, softening, thermal energy, and the cubic
 //! spline's gradient for the creation test's div a.
-inline Physics physics(double G, double softening,
-                       ThermalEnergy thermal = ThermalEnergy::Evolved) {
+inline Physics physics(double G, double softening, ThermalEnergy thermal = ThermalEnergy::Evolved) {
   return Physics{G, softening, thermal, &sph::CubicSpline<3>::dW_dr};
 }
 

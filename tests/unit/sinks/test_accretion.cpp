@@ -89,11 +89,14 @@ TEST(Accretion, InactiveGasOrSinksWait) {
   s.accretion_radius[0] = 0.1;
   s.pos[1] = Vec<3>(0.05, 0, 0);
   std::vector<std::uint8_t> removed;
-  EXPECT_EQ(accrete(s, Box<3>::open(), physics(1.0, 0.0), std::vector<std::uint8_t>{1, 0}, removed), 0u);
+  EXPECT_EQ(accrete(s, Box<3>::open(), physics(1.0, 0.0), std::vector<std::uint8_t>{1, 0}, removed),
+            0u);
   removed.clear();
-  EXPECT_EQ(accrete(s, Box<3>::open(), physics(1.0, 0.0), std::vector<std::uint8_t>{0, 1}, removed), 0u);
+  EXPECT_EQ(accrete(s, Box<3>::open(), physics(1.0, 0.0), std::vector<std::uint8_t>{0, 1}, removed),
+            0u);
   removed.clear();
-  EXPECT_EQ(accrete(s, Box<3>::open(), physics(1.0, 0.0), std::vector<std::uint8_t>{1, 1}, removed), 1u);
+  EXPECT_EQ(accrete(s, Box<3>::open(), physics(1.0, 0.0), std::vector<std::uint8_t>{1, 1}, removed),
+            1u);
 }
 
 TEST(Accretion, GoesToTheSinkItIsMostBoundTo) {
@@ -123,7 +126,8 @@ TEST(Accretion, AcrossAPeriodicBoundary) {
   s.mass[1] = 1e-3;
   s.pos[1] = Vec<3>(0.98, 0.5, 0.5), s.vel[1] = Vec<3>(0.1, 0.2, 0);
   const Vec<3> p0 = s.mass[0] * s.vel[0] + s.mass[1] * s.vel[1];
-  EXPECT_EQ(accretion_targets(s, Box<3>::open(), physics(1.0, 0.0), {}, {})[1], -1);  // 0.97 away: not in
+  EXPECT_EQ(accretion_targets(s, Box<3>::open(), physics(1.0, 0.0), {}, {})[1],
+            -1);  // 0.97 away: not in
   std::vector<std::uint8_t> removed;
   ASSERT_EQ(accrete(s, box, physics(1.0, 0.0), {}, removed), 1u);
   remove_particles(s, removed);
