@@ -100,9 +100,11 @@ TEST(SinkCollapse, ColdSphereFallsInOnTheFreeFallTime) {
   const auto [M0, L0] = mass_and_lz(sim.store());
   double t_prev = 0, r_prev = r0, t_hit = -1;
   const double dt_out = t_ff / 64;
-  // On past the measured time until the first sink forms (the centre
-  // passes 100 rho0 at r / r0 ~ 0.2), so that the run's mass check sees one.
-  while ((t_hit < 0 || sim.sinks_formed() == 0) && sim.time() < 1.2 * t_ff) {
+  // On past the measured time until the first sinks form (in the output
+  // interval ending at t_ff, once the kernel supports have shrunk below r_acc),
+  // so that the run's mass check sees them; t_ff bounds the run when none
+  // forms (past it the collapse without sinks takes minutes).
+  for (int chunk = 0; chunk < 64 && (t_hit < 0 || sim.sinks_formed() == 0); ++chunk) {
     const double target_time = sim.time() + dt_out;
     integrate::BinStep b;
     do {
@@ -129,10 +131,10 @@ TEST(SinkCollapse, ColdSphereFallsInOnTheFreeFallTime) {
       static_cast<unsigned long long>(sim.sink_accretions()), std::abs(M1 - M0), L0, L1);
   // Measured +0.38 % (t = 1.0288 against 1.0249); the issue asks for 5 %.
   EXPECT_NEAR(t_hit / t_theory, 1.0, 0.05);
-  // Sinks (threshold 100 rho0) form after this time, as the centre passes
-  // 100 rho0: measured 14 sinks of total mass 0.151 with 140 accretions by
-  // t = t_ff, |dM| = 1.4e-14 (asserted 1e-12: round-off of the absorptions).
-  // Mutation: form_and_accrete doing nothing fails the first two.
+  // Sinks form after this time: measured 14 sinks of total mass 0.151 with
+  // 140 accretions by t = t_ff, |dM| = 1.4e-14 (asserted 1e-12: round-off of
+  // the absorptions). Mutation: form_and_accrete doing nothing fails the
+  // first two.
   EXPECT_GE(sim.sinks_formed(), 1u);
   EXPECT_GT(m_sinks, 0.01);
   EXPECT_NEAR(M1, M0, 1e-12);

@@ -55,6 +55,21 @@ TEST(Variants, FactoryResolvesEveryCombinationAndTheDimensionDefault) {
   EXPECT_THROW(make_hydro_solver<3>(p), InputError);
 }
 
+TEST(Variants, SolverExposesTheChosenTypesProperties) {
+  // What the sinks' creation test and the run's |dE/E| report read instead
+  // of comparing hydro.eos by name: the EOS type's evolves_entropy and the
+  // kernel type's dW/dr. Mutation: a constant evolves_entropy fails.
+  HydroParams p;
+  for (const char* eos : {"adiabatic", "isothermal", "barotropic"}) {
+    p.eos = eos;
+    EXPECT_EQ(make_hydro_solver<3>(p)->evolves_entropy(), p.eos == "adiabatic") << eos;
+  }
+  p.kernel = "wendland-c4";
+  EXPECT_EQ(make_hydro_solver<3>(p)->kernel_gradient(), &WendlandC4<3>::dW_dr);
+  p.kernel = "cubic";
+  EXPECT_EQ(make_hydro_solver<3>(p)->kernel_gradient()(0.3, 1.0), CubicSpline<3>::dW_dr(0.3, 1.0));
+}
+
 TEST(Variants, ConstantViscosityIsBalsaraWithUnitSwitchBitForBit) {
   // The constant-alpha pair term is the Balsara one with f = 1 for both
   // particles: the two must agree exactly, and the Balsara switch must damp
