@@ -2,6 +2,8 @@
 #include "gravity/gravity_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 #include "gravity/opening.hpp"
@@ -17,6 +19,7 @@ class TreeGravitySolver final : public GravitySolver {
  public:
   explicit TreeGravitySolver(const GravityParams& p) : params_(p), opening_(O::from(p)) {}
   const GravityParams& params() const override { return params_; }
+  void set_softening(double eps) override { params_.softening = checked_softening(eps); }
   GravityStats accelerations(ParticleStore<3>& store, const tree::Octree<3>& tree, bool first,
                              std::span<const std::uint8_t> active) const override {
     if constexpr (O::needs_old_acceleration) {
@@ -33,6 +36,13 @@ class TreeGravitySolver final : public GravitySolver {
 };
 
 }  // namespace
+
+double checked_softening(double eps) {
+  if (!(eps > 0) || !std::isfinite(eps))
+    throw std::invalid_argument("GravitySolver::set_softening: eps = " + format_double(eps) +
+                                " is not a length > 0");
+  return eps;
+}
 
 double GravitySolver::timestep(const ParticleStore<3>& store) const {
   // The largest |a| gives the smallest step: one square root instead of N.

@@ -21,8 +21,16 @@ class MeshProcesses;  // gravity/periodic/mesh_processes.hpp
 class GravitySolver {
  public:
   virtual ~GravitySolver() = default;
-  //! The parameters the solver was made from.
+  //! The parameters the solver was made from (with the softening of set_softening).
   virtual const GravityParams& params() const = 0;
+  //! A new softening length eps > 0 [L] for the next force computations, the
+  //! solver's tables and mesh kept (they do not depend on it): comoving runs
+  //! cap the comoving softening at eps_max_phys / a as a grows.
+  virtual void set_softening(double eps) = 0;
+  //! How many times the solver has tabulated its periodic correction or made
+  //! its mesh (Ewald table, TreePM mesh; 0 for open boundaries): once per
+  //! run unless the particle count changes.
+  virtual std::uint64_t tables_built() const { return 0; }
   //! Sets store.acc_grav and store.potential of every particle from the tree
   //! (built or refitted over the current positions). `first`: no previous
   //! accelerations exist (a criterion that needs them falls back to geometric).
@@ -62,6 +70,10 @@ class GravitySolver {
   //! (docs/physics.md §7; Springel 2005 eq. 34); +infinity if no particle accelerates.
   double timestep(const ParticleStore<3>& store) const;
 };
+
+//! eps when it is a softening length (> 0, finite); std::invalid_argument
+//! otherwise (the check of every set_softening).
+double checked_softening(double eps);
 
 //! The solver for `params` in `box`: checks what a run needs beyond the rows
 //! (softening > 0, since the gravity step is proportional to sqrt(eps)),

@@ -146,7 +146,8 @@ double Simulation<Dim>::assign_steps() {
     if (store_.ti_end[i] == ti_now_ && coord_.comoving()) {
       const StepFactors& f = open_f[bin_of(steps[i])];
       store_.vel_half[i] = kicked(i, store_.vel[i], f);
-      if (is_gas) store_.entropy_half[i] = store_.entropy[i] + store_.dentropy_dt[i] * f.kick_hydro;
+      if (is_gas)
+        store_.entropy_half[i] = store_.entropy[i] + store_.dentropy_dt[i] * f.kick_entropy;
       store_.ti_begin[i] = ti_now_;
       store_.ti_end[i] = ti_now_ + steps[i];
     } else if (store_.ti_end[i] == ti_now_) {  // the opening half-kick of the new step
@@ -170,7 +171,7 @@ double Simulation<Dim>::assign_steps() {
             line_.time(store_.ti_begin[i]) + 0.5 * line_.span(end - store_.ti_begin[i]);
         const StepFactors f = coord_.factors(mid_new, mid_new + cut);
         store_.vel_half[i] = kicked(i, store_.vel_half[i], {0, -f.kick_grav, -f.kick_hydro});
-        store_.entropy_half[i] -= store_.dentropy_dt[i] * f.kick_hydro;
+        store_.entropy_half[i] -= store_.dentropy_dt[i] * f.kick_entropy;
       } else {
         store_.vel_half[i] -= store_.acc[i] * cut;
         store_.entropy_half[i] -= store_.dentropy_dt[i] * cut;
@@ -218,7 +219,7 @@ void Simulation<Dim>::drift_bins(Tick ti_next) {
     }
     if (!gas || store_.type[i] != ParticleType::Gas) continue;
     store_.entropy[i] =
-        store_.entropy_half[i] + store_.dentropy_dt[i] * (comoving ? pf[i].kick_hydro : dtp);
+        store_.entropy_half[i] + store_.dentropy_dt[i] * (comoving ? pf[i].kick_entropy : dtp);
     if (store_.ti_end[i] != ti_next) {  // stays inactive: h and rho follow div v (GADGET-2)
       const double dv = store_.div_v[i] * dt;
       store_.h[i] = std::min(h_cap, store_.h[i] * std::exp(dv / Dim));
@@ -242,7 +243,7 @@ void Simulation<Dim>::close_kicks() {
       if (!active_[i]) continue;
       store_.vel[i] = kicked(i, store_.vel_half[i], f[i]);
       if (gas && store_.type[i] == ParticleType::Gas)
-        store_.entropy[i] = store_.entropy_half[i] + store_.dentropy_dt[i] * f[i].kick_hydro;
+        store_.entropy[i] = store_.entropy_half[i] + store_.dentropy_dt[i] * f[i].kick_entropy;
     }
     return;
   }

@@ -11,7 +11,6 @@
 #include "core/errors.hpp"
 #include "gravity/timestep.hpp"
 #include "integrate/simulation.hpp"
-#include "parallel/mesh_processes.hpp"
 
 namespace virial::integrate {
 
@@ -30,27 +29,41 @@ void Simulation<Dim>::setup_comoving() {
     throw InputError(
         "[cosmology] enabled = true needs time.block_steps = true (comoving "
         "integration runs on the time bins' timeline in ln a)");
-  coord_ = TimeCoordinate(cosmology::Background(params_.cosmology, params_.hubble0),
-                          params_.hydro.gamma);
+  if (params_.sinks.enabled)
+    throw InputError(
+        "[sinks] enabled = true with [cosmology] enabled = true is not supported: sink creation "
+        "and accretion test binding with comoving positions and momenta, without the factors of "
+        "a of the physical 1/2 |dp|^2 / a^2 - G m / (a r); set sinks.enabled = false for "
+        "comoving runs, or run sinks in a non-cosmological run");
+  // The equation of state's comoving index sets the hydro factors; one
+  // without a comoving form (a physical density scale) cannot run here.
+  double gamma_c = params_.hydro.gamma;
+  if (hydro_on()) {
+    gamma_c = hydro_->comoving_gamma();
+    if (!(gamma_c > 0))
+      throw InputError("hydro.eos = \"" + params_.hydro.eos +
+                       "\" with [cosmology] enabled = true is not supported: its density scale "
+                       "hydro.rho_crit is physical, but comoving runs evaluate the equation of "
+                       "state on the comoving density; use hydro.eos = \"adiabatic\" or "
+                       "\"isothermal\" in comoving runs");
+  }
+  coord_ = TimeCoordinate(cosmology::Background(params_.cosmology, params_.hubble0), gamma_c);
 }
 
 template <int Dim>
 void Simulation<Dim>::prepare_comoving_forces() {
   const double a = coord_.scale_factor(time_);
-  // Relative velocities of the viscosity are physical ones times a: p_ij + a^2 H x_ij.
-  if (hydro_on()) hydro_->set_hubble_flow(a * a * coord_.background().hubble(a));
+  // Relative velocities of the viscosity are physical ones times a: p_ij +
+  // a^2 H x_ij; fac_mu puts them on the comoving sound speed's scale.
+  if (hydro_on())
+    hydro_->set_comoving_viscosity(
+        {a * a * coord_.background().hubble(a), coord_.viscosity_velocity_factor(time_)});
   if constexpr (Dim == 3) {
     const double cap = params_.gravity.max_physical_softening;
     double eps = params_.gravity.softening;
     if (cap > 0 && eps * a > cap) eps = cap / a;
-    if (gravity_->params().softening != eps) {
-      gravity::GravityParams g = params_.gravity;
-      g.softening = eps;
-      gravity_ = gravity::make_gravity_solver(g, box_);
-      // Several processes: the new solver's mesh on their slabs too (as
-      // distribute() did; every process is here, with the same a).
-      if (distributed()) gravity_->share_mesh(parallel::mesh_processes(*comm_), global_count());
-    }
+    // The solver keeps its Ewald table and mesh (each process alike: all are here with the same a).
+    if (gravity_->params().softening != eps) gravity_->set_softening(eps);
   }
 }
 
@@ -60,9 +73,8 @@ void Simulation<Dim>::comoving_criteria(std::span<double> crit) const {
   const double H = coord_.background().hubble(a);
   const double gamma = coord_.gamma();
   const std::size_t n = store_.size();
-  // Courant: C h / v_sig of the comoving quantities is a^-(1 + 3 (gamma - 1) / 2)
-  // times the physical one (exact for gamma = 5/3, where p/a and the comoving
-  // sound speed over a are the physical ones).
+  // Courant: C h / v_sig of the comoving quantities is a^-(1 + 3 (gamma_c - 1) / 2)
+  // times the physical one (v_sig on the comoving sound speed's scale, fac_mu).
   if (hydro_on()) {
     hydro_->timesteps(store_, crit);
     const double s = H * std::pow(a, 1 + 1.5 * (gamma - 1));
@@ -70,7 +82,7 @@ void Simulation<Dim>::comoving_criteria(std::span<double> crit) const {
   }
   if constexpr (Dim == 3) {
     // Gravity: sqrt(2 eta eps_phys / |a_phys|) with the physical peculiar
-    // acceleration g / a^2 + f_sph a^(2 - 3 gamma).
+    // acceleration g / a^2 + f_sph a^(2 - 3 gamma_c).
     const auto& g = gravity_->params();
     const double hfac = std::pow(a, 2 - 3 * gamma);
     for (std::size_t i = 0; i < n; ++i) {

@@ -5,11 +5,13 @@
 //! those runs are unchanged bit for bit). Comoving runs (Springel 2005, MNRAS
 //! 364, 1105, sec. 3-4): the variable is tau = ln a, the velocity variable is
 //! p = a^2 dx/dt (x comoving), and over [tau0, tau1]
-//!   x += p int dt / a^2,  p += g int dt / a,  p += f_sph int dt / a^(3 (gamma - 1)),
+//!   x += p int dt / a^2,  p += g int dt / a,  p += f_sph int dt / a^(3 (gamma_c - 1)),
+//!   A += (dA/dt)_c int dt / a^2,
 //! with g the comoving gravity (-grad_x phi, phi from comoving positions with
-//! the mean density removed) and f_sph the SPH force of comoving density,
-//! pressure P = A rho^gamma and smoothing lengths; the entropy A is kicked
-//! with the hydro factor.
+//! the mean density removed), f_sph the SPH force of comoving density,
+//! pressure P_c (the equation of state on rho_c, index gamma_c: sph/eos.hpp)
+//! and smoothing lengths, and (dA/dt)_c the entropy rate of the same
+//! comoving quantities (its viscosity with fac_mu: sph/forces.hpp).
 #include <cmath>
 #include <optional>
 
@@ -19,16 +21,19 @@ namespace virial::integrate {
 
 //! Drift and kick factors of one interval of the integration variable [T].
 struct StepFactors {
-  double drift = 0;       //!< multiplies the velocity variable in x += v * drift
-  double kick_grav = 0;   //!< multiplies the gravity acceleration in v += g * kick_grav
-  double kick_hydro = 0;  //!< multiplies the SPH acceleration and dA/dt
+  double drift = 0;         //!< multiplies the velocity variable in x += v * drift
+  double kick_grav = 0;     //!< multiplies the gravity acceleration in v += g * kick_grav
+  double kick_hydro = 0;    //!< multiplies the SPH acceleration
+  double kick_entropy = 0;  //!< multiplies dA/dt
 };
 
 class TimeCoordinate {
  public:
   //! Newtonian: the variable is the time.
   TimeCoordinate() = default;
-  //! Comoving: the variable is ln a in `bg`, gas with adiabatic index `gamma`.
+  //! Comoving: the variable is ln a in `bg`, gas whose equation of state has
+  //! the comoving index `gamma` (sph/eos.hpp: hydro.gamma for adiabatic gas, 1
+  //! for isothermal).
   TimeCoordinate(const cosmology::Background& bg, double gamma) : bg_(bg), gamma_(gamma) {}
 
   //! True for a comoving run.
@@ -39,10 +44,15 @@ class TimeCoordinate {
   double scale_factor(double tau) const { return comoving() ? std::exp(tau) : 1.0; }
   //! The factors of [tau0, tau1] (Newtonian: tau1 - tau0 each; may be negative).
   StepFactors factors(double tau0, double tau1) const {
-    if (!comoving()) return {tau1 - tau0, tau1 - tau0, tau1 - tau0};
+    if (!comoving()) return {tau1 - tau0, tau1 - tau0, tau1 - tau0, tau1 - tau0};
     const double a0 = std::exp(tau0), a1 = std::exp(tau1);
-    return {bg_->drift_factor(a0, a1), bg_->gravity_kick_factor(a0, a1),
-            bg_->hydro_kick_factor(a0, a1, gamma_)};
+    const double drift = bg_->drift_factor(a0, a1);
+    return {drift, bg_->gravity_kick_factor(a0, a1), bg_->hydro_kick_factor(a0, a1, gamma_), drift};
+  }
+  //! GADGET-2's fac_mu = a^(3 (gamma_c - 1) / 2) / a at tau (sph::ComovingViscosity; 1 for
+  //! Newtonian runs and for gamma_c = 5/3).
+  double viscosity_velocity_factor(double tau) const {
+    return comoving() ? std::pow(std::exp(tau), 1.5 * (gamma_ - 1) - 1) : 1.0;
   }
   //! A step of physical (cosmic) time dt at tau in the variable: H(a) dt for comoving runs.
   double variable_step(double dt, double tau) const {
@@ -50,7 +60,7 @@ class TimeCoordinate {
   }
   //! The simulated time at tau: cosmic time since a = 0 for comoving runs.
   double time(double tau) const { return comoving() ? bg_->cosmic_time(std::exp(tau)) : tau; }
-  //! Adiabatic index of the gas.
+  //! The comoving index gamma_c of the gas's equation of state.
   double gamma() const { return gamma_; }
 
  private:

@@ -18,6 +18,11 @@
 namespace virial::sph {
 
 //! An equation of state: pressure from (A, rho), sound speed and u from (P, rho).
+//! comoving_gamma() is the index gamma_c of its comoving form (docs/physics.md
+//! §22): P(rho_c / a^3) = a^(-3 gamma_c) P_c(rho_c) with the same pressure()
+//! giving P_c from the comoving density rho_c = a^3 rho, so that comoving
+//! runs evaluate it on rho_c and carry a^(3 (gamma_c - 1)) in their hydro
+//! factors; 0 when no such form exists (a density scale of its own).
 template <class E>
 concept EquationOfState = requires(const E& e, double a, double rho, double p) {
   { E::name } -> std::convertible_to<std::string_view>;
@@ -25,6 +30,7 @@ concept EquationOfState = requires(const E& e, double a, double rho, double p) {
   { e.pressure(a, rho) } -> std::same_as<double>;
   { e.sound_speed(p, rho) } -> std::same_as<double>;
   { e.internal_energy(p, rho) } -> std::same_as<double>;
+  { e.comoving_gamma() } -> std::same_as<double>;
   { E::from(HydroParams{}) } -> std::same_as<E>;
 };
 
@@ -44,6 +50,8 @@ struct Adiabatic {
   double internal_energy(double p, double rho) const {
     return rho > 0 ? p / ((gamma - 1) * rho) : 0;
   }
+  //! A rho^gamma scales as a^(-3 gamma): gamma_c = gamma (A physical).
+  double comoving_gamma() const { return gamma; }
 };
 
 //! Isothermal gas: P = c_s^2 rho, u = c_s^2 / (gamma - 1) (so that P = (gamma-1) rho u).
@@ -61,6 +69,8 @@ struct Isothermal {
   double internal_energy(double p, double rho) const {
     return rho > 0 ? p / ((gamma - 1) * rho) : 0;
   }
+  //! c_s^2 rho scales as a^-3: gamma_c = 1 (c_s physical).
+  double comoving_gamma() const { return 1.0; }
 };
 
 //! Barotropic gas: P = c_s^2 rho [1 + (rho / rho_crit)^(gamma - 1)] (isothermal at low
@@ -84,6 +94,8 @@ struct Barotropic {
   double internal_energy(double p, double rho) const {
     return rho > 0 ? p / ((gamma - 1) * rho) : 0;
   }
+  //! None: rho_crit is a physical density, so P(rho_c / a^3) is no power of a times P(rho_c).
+  double comoving_gamma() const { return 0.0; }
 };
 
 static_assert(EquationOfState<Adiabatic> && EquationOfState<Isothermal> &&

@@ -45,7 +45,7 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
                           const Box<K::dim>& box, const V& viscosity,
                           std::span<const double> sound_speed, bool evolves_entropy, double gamma,
                           std::span<const std::uint8_t> active, const StepLimiterData* limiter,
-                          double hubble_flow) {
+                          const ComovingViscosity& comoving) {
   constexpr int Dim = K::dim;
   auto is_target = [&](std::uint32_t i) {
     return s.type[i] == ParticleType::Gas && (active.empty() || active[i]);
@@ -59,11 +59,13 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
   for (std::ptrdiff_t i = 0; i < ns; ++i) {
     if (s.type[i] != ParticleType::Gas) continue;
     const double c = sound_speed[i];
-    state[i] =
-        make_hydro_state<K>(s.h[i], s.rho[i], s.grad_h[i] * s.pressure[i] / (s.rho[i] * s.rho[i]),
-                            c, viscosity.particle_switch(s.div_v[i], s.curl_v[i], c, s.h[i]));
+    // The switch compares div p with c / (fac_mu h): both a^2 times the physical ones.
+    state[i] = make_hydro_state<K>(
+        s.h[i], s.rho[i], s.grad_h[i] * s.pressure[i] / (s.rho[i] * s.rho[i]), c,
+        viscosity.particle_switch(s.div_v[i], s.curl_v[i], c / comoving.velocity_factor, s.h[i]));
   }
   const double gm1 = gamma - 1.0;
+  const double hubble_flow = comoving.hubble_flow, fac_mu = comoving.velocity_factor;
   const auto& leaves = t.leaves;
   const tree::WalkGroups<Dim> groups = tree::walk_groups(t);
   const auto ng = static_cast<std::ptrdiff_t>(groups.size());
@@ -119,7 +121,9 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
                 const Vec<Dim> dv = hubble_flow == 0 ? Vec<Dim>(vi - s.vel[j])
                                                      : Vec<Dim>(vi - s.vel[j] + hubble_flow * dx);
                 const double w = dv.dot(dx) * rinv;
-                const PairTerms pt = hydro_pair<K>(a, state[j], r, w, viscosity);
+                // mu = fac_mu w in v_sig and Pi; dA/dt takes w itself (its a factors
+                // are the entropy kick's, docs/physics.md §22).
+                const PairTerms pt = hydro_pair<K>(a, state[j], r, fac_mu * w, viscosity);
                 const double mj = s.mass[j];
                 acc -= (mj * pt.s * rinv) * dx;
                 dA += mj * pt.visc * w;

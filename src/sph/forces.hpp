@@ -40,6 +40,19 @@ struct StepLimiterData {
   std::span<double> wake;
 };
 
+//! The comoving terms of the viscosity (docs/physics.md §22; Springel 2005,
+//! MNRAS 364, 1105, sec. 3-4, GADGET-2's fac_mu). With the velocity variable p =
+//! a^2 dx/dt the pair's approach speed w = (p_ij + hubble_flow x_ij) . x_ij /
+//! |x_ij| is a times the physical one, and the comoving sound speed is
+//! a^(3 (gamma_c - 1) / 2) times the physical: mu = velocity_factor w, with
+//! velocity_factor = a^(3 (gamma_c - 1) / 2) / a, puts w on the sound speed's
+//! scale in the signal velocity, Pi_ij and the Balsara switch's c / h term.
+//! Newtonian runs: {0, 1}, the plain equations.
+struct ComovingViscosity {
+  double hubble_flow = 0;      //!< a^2 H: the Hubble flow across a pair [1/T]
+  double velocity_factor = 1;  //!< fac_mu = a^(3 (gamma_c - 1) / 2 - 1)
+};
+
 //! The cost of one neighbour pair of the force pass, in gravity walk
 //! interactions (store.force_cost's unit, gravity/tree_gravity.hpp): it
 //! stands for the pair's share of both SPH passes, the density pass's
@@ -69,7 +82,8 @@ void compute_hydro_forces(ParticleStore<K::dim>& store, const tree::Octree<K::di
                           const Box<K::dim>& box, const V& viscosity,
                           std::span<const double> sound_speed, bool evolves_entropy, double gamma,
                           std::span<const std::uint8_t> active = {},
-                          const StepLimiterData* limiter = nullptr, double hubble_flow = 0);
+                          const StepLimiterData* limiter = nullptr,
+                          const ComovingViscosity& comoving = {});
 
 // --- per-particle and pair kernels (pure) ---
 

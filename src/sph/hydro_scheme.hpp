@@ -39,8 +39,9 @@ class HydroScheme final : public HydroSolver<K::dim> {
     std::vector<double> c;
     sound_speeds(s, eos_, c);
     compute_hydro_forces<K>(s, t, b, viscosity_, std::span<const double>(c), E::evolves_entropy,
-                            params_.gamma, active, limiter, this->hubble_flow_);
+                            params_.gamma, active, limiter, this->comoving_);
   }
+  double comoving_gamma() const override { return eos_.comoving_gamma(); }
   void timesteps(const ParticleStore<Dim>& s, std::span<double> dt) const override {
     courant_timesteps(s, eos_, params_.courant, dt);
   }

@@ -58,12 +58,14 @@ class HydroSolver {
   virtual void timesteps(const ParticleStore<Dim>& store, std::span<double> dt) const = 0;
   //! The smallest Courant step (+infinity without gas).
   double timestep(const ParticleStore<Dim>& store) const;
-  //! Comoving runs: the viscosity's pair velocities become v_ij + hubble_flow
-  //! x_ij (a^2 H with p = a^2 dx/dt; docs/physics.md §22). 0 otherwise.
-  void set_hubble_flow(double hubble_flow) { hubble_flow_ = hubble_flow; }
+  //! Comoving runs: the viscosity's Hubble flow and fac_mu now (sph/forces.hpp).
+  void set_comoving_viscosity(const ComovingViscosity& c) { comoving_ = c; }
+  //! The index gamma_c of the equation of state's comoving form (sph/eos.hpp;
+  //! 0: none).
+  virtual double comoving_gamma() const = 0;
 
  protected:
-  double hubble_flow_ = 0;
+  ComovingViscosity comoving_;
 };
 
 //! The solver for `params` (kernel, eos and viscosity resolved to types; n_ngb

@@ -35,6 +35,8 @@ class TreePmSolver final : public GravitySolver {
  public:
   TreePmSolver(const GravityParams& p, double box) : params_(p), opening_(O::from(p)), box_(box) {}
   const GravityParams& params() const override { return params_; }
+  void set_softening(double eps) override { params_.softening = checked_softening(eps); }
+  std::uint64_t tables_built() const override { return meshes_made_; }
 
   // One force computation: the tree's short-range sum plus the mesh.
   GravityStats accelerations(ParticleStore<3>& store, const tree::Octree<3>& tree, bool first,
@@ -102,12 +104,14 @@ class TreePmSolver final : public GravitySolver {
       o.grid = resolve_pm_grid(params_.pm_grid, n, "gravity.pm_grid");
       pm_ = std::make_unique<PmSolver>(box_, o, procs_);
       n_ = n;
+      ++meshes_made_;
     }
     return *pm_;
   }
 
   mutable std::unique_ptr<PmSolver> pm_;
   mutable std::size_t n_ = 0;
+  mutable std::uint64_t meshes_made_ = 0;
   std::shared_ptr<const MeshProcesses> procs_;  //!< several processes: their slabs
   std::size_t n_total_ = 0;                     //!< several processes: the particles of all
   mutable std::vector<Vec<3>> acc_;
@@ -120,10 +124,15 @@ class EwaldSolver final : public GravitySolver {
  public:
   EwaldSolver(const GravityParams& p, double box) : params_(p), opening_(O::from(p)), box_(box) {}
   const GravityParams& params() const override { return params_; }
+  void set_softening(double eps) override { params_.softening = checked_softening(eps); }
+  std::uint64_t tables_built() const override { return tables_made_; }
 
   GravityStats accelerations(ParticleStore<3>& store, const tree::Octree<3>& tree, bool first,
                              std::span<const std::uint8_t> active) const override {
-    if (!table_) table_ = std::make_unique<EwaldTable>();  // ~1 s of CPU, once
+    if (!table_) {
+      table_ = std::make_unique<EwaldTable>();  // ~1 s of CPU, once
+      ++tables_made_;
+    }
     return walk(store, tree, params_, opening_, first, EwaldLaw::make(box_, *table_), active);
   }
 
@@ -132,6 +141,7 @@ class EwaldSolver final : public GravitySolver {
   O opening_;
   double box_;
   mutable std::unique_ptr<EwaldTable> table_;
+  mutable std::uint64_t tables_made_ = 0;
 };
 
 }  // namespace
