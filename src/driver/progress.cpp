@@ -16,8 +16,8 @@ std::string hms(double seconds) {
 }
 }  // namespace
 
-ProgressLine::ProgressLine(double t_begin, double t_end)
-    : tty_(isatty(STDERR_FILENO) != 0), t_begin_(t_begin), t_end_(t_end) {}
+ProgressLine::ProgressLine(double t_begin, double t_end, bool ln_a)
+    : tty_(isatty(STDERR_FILENO) != 0), ln_a_(ln_a), t_begin_(t_begin), t_end_(t_end) {}
 
 ProgressLine::~ProgressLine() {
   if (tty_ && drawn_) std::fputc('\n', stderr);
@@ -33,9 +33,9 @@ void ProgressLine::update(double time, std::uint64_t step, double dt, double rel
   const double eta = frac > 0 ? wall * (1 - frac) / frac : -1;
   char err[32] = "";
   if (!std::isnan(rel_err)) std::snprintf(err, sizeof err, "|dE/E| %-8.2e ", rel_err);
-  std::fprintf(stderr, "\r  t = %-9.5g / %g  step %-7llu dt %-9.3e %s%8.3g particles/s  left %s ",
-               time, t_end_, static_cast<unsigned long long>(step), dt, err, rate,
-               hms(eta).c_str());
+  std::fprintf(stderr, "\r  %s = %-9.5g / %g  step %-7llu dt %-9.3e %s%8.3g particles/s  left %s ",
+               ln_a_ ? "a" : "t", ln_a_ ? std::exp(time) : time, ln_a_ ? std::exp(t_end_) : t_end_,
+               static_cast<unsigned long long>(step), dt, err, rate, hms(eta).c_str());
   std::fflush(stderr);
   drawn_ = true;
 }

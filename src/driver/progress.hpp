@@ -9,8 +9,9 @@ namespace virial::driver {
 
 class ProgressLine {
  public:
-  //! t_begin..t_end is the simulated interval of this run.
-  ProgressLine(double t_begin, double t_end);
+  //! t_begin..t_end is the simulated interval of this run; `ln_a`: the
+  //! variable is ln a (cosmological runs), shown as a = exp(variable).
+  ProgressLine(double t_begin, double t_end, bool ln_a = false);
   ~ProgressLine();
   //! Redraws the line (at most a few times per second); n_active: the
   //! particles whose forces this step computed (particle updates per second);
@@ -22,6 +23,7 @@ class ProgressLine {
 
  private:
   bool tty_;
+  bool ln_a_;
   double t_begin_, t_end_;
   double last_draw_ = -1;
   std::uint64_t updates_ = 0;

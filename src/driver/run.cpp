@@ -102,12 +102,12 @@ using integrate::Simulation;
 //! first step that has any, and whenever the count doubles.
 class ClampReport {
  public:
-  void check(std::size_t n, double time, ProgressLine& progress) {
+  void check(std::size_t n, const std::string& when, ProgressLine& progress) {
     if (n == 0 || n < 2 * reported_) return;
     reported_ = n;
     max_ = std::max(max_, n);
     progress.message("virial: warning: the grad-h factor was clamped (f <= 10) for " +
-                     std::to_string(n) + " gas particles at t = " + std::to_string(time) +
+                     std::to_string(n) + " gas particles at " + when +
                      " ((nearly) coincident particles; docs/physics.md §3)");
   }
   std::size_t max() const { return max_; }
@@ -134,9 +134,10 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   std::optional<ProgressLine> progress_line;
   auto open_logs = [&] {
     if (!root) return;
+    const UnitSystem units = p.units.system();
     stats.emplace((fs::path(st.out_dir) / "statistics.txt").string(), appending, cosmo,
-                  p.sinks.enabled);
-    progress_line.emplace(sim.time(), end);
+                  p.sinks.enabled, p.units.given() ? &units : nullptr);
+    progress_line.emplace(sim.time(), end, cosmo);
   };
   if (several)
     parallel::run_collectively(*st.comm, open_logs);
@@ -227,11 +228,13 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     return st.E_tot0 != 0 ? std::abs(c.E_tot() - st.E_tot0) / std::abs(st.E_tot0) : 0.0;
   };
 
-  // "t = ..." or, in cosmological runs, "z = ..." for the messages.
+  // "t = ..." or, in cosmological runs (whose variable is ln a), "a = ..., z = ..." for the
+  // messages.
   auto when = [&] {
     char w[64];
+    const double a = clock.scale_factor(sim.time());
     if (cosmo)
-      std::snprintf(w, sizeof w, "z = %.6g", 1.0 / clock.scale_factor(sim.time()) - 1.0);
+      std::snprintf(w, sizeof w, "a = %.6g, z = %.6g", a, 1.0 / a - 1.0);
     else
       std::snprintf(w, sizeof w, "t = %.6g", sim.time());
     return std::string(w);
@@ -250,8 +253,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
 
   auto too_short = [&](double dt) {
     checkpoint(dt);
-    throw RuntimeFailure("time step " + std::to_string(dt) +
-                         " at t = " + std::to_string(sim.time()) +
+    throw RuntimeFailure("time step " + std::to_string(dt) + " at " + when() +
                          " fell below [time] dt_min = " + std::to_string(p.time.dt_min) +
                          " (a checkpoint was written; check the ICs, softening and courant)");
   };
@@ -286,7 +288,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     } else {
       stats->write(st.step, sim.time(), dt, c, wall, n_active);
     }
-    if (root) clamps.check(sim.density_stats().n_grad_h_clamped, sim.time(), *progress_line);
+    if (root) clamps.check(sim.density_stats().n_grad_h_clamped, when(), *progress_line);
     if (lands) {
       const std::string path = write_snapshot();
       char line[256];
@@ -305,9 +307,9 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     const bool stop = several ? !parallel::all_true(*st.comm, !stop_requested()) : stop_requested();
     if (stop) {
       checkpoint(dt);
-      progress.message("virial: stopped by signal " + std::to_string(stop_signal()) +
-                       " at t = " + std::to_string(sim.time()) +
-                       "; checkpoint written, continue with: virial restart " + st.out_dir);
+      progress.message("virial: stopped by signal " + std::to_string(stop_signal()) + " at " +
+                       when() + "; checkpoint written, continue with: virial restart " +
+                       st.out_dir);
       return 0;
     }
     // Several processes: process 0's clock decides, for all.

@@ -8,7 +8,30 @@
 
 namespace virial::driver {
 
-StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmological, bool sinks)
+std::string statistics_units_header(bool cosmological, bool sinks, const UnitSystem* units) {
+  std::string line = "# units: - T T E E E E P P P J J J s -";
+  if (cosmological) line += " - -";
+  if (sinks) line += " M -";
+  line += "; T time, E = M L^2/T^2, P = M L/T, J = M L^2/T";
+  if (units) {
+    const char* per_h = cosmological ? "/h" : "";
+    char u[256];
+    std::snprintf(u, sizeof u, " with L = %.7g cm%s, M = %.7g g%s, T = %.7g s%s",
+                  units->length_in_cm, per_h, units->mass_in_g, per_h, units->time_in_s(), per_h);
+    line += u;
+  } else {
+    line += " in code units";
+  }
+  line += ", s wall-clock seconds, - a number";
+  if (cosmological)
+    line +=
+        "; time is cosmic time since a = 0, E_kin E_pot p peculiar (physical), L = sum m x x p "
+        "(x comoving)";
+  return line + "\n";
+}
+
+StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmological, bool sinks,
+                             const UnitSystem* units)
     : cosmological_(cosmological), sinks_(sinks), path_(path) {
   file_ = std::fopen(path.c_str(), append ? "a" : "w");
   if (!file_) {
@@ -19,6 +42,7 @@ StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmolog
     std::fprintf(
         file_, "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active%s%s\n",
         cosmological ? " a z" : "", sinks ? " mass n_sinks" : "");
+    std::fputs(statistics_units_header(cosmological, sinks, units).c_str(), file_);
     std::fflush(file_);
   }
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/units.hpp"
 #include "integrate/diagnostics.hpp"
 
 namespace virial::driver {
@@ -13,14 +14,24 @@ using integrate::Conserved;
 //! Appends one row per step to DIR/statistics.txt, flushed every row so a
 //! killed run keeps its log. Columns: step time dt E_kin E_int E_pot E_tot
 //! p_x p_y p_z L_x L_y L_z wall n_active, then a z in cosmological runs and
-//! mass n_sinks in runs with sinks (docs/interface.md).
+//! mass n_sinks in runs with sinks (docs/interface.md). Two `#` header
+//! lines: the column names, and the unit of each column with the code units
+//! in cgs (statistics_units_header).
+//! The second header line: one unit token per column (T time, E energy M
+//! L^2 / T^2, P momentum M L / T, J angular momentum M L^2 / T, M mass, s
+//! wall-clock seconds, - a number), then the code units in cgs when `units`
+//! is given (per h in cosmological runs) and, in cosmological runs, what
+//! time and the energies are there (docs/physics.md §22.3).
+std::string statistics_units_header(bool cosmological, bool sinks, const UnitSystem* units);
+
 class StatisticsLog {
  public:
   //! Opens (creating, or appending when `append`) the file; throws RuntimeFailure naming it.
   //! `cosmological`: two more columns, a and z (docs/interface.md "Cosmology");
   //! `sinks`: two more, the total mass and the number of sinks ("Sinks").
-  StatisticsLog(const std::string& path, bool append, bool cosmological = false,
-                bool sinks = false);
+  //! `units`: the run's [units] (null: code units without cgs factors).
+  StatisticsLog(const std::string& path, bool append, bool cosmological = false, bool sinks = false,
+                const UnitSystem* units = nullptr);
   ~StatisticsLog();
   StatisticsLog(const StatisticsLog&) = delete;
   StatisticsLog& operator=(const StatisticsLog&) = delete;

@@ -69,7 +69,7 @@ def run_and_stop(args, out_dir, rows):
     stats_path = os.path.join(out_dir, "statistics.txt")
     deadline = time.time() + 300
     while time.time() < deadline and proc.poll() is None:
-        if os.path.exists(stats_path) and sum(1 for _ in open(stats_path)) > rows:
+        if os.path.exists(stats_path) and sum(1 for ln in open(stats_path) if ln[:1] != "#") >= rows:
             break
         time.sleep(0.02)
     proc.send_signal(signal.SIGTERM)

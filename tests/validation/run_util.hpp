@@ -47,6 +47,7 @@ inline std::map<std::string, std::vector<double>> read_statistics(const std::str
     for (std::string n; h >> n;) names.push_back(n);
   }
   while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;  // the units line
     std::istringstream row(line);
     for (const auto& n : names) {
       double v;

@@ -11,7 +11,9 @@
 
 #include "../cli_fixture.hpp"
 #include "core/errors.hpp"
+#include "driver/cosmological_run.hpp"
 #include "driver/params_file.hpp"
+#include "driver/statistics_log.hpp"
 #include "io/snapshot.hpp"
 
 namespace virial::driver {
@@ -82,7 +84,7 @@ TEST_F(CosmoRun, OutputsAtTheRedshiftsInGadgetConventions) {
   std::string out;
   ASSERT_EQ(run_with("omega_m = 0.3\nomega_lambda = 0.7\nh = 0.7\n", out), 0) << out;
   // The messages name the redshift; no |dE/E|, which comoving runs do not conserve.
-  EXPECT_HAS(out, "at z = 9 (step");
+  EXPECT_HAS(out, "at a = 0.1, z = 9 (step");
   EXPECT_EQ(out.find("dE/E"), std::string::npos) << out;
   const auto ic = io::read_particles<3>(path("ic.h5"));
   const auto s0 = io::read_particles<3>(path("out/snapshot_0000.h5"));
@@ -97,7 +99,7 @@ TEST_F(CosmoRun, OutputsAtTheRedshiftsInGadgetConventions) {
   EXPECT_DOUBLE_EQ(s2.meta.units.length_in_cm, 3.085678e21);
   // Snapshot 0 has the IC's velocities back in sqrt(a) dx/dt (converted to
   // p = a^2 dx/dt and back: round-off only).
-  double max_dv = 0, max_v = 0;
+  double max_dv = 0, max_v = 0, e_kin = 0;
   for (std::size_t i = 0; i < s0.store.size(); ++i)
     for (std::size_t j = 0; j < ic.store.size(); ++j)
       if (ic.store.id[j] == s0.store.id[i]) {
@@ -105,11 +107,30 @@ TEST_F(CosmoRun, OutputsAtTheRedshiftsInGadgetConventions) {
         max_v = std::max(max_v, ic.store.vel[j].norm());
       }
   EXPECT_LT(max_dv, 1e-12 * max_v);
+  // The first row's E_kin is sum 1/2 m (p / a)^2 with p = a^1.5 v of the
+  // file's v = sqrt(a) dx/dt: sum 1/2 m a v^2 at a = 1/20 (a^1 both ways
+  // would give 20 times this; measured agreement 1e-16, bound 1e-12).
+  for (std::size_t j = 0; j < ic.store.size(); ++j)
+    e_kin += 0.5 * ic.store.mass[j] * ic.meta.time * ic.store.vel[j].squaredNorm();
+  EXPECT_DOUBLE_EQ(ic.meta.time, 0.05);
   std::ifstream st(path("out/statistics.txt"));
-  std::string header, last, line;
+  std::string header, units, first, last, line;
   std::getline(st, header);
+  std::getline(st, units);
+  std::getline(st, first);
   while (std::getline(st, line)) last = line;
   EXPECT_HAS(header, " a z");
+  {
+    std::istringstream row(first);
+    double step = -1, t = 0, dt = 0, kin = 0;
+    row >> step >> t >> dt >> kin;
+    EXPECT_EQ(step, 0);
+    EXPECT_NEAR(kin, e_kin, 1e-12 * e_kin);
+  }
+  // The units line: one token per column, the code units per h, what time is.
+  EXPECT_EQ(units.rfind("# units: - T T E E E E P P P J J J s - - -;", 0), 0u) << units;
+  EXPECT_HAS(units, "L = 3.085678e+21 cm/h");
+  EXPECT_HAS(units, "time is cosmic time since a = 0");
   std::istringstream row(last);
   std::vector<double> v;
   for (double x; row >> x;) v.push_back(x);
@@ -120,6 +141,31 @@ TEST_F(CosmoRun, OutputsAtTheRedshiftsInGadgetConventions) {
   const double t =
       2.0 / (3.0 * 0.1 * std::sqrt(0.7)) * std::asinh(std::sqrt(0.7 / 0.3) * std::pow(0.1, 1.5));
   EXPECT_NEAR(v[1], t, 1e-9 * t);
+}
+
+TEST(CosmologyConversions, SnapshotVelocitiesAreSqrtADxDt) {
+  // p = a^2 dx/dt = a^1.5 (sqrt(a) dx/dt): at a = 0.25 the snapshot's velocity
+  // is p / 0.125 = 8 p (hand value; a^1 would give 4 p).
+  ParticleStore<3> s;
+  s.resize(1, false);
+  s.vel[0] = Vec<3>(1, -2, 3);
+  const ParticleStore<3> out = snapshot_store(s, 0.25);
+  EXPECT_EQ(out.vel[0], Vec<3>(8, -16, 24));
+}
+
+TEST(StatisticsHeader, OneUnitPerColumn) {
+  // Newtonian, no [units]: 15 columns; with sinks two more (M, -).
+  const std::string plain = statistics_units_header(false, false, nullptr);
+  EXPECT_EQ(plain.rfind("# units: - T T E E E E P P P J J J s -;", 0), 0u) << plain;
+  EXPECT_HAS(plain, "in code units");
+  EXPECT_EQ(plain.find("cosmic"), std::string::npos);
+  UnitSystem u;
+  u.length_in_cm = 1e16;
+  u.mass_in_g = 1.989e33;
+  u.velocity_in_cm_per_s = 1e5;
+  const std::string sinks = statistics_units_header(false, true, &u);
+  EXPECT_EQ(sinks.rfind("# units: - T T E E E E P P P J J J s - M -;", 0), 0u) << sinks;
+  EXPECT_HAS(sinks, "L = 1e+16 cm, M = 1.989e+33 g, T = 1e+11 s");
 }
 
 }  // namespace
