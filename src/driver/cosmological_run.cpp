@@ -48,6 +48,19 @@ RunClock make_clock(const RunParams& p) {
   return c;
 }
 
+std::string adopt_ic_softening(RunParams& p, double header_softening) {
+  if (!p.cosmology.enabled || !p.gravity.enabled || p.was_given("gravity.softening")) return "";
+  if (!(header_softening > 0))
+    throw InputError(
+        "a cosmological run needs gravity.softening: it is not given and the IC file '" +
+        p.ic.file +
+        "' has no header Softening to adopt; set gravity.softening (comoving, in the "
+        "file's length unit; e.g. 1/40 of the mean interparticle spacing BoxSize / N^(1/3))");
+  p.gravity.softening = header_softening;
+  return "virial: gravity.softening = " + format_double(header_softening) +
+         " (comoving) from the IC file's header Softening, as gravity.softening is not given";
+}
+
 template <int Dim>
 double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Loaded<Dim>& ic,
                                const parallel::Communicator& comm) {

@@ -45,6 +45,13 @@ template <int Dim>
 double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Loaded<Dim>& ic,
                                const parallel::Communicator& comm);
 
+//! A cosmological run without gravity.softening (gravity on) takes the IC
+//! file's header Softening (`virial ic cosmo` writes 1/40 of the mean
+//! spacing) and returns the line that says so; throws InputError naming
+//! gravity.softening and the file when the file has none either. Returns ""
+//! when the key is given, gravity is off or the run is not cosmological.
+std::string adopt_ic_softening(RunParams& p, double header_softening);
+
 //! The store in snapshot conventions at scale factor a (velocities sqrt(a) dx/dt).
 template <int Dim>
 ParticleStore<Dim> snapshot_store(const ParticleStore<Dim>& s, double a);

@@ -391,6 +391,8 @@ int run_new_dim(const RunParams& params_in, const std::string& out_dir,
   // that params-used.toml and the checkpoint say what was used.
   RunParams params = params_in;
   resolve_ic_units(params, ic.meta.units);
+  const std::string adopted = adopt_ic_softening(params, ic.meta.softening);
+  if (!adopted.empty() && comm.is_root()) std::printf("%s\n", adopted.c_str());
   params.hydro.n_ngb = params.hydro.neighbours(Dim);
   const RunClock clock = make_clock(params);
   // Cosmological runs integrate in ln a from the IC file's Time = a.

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "../cli_fixture.hpp"
@@ -50,10 +51,12 @@ class CosmoRun : public cli_test::CliTest {
               0)
         << out;
   }
-  int run_with(const std::string& cosmology, std::string& out, const std::string& ic = "ic.h5") {
+  int run_with(const std::string& cosmology, std::string& out, const std::string& ic = "ic.h5",
+               const std::string& gravity = "softening = 50.0\n") {
     std::ofstream(path("p.toml")) << "[ic]\nfile = \"" << ic << "\"\n[time]\nz_end = 9.0\n"
                                   << "[output]\nredshifts = [14.0]\n[hydro]\nenabled = false\n"
-                                  << "[gravity]\nsoftening = 50.0\n[cosmology]\nenabled = true\n"
+                                  << "[gravity]\n"
+                                  << gravity << "[cosmology]\nenabled = true\n"
                                   << cosmology;
     return run("run " + path("p.toml") + " --out " + path("out"), out);
   }
@@ -78,6 +81,30 @@ TEST_F(CosmoRun, MassMismatchIsAnError) {
   EXPECT_EQ(run_with("omega_m = 0.5\nomega_lambda = 0.5\nh = 0.7\n", out, "bare.h5"), 2) << out;
   EXPECT_HAS(out, "total mass");
   EXPECT_HAS(out, "cosmology.omega_m = 0.5");
+}
+
+TEST_F(CosmoRun, SofteningFromTheHeaderWhenNotGiven) {
+  // `ic cosmo --grid 8 --box 16` writes Softening = 16000 / 8 / 40 = 50
+  // (kpc/h): a run without gravity.softening takes it (not the 0.04 default),
+  // says so and records it in params-used.toml and the snapshots.
+  const std::string lcdm = "omega_m = 0.3\nomega_lambda = 0.7\nh = 0.7\n";
+  std::string out;
+  ASSERT_EQ(run_with(lcdm, out, "ic.h5", ""), 0) << out;
+  EXPECT_HAS(out, "gravity.softening = 50.0 (comoving) from the IC file's header Softening");
+  std::ifstream used(path("out/params-used.toml"));
+  const std::string toml((std::istreambuf_iterator<char>(used)), std::istreambuf_iterator<char>());
+  EXPECT_HAS(toml, "softening = 50");
+  EXPECT_EQ(io::read_particles<3>(path("out/snapshot_0001.h5")).meta.softening, 50.0);
+  // A given key wins, silently.
+  ASSERT_EQ(run_with(lcdm, out, "ic.h5", "softening = 40.0\n"), 0) << out;
+  EXPECT_EQ(out.find("header Softening"), std::string::npos) << out;
+  // No key and no header: an input error naming the key.
+  auto ic = io::read_particles<3>(path("ic.h5"));
+  ic.meta.softening = 0;
+  io::write_snapshot<3>(path("bare.h5"), ic.store, ic.box, ic.meta);
+  EXPECT_EQ(run_with(lcdm, out, "bare.h5", ""), 2) << out;
+  EXPECT_HAS(out, "a cosmological run needs gravity.softening");
+  EXPECT_HAS(out, "bare.h5");
 }
 
 TEST_F(CosmoRun, OutputsAtTheRedshiftsInGadgetConventions) {
