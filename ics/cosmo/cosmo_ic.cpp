@@ -211,9 +211,9 @@ CosmoIc cosmo(const CosmoOptions& o) {
       s.u[i] = u;
       s.rho[i] = rho_gas;
       s.h[i] = support_radius<3>(m_gas, rho_gas, kNgb);
-      const double rho_phys = rho_gas / (a * a * a);  // A and P are physical (GADGET-2)
-      s.entropy[i] = entropy_from_u(u, rho_phys, kGamma);
-      s.pressure[i] = (kGamma - 1.0) * rho_phys * u;
+      // A physical (GADGET-2), P the comoving A rho_c^gamma that runs write.
+      s.entropy[i] = entropy_from_u(u, rho_gas / (a * a * a), kGamma);
+      s.pressure[i] = s.entropy[i] * std::pow(rho_gas, kGamma);
     }
   }
   const std::size_t dm_first = gas ? count : 0;

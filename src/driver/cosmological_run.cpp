@@ -112,17 +112,20 @@ double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Lo
 }
 
 template <int Dim>
-ParticleStore<Dim> snapshot_store(const ParticleStore<Dim>& s, double a) {
+ParticleStore<Dim> snapshot_store(const ParticleStore<Dim>& s, double a, double gamma_c) {
   ParticleStore<Dim> out = s;
   const double f = 1.0 / std::pow(a, 1.5);
   for (auto& v : out.vel) v *= f;
+  const double grav = 1.0 / (a * a), hydro = std::pow(a, 2 - 3 * gamma_c);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out.acc[i] = s.acc_grav[i] * grav + (s.acc[i] - s.acc_grav[i]) * hydro;
   return out;
 }
 
 #define VIRIAL_INSTANTIATE(Dim)                                                                  \
   template double prepare_cosmological_ic<Dim>(const RunParams&, const RunClock&,                \
                                                io::Loaded<Dim>&, const parallel::Communicator&); \
-  template ParticleStore<Dim> snapshot_store<Dim>(const ParticleStore<Dim>&, double);
+  template ParticleStore<Dim> snapshot_store<Dim>(const ParticleStore<Dim>&, double, double);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

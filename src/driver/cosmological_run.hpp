@@ -2,8 +2,8 @@
 //! What the run loop does differently in a cosmological run (docs/interface.md
 //! "Cosmology"): the IC file's header and mass checked against [cosmology],
 //! its velocities converted, the output schedule in ln a, exact scale factors
-//! in the snapshot headers, the velocities of snapshots in GADGET's sqrt(a)
-//! dx/dt convention, and cosmic time for statistics.txt.
+//! in the snapshot headers, the velocities and accelerations of snapshots in
+//! GADGET's conventions, and cosmic time for statistics.txt.
 #include <optional>
 #include <vector>
 
@@ -52,8 +52,11 @@ double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Lo
 //! when the key is given, gravity is off or the run is not cosmological.
 std::string adopt_ic_softening(RunParams& p, double header_softening);
 
-//! The store in snapshot conventions at scale factor a (velocities sqrt(a) dx/dt).
+//! The store in snapshot conventions at scale factor a (GADGET-2's):
+//! velocities sqrt(a) dx/dt, and the physical peculiar acceleration g / a^2 +
+//! f_sph a^(2 - 3 gamma_c) for gas whose equation of state has the comoving
+//! index gamma_c (docs/physics.md §22).
 template <int Dim>
-ParticleStore<Dim> snapshot_store(const ParticleStore<Dim>& s, double a);
+ParticleStore<Dim> snapshot_store(const ParticleStore<Dim>& s, double a, double gamma_c);
 
 }  // namespace virial::driver

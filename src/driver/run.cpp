@@ -165,6 +165,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     meta.omega0 = p.cosmology.omega_m;
     meta.omega_lambda = p.cosmology.omega_lambda;
     meta.hubble_param = p.cosmology.h;
+    meta.comoving_gamma = sim.coordinate().gamma();
   }
   ClampReport clamps;
 
@@ -173,14 +174,15 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     io::SnapshotMeta m = meta;
     m.time = sim.time();
     const std::string path = snapshot_name(st.out_dir, st.next_snapshot);
-    if (cosmo) {  // header Time = a, velocities sqrt(a) dx/dt
+    if (cosmo) {  // header Time = a, velocities sqrt(a) dx/dt, physical accelerations
       m.time = clock.scale_factor(sim.time());
       m.redshift = 1.0 / m.time - 1.0;
       if (several)
-        parallel::write_snapshot_set(*st.comm, path, snapshot_store(sim.store(), m.time), sim.box(),
-                                     m);
+        parallel::write_snapshot_set(
+            *st.comm, path, snapshot_store(sim.store(), m.time, m.comoving_gamma), sim.box(), m);
       else
-        io::write_snapshot(path, snapshot_store(sim.store(), m.time), sim.box(), m);
+        io::write_snapshot(path, snapshot_store(sim.store(), m.time, m.comoving_gamma), sim.box(),
+                           m);
     } else if (several) {
       parallel::write_snapshot_set(*st.comm, path, sim.store(), sim.box(), m);
     } else {

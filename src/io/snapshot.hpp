@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -31,7 +32,28 @@ struct SnapshotMeta {
   //! Cosmology attributes Omega0, OmegaLambda, HubbleParam (GADGET header;
   //! Omega0 = 0: not a cosmological file).
   double omega0 = 0, omega_lambda = 0, hubble_param = 1;
+  //! Cosmological files: the comoving index gamma_c of the gas's equation of
+  //! state (sph/eos.hpp), which sets the a-scale exponents of Pressure and
+  //! Entropy (docs/interface.md); 0: gamma_c = gamma (adiabatic gas).
+  double comoving_gamma = 0;
 };
+
+//! SWIFT's cosmological exponents of a dataset: physical = a^a h^h x stored.
+struct ScaleExponents {
+  double a = 0, h = 0;
+};
+
+//! The exponents of dataset `name` of dimensions `dims` in a cosmological
+//! file of `meta` (docs/interface.md "Snapshot attributes"): comoving
+//! Coordinates, SmoothingLength, Density (a^1, a^1, a^-3), GADGET's sqrt(a)
+//! dx/dt Velocities (a^1/2), the comoving Potential (a^-1), the comoving
+//! Pressure A rho_c^gamma_c (a^(-3 gamma_c)) and Entropy (a^(3 (gamma -
+//! gamma_c))), physical InternalEnergy and Acceleration; h^-(l + m + t) for
+//! lengths and masses in units per h (velocities without). {0, 0} for a file
+//! that is not cosmological. Throws std::logic_error for a dataset it does
+//! not know (every snapshot field must be listed).
+ScaleExponents scale_exponents(std::string_view name, const Dimensions& dims,
+                               const SnapshotMeta& meta);
 
 //! Writes store + box as an HDF5 snapshot (docs/interface.md §5), atomically:
 //! "<path>.tmp" is written, flushed, fsync'ed and renamed to `path`. Gas goes

@@ -5,6 +5,7 @@
 
 #include "core/particle_store.hpp"
 #include "io/hdf5_util.hpp"
+#include "io/snapshot.hpp"
 
 namespace virial::io::detail {
 
@@ -21,9 +22,11 @@ inline std::string type_group(int t) {
   return "PartType" + std::to_string(t);
 }
 
-//! Writes SWIFT's unit attributes and the description to a dataset; gamma is
-//! the gas's adiabatic index (the units of A = P / rho^gamma depend on it).
-void write_unit_attrs(hid_t dset, const FieldInfo& info, const UnitSystem& units, double gamma);
+//! Writes SWIFT's unit attributes and the description to a dataset: units
+//! from meta.units, meta.gamma the gas's adiabatic index (the units of A = P
+//! / rho^gamma depend on it), the a- and h-scale exponents of a cosmological
+//! file at a = meta.time (scale_exponents).
+void write_unit_attrs(hid_t dset, const FieldInfo& info, const SnapshotMeta& meta);
 
 //! Unit exponents as text, e.g. "L^1 M^0 t^-1".
 std::string units_text(const Dimensions& d);

@@ -1,5 +1,6 @@
 //! Snapshot writer: header, units, parameters and one dataset per store field
 //! that has a snapshot name (ParticleStore::for_each_field), written atomically.
+#include <cmath>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
@@ -14,17 +15,22 @@ namespace virial::io {
 
 namespace detail {
 
-void write_unit_attrs(hid_t dset, const FieldInfo& info, const UnitSystem& units, double gamma) {
-  const Dimensions dims = info.dims_at(gamma);
+void write_unit_attrs(hid_t dset, const FieldInfo& info, const SnapshotMeta& meta) {
+  const Dimensions dims = info.dims_at(meta.gamma);
+  const ScaleExponents e = scale_exponents(info.dataset, dims, meta);
+  const double cgs = meta.units.to_cgs(dims);
+  const double physical = cgs * (e.a != 0 ? std::pow(meta.time, e.a) : 1.0) *
+                          (e.h != 0 ? std::pow(meta.hubble_param, e.h) : 1.0);
   h5::write_attr(dset, "U_L exponent", dims.length);
   h5::write_attr(dset, "U_M exponent", dims.mass);
   h5::write_attr(dset, "U_t exponent", dims.time);
   h5::write_attr(dset, "U_I exponent", 0.0);
   h5::write_attr(dset, "U_T exponent", 0.0);
-  h5::write_attr(dset, "a-scale exponent", 0.0);
-  h5::write_attr(dset, "h-scale exponent", 0.0);
-  h5::write_attr(dset, "Conversion factor to CGS (not including cosmological corrections)",
-                 units.to_cgs(dims));
+  h5::write_attr(dset, "a-scale exponent", e.a);
+  h5::write_attr(dset, "h-scale exponent", e.h);
+  h5::write_attr(dset, "Conversion factor to CGS (not including cosmological corrections)", cgs);
+  h5::write_attr(dset, "Conversion factor to physical CGS (including cosmological corrections)",
+                 physical);
   h5::write_attr(dset, "Description", std::string(info.description));
 }
 
@@ -35,6 +41,37 @@ std::string units_text(const Dimensions& d) {
 }
 
 }  // namespace detail
+
+ScaleExponents scale_exponents(std::string_view name, const Dimensions& dims,
+                               const SnapshotMeta& meta) {
+  if (!(meta.omega0 > 0)) return {};
+  const double gamma_c = meta.comoving_gamma > 0 ? meta.comoving_gamma : meta.gamma;
+  // Lengths in L/h and masses in M/h with velocities in V: time L/V per h too.
+  const double h = -(dims.length + dims.mass + dims.time);
+  struct Entry {
+    std::string_view name;
+    double a;
+  };
+  const Entry table[] = {
+      {"Coordinates", 1},
+      {"SmoothingLength", 1},
+      {"AccretionRadius", 1},
+      {"Velocities", 0.5},  // sqrt(a) dx/dt; a dx/dt is the peculiar velocity
+      {"Masses", 0},
+      {"ParticleIDs", 0},
+      {"Acceleration", 0},  // written as the physical peculiar acceleration
+      {"Potential", -1},    // comoving phi; phi / a is the peculiar potential
+      {"Density", -3},
+      {"InternalEnergy", 0},
+      {"Entropy", 3 * (meta.gamma - gamma_c)},  // A_c = A a^(3 (gamma_c - gamma))
+      {"Pressure", -3 * gamma_c},               // P_c = a^(3 gamma_c) P
+      {"AngularMomentum", 0},                   // x x m p = (a x) x m v_pec
+  };
+  for (const Entry& e : table)
+    if (e.name == name) return {e.a, h};
+  throw std::logic_error("scale_exponents: no cosmological exponents for dataset '" +
+                         std::string(name) + "'");
+}
 
 namespace {
 
@@ -107,7 +144,7 @@ void write_parameters(hid_t file, const SnapshotMeta& meta) {
 // Writes the datasets of one particle type; `idx` lists the store indices.
 template <int Dim>
 void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
-                const std::vector<std::size_t>& idx, const UnitSystem& units, double gamma) {
+                const std::vector<std::size_t>& idx, const SnapshotMeta& meta) {
   Handle grp = make_group(file, detail::type_group(t));
   const hsize_t n = idx.size();
   store.for_each_field([&](const FieldInfo& info, const auto& v) {
@@ -138,7 +175,7 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
     } else {
       throw std::runtime_error("field " + name + " has a type snapshots cannot store");
     }
-    detail::write_unit_attrs(dset.get(), info, units, gamma);
+    detail::write_unit_attrs(dset.get(), info, meta);
   });
 }
 
@@ -153,7 +190,7 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
     std::vector<std::size_t> idx;
     for (std::size_t i = 0; i < store.size(); ++i)
       if (store.type[i] == want) idx.push_back(i);
-    if (!idx.empty()) write_type(file, t, store, idx, meta.units, meta.gamma);
+    if (!idx.empty()) write_type(file, t, store, idx, meta);
   }
 }
 

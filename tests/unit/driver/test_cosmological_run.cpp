@@ -107,6 +107,39 @@ TEST_F(CosmoRun, SofteningFromTheHeaderWhenNotGiven) {
   EXPECT_HAS(out, "bare.h5");
 }
 
+TEST_F(CosmoRun, IcAndRunWriteOnePressure) {
+  // `ic cosmo` with gas and a run from it write Pressure in one convention,
+  // the comoving A rho_c^gamma with a-scale exponent -3 gamma (a
+  // physical P under that name would differ by a^(3 gamma) = 3e-7 at z =
+  // 19). Measured agreement 1e-16 in both files; bound 1e-12.
+  std::string out;
+  ASSERT_EQ(run("ic cosmo --grid 8 --box 16 --z-start 19 --omega-m 0.3 --omega-lambda 0.7 "
+                "--omega-b 0.05 --h 0.7 -o " +
+                    path("gas.h5"),
+                out),
+            0)
+      << out;
+  std::ofstream(path("g.toml")) << "[ic]\nfile = \"gas.h5\"\n[time]\nz_end = 18.0\n"
+                                << "[cosmology]\nenabled = true\nomega_m = 0.3\n"
+                                << "omega_lambda = 0.7\nomega_b = 0.05\nh = 0.7\n";
+  ASSERT_EQ(run("run " + path("g.toml") + " --out " + path("gout"), out), 0) << out;
+  for (const char* file : {"gas.h5", "gout/snapshot_0000.h5"}) {
+    SCOPED_TRACE(file);
+    const auto f = io::read_particles<3>(path(file));
+    double worst = 0;
+    std::size_t n_gas = 0;
+    for (std::size_t i = 0; i < f.store.size(); ++i) {
+      if (f.store.type[i] != ParticleType::Gas) continue;
+      ++n_gas;
+      const double p = f.store.entropy[i] * std::pow(f.store.rho[i], f.meta.gamma);
+      worst = std::max(worst, std::abs(f.store.pressure[i] / p - 1));
+    }
+    EXPECT_EQ(n_gas, 512u);
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_EQ(io::scale_exponents("Pressure", Dimensions{-1, 1, -2}, f.meta).a, -3 * f.meta.gamma);
+  }
+}
+
 TEST_F(CosmoRun, OutputsAtTheRedshiftsInGadgetConventions) {
   std::string out;
   ASSERT_EQ(run_with("omega_m = 0.3\nomega_lambda = 0.7\nh = 0.7\n", out), 0) << out;
@@ -172,12 +205,18 @@ TEST_F(CosmoRun, OutputsAtTheRedshiftsInGadgetConventions) {
 
 TEST(CosmologyConversions, SnapshotVelocitiesAreSqrtADxDt) {
   // p = a^2 dx/dt = a^1.5 (sqrt(a) dx/dt): at a = 0.25 the snapshot's velocity
-  // is p / 0.125 = 8 p (hand value; a^1 would give 4 p).
+  // is p / 0.125 = 8 p (hand value; a^1 would give 4 p). The acceleration is
+  // the physical peculiar g / a^2 + f_sph a^(2 - 3 gamma_c): 16 g and, for
+  // gamma_c = 7/5, 0.25^-2.2 = 21.11212657 f_sph.
   ParticleStore<3> s;
   s.resize(1, false);
   s.vel[0] = Vec<3>(1, -2, 3);
-  const ParticleStore<3> out = snapshot_store(s, 0.25);
+  s.acc_grav[0] = Vec<3>(1, 0, 0);
+  s.acc[0] = Vec<3>(1, 2, 0);  // f_sph = (0, 2, 0)
+  const ParticleStore<3> out = snapshot_store(s, 0.25, 1.4);
   EXPECT_EQ(out.vel[0], Vec<3>(8, -16, 24));
+  EXPECT_DOUBLE_EQ(out.acc[0][0], 16.0);
+  EXPECT_NEAR(out.acc[0][1], 2 * 21.11212657, 1e-7);
 }
 
 TEST(StatisticsHeader, OneUnitPerColumn) {
