@@ -36,10 +36,13 @@ void Simulation<Dim>::setup_comoving() {
         "a of the physical 1/2 |dp|^2 / a^2 - G m / (a r); set sinks.enabled = false for "
         "comoving runs, or run sinks in a non-cosmological run");
   // The equation of state's comoving index sets the hydro factors; one
-  // without a comoving form (a physical density scale) cannot run here.
+  // without a comoving form (a physical density scale) cannot run here. Asked
+  // of the equation of state also on a process without gas of its own, so
+  // that every process has the same factors (distribute() may add gas).
   double gamma_c = params_.hydro.gamma;
-  if (hydro_on()) {
-    gamma_c = hydro_->comoving_gamma();
+  if (params_.hydro.enabled) {
+    gamma_c = hydro_on() ? hydro_->comoving_gamma()
+                         : sph::make_hydro_solver<Dim>(params_.hydro)->comoving_gamma();
     if (!(gamma_c > 0))
       throw InputError("hydro.eos = \"" + params_.hydro.eos +
                        "\" with [cosmology] enabled = true is not supported: its density scale "

@@ -74,6 +74,22 @@ TEST(ComovingHydro, SinksAndBarotropicGasAreRefused) {
   EXPECT_HAS(baro, "hydro.eos = \"barotropic\"");
   EXPECT_HAS(baro, "[cosmology] enabled = true");
   EXPECT_HAS(baro, "\"isothermal\"");
+  // Also on a process without gas of its own (its share of a run with gas):
+  // every process refuses alike.
+  p.hydro.eos = "barotropic";
+  ParticleStore<3> dark;
+  dark.resize(1, false);
+  dark.pos[0] = Vec<3>::Constant(0.5);
+  dark.vel[0].setZero();
+  dark.mass[0] = 1e-4;
+  dark.id[0] = 1;
+  dark.type[0] = ParticleType::Collisionless;
+  try {
+    Simulation<3> sim(p, dark, Box<3>::cubic(1.0), kTau0);
+    ADD_FAILURE() << "barotropic accepted without gas";
+  } catch (const InputError& e) {
+    EXPECT_HAS(std::string(e.what()), "hydro.eos = \"barotropic\"");
+  }
   for (const char* eos : {"adiabatic", "isothermal"}) {
     p.hydro.eos = eos;
     EXPECT_EQ(refusal(p), "") << eos;
