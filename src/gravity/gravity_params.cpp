@@ -17,7 +17,8 @@ const std::array kRows{
   param_row<&P::enabled>("enabled", any_value(), "compute self-gravity"),
   param_row<&P::G>("G", greater_than(0), "gravitational constant in code units"),
   param_row<&P::softening>("softening", at_least(0),
-      "Plummer-equivalent softening length epsilon (docs/physics.md §9); > 0 for a run"),
+      "Plummer-equivalent softening length epsilon (docs/physics.md §9); > 0 for a run; "
+      "cosmological runs: comoving, the IC file's header Softening when not given"),
   param_row<&P::theta>("theta", closed(0, 2), "Barnes-Hut opening angle (geometric opening)"),
   param_row<&P::opening>("opening", any_value(),
       "tree opening criterion: geometric (theta) or relative (GADGET)", kOpeningNames),
