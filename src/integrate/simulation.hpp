@@ -118,6 +118,8 @@ class Simulation {
   const Box<Dim>& box() const { return box_; }
   //! The parameters (hydro.n_ngb resolved for Dim).
   const SimulationParams& params() const { return params_; }
+  //! The gravity solver (null without gravity): one for the whole run.
+  const gravity::GravitySolver* gravity() const { return gravity_.get(); }
   //! The last density pass's summary (grad-h clamps, neighbour counts).
   const sph::DensityStats& density_stats() const { return density_stats_; }
   const tree::Octree<Dim>& tree() const { return tree_; }

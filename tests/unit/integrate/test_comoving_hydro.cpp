@@ -151,6 +151,32 @@ TEST(ComovingHydro, StaticIsothermalBoxStaysStatic) {
   EXPECT_LT(max_du, 1e-12);
 }
 
+TEST(ComovingSoftening, TheCapKeepsTheSolverAndItsEwaldTable) {
+  // gravity.max_physical_softening = 0.005 caps the comoving 0.02 from a =
+  // 0.25 on: from a = 0.5 to 0.75 every force computation has a new comoving
+  // softening 0.005 / a, set on the one solver, whose Ewald table is made once.
+  SimulationParams p = comoving_params();
+  p.hydro.eos = "isothermal";
+  p.hydro.sound_speed = 0.3;
+  p.gravity.max_physical_softening = 0.005;
+  Simulation<3> sim(p, gas_lattice(), Box<3>::cubic(1.0), kTau0);
+  sim.start();
+  const gravity::GravitySolver* solver = sim.gravity();
+  EXPECT_DOUBLE_EQ(solver->params().softening, 0.005 / 0.5);
+  const double target = std::log(0.75);
+  int remade = 0;
+  for (bool done = false; !done;) {
+    done = sim.step_bins(target).synchronised;
+    // A remade solver is a new object at each force computation (the freed
+    // address may come back every second time: checked after every step).
+    remade += sim.gravity() != solver;
+  }
+  EXPECT_EQ(remade, 0);
+  EXPECT_EQ(sim.gravity(), solver);
+  EXPECT_EQ(solver->tables_built(), 1u);
+  EXPECT_NEAR(solver->params().softening, 0.005 / 0.75, 1e-12);
+}
+
 //! The signal velocity of the lattice's particle 1 moving with p = (p0, 0, 0)
 //! at a = 0.5, and the one the hand formula gives with the run's fac_mu.
 struct SignalVelocity {
