@@ -58,7 +58,7 @@ class HydroSolver {
   virtual void timesteps(const ParticleStore<Dim>& store, std::span<double> dt) const = 0;
   //! The smallest Courant step (+infinity without gas).
   double timestep(const ParticleStore<Dim>& store) const;
-  //! Comoving runs: the viscosity's Hubble flow and fac_mu now (sph/forces.hpp).
+  //! Comoving runs: the viscosity's Hubble flow and fac_mu at the current a (sph/forces.hpp).
   void set_comoving_viscosity(const ComovingViscosity& c) { comoving_ = c; }
   //! The index gamma_c of the equation of state's comoving form (sph/eos.hpp;
   //! 0: none).
