@@ -48,6 +48,19 @@ RunClock make_clock(const RunParams& p) {
   return c;
 }
 
+std::string adopt_ic_softening(RunParams& p, double header_softening) {
+  if (!p.cosmology.enabled || !p.gravity.enabled || p.was_given("gravity.softening")) return "";
+  if (!(header_softening > 0))
+    throw InputError(
+        "a cosmological run needs gravity.softening: it is not given and the IC file '" +
+        p.ic.file +
+        "' has no header Softening to adopt; set gravity.softening (comoving, in the "
+        "file's length unit; e.g. 1/40 of the mean interparticle spacing BoxSize / N^(1/3))");
+  p.gravity.softening = header_softening;
+  return "virial: gravity.softening = " + format_double(header_softening) +
+         " (comoving) from the IC file's header Softening, as gravity.softening is not given";
+}
+
 template <int Dim>
 double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Loaded<Dim>& ic,
                                const parallel::Communicator& comm) {
@@ -99,17 +112,20 @@ double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Lo
 }
 
 template <int Dim>
-ParticleStore<Dim> snapshot_store(const ParticleStore<Dim>& s, double a) {
+ParticleStore<Dim> snapshot_store(const ParticleStore<Dim>& s, double a, double gamma_c) {
   ParticleStore<Dim> out = s;
   const double f = 1.0 / std::pow(a, 1.5);
   for (auto& v : out.vel) v *= f;
+  const double grav = 1.0 / (a * a), hydro = std::pow(a, 2 - 3 * gamma_c);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out.acc[i] = s.acc_grav[i] * grav + (s.acc[i] - s.acc_grav[i]) * hydro;
   return out;
 }
 
 #define VIRIAL_INSTANTIATE(Dim)                                                                  \
   template double prepare_cosmological_ic<Dim>(const RunParams&, const RunClock&,                \
                                                io::Loaded<Dim>&, const parallel::Communicator&); \
-  template ParticleStore<Dim> snapshot_store<Dim>(const ParticleStore<Dim>&, double);
+  template ParticleStore<Dim> snapshot_store<Dim>(const ParticleStore<Dim>&, double, double);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

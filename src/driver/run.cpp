@@ -64,12 +64,12 @@ using integrate::Simulation;
 //! first step that has any, and whenever the count doubles.
 class ClampReport {
  public:
-  void check(std::size_t n, double time, ProgressLine& progress) {
+  void check(std::size_t n, const std::string& when, ProgressLine& progress) {
     if (n == 0 || n < 2 * reported_) return;
     reported_ = n;
     max_ = std::max(max_, n);
     progress.message("virial: warning: the grad-h factor was clamped (f <= 10) for " +
-                     std::to_string(n) + " gas particles at t = " + std::to_string(time) +
+                     std::to_string(n) + " gas particles at " + when +
                      " ((nearly) coincident particles; docs/physics.md §3)");
   }
   std::size_t max() const { return max_; }
@@ -98,12 +98,13 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   const parallel::Communicator* comm = st.comm ? &*st.comm : nullptr;
   auto open_logs = [&] {
     if (!root) return;
+    const UnitSystem units = p.units.system();
     stats.emplace((fs::path(st.out_dir) / "statistics.txt").string(), appending, cosmo,
-                  p.sinks.enabled);
+                  p.sinks.enabled, p.units.given() ? &units : nullptr);
     if (p.sinks.enabled)
       sink_log.emplace((fs::path(st.out_dir) / "sinks.txt").string(), appending, st.step,
-                       p.units.given() ? std::optional(p.units.system()) : std::nullopt);
-    progress_line.emplace(sim.time(), end);
+                       p.units.given() ? std::optional(units) : std::nullopt);
+    progress_line.emplace(sim.time(), end, cosmo);
   };
   if (several)
     parallel::run_collectively(*st.comm, open_logs);
@@ -132,6 +133,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     meta.omega0 = p.cosmology.omega_m;
     meta.omega_lambda = p.cosmology.omega_lambda;
     meta.hubble_param = p.cosmology.h;
+    meta.comoving_gamma = sim.coordinate().gamma();
   }
   ClampReport clamps;
 
@@ -140,14 +142,15 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     io::SnapshotMeta m = meta;
     m.time = sim.time();
     const std::string path = snapshot_name(st.out_dir, st.next_snapshot);
-    if (cosmo) {  // header Time = a, velocities sqrt(a) dx/dt
+    if (cosmo) {  // header Time = a, velocities sqrt(a) dx/dt, physical accelerations
       m.time = clock.scale_factor(sim.time());
       m.redshift = 1.0 / m.time - 1.0;
       if (several)
-        parallel::write_snapshot_set(*st.comm, path, snapshot_store(sim.store(), m.time), sim.box(),
-                                     m);
+        parallel::write_snapshot_set(
+            *st.comm, path, snapshot_store(sim.store(), m.time, m.comoving_gamma), sim.box(), m);
       else
-        io::write_snapshot(path, snapshot_store(sim.store(), m.time), sim.box(), m);
+        io::write_snapshot(path, snapshot_store(sim.store(), m.time, m.comoving_gamma), sim.box(),
+                           m);
     } else if (several) {
       parallel::write_snapshot_set(*st.comm, path, sim.store(), sim.box(), m);
     } else {
@@ -195,11 +198,13 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     return st.E_tot0 != 0 ? std::abs(c.E_tot() - st.E_tot0) / std::abs(st.E_tot0) : 0.0;
   };
 
-  // "t = ..." or, in cosmological runs, "z = ..." for the messages.
+  // "t = ..." or, in cosmological runs (whose variable is ln a), "a = ..., z = ..." for the
+  // messages.
   auto when = [&] {
     char w[64];
+    const double a = clock.scale_factor(sim.time());
     if (cosmo)
-      std::snprintf(w, sizeof w, "z = %.6g", 1.0 / clock.scale_factor(sim.time()) - 1.0);
+      std::snprintf(w, sizeof w, "a = %.6g, z = %.6g", a, 1.0 / a - 1.0);
     else
       std::snprintf(w, sizeof w, "t = %.6g", sim.time());
     return std::string(w);
@@ -219,8 +224,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
 
   auto too_short = [&](double dt) {
     checkpoint(dt);
-    throw RuntimeFailure("time step " + std::to_string(dt) +
-                         " at t = " + std::to_string(sim.time()) +
+    throw RuntimeFailure("time step " + std::to_string(dt) + " at " + when() +
                          " fell below [time] dt_min = " + std::to_string(p.time.dt_min) +
                          " (a checkpoint was written; check the ICs, softening and courant)");
   };
@@ -256,7 +260,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
       stats->write(st.step, sim.time(), dt, c, wall, n_active);
     }
     log_sinks(sink_log, sim, comm, st.step, lands);
-    if (root) clamps.check(sim.density_stats().n_grad_h_clamped, sim.time(), *progress_line);
+    if (root) clamps.check(sim.density_stats().n_grad_h_clamped, when(), *progress_line);
     if (lands) {
       const std::string path = write_snapshot();
       char line[256];
@@ -275,9 +279,9 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     const bool stop = several ? !parallel::all_true(*st.comm, !stop_requested()) : stop_requested();
     if (stop) {
       checkpoint(dt);
-      progress.message("virial: stopped by signal " + std::to_string(stop_signal()) +
-                       " at t = " + std::to_string(sim.time()) +
-                       "; checkpoint written, continue with: virial restart " + st.out_dir);
+      progress.message("virial: stopped by signal " + std::to_string(stop_signal()) + " at " +
+                       when() + "; checkpoint written, continue with: virial restart " +
+                       st.out_dir);
       return kStoppedBySignal;
     }
     // Several processes: process 0's clock decides, for all.
@@ -359,6 +363,8 @@ int run_new_dim(const RunParams& params_in, const std::string& out_dir,
   // that params-used.toml and the checkpoint say what was used.
   RunParams params = params_in;
   resolve_ic_units(params, ic.meta.units);
+  const std::string adopted = adopt_ic_softening(params, ic.meta.softening);
+  if (!adopted.empty() && comm.is_root()) std::printf("%s\n", adopted.c_str());
   params.hydro.n_ngb = params.hydro.neighbours(Dim);
   const RunClock clock = make_clock(params);
   // Cosmological runs integrate in ln a from the IC file's Time = a.
