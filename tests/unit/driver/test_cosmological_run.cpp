@@ -58,7 +58,7 @@ class CosmoRun : public cli_test::CliTest {
                                   << "[gravity]\n"
                                   << gravity << "[cosmology]\nenabled = true\n"
                                   << cosmology;
-    return run("run " + path("p.toml") + " --out " + path("out"), out);
+    return run("run " + path("p.toml") + " --out " + path("out") + " --overwrite", out);
   }
 };
 
