@@ -289,6 +289,13 @@ with open(no_ic, "w") as f:
 r = virial("run", no_ic, "--out", bad)
 check(r.returncode == 2 and "ic.file" in r.stderr, "no ic.file: exit 2 naming it: " + r.stderr.strip())
 
+def logged_steps(text, first=None):
+    """The data rows of a statistics.txt text (the # header lines skipped):
+    their number, or with `first` the first rows themselves."""
+    rows = [line for line in text.splitlines() if line and not line.startswith("#")]
+    return rows[:first] if first is not None else len(rows)
+
+
 # 5. A new run into another run's folder. Run A (other ICs) to its end, then
 # B (the ICs of `ref`) into the same folder: refused; with --overwrite,
 # stopped by SIGTERM and restarted, it ends as `ref` does. Without the
@@ -316,7 +323,7 @@ deadline = time.time() + 120
 while time.time() < deadline and proc.poll() is None:  # until B has logged two steps
     if os.path.exists(shared_stats):
         rows = open(shared_stats).read()
-        if rows[:200] != a_rows[:200] and rows.count("\n") > 3:
+        if logged_steps(rows) > 2 and logged_steps(rows, 3) != logged_steps(a_rows, 3):
             break
     time.sleep(0.01)
 proc.send_signal(signal.SIGTERM)
@@ -343,7 +350,7 @@ deadline = time.time() + 120
 while time.time() < deadline and proc.poll() is None:  # until C has logged two steps
     if os.path.exists(shared_stats):
         rows = open(shared_stats).read()
-        if rows[:200] != b_rows[:200] and rows.count("\n") > 3:
+        if logged_steps(rows) > 2 and logged_steps(rows, 3) != logged_steps(b_rows, 3):
             break
     time.sleep(0.01)
 proc.kill()
