@@ -128,6 +128,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   io::SnapshotMeta meta{0, 0, p.gravity.enabled ? p.gravity.softening : 0, {}, {}};
   meta.parameters = parameter_attributes(p);
   meta.gamma = p.hydro.gamma;  // the units of the Entropy field depend on it
+  meta.gzip_level = p.output.gzip_level();
   if (p.units.given()) meta.units = p.units.system();
   if (cosmo) {
     meta.omega0 = p.cosmology.omega_m;

@@ -17,6 +17,8 @@ const std::array kIcRows{
       "file's folder; required: `virial run` refuses a parameter file without it (the default "
       "shown is never used)"),
 };
+constexpr std::string_view kCompressionNames[] = {"none",   "gzip:1", "gzip:2", "gzip:3", "gzip:4",
+                                                  "gzip:5", "gzip:6", "gzip:7", "gzip:8", "gzip:9"};
 const std::array kOutputRows{
   param_row<&OutputParams::dir>("dir", any_value(),
       "output directory, relative to the working directory; --out overrides"),
@@ -27,6 +29,10 @@ const std::array kOutputRows{
       "additional simulated times at which to write snapshots (e.g. a reference solution's)"),
   param_row<&OutputParams::redshifts>("redshifts", at_least(0),
       "cosmological runs: snapshot redshifts, besides the start and time.z_end (interval not used)"),
+  param_row<&OutputParams::compression>("compression", any_value(),
+      "snapshot particle datasets: none, or gzip:N (deflate level N = 1 fastest .. 9 smallest, "
+      "after HDF5's shuffle filter; chunks of 65536 values; lossless, read by any HDF5 reader). "
+      "Checkpoints stay uncompressed", kCompressionNames),
 };
 // clang-format on
 
@@ -37,6 +43,11 @@ std::span<const ParamRow<IcParams>> IcParams::rows() {
 }
 std::span<const ParamRow<OutputParams>> OutputParams::rows() {
   return kOutputRows;
+}
+
+int OutputParams::gzip_level() const {
+  // The row's choices admit only "none" and "gzip:1" .. "gzip:9".
+  return compression.rfind("gzip:", 0) == 0 ? compression[5] - '0' : 0;
 }
 
 bool RunParams::was_given(std::string_view name) const {

@@ -30,8 +30,12 @@ struct OutputParams {
   double restart_interval = 3600;   //!< wall-clock seconds between checkpoints
   std::vector<double> extra_times;  //!< additional snapshot times (e.g. a reference profile's)
   std::vector<double> redshifts;    //!< cosmological runs: snapshot redshifts (interval not used)
+  //! Snapshot particle datasets: "none" or "gzip:N", N = 1..9 (the row's choices).
+  std::string compression = "none";
   static std::span<const ParamRow<OutputParams>> rows();
   void validate() const { check_rows(*this); }
+  //! The deflate level of `compression` (0 for "none").
+  int gzip_level() const;
 };
 
 //! The whole parameter file.

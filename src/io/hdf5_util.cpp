@@ -1,5 +1,6 @@
 #include "io/hdf5_util.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/errors.hpp"
@@ -242,17 +243,32 @@ std::optional<std::string> read_attr_string(hid_t loc, const std::string& name) 
 }
 
 Handle write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
-                     const std::vector<hsize_t>& dims, const void* data) {
+                     const std::vector<hsize_t>& dims, const void* data, int gzip_level) {
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
   if (!space.valid()) throw std::runtime_error("cannot create dataspace for " + name);
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
   if (!dcpl.valid() || H5Pset_attr_phase_change(dcpl.get(), kMaxCompact, kMinDense) < 0)
     throw std::runtime_error("cannot set up dataset " + name);
+  hsize_t n = 1;
+  for (auto d : dims) n *= d;
+  if (gzip_level < 0 || gzip_level > 9)
+    throw std::invalid_argument("write_dataset: gzip level " + std::to_string(gzip_level) + " of " +
+                                name + " is not 0..9");
+  if (gzip_level > 0 && n > 0) {  // a chunk cannot be empty: empty datasets stay contiguous
+    if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0 || H5Zfilter_avail(H5Z_FILTER_SHUFFLE) <= 0)
+      throw std::runtime_error("this HDF5 library has no deflate (gzip) or shuffle filter for " +
+                               name + "; set output.compression = \"none\"");
+    std::vector<hsize_t> chunk(dims);
+    const hsize_t row = n / dims[0];
+    chunk[0] = std::min(dims[0], std::max<hsize_t>(1, kChunkElements / row));
+    if (H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
+        H5Pset_shuffle(dcpl.get()) < 0 ||
+        H5Pset_deflate(dcpl.get(), static_cast<unsigned>(gzip_level)) < 0)
+      throw std::runtime_error("cannot set up the compressed dataset " + name);
+  }
   Handle dset(
       H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
   if (!dset.valid()) throw std::runtime_error("cannot create dataset " + name);
-  hsize_t n = 1;
-  for (auto d : dims) n *= d;
   if (n > 0)
     check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
           "cannot write dataset " + name);

@@ -108,8 +108,16 @@ std::optional<std::string> read_attr_string(hid_t loc, const std::string& name);
 
 //! Creates a dataset of the given file type and shape and writes `data` (memory
 //! type mem_type); its attributes are kept compact (checksummed object header).
+//! `gzip_level` 1..9 stores it chunked (kChunkElements values per chunk, whole
+//! rows) through the shuffle and deflate filters (lossless); 0 contiguous.
+//! Throws std::runtime_error when the HDF5 library has no deflate filter.
 Handle write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
-                     const std::vector<hsize_t>& dims, const void* data);
+                     const std::vector<hsize_t>& dims, const void* data, int gzip_level = 0);
+
+//! Values per chunk of a compressed dataset: 2^16 (512 KiB of doubles), under
+//! HDF5's default 1 MiB chunk cache, so reading a range of rows decompresses
+//! each chunk once; large enough that the filters see long runs of one field.
+inline constexpr hsize_t kChunkElements = hsize_t{1} << 16;
 
 //! Shape and storage class of an existing dataset.
 struct DatasetInfo {

@@ -36,6 +36,9 @@ struct SnapshotMeta {
   //! state (sph/eos.hpp), which sets the a-scale exponents of Pressure and
   //! Entropy (docs/interface.md); 0: gamma_c = gamma (adiabatic gas).
   double comoving_gamma = 0;
+  //! Deflate level 1..9 of the particle datasets (chunked, shuffle filter
+  //! first; output.compression "gzip:N"); 0 stores them uncompressed.
+  int gzip_level = 0;
 };
 
 //! SWIFT's cosmological exponents of a dataset: physical = a^a h^h x stored.

@@ -161,16 +161,18 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
       std::vector<double> buf(3 * n, 0.0);
       for (hsize_t k = 0; k < n; ++k)
         for (int d = 0; d < Dim; ++d) buf[3 * k + d] = v[idx[k]][d];
-      dset =
-          h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3}, buf.data());
+      dset = h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3},
+                               buf.data(), meta.gzip_level);
     } else if constexpr (std::is_same_v<T, double>) {
       std::vector<double> buf(n);
       for (hsize_t k = 0; k < n; ++k) buf[k] = v[idx[k]];
-      dset = h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, buf.data());
+      dset = h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, buf.data(),
+                               meta.gzip_level);
     } else if constexpr (std::is_same_v<T, std::uint64_t>) {
       std::vector<std::uint64_t> buf(n);
       for (hsize_t k = 0; k < n; ++k) buf[k] = v[idx[k]];
-      dset = h5::write_dataset(grp.get(), name, H5T_STD_U64LE, H5T_NATIVE_UINT64, {n}, buf.data());
+      dset = h5::write_dataset(grp.get(), name, H5T_STD_U64LE, H5T_NATIVE_UINT64, {n}, buf.data(),
+                               meta.gzip_level);
     } else {
       throw std::runtime_error("field " + name + " has a type snapshots cannot store");
     }

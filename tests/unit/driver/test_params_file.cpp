@@ -197,6 +197,23 @@ TEST(Params, OutOfRange) {
   EXPECT_THROW(parse_params("/no/such/params.toml"), InputError);
 }
 
+TEST(Params, CompressionIsNoneOrGzipWithALevelFromOneToNine) {
+  EXPECT_EQ(parse_params_text("", "p.toml", "").output.gzip_level(), 0);
+  EXPECT_EQ(
+      parse_params_text("[output]\ncompression = \"gzip:1\"\n", "p.toml", "").output.gzip_level(),
+      1);
+  EXPECT_EQ(
+      parse_params_text("", "p.toml", "", {"output.compression=\"gzip:9\""}).output.gzip_level(),
+      9);
+  for (const char* bad : {"gzip:0", "gzip:10", "gzip", "gzip:", "lzf", "szip:4", "GZIP:4", ""}) {
+    const std::string m = error_of(std::string("[output]\ncompression = \"") + bad + "\"\n");
+    EXPECT_HAS(m, std::string("output.compression = \"") + bad + "\"");
+    EXPECT_HAS(m,
+               "one of none, gzip:1, gzip:2, gzip:3, gzip:4, gzip:5, gzip:6, gzip:7, gzip:8, "
+               "gzip:9");
+  }
+}
+
 TEST(Params, ValidateChecksEachStruct) {
   sph::HydroParams h;
   EXPECT_NO_THROW(h.validate());
