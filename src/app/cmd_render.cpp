@@ -14,6 +14,8 @@
 
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+#include "render/display_units.hpp"
+#include "render/markers.hpp"
 #include "render/naming.hpp"
 #include "render/picture_file.hpp"
 #include "render/render.hpp"
@@ -29,7 +31,7 @@ struct RenderArgs {
   std::string kernel;
   std::optional<double> width, depth;
   int pixels = 800;
-  bool slice = false, log = false;
+  bool slice = false, log = false, no_sinks = false;
   double mu = render::kDefaultMu;
 };
 
@@ -117,22 +119,29 @@ void run_render(const RenderArgs& a) {
       }
     }
     const render::Picture pic = render::render(gas, view, *tables);
+    const render::ShownUnits units = render::shown_units(gas, pic);
+    const render::Picture shown = render::as_shown(pic, units);
+    std::vector<render::Marker> marks;
+    if (!a.no_sinks) marks = render::markers(pic, gas.box, render::read_point_particles(snap));
     const double render_s = seconds(t_render);
     const auto t_write = Clock::now();
     render::ColourScale scale =
-        fixed ? *fixed : render::auto_range(pic, a.log, "the map of '" + snap + "'");
+        fixed ? *fixed : render::auto_range(shown, a.log, "the map of '" + snap + "'");
     scale.cmap = a.cmap;
-    render::write_png(out, pic, scale, render::length_label(gas), render::title_of(gas));
+    render::write_png(out, shown, scale, units.length_unit, render::title_of(gas), marks);
     std::string map_out;
     if (!a.map.empty()) {
       map_out = render::expand_pattern(a.map, static_cast<long>(k), "--map");
-      render::write_map(map_out, pic, snap);
+      render::write_map(map_out, pic, snap, units);
     }
     std::cout << "render: " << snap << " -> " << out << (map_out.empty() ? "" : " + " + map_out)
               << "  (" << pic.quantity << (pic.slice ? " slice" : " projection") << ", " << pic.n
               << " x " << pic.n << " pixels, kernel " << gas.kernel << ", colour range "
-              << scale.min << " .. " << scale.max << (scale.log ? " log" : "") << "; read "
-              << read_s << " s, render " << render_s << " s, write " << seconds(t_write) << " s)\n";
+              << scale.min << " .. " << scale.max << (scale.log ? " log" : "") << " "
+              << (units.physical ? units.value_unit : "code units");
+    if (!marks.empty()) std::cout << ", " << marks.size() << " sink/star marks";
+    std::cout << "; read " << read_s << " s, render " << render_s << " s, write "
+              << seconds(t_write) << " s)\n";
   }
 }
 
@@ -174,12 +183,16 @@ void add_render_command(CLI::App& root) {
   cmd->add_option("--pixels", a->pixels, "pixels per side of the map")->capture_default_str();
   cmd->add_flag("--log", a->log, "log10 colour scale (default range: 4 decades below the maximum)");
   cmd->add_option("--range", a->range,
-                  "fixed colour range MIN,MAX in the quantity's units (for movie frames); "
-                  "default: the map's own range");
+                  "fixed colour range MIN,MAX in the colour bar's units (cgs with physical "
+                  "/Units, else code units; for movie frames); default: the map's own range");
   cmd->add_option("--map", a->map,
-                  "also write the numbers as HDF5: dataset Map (pixels x pixels, first index "
-                  "along the first image axis), attributes Extent and Quantity; a pattern like -o "
-                  "for several snapshots");
+                  "also write the numbers as HDF5: dataset Map (pixels x pixels in code units, "
+                  "first index along the first image axis), attributes Extent, Quantity, Units "
+                  "and with physical /Units ToCGS and ExtentToCM; a pattern like -o for several "
+                  "snapshots");
+  cmd->add_flag("--no-sinks", a->no_sinks,
+                "do not mark sinks (PartType3, circles of their accretion radius) and stars "
+                "(PartType4, dots) on the map");
   cmd->add_option("--cmap", a->cmap, "colour map: viridis, magma or inferno")
       ->capture_default_str();
   std::string kernel_names;  // from the kernel type list, as hydro.kernel's row

@@ -8,7 +8,8 @@
 
 namespace virial::render {
 
-void write_map(const std::string& path, const Picture& pic, const std::string& snapshot) {
+void write_map(const std::string& path, const Picture& pic, const std::string& snapshot,
+               const ShownUnits& units) {
   const std::size_t n = static_cast<std::size_t>(pic.n);
   // Map[i][j]: i along the first image axis (the buffer holds j * n + i).
   std::vector<double> data(n * n);
@@ -28,6 +29,11 @@ void write_map(const std::string& path, const Picture& pic, const std::string& s
     io::h5::write_attr(d, "Time", pic.time);
     io::h5::write_attr(d, "Redshift", pic.redshift);
     io::h5::write_attr(d, "Snapshot", snapshot);
+    io::h5::write_attr(d, "Units", units.physical ? units.value_unit : std::string("code units"));
+    if (units.physical) {
+      io::h5::write_attr(d, "ToCGS", units.value_factor);
+      io::h5::write_attr(d, "ExtentToCM", units.length_to_cm);
+    }
   });
 }
 

@@ -80,6 +80,38 @@ void text_at(cairo_t* cr, const std::string& text, double x, double y, double ax
   cairo_restore(cr);
 }
 
+//! Sinks and stars on the map whose top-left corner is (left, top), clipped to it.
+void draw_marks(cairo_t* cr, const std::vector<Marker>& marks, int left, int top, int n) {
+  if (marks.empty()) return;
+  cairo_save(cr);
+  cairo_rectangle(cr, left, top, n, n);
+  cairo_clip(cr);
+  for (const Marker& m : marks) {
+    const double x = left + m.u, y = top + n - m.v;  // image rows grow downwards
+    if (m.star) {
+      cairo_arc(cr, x, y, 2.5, 0, 2 * M_PI);
+      cairo_set_source_rgb(cr, 1, 1, 1);
+      cairo_fill_preserve(cr);
+      cairo_set_line_width(cr, 1.0);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      cairo_stroke(cr);
+      continue;
+    }
+    const double r = std::max(m.radius, kMinMarkRadius);
+    cairo_new_path(cr);
+    cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+    cairo_set_line_width(cr, 3.5);  // a black rim keeps the white ring visible on light colours
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_stroke_preserve(cr);
+    cairo_set_line_width(cr, 1.5);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_stroke(cr);
+    cairo_arc(cr, x, y, 1.5, 0, 2 * M_PI);
+    cairo_fill(cr);
+  }
+  cairo_restore(cr);
+}
+
 }  // namespace
 
 ColourScale auto_range(const Picture& pic, bool log, const std::string& what) {
@@ -110,7 +142,8 @@ ColourScale auto_range(const Picture& pic, bool log, const std::string& what) {
 }
 
 void write_png(const std::string& path, const Picture& pic, const ColourScale& scale,
-               const std::string& length_label, const std::string& title) {
+               const std::string& length_label, const std::string& title,
+               const std::vector<Marker>& marks) {
   const Table& table = colour_table(scale.cmap);
   io::check_output_folder(path, "image");
   const int n = pic.n;
@@ -150,6 +183,7 @@ void write_png(const std::string& path, const Picture& pic, const ColourScale& s
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
   cairo_rectangle(cr, left, top, n, n);
   cairo_fill(cr);
+  draw_marks(cr, marks, left, top, n);
   const int bx = left + n + gap;
   for (int r = 0; r < n; ++r) {
     const std::uint32_t c = colour(1.0 - (r + 0.5) / n);

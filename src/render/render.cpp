@@ -161,6 +161,10 @@ Picture render(const GasInput& g, const View& view, const KernelTables& kernel) 
   pic.quantity = q;
   pic.axes = ax;
   pic.slice = view.slice;
+  pic.los_center = c[los];
+  pic.half_depth = view.slice   ? 0.0
+                   : view.depth ? 0.5 * *view.depth
+                                : std::numeric_limits<double>::infinity();
   pic.time = g.time;
   pic.redshift = g.redshift;
   pic.cosmological = g.cosmological;
@@ -174,16 +178,20 @@ Picture render(const GasInput& g, const View& view, const KernelTables& kernel) 
 
   const std::string how = view.slice ? "" : "mass-weighted ";
   if (q == "column-density") {
-    pic.label = "column density [" + unit_text({-2, 1, 0}, g.units) + "]";
+    pic.name = "column density";
+    pic.label = pic.name + " [" + unit_text({-2, 1, 0}, g.units) + "]";
   } else if (q == "density") {
-    pic.label = how + "density [" + unit_text({-3, 1, 0}, g.units) + "]";
+    pic.name = how + "density";
+    pic.label = pic.name + " [" + unit_text({-3, 1, 0}, g.units) + "]";
   } else if (q == "temperature") {
-    pic.label = how + "temperature [" +
+    pic.name = how + "temperature";
+    pic.label = pic.name + " [" +
                 (g.field_dims_known ? "(gamma - 1) u, " + unit_text(g.field_dims, g.units)
                                     : g.field_units) +
                 "]";
   } else {
-    pic.label = how + q + (g.field_units.empty() ? "" : " [" + g.field_units + "]");
+    pic.name = how + q;
+    pic.label = pic.name + (g.field_units.empty() ? "" : " [" + g.field_units + "]");
   }
   return pic;
 }

@@ -31,9 +31,14 @@ struct Picture {
   std::array<double, 4> extent{};  //!< outer pixel edges: xmin, xmax, ymin, ymax [L]
   std::vector<double> values;      //!< pixel (i, j) at j * n + i; i along the first image axis
   std::string quantity;            //!< the --quantity name
-  std::string label;               //!< colour-bar label with units
+  std::string label;               //!< colour-bar label with units (code units)
+  std::string name;                //!< the label without its units, e.g. "column density"
   std::array<int, 2> axes{};       //!< image axes (0, 1, 2 = x, y, z)
   bool slice = false;
+  double los_center = 0;  //!< the window centre along the line of sight [L]
+  //! Half the thickness of what is shown along the line of sight [L]: 0 for
+  //! slices, depth / 2 for slabs, infinite for whole projections.
+  double half_depth = 0;
   double time = 0, redshift = 0;
   bool cosmological = false;
 };

@@ -9,6 +9,10 @@
    --axis z and y, and along the second index for --axis x (which shows (y, z)).
 3. Many snapshots with an output pattern write one numbered frame each; a
    fixed --range is used as given.
+5. With physical /Units the map is labelled in g cm^-2 (19.89 g cm^-2 for
+   rho L = 1 in units of 1e16 cm and 1 Msun), its Map stays in code units
+   with Units, ToCGS and ExtentToCM; a sink is drawn as a ring centred on its
+   pixel, and not with --no-sinks; without /Units the labels are code units.
 4. Bad input exits 2 with a message naming the file, field or option: no
    Density, no SmoothingLength, an unknown field, a centre outside the box,
    column density with --slice, several snapshots without a pattern, a bad
@@ -108,6 +112,67 @@ def main():
         got = sorted(os.listdir(frames))
         check(got == ["0000.png", "0001.png"], f"one frame per snapshot ({got})")
         check("0.5 .. 1.5" in r.stdout, "the fixed --range is used")
+
+        # 5. Physical /Units (1e16 cm, 1 Msun, 1e11 s: the units of `virial ic
+        # boss-bodenheimer`) and a sink. By hand rho L = 1 code unit is
+        # 1.989e33 g / (1e16 cm)^2 = 19.89 g cm^-2; the Map stays in code units
+        # (identical to the map without /Units) with Units, ToCGS, ExtentToCM.
+        phys = os.path.join(d, "phys.h5")
+        with h5py.File(box, "r") as src, h5py.File(phys, "w") as dst:
+            for k in src:
+                src.copy(k, dst)
+            u = dst["Units"].attrs
+            u.modify("Unit length in cgs (U_L)", 1e16)
+            u.modify("Unit mass in cgs (U_M)", 1.989e33)
+            u.modify("Unit time in cgs (U_t)", 1e11)
+            s3 = dst.create_group("PartType3")
+            s3["Coordinates"] = np.array([[0.25, 0.75, 0.5]])
+            s3["AccretionRadius"] = np.array([0.05])
+            s3["Masses"] = np.array([0.01])
+            s3["Velocities"] = np.zeros((1, 3))
+            s3["ParticleIDs"] = np.array([10 ** 6], dtype=np.uint64)
+            for key in ("NumPart_ThisFile", "NumPart_Total"):
+                n = dst["Header"].attrs[key].copy()
+                n[3] = 1
+                dst["Header"].attrs.modify(key, n)
+        code_map, phys_map = os.path.join(d, "code_map.h5"), os.path.join(d, "phys_map.h5")
+        marked, plain = os.path.join(d, "marked.png"), os.path.join(d, "plain.png")
+        r = virial("render", box, "-o", plain, "--pixels", "64", "--map", code_map)
+        check(r.returncode == 0, "render without /Units: " + r.stderr.strip())
+        r = virial("render", phys, "-o", marked, "--pixels", "64", "--map", phys_map)
+        check(r.returncode == 0 and "g cm^-2" in r.stdout and "1 sink/star marks" in r.stdout,
+              "render with /Units and a sink: " + r.stdout.strip() + r.stderr.strip())
+        with h5py.File(code_map, "r") as fc, h5py.File(phys_map, "r") as fp:
+            mc, mp_ = fc["Map"], fp["Map"]
+            text = lambda v: v.decode() if isinstance(v, bytes) else v
+            check(text(mc.attrs["Units"]) == "code units" and "ToCGS" not in mc.attrs,
+                  f"without /Units the map says code units ({dict(mc.attrs)})")
+            check(text(mc.attrs["Label"]) == "column density [code units]",
+                  f"without /Units the label is unchanged ({text(mc.attrs['Label'])})")
+            check(np.array_equal(mc[:], mp_[:]), "Map is in code units with /Units too")
+            check(text(mp_.attrs["Units"]) == "g cm^-2", f"Units ({text(mp_.attrs['Units'])})")
+            to_cgs, ext_cm = float(mp_.attrs["ToCGS"]), float(mp_.attrs["ExtentToCM"])
+            check(abs(to_cgs / 19.89 - 1) < 1e-12, f"ToCGS = M / L^2 = 19.89 ({to_cgs})")
+            check(ext_cm == 1e16, f"ExtentToCM = 1e16 ({ext_cm})")
+            # Measured mean 19.89 x (1 + 1e-4) (the lattice's ripple); bound 3 %.
+            sigma = float(np.mean(mp_[:] * to_cgs))
+            check(abs(sigma / 19.89 - 1) < 0.03, f"Sigma = 19.89 g cm^-2 ({sigma:.4g})")
+        r = virial("render", phys, "-o", plain, "--pixels", "64", "--no-sinks")
+        check(r.returncode == 0 and "marks" not in r.stdout, "--no-sinks: " + r.stdout.strip())
+        try:
+            from PIL import Image  # python3-pil, a dependency of python3-matplotlib
+            a = np.asarray(Image.open(plain).convert("RGB"), dtype=int)
+            b = np.asarray(Image.open(marked).convert("RGB"), dtype=int)
+            rows, cols = np.nonzero(np.any(a != b, axis=2))
+            # The sink at (0.25, 0.75) of a 64-pixel map: u = 16, v = 48; the map's
+            # top-left corner is at (66, 31) (5.5 and 2.6 font sizes of 12 pixels).
+            cx, cy = 66 + 16, 31 + 64 - 48
+            ok = len(rows) > 50 and abs(cols.mean() + 0.5 - cx) < 1 and abs(rows.mean() + 0.5 - cy) < 1
+            check(ok, f"the sink's ring is centred on its pixel ({len(rows)} pixels changed, "
+                  f"centre {cols.mean() + 0.5 if len(rows) else -1:.1f}, "
+                  f"{rows.mean() + 0.5 if len(rows) else -1:.1f}; expected {cx}, {cy})")
+        except ImportError as e:
+            check(False, f"PIL (python3-pil) is needed to read the PNG back: {e}")
 
         # 4. Bad input: exit 2, a message naming the culprit, nothing written.
         def strip(name, field):
