@@ -25,6 +25,12 @@ class ArrayWithUnits(np.ndarray):
     def __array_finalize__(self, obj):
         self.units = getattr(obj, "units", None)
 
+    def __array_wrap__(self, obj, context=None):
+        # Reductions (sum, max, ...) give plain numbers, as numpy's own arrays do.
+        if obj.ndim == 0:
+            return obj[()]
+        return super().__array_wrap__(obj, context)
+
 
 def _power(symbol, exponent):
     e = Fraction(exponent).limit_denominator(1000)
