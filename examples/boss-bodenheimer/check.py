@@ -14,22 +14,20 @@
 
 usage: check.py RUN_DIR    (exit status 0: all pass, 1: a check failed)
 """
-import glob
 import os
 import sys
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot import read_statistics  # noqa: E402
+from plot import virial  # noqa: E402
 
 T_FF = 10.77  # code units (docs/physics.md §23.2)
 L_UNIT = 1e16  # cm
 
 
 def main(run_dir):
-    s = read_statistics(os.path.join(run_dir, "statistics.txt"))
+    s = virial.read_statistics(os.path.join(run_dir, "statistics.txt"))
     t = s["time"] / T_FF
     n = s["n_sinks"].astype(int)
     results = []
@@ -48,12 +46,13 @@ def main(run_dir):
     dl = abs(s["L_z"][-1] / s["L_z"][0] - 1)
     check("L_z conserved to 2 %", dl < 0.02, f"{dl:.2e}")
 
-    snaps = sorted(glob.glob(os.path.join(run_dir, "snapshot_*.h5")))
-    with h5py.File(snaps[-1], "r") as f:
-        m = f["PartType3/Masses"][:] if "PartType3" in f else np.array([])
-        ids = f["PartType3/ParticleIDs"][:] if "PartType3" in f else np.array([])
-        x = f["PartType3/Coordinates"][:] if "PartType3" in f else np.zeros((0, 3))
-        t_last = f["Header"].attrs["Time"] / T_FF
+    snaps = virial.list_snapshots(run_dir)
+    last = virial.read(snaps[-1], physical=False)  # code units: 1e16 cm, 1 Msun
+    sinks = last.sinks
+    m = np.asarray(sinks.masses) if sinks.count else np.array([])
+    ids = sinks.particle_ids if sinks.count else np.array([])
+    x = np.asarray(sinks.coordinates) if sinks.count else np.zeros((0, 3))
+    t_last = last.header.time / T_FF
     if len(m) < 2:
         check("mass ratio > 0.5", False, f"{len(m)} sinks at the end")
         check("the two most massive from the outer fragments", False, f"{len(m)} sinks")
@@ -69,13 +68,10 @@ def main(run_dir):
     # sides, the central bar's within 0.5e15 cm (docs/validation.md).
     times = []
     for p in snaps:
-        with h5py.File(p, "r") as f:
-            times.append(f["Header"].attrs["Time"] / T_FF)
+        times.append(virial.read(p).header.time / T_FF)
     k = int(np.argmin(np.abs(np.array(times) - 1.28)))
-    with h5py.File(snaps[k], "r") as f:
-        gid = f["PartType0/ParticleIDs"][:]
-        gx = f["PartType0/Coordinates"][:]
-        gm = f["PartType0/Masses"][:]
+    gas = virial.read(snaps[k], physical=False).gas
+    gid, gx, gm = gas.particle_ids, np.asarray(gas.coordinates), np.asarray(gas.masses)
     centre = (gm[:, None] * gx).sum(axis=0) / gm.sum()
     seeds = []
     for j in o:

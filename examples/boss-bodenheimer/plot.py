@@ -7,47 +7,42 @@ masses, their ratio and the conservation of mass and angular momentum.
 
 usage: plot.py RUN_DIR   (writes RUN_DIR/sinks.png and RUN_DIR/column_density.png)
 """
-import glob
 import os
 import subprocess
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import virial  # noqa: E402  (python/virial, docs/analysis.md)
+
 T_FF = 10.77  # sqrt(3 pi / (32 G rho0)) in units of 1e11 s
 M_SUN = 1.0   # mass unit
 
 
-def read_statistics(path):
-    with open(path) as f:
-        names = f.readline().lstrip("#").split()
-    data = np.loadtxt(path, ndmin=2)
-    return {n: data[:, i] for i, n in enumerate(names)}
-
-
 def main(run_dir):
-    snaps = sorted(glob.glob(os.path.join(run_dir, "snapshot_*.h5")))
+    snaps = virial.list_snapshots(run_dir)
     if not snaps:
         sys.exit("plot.py: no snapshots in " + run_dir)
     times, masses, separations, totals = [], [], [], []
     for p in snaps:
-        with h5py.File(p, "r") as f:
-            t = f["Header"].attrs["Time"]
-            m_tot = sum(f[g]["Masses"][:].sum() for g in f if g.startswith("PartType"))
-            ms = np.array([])
-            sep = np.nan
-            if "PartType3" in f:
-                ms = f["PartType3/Masses"][:]
-                x = f["PartType3/Coordinates"][:]
-                order = np.argsort(ms)[::-1]
-                if len(ms) >= 2:
-                    sep = np.linalg.norm(x[order[0]] - x[order[1]]) * 1e16
-                ms = ms[order]
+        s = virial.read(p, physical=False)  # code units: 1e16 cm, 1 Msun
+        t = s.header.time
+        kinds = [k for k in (s.gas, s.dark_matter, s.sinks, s.stars) if k.count]
+        m_tot = sum(np.asarray(k.masses).sum() for k in kinds)
+        ms = np.array([])
+        sep = np.nan
+        if s.sinks.count:
+            ms = np.asarray(s.sinks.masses)
+            x = np.asarray(s.sinks.coordinates)
+            order = np.argsort(ms)[::-1]
+            if len(ms) >= 2:
+                sep = np.linalg.norm(x[order[0]] - x[order[1]]) * 1e16
+            ms = ms[order]
         times.append(t / T_FF)
         masses.append(ms)
         separations.append(sep)
@@ -74,14 +69,14 @@ def main(run_dir):
           f"(relative change {totals[-1] / totals[0] - 1:.2e})")
     stats = os.path.join(run_dir, "statistics.txt")
     if os.path.exists(stats):
-        s = read_statistics(stats)
+        s = virial.read_statistics(stats)
         print(f"L_z: first {s['L_z'][0]:.6e}, last {s['L_z'][-1]:.6e} "
               f"(relative change {s['L_z'][-1] / s['L_z'][0] - 1:.2e})")
-    virial = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build",
+    virial_bin = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build",
                           "virial")
     png = os.path.join(run_dir, "column_density.png")
-    if os.path.exists(virial):
-        subprocess.run([virial, "render", snaps[-1], "-o", png, "--log", "--width", "1.5",
+    if os.path.exists(virial_bin):
+        subprocess.run([virial_bin, "render", snaps[-1], "-o", png, "--log", "--width", "1.5",
                         "--center=0,0,0"], check=False)
 
 

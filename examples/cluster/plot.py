@@ -7,12 +7,10 @@ the Santa Barbara comparison). Prints the baryon fraction within R200.
 
 usage: plot.py RUN_DIR   (writes RUN_DIR/groups.h5 and RUN_DIR/cluster_profiles.png)
 """
-import glob
 import os
 import subprocess
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
@@ -25,26 +23,27 @@ MU = 0.59  # fully ionised primordial gas
 KPC = 3.085678e21  # cm
 MSUN = 1.989e33  # g
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import virial  # noqa: E402  (python/virial, docs/analysis.md)
+
 
 def main(run_dir):
-    snap = sorted(glob.glob(os.path.join(run_dir, "snapshot_*.h5")))[-1]
+    snap = virial.list_snapshots(run_dir)[-1]
     here = os.path.dirname(os.path.abspath(__file__))
-    virial = os.path.join(here, "..", "..", "build", "virial")
+    virial_bin = os.path.join(here, "..", "..", "build", "virial")
     groups = os.path.join(run_dir, "groups.h5")
-    subprocess.run([virial, "fof", snap, "-o", groups, "--types", "1"], check=True)
-    with h5py.File(groups, "r") as g:
-        centre = g["Group/GroupCentre"][0]
-        r200 = g["Group/Group_R_Crit200"][0]
-        m200 = g["Group/Group_M_Crit200"][0]
-    with h5py.File(snap, "r") as f:
-        hdr = f["Header"].attrs
-        a, box, h = hdr["Time"], hdr["BoxSize"], hdr["HubbleParam"]
-        om, ob = hdr["Omega0"], float(f["Parameters"].attrs["cosmology:omega_b"])
-        gas = f["PartType0"]
-        xg, mg = gas["Coordinates"][:], gas["Masses"][:]
-        rho, u = gas["Density"][:], gas["InternalEnergy"][:]
-        dm = f["PartType1"]
-        xd, md = dm["Coordinates"][:], dm["Masses"][:]
+    subprocess.run([virial_bin, "fof", snap, "-o", groups, "--types", "1"], check=True)
+    # Code units as stored (comoving kpc/h, 1e10 Msun/h, km/s); the physical
+    # units are applied below by hand (virial.read without physical=False
+    # would give them in CGS).
+    g = virial.read_groups(groups, physical=False)
+    centre, r200, m200 = np.asarray(g.centres[0]), g.r_crit200[0], g.m_crit200[0]
+    s = virial.read(snap, physical=False)
+    a, box, h = s.header.time, s.header.box_size, s.header.hubble_param
+    om, ob = s.header.omega0, float(s.parameters["cosmology:omega_b"])
+    xg, mg = np.asarray(s.gas.coordinates), np.asarray(s.gas.masses)
+    rho, u = np.asarray(s.gas.densities), np.asarray(s.gas.internal_energies)
+    xd, md = np.asarray(s.dark_matter.coordinates), np.asarray(s.dark_matter.masses)
 
     def radius(x):
         d = x - centre

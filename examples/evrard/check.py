@@ -17,16 +17,15 @@ usage: check.py RUN_DIR    (exit status 0: all pass, 1: a check failed)
 import os
 import sys
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import evrard_reference as ref  # noqa: E402
-from plot import read_statistics, snapshot_at  # noqa: E402
+from plot import snapshot_at, virial  # noqa: E402
 
 
 def main(run_dir):
-    s = read_statistics(os.path.join(run_dir, "statistics.txt"))
+    s = virial.read_statistics(os.path.join(run_dir, "statistics.txt"))
     t = s["time"]
     results = []
 
@@ -45,11 +44,10 @@ def main(run_dir):
     check("minimum E_pot at t = 1.03-1.12", 1.03 <= t_pot <= 1.12, f"t = {t_pot:.3f}")
 
     snap = snapshot_at(run_dir, ref.T_REF)
-    with h5py.File(snap, "r") as f:
-        g = f["PartType0"]
-        time = f["Header"].attrs["Time"]
-        pos, vel = g["Coordinates"][:], g["Velocities"][:]
-        rho, A, m = g["Density"][:], g["Entropy"][:], g["Masses"][:]
+    sn = virial.read(snap, physical=False)  # code units: G = M = R = 1
+    time, g = sn.header.time, sn.gas
+    pos, vel = np.asarray(g.coordinates), np.asarray(g.velocities)
+    rho, A, m = np.asarray(g.densities), np.asarray(g.entropies), np.asarray(g.masses)
     check("a snapshot at t = 0.778", abs(time - ref.T_REF) < 1e-6, f"t = {time:.4f}")
     com = np.average(pos, axis=0, weights=m)
     centres, prof = ref.radial_profiles(pos - com, vel, rho, A, m, np.logspace(-2.3, 0.3, 40))

@@ -6,12 +6,10 @@ errors and the maximum energy error.
 usage: plot.py RUN_DIR        (writes RUN_DIR/energies.png, RUN_DIR/profiles.png and,
                                with `virial render`, RUN_DIR/column_density.png)
 """
-import glob
 import os
 import subprocess
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
@@ -21,19 +19,14 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import evrard_reference as ref  # noqa: E402
 
-
-def read_statistics(path):
-    with open(path) as f:
-        names = f.readline().lstrip("#").split()
-    data = np.loadtxt(path, ndmin=2)
-    return {n: data[:, i] for i, n in enumerate(names)}
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import virial  # noqa: E402  (python/virial, docs/analysis.md)
 
 
 def snapshot_at(run_dir, t):
     best, best_dt = None, np.inf
-    for p in sorted(glob.glob(os.path.join(run_dir, "snapshot_*.h5"))):
-        with h5py.File(p, "r") as f:
-            dt = abs(f["Header"].attrs["Time"] - t)
+    for p in virial.list_snapshots(run_dir):
+        dt = abs(virial.read(p).header.time - t)
         if dt < best_dt:
             best, best_dt = p, dt
     return best
@@ -43,7 +36,7 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     run = sys.argv[1]
-    stats = read_statistics(os.path.join(run, "statistics.txt"))
+    stats = virial.read_statistics(os.path.join(run, "statistics.txt"))
     t = stats["time"]
     e0 = stats["E_tot"][0]
     max_err = float(np.max(np.abs(stats["E_tot"] - e0) / abs(e0)))
@@ -61,20 +54,17 @@ def main():
     ax.plot([], [], "o", mfc="none", color="grey", label="1D PPM at t = 0.778")
     ax.set_xlabel("t [G = M = R = 1]")
     ax.set_ylabel("energy")
-    n_gas = None
-    with h5py.File(snapshot_at(run, 0.0), "r") as f:
-        n_gas = int(f["Header"].attrs["NumPart_Total"][0])
+    n_gas = virial.read(snapshot_at(run, 0.0)).gas.count
     ax.set_title(f"Evrard collapse, N = {n_gas}, max |dE/E| = {max_err:.2e}")
     ax.legend(loc="lower right")
     fig.tight_layout()
     fig.savefig(os.path.join(run, "energies.png"), dpi=110)
 
     snap = snapshot_at(run, ref.T_REF)
-    with h5py.File(snap, "r") as f:
-        g = f["PartType0"]
-        time = f["Header"].attrs["Time"]
-        pos, vel = g["Coordinates"][:], g["Velocities"][:]
-        rho, A, m = g["Density"][:], g["Entropy"][:], g["Masses"][:]
+    s = virial.read(snap, physical=False)  # code units: G = M = R = 1
+    time, g = s.header.time, s.gas
+    pos, vel = np.asarray(g.coordinates), np.asarray(g.velocities)
+    rho, A, m = np.asarray(g.densities), np.asarray(g.entropies), np.asarray(g.masses)
     com = np.average(pos, axis=0, weights=m)
     bins = np.logspace(-2.3, 0.3, 40)
     centres, prof = ref.radial_profiles(pos - com, vel, rho, A, m, bins)
@@ -105,9 +95,10 @@ def main():
     fig.savefig(os.path.join(run, "profiles.png"), dpi=110)
 
     # Column density at the reference time, drawn by `virial render` (VIRIAL: the binary).
-    virial = os.environ.get("VIRIAL", os.path.join(os.path.dirname(__file__), "../../build/virial"))
-    subprocess.run([virial, "render", snap, "-o", os.path.join(run, "column_density.png"), "--log",
-                    "--center=0,0,0", "--width", "2.4", "--pixels", "600"], check=True)
+    virial_bin = os.environ.get("VIRIAL",
+                                os.path.join(os.path.dirname(__file__), "../../build/virial"))
+    subprocess.run([virial_bin, "render", snap, "-o", os.path.join(run, "column_density.png"),
+                    "--log", "--center=0,0,0", "--width", "2.4", "--pixels", "600"], check=True)
 
     print(f"max |E_tot - E_tot(0)| / |E_tot(0)| over the run: {max_err:.3e}")
     print(f"profiles at t = {time:.3f}: L1(log10 rho) = {l1['logrho']:.4f}, "

@@ -10,16 +10,17 @@ ambient density.
 
 usage: plot.py RUN_DIR        (writes RUN_DIR/profiles.png)
 """
-import glob
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import virial  # noqa: E402  (python/virial, docs/analysis.md)
 
 XI_0 = 1.15167  # gamma = 5/3, spherical, uniform density
 
@@ -50,13 +51,6 @@ def similarity_density(gamma, n=4000):
     return np.concatenate([[0.0], lam]), b * np.concatenate([[0.0], G])
 
 
-def read_statistics(path):
-    with open(path) as f:
-        names = f.readline().lstrip("#").split()
-    data = np.loadtxt(path, ndmin=2)
-    return {n: data[:, i] for i, n in enumerate(names)}
-
-
 def binned_density(pos, rho, box, nbins=50):
     """Mean density in nbins radial shells about the box centre out to box / 2."""
     r = np.linalg.norm(pos - 0.5 * box, axis=1)
@@ -83,19 +77,18 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     run = sys.argv[1]
-    stats = read_statistics(os.path.join(run, "statistics.txt"))
+    stats = virial.read_statistics(os.path.join(run, "statistics.txt"))
     e0 = stats["E_tot"][0]
     de = float(np.max(np.abs(stats["E_tot"] / e0 - 1)))
-    snaps = sorted(glob.glob(os.path.join(run, "snapshot_*.h5")))
+    snaps = virial.list_snapshots(run)
     fig, ax = plt.subplots(figsize=(7, 5))
     print(f"Sedov blast, E = {e0:.4f}; max |E_tot - E_tot(0)| / E_tot(0) over the run: {de:.2e}")
     for k, snap in enumerate(snaps):
-        with h5py.File(snap, "r") as f:
-            t = float(f["Header"].attrs["Time"])
-            box = np.broadcast_to(np.asarray(f["Header"].attrs["BoxSize"], dtype=float), (3,))
-            g = f["PartType0"]
-            pos, rho, m = g["Coordinates"][:], g["Density"][:], g["Masses"][:]
-            gamma = float(f["Parameters"].attrs.get("hydro:gamma", 5.0 / 3.0))
+        s = virial.read(snap, physical=False)  # code units, as the run's parameters
+        t = s.header.time
+        box = np.broadcast_to(np.asarray(s.header.box_size, dtype=float), (3,))
+        pos, rho, m = (np.asarray(q) for q in (s.gas.coordinates, s.gas.densities, s.gas.masses))
+        gamma = float(s.parameters.get("hydro:gamma", 5.0 / 3.0))
         if t <= 0:
             continue
         rho0 = m.sum() / np.prod(box)

@@ -6,17 +6,18 @@ tests/validation/sod.cpp: sum (m/rho) |q - q_exact| / sum (m/rho).
 
 usage: plot.py RUN_DIR        (writes RUN_DIR/profiles.png)
 """
-import glob
 import math
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+import virial  # noqa: E402  (python/virial, docs/analysis.md)
 
 
 class ExactRiemann:
@@ -77,9 +78,9 @@ class ExactRiemann:
 
 
 def last_snapshot(run_dir):
-    snaps = sorted(glob.glob(os.path.join(run_dir, "snapshot_*.h5")))
+    snaps = virial.list_snapshots(run_dir)
     if not snaps:
-        sys.exit(f"plot.py: no snapshot_*.h5 in {run_dir}")
+        sys.exit(f"plot.py: no snapshot_* in {run_dir}")
     return snaps[-1]
 
 
@@ -88,14 +89,12 @@ def main():
         sys.exit(__doc__)
     run = sys.argv[1]
     snap = last_snapshot(run)
-    with h5py.File(snap, "r") as f:
-        t = float(f["Header"].attrs["Time"])
-        dim = int(np.asarray(f["Header"].attrs["Dimension"]).squeeze())
-        g = f["PartType0"]
-        x = g["Coordinates"][:, 0] - 0.5
-        v = g["Velocities"][:, 0]
-        rho, P, m = g["Density"][:], g["Pressure"][:], g["Masses"][:]
-        gamma = float(f["Parameters"].attrs.get("hydro:gamma", 1.4))
+    s = virial.read(snap, physical=False)  # code units, as the run's parameters
+    t, dim, g = s.header.time, s.header.dimension, s.gas
+    x = np.asarray(g.coordinates[:, 0]) - 0.5
+    v = np.asarray(g.velocities[:, 0])
+    rho, P, m = np.asarray(g.densities), np.asarray(g.pressures), np.asarray(g.masses)
+    gamma = float(s.parameters.get("hydro:gamma", 1.4))
     if t <= 0:
         sys.exit(f"plot.py: {snap} is at t = 0; the run has not advanced")
     exact = ExactRiemann((1.0, 0.0, 1.0), (0.125, 0.0, 0.1), gamma)

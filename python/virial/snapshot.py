@@ -196,12 +196,16 @@ class Snapshot:
     def _convert(self, values, dataset, attrs):
         if dataset == "ParticleIDs":
             return values
-        dims, a_exp, h_exp = self._exponents(dataset, attrs)
-        if not self.physical:
+        if not self.physical:  # stored numbers; their unit only described
+            try:
+                dims, a_exp, h_exp = self._exponents(dataset, attrs)
+            except ValueError:
+                return code_values(values, "code units")
             text = f"code units: L^{dims[0]:g} M^{dims[1]:g} t^{dims[2]:g}"
             if a_exp or h_exp:
                 text += f", times a^{a_exp:g} h^{h_exp:g} for physical"
             return code_values(values, text)
+        dims, a_exp, h_exp = self._exponents(dataset, attrs)
         u = self.units
         factor = (u["length_in_cm"] ** dims[0] * u["mass_in_g"] ** dims[1]
                   * u["time_in_s"] ** dims[2])
