@@ -21,6 +21,7 @@
 
 ~5 s wall. usage: test_python_package.py VIRIAL_BINARY SOURCE_DIR
 """
+import glob
 import os
 import shutil
 import subprocess
@@ -58,6 +59,11 @@ def rel(a, b):
     return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
 
 
+def written(pattern):
+    """The files the run wrote for `pattern` (NAME.h5 or NAME.hdf5 alike)."""
+    return sorted(glob.glob(pattern + ".h5") + glob.glob(pattern + ".hdf5"))
+
+
 def values(q):
     return np.asarray(getattr(q, "v", q))
 
@@ -91,16 +97,18 @@ check(run("run", "cloud.toml", "--threads", "1", "--out", "one").returncode == 0
       "one-process run")
 check(run("run", "cloud.toml", "--threads", "1", "--out", "two", np_=2).returncode == 0,
       "two-process run (mpirun -np 2)")
-one_path = os.path.join(work, "one", "snapshot_0001.h5")
+one_path = written(os.path.join(work, "one", "snapshot_0001"))[0]
 two_stem = os.path.join(work, "two", "snapshot_0001")
-two_pieces = [f"{two_stem}.{i}.h5" for i in range(2)]
+two_pieces = written(two_stem + ".[01]")
+suffix = os.path.splitext(two_pieces[0])[1]  # .h5 or .hdf5, as the writer names pieces
+check(len(two_pieces) == 2, f"the 2-process run wrote a set of 2 pieces ({two_pieces})")
 
 # 1. One file against the set.
 one = virial.read(one_path)
 gas_fields = ["coordinates", "velocities", "masses", "densities", "smoothing_lengths",
               "internal_energies", "entropies", "pressures", "potentials", "accelerations"]
 check(one.gas.count == 2008 and len(one.gas.particle_ids) == 2008, "one file: 2008 gas particles")
-for name in (two_stem, two_pieces[1], two_stem + ".h5"):
+for name in (two_stem, two_pieces[1], two_stem + suffix):
     s = virial.read(name)
     check(s.files == two_pieces, f"read({os.path.basename(name)}) finds both pieces")
 two = virial.read(two_stem)
@@ -122,7 +130,7 @@ h = virial.read(os.path.join(hdf5_dir, "snapshot_0001"))
 check(len(h.files) == 2 and np.array_equal(h.gas.particle_ids, two.gas.particle_ids),
       "a set named NAME.I.hdf5 reads by its stem")
 check(virial.list_snapshots(os.path.join(work, "two"))
-      == [os.path.join(work, "two", f"snapshot_000{k}.0.h5") for k in (0, 1)],
+      == [os.path.join(work, "two", f"snapshot_000{k}.0{suffix}") for k in (0, 1)],
       "list_snapshots gives each set once, by its first piece")
 
 # Fields in CGS = stored numbers x /Units, independently of the package.
@@ -194,7 +202,7 @@ check(run("run", os.path.join(SRC, "examples", "cluster", "params.toml"), "--set
           "--set", "cosmology.omega_m=0.3", "--set", "cosmology.omega_lambda=0.7",
           "--set", "cosmology.omega_b=0.05", "--set", "cosmology.h=0.7", "--threads", "1",
           "--out", "cosmo").returncode == 0, "cosmological run to z = 1")
-cosmo_path = os.path.join(work, "cosmo", "snapshot_0001.h5")
+cosmo_path = written(os.path.join(work, "cosmo", "snapshot_0001"))[0]
 c = virial.read(cosmo_path)
 check(abs(c.header.scale_factor - 0.5) < 1e-12 and abs(c.header.redshift - 1) < 1e-12,
       f"header: a = {c.header.scale_factor}, z = {c.header.redshift}")
