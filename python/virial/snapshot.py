@@ -41,8 +41,8 @@ class Header:
     `scale_factor` (1 outside cosmology), `dimension`, `num_part_total` (6
     counts), `num_files`, `mass_table`, `omega0`, `omega_lambda`,
     `hubble_param`, `cosmological` (Omega0 > 0), `periodic`, `box_size`
-    (stored, code units, comoving). `attrs`: every attribute of the first
-    piece."""
+    (stored, code units, comoving), `units` (the snapshot's /Units dict).
+    `attrs`: every attribute of the first piece."""
 
     def __init__(self, attrs, num_files):
         self.attrs = {k: attrs[k] for k in attrs}
@@ -142,6 +142,7 @@ class Snapshot:
                 raise ValueError(f"{self.files[0]}: no /Header group; not a snapshot")
             self.header = Header(f["Header"].attrs, len(self.files))
             self.units = _read_units(f)
+            self.header.units = self.units
             self.parameters = {k: _text(v) for k, v in f["Parameters"].attrs.items()} \
                 if "Parameters" in f else {}
         self._types = {}

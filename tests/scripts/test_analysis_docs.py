@@ -51,7 +51,8 @@ def actual_snapshot(match):
 
 work = tempfile.mkdtemp(prefix="virial-analysis-docs-")
 bb, cl = os.path.join(work, "runs", "boss-bodenheimer"), os.path.join(work, "runs", "cluster")
-check(sh("ic", "boss-bodenheimer", "--n", "3000", "--seed", "1", "-o", "bb.h5"), "ic boss-bodenheimer")
+check(sh("ic", "boss-bodenheimer", "--n", "3000", "--seed", "1", "-o", "bb.h5"),
+      "ic boss-bodenheimer")
 check(sh("run", os.path.join(SRC, "examples", "boss-bodenheimer", "params.toml"), "--set",
          "ic.file=bb.h5", "--set", "time.t_end=0.5", "--set", "output.interval=0.25",
          "--threads", "1", "--out", bb), "a short Boss-Bodenheimer run")
