@@ -76,8 +76,10 @@ class Map:
     """A `virial render --map` file: `map` (pixels x pixels, first index
     along the first image axis; transpose it for imshow with origin="lower"),
     `extent` (xmin, xmax, ymin, ymax, the outer pixel edges), `quantity`,
-    and `attrs` (every attribute of the dataset, e.g. Axes, Label, Kind,
-    Time)."""
+    `units` (the map's unit: "code units" without physical /Units),
+    `to_cgs` (Map x to_cgs is the map in cgs, None in code units),
+    `extent_cm` (the extent in cm, None in code units) and `attrs` (every
+    attribute of the dataset, e.g. Axes, Label, Kind, Time)."""
 
     def __init__(self, path):
         self.path = os.fspath(path)
@@ -90,6 +92,10 @@ class Map:
         self.extent = np.asarray(self.attrs.get("Extent", [0, 1, 0, 1]), dtype=float)
         self.quantity = self.attrs.get("Quantity", "")
         self.units = self.attrs.get("Units", None)
+        to_cgs = self.attrs.get("ToCGS", None)
+        self.to_cgs = float(np.asarray(to_cgs)) if to_cgs is not None else None
+        to_cm = self.attrs.get("ExtentToCM", None)  # the factor of the extent's lengths
+        self.extent_cm = self.extent * float(np.asarray(to_cm)) if to_cm is not None else None
 
 
 def read_map(path):
