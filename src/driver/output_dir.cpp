@@ -15,7 +15,7 @@ namespace {
 //! A file name a run writes in its output folder (a .tmp is one being written).
 bool is_run_file(const std::string& name) {
   static const std::regex pattern(
-      R"((snapshot_[0-9]{4,}(\.[0-9]+)?\.h5|statistics\.txt|sinks\.txt|params-used\.toml)(\.tmp)?)");
+      R"((snapshot_[0-9]{4,}(\.[0-9]+)?\.(h5|hdf5)|statistics\.txt|sinks\.txt|params-used\.toml)(\.tmp)?)");
   return std::regex_match(name, pattern);
 }
 
@@ -75,15 +75,16 @@ void check_output_dir_unused(const std::string& dir, bool overwrite) {
 
 void clear_run_outputs(const std::string& dir, const std::vector<std::string>& keep) {
   const fs::path base(dir);
-  // A kept file, or a piece NAME.K.h5 of a kept set NAME.h5.
-  static const std::regex piece(R"(\.[0-9]+\.h5$)");
+  // A kept file, or any file of a kept snapshot: the pieces NAME.K.hdf5 (or
+  // NAME.K.h5) of a set kept by its stem NAME, NAME.h5 or one of its pieces.
+  static const std::regex suffix(R"((\.[0-9]+)?\.(h5|hdf5)$)");
+  auto snapshot_of = [](const fs::path& p) { return std::regex_replace(p.string(), suffix, ""); };
   auto kept = [&](const fs::path& p) {
     std::error_code ec;
     const fs::path file = fs::weakly_canonical(p, ec);
-    const fs::path set = std::regex_replace(file.string(), piece, ".h5");
     for (const std::string& k : keep) {
       const fs::path want = fs::weakly_canonical(k, ec);
-      if (want == file || want == set) return true;
+      if (want == file || snapshot_of(want) == snapshot_of(file)) return true;
     }
     return false;
   };

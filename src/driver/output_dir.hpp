@@ -8,7 +8,7 @@
 namespace virial::driver {
 
 //! The files in `dir` that a run writes (snapshot_NNNN.h5 and the pieces
-//! snapshot_NNNN.K.h5 of sets, statistics.txt, sinks.txt, params-used.toml,
+//! snapshot_NNNN.K.hdf5 (or .K.h5) of sets, statistics.txt, sinks.txt, params-used.toml,
 //! the checkpoints under restart/, and their .tmp files), as paths relative
 //! to `dir`, sorted. Anything else in the folder is not a run's.
 std::vector<std::string> run_outputs(const std::string& dir);
@@ -17,9 +17,10 @@ std::vector<std::string> run_outputs(const std::string& dir);
 //! when `dir` holds another run's outputs and `overwrite` is false.
 void check_output_dir_unused(const std::string& dir, bool overwrite);
 
-//! Deletes run_outputs(dir) except the files `keep` names and the pieces
-//! NAME.K.h5 of a kept NAME.h5 (the run's own IC file may be an old snapshot
-//! or set there), then the folders under restart/ that
+//! Deletes run_outputs(dir) except the files `keep` names and every file of
+//! a kept snapshot (the pieces NAME.K.hdf5 or NAME.K.h5 of a set kept by its
+//! stem or a piece: the run's own IC file may be an old snapshot or set
+//! there), then the folders under restart/ that
 //! are left empty. Throws RuntimeFailure naming the file it cannot delete.
 void clear_run_outputs(const std::string& dir, const std::vector<std::string>& keep);
 

@@ -438,11 +438,8 @@ int run_new(const RunParams& params, const std::string& out_dir, const parallel:
   parallel::run_collectively(comm, [&] {
     if (comm.is_root()) check_output_dir_unused(out_dir, overwrite);
   });
-  // A set of files is inspected by its first piece.
-  const int dim =
-      comm.size() > 1
-          ? io::inspect_piece(parallel::find_snapshot_files(params.ic.file).paths.at(0)).dimension
-          : io::inspect(params.ic.file).dimension;
+  // A set of files is inspected by its first piece (headers only).
+  const int dim = io::inspect_piece(io::find_snapshot_files(params.ic.file).paths.at(0)).dimension;
   switch (dim) {
     case 1:
       return run_new_dim<1>(params, out_dir, comm, overwrite);

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
@@ -33,6 +34,7 @@ struct Parsed {
   int format = 1;
   bool swap = false;
   std::array<std::uint64_t, 6> npart{};
+  std::array<std::uint64_t, 6> total{};  // npartTotal with its high words (all files)
   std::array<double, 6> mass{};
   double time = 0, redshift = 0, box = 0;
   double omega0 = 0, omega_lambda = 0, hubble_param = 1;
@@ -101,9 +103,45 @@ T get(const Parsed& p, std::size_t at) {
   return x;
 }
 
-Parsed parse(const std::string& path) {
-  Parsed p;
-  p.bytes = slurp(path);
+// The 256-byte HEAD block at byte h of p.bytes (GADGET-2 user guide, table 4).
+void parse_head(Parsed& p, std::size_t h, const std::string& path) {
+  for (int t = 0; t < 6; ++t) {
+    const std::int32_t n = get<std::int32_t>(p, h + 4 * t);
+    if (n < 0) fail(path, "block HEAD: npart[" + std::to_string(t) + "] is negative");
+    p.npart[t] = static_cast<std::uint64_t>(n);
+    p.mass[t] = get<double>(p, h + 24 + 8 * t);
+    if (!std::isfinite(p.mass[t]) || p.mass[t] < 0)
+      fail(path, "block HEAD: mass[" + std::to_string(t) + "] is negative or not finite");
+  }
+  p.time = get<double>(p, h + 72);
+  p.redshift = get<double>(p, h + 80);
+  p.num_files = get<std::int32_t>(p, h + 124);
+  p.box = get<double>(p, h + 128);
+  p.omega0 = get<double>(p, h + 136);
+  p.omega_lambda = get<double>(p, h + 144);
+  p.hubble_param = get<double>(p, h + 152);
+  p.entropy_instead_u = get<std::int32_t>(p, h + 192);
+  if (p.num_files < 1) p.num_files = 1;  // old files leave it 0
+  for (int t = 0; t < 6; ++t) {
+    const std::uint64_t tot =
+        get<std::uint32_t>(p, h + 96 + 4 * t) +
+        (static_cast<std::uint64_t>(get<std::uint32_t>(p, h + 168 + 4 * t)) << 32);
+    if (tot != 0 && tot != p.npart[t] && p.num_files == 1)
+      fail(path, "block HEAD: npartTotal[" + std::to_string(t) + "] = " + std::to_string(tot) +
+                     " differs from npart = " + std::to_string(p.npart[t]) +
+                     " in a single-file IC (fix the header)");
+    if (p.num_files > 1 && tot < p.npart[t])
+      fail(path, "block HEAD: npartTotal[" + std::to_string(t) + "] = " + std::to_string(tot) +
+                     " is below npart = " + std::to_string(p.npart[t]) + " in a file of a " +
+                     std::to_string(p.num_files) + "-file IC (fix the header)");
+    p.total[t] = p.num_files > 1 ? tot : p.npart[t];
+  }
+  if (!std::isfinite(p.time) || !std::isfinite(p.redshift) || !std::isfinite(p.box) || p.box < 0)
+    fail(path, "block HEAD: time, redshift or BoxSize is negative or not finite");
+}
+
+// Byte order and format from the first record marker (256: format 1, 8: format 2).
+void detect_encoding(Parsed& p, const std::string& path) {
   const auto& b = p.bytes;
   if (b.size() < 4) fail(path, "shorter than one record marker (truncated or empty file)");
   std::uint32_t m;
@@ -117,6 +155,13 @@ Parsed parse(const std::string& path) {
     fail(path, "first record marker is neither 256 (format 1) nor 8 (format 2)");
   }
   p.format = m == 8 ? 2 : 1;
+}
+
+Parsed parse(const std::string& path) {
+  Parsed p;
+  p.bytes = slurp(path);
+  const auto& b = p.bytes;
+  detect_encoding(p, path);
   Reader r(path, b, p.swap);
   // Format 1 block names in their fixed order; MASS and U only when present.
   std::vector<std::string> order{"HEAD", "POS", "VEL", "ID", "MASS", "U"};
@@ -148,44 +193,40 @@ Parsed parse(const std::string& path) {
       if (name != "HEAD") fail(path, "first block is '" + name + "', expected HEAD");
       if (blk.size != 256)
         fail(path, "block HEAD has " + std::to_string(blk.size) + " bytes, expected 256");
-      const std::size_t h = blk.offset;
-      for (int t = 0; t < 6; ++t) {
-        const std::int32_t n = get<std::int32_t>(p, h + 4 * t);
-        if (n < 0) fail(path, "block HEAD: npart[" + std::to_string(t) + "] is negative");
-        p.npart[t] = static_cast<std::uint64_t>(n);
-        p.mass[t] = get<double>(p, h + 24 + 8 * t);
-        if (!std::isfinite(p.mass[t]) || p.mass[t] < 0)
-          fail(path, "block HEAD: mass[" + std::to_string(t) + "] is negative or not finite");
-      }
-      p.time = get<double>(p, h + 72);
-      p.redshift = get<double>(p, h + 80);
-      p.num_files = get<std::int32_t>(p, h + 124);
-      p.box = get<double>(p, h + 128);
-      p.omega0 = get<double>(p, h + 136);
-      p.omega_lambda = get<double>(p, h + 144);
-      p.hubble_param = get<double>(p, h + 152);
-      p.entropy_instead_u = get<std::int32_t>(p, h + 192);
-      for (int t = 0; t < 6; ++t) {
-        const std::uint64_t tot =
-            get<std::uint32_t>(p, h + 96 + 4 * t) +
-            (static_cast<std::uint64_t>(get<std::uint32_t>(p, h + 168 + 4 * t)) << 32);
-        if (tot != 0 && tot != p.npart[t] && p.num_files <= 1)
-          fail(path, "block HEAD: npartTotal[" + std::to_string(t) + "] = " + std::to_string(tot) +
-                         " differs from npart = " + std::to_string(p.npart[t]) +
-                         " in a single-file IC (fix the header)");
-      }
-      if (p.num_files > 1)
-        fail(path, "is one of " + std::to_string(p.num_files) +
-                       " files of a multi-file IC (num_files > 1); combine them first (not "
-                       "supported yet)");
-      if (!std::isfinite(p.time) || !std::isfinite(p.redshift) || !std::isfinite(p.box) ||
-          p.box < 0)
-        fail(path, "block HEAD: time, redshift or BoxSize is negative or not finite");
+      parse_head(p, blk.offset, path);
       header_done = true;
     }
     p.blocks.emplace_back(name, blk);
   }
   if (!header_done) fail(path, "has no HEAD block");
+  return p;
+}
+
+// The HEAD block alone (no blocks): enough for counts, time and box.
+Parsed parse_header_only(const std::string& path) {
+  Parsed p;
+  {
+    // The HEAD block ends within 4 + 8 + 4 (format-2 label) + 4 + 256 + 4 bytes.
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("cannot open '" + path + "': no such file or not readable");
+    p.bytes.resize(280);
+    in.read(p.bytes.data(), static_cast<std::streamsize>(p.bytes.size()));
+    p.bytes.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  detect_encoding(p, path);
+  const std::size_t h = p.format == 2 ? 20 : 4;
+  if (p.bytes.size() < h + 260 || get<std::uint32_t>(p, h - 4) != 256)
+    fail(path, "block HEAD is shorter than 256 bytes or its record marker is not 256");
+  parse_head(p, h, path);
+  // Positions alone take 12 bytes a particle: a damaged count must not make
+  // a reader allocate more than the file can hold.
+  std::uint64_t ntot = 0;
+  for (auto n : p.npart) ntot += n;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && 12 * ntot > size)
+    fail(path, "block HEAD says " + std::to_string(ntot) + " particles but the file has only " +
+                   std::to_string(size) + " bytes (damaged header or truncated file)");
   return p;
 }
 
@@ -225,6 +266,22 @@ bool looks_like_gadget_binary(const std::string& path) {
   return false;
 }
 
+FileSummary inspect_gadget_header(const std::string& path) {
+  const Parsed p = parse_header_only(path);
+  FileSummary f;
+  f.format = "GADGET format " + std::to_string(p.format) + " binary";
+  f.dimension = 3;
+  f.count = p.npart;
+  f.count_total = p.total;
+  f.mass_table = p.mass;
+  f.time = p.time;
+  f.redshift = p.redshift;
+  f.box_size = p.box;
+  f.box_sides.fill(p.box);
+  f.num_files = p.num_files;
+  return f;
+}
+
 FileSummary inspect_gadget_binary(const std::string& path) {
   const Parsed p = parse(path);
   FileSummary f;
@@ -233,7 +290,7 @@ FileSummary inspect_gadget_binary(const std::string& path) {
              "-endian)";
   f.dimension = 3;
   f.count = p.npart;
-  f.count_total = p.npart;
+  f.count_total = p.total;
   f.mass_table = p.mass;
   f.time = p.time;
   f.redshift = p.redshift;
@@ -271,23 +328,42 @@ FileSummary inspect_gadget_binary(const std::string& path) {
 }
 
 template <int Dim>
-Loaded<Dim> read_gadget_binary(const std::string& path) {
+void read_gadget_rows(const std::string& path, const RowRange& rows,
+                      const std::array<std::size_t, 6>& at, Loaded<Dim>& out) {
   if constexpr (Dim != 3) {
     throw InputError("GADGET binary file '" + path + "' is 3-dimensional but a " +
                      std::to_string(Dim) +
                      "-dimensional run was asked to read it (use a 3D set-up)");
   } else {
-    const Parsed p = parse(path);
+    bool any_rows = false;
+    for (auto c : rows.count) any_rows = any_rows || c > 0;
+    const Parsed p = any_rows ? parse(path) : parse_header_only(path);
     if (p.entropy_instead_u)
       fail(path,
            "block HEAD: flag_entropy_instead_u is set (the U block holds entropies); "
            "write specific internal energies instead");
+    // Where each type starts in the blocks: all types in POS, VEL and ID;
+    // the types without a MassTable entry in MASS.
     std::uint64_t ntot = 0, nmass = 0;
+    std::array<std::uint64_t, 6> first_of{}, first_mass_of{};
     for (int t = 0; t < 6; ++t) {
+      first_of[t] = ntot;
+      first_mass_of[t] = nmass;
       ntot += p.npart[t];
       if (p.mass[t] == 0) nmass += p.npart[t];
+      if (rows.first[t] + rows.count[t] > p.npart[t])
+        fail(path, "holds " + std::to_string(p.npart[t]) + " particles of type " +
+                       std::to_string(t) + ", fewer than the " +
+                       std::to_string(rows.first[t] + rows.count[t]) + " asked for");
     }
-    // Check the block sizes against the header before allocating anything.
+    out.meta.time = p.time;
+    out.meta.redshift = p.redshift;
+    out.meta.omega0 = std::isfinite(p.omega0) ? p.omega0 : 0.0;
+    out.meta.omega_lambda = std::isfinite(p.omega_lambda) ? p.omega_lambda : 0.0;
+    out.meta.hubble_param = std::isfinite(p.hubble_param) ? p.hubble_param : 1.0;
+    if (p.box > 0) out.box = Box<3>::cubic(p.box);
+    if (!any_rows) return;
+    // Check the block sizes against the header before reading anything.
     auto need = [&](const std::string& name) -> const Block& {
       const Block* b = find(p, name);
       if (!b) fail(path, "block " + name + " is missing (required in IC files)");
@@ -303,40 +379,45 @@ Loaded<Dim> read_gadget_binary(const std::string& path) {
     const std::size_t es_m = mb ? elem_size(path, "MASS", *mb, nmass, 1) : 8;
     const Block* ub = p.npart[0] > 0 ? &need("U") : nullptr;
     const std::size_t es_u = ub ? elem_size(path, "U", *ub, p.npart[0], 1) : 8;
-    Loaded<3> out;
-    out.meta.time = p.time;
-    out.meta.redshift = p.redshift;
-    out.meta.omega0 = std::isfinite(p.omega0) ? p.omega0 : 0.0;
-    out.meta.omega_lambda = std::isfinite(p.omega_lambda) ? p.omega_lambda : 0.0;
-    out.meta.hubble_param = std::isfinite(p.hubble_param) ? p.hubble_param : 1.0;
-    if (p.box > 0) out.box = Box<3>::cubic(p.box);
     auto& s = out.store;
-    s.resize(ntot, p.npart[0] > 0);
-    detail::zero_fields(s);
-    for (std::size_t i = 0; i < ntot; ++i)
-      for (int d = 0; d < 3; ++d) {
-        s.pos[i][d] = real_at(p, pos.offset + (3 * i + d) * es_pos, es_pos);
-        s.vel[i][d] = real_at(p, vel.offset + (3 * i + d) * es_vel, es_vel);
-      }
-    for (std::size_t i = 0; i < ntot; ++i)
-      s.id[i] = es_id == 4 ? get<std::uint32_t>(p, ids.offset + 4 * i)
-                           : get<std::uint64_t>(p, ids.offset + 8 * i);
-    std::size_t i = 0, im = 0;
     for (int t = 0; t < 6; ++t)
-      for (std::uint64_t k = 0; k < p.npart[t]; ++k, ++i) {
+      for (std::uint64_t k = 0; k < rows.count[t]; ++k) {
+        const std::size_t i = at[t] + k, row = rows.first[t] + k, src = first_of[t] + row;
+        for (int d = 0; d < 3; ++d) {
+          s.pos[i][d] = real_at(p, pos.offset + (3 * src + d) * es_pos, es_pos);
+          s.vel[i][d] = real_at(p, vel.offset + (3 * src + d) * es_vel, es_vel);
+        }
+        s.id[i] = es_id == 4 ? get<std::uint32_t>(p, ids.offset + 4 * src)
+                             : get<std::uint64_t>(p, ids.offset + 8 * src);
         s.type[i] = t == 0 ? ParticleType::Gas : ParticleType::Collisionless;
-        s.mass[i] = p.mass[t] > 0 ? p.mass[t] : real_at(p, mb->offset + es_m * im++, es_m);
+        s.mass[i] = p.mass[t] > 0 ? p.mass[t]
+                                  : real_at(p, mb->offset + es_m * (first_mass_of[t] + row), es_m);
+        if (t == 0) s.u[i] = real_at(p, ub->offset + es_u * row, es_u);
       }
-    if (ub)
-      for (std::size_t k = 0; k < p.npart[0]; ++k) s.u[k] = real_at(p, ub->offset + es_u * k, es_u);
-    validate_particles(s, "GADGET binary file '" + path + "'");
-    if (out.box.periodic)
-      for (auto& x : s.pos) x = out.box.wrap(x);
-    return out;
   }
 }
 
-#define VIRIAL_INSTANTIATE(D) template Loaded<D> read_gadget_binary<D>(const std::string&);
+template <int Dim>
+Loaded<Dim> read_gadget_binary(const std::string& path) {
+  const FileSummary f = inspect_gadget_header(path);
+  Loaded<Dim> out;
+  const RowRange rows{{}, f.count};
+  std::array<std::size_t, 6> at{};
+  std::size_t total = 0;
+  for (int t = 0; t < 6; ++t) at[t] = total, total += f.count[t];
+  out.store.resize(total, f.count[0] > 0);
+  detail::zero_fields(out.store);
+  read_gadget_rows(path, rows, at, out);
+  validate_particles(out.store, "GADGET binary file '" + path + "'");
+  if (out.box.periodic)
+    for (auto& x : out.store.pos) x = out.box.wrap(x);
+  return out;
+}
+
+#define VIRIAL_INSTANTIATE(D)                                            \
+  template Loaded<D> read_gadget_binary<D>(const std::string&);          \
+  template void read_gadget_rows<D>(const std::string&, const RowRange&, \
+                                    const std::array<std::size_t, 6>&, Loaded<D>&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

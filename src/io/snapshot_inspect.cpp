@@ -8,6 +8,7 @@
 #include "io/gadget_binary.hpp"
 #include "io/snapshot.hpp"
 #include "io/snapshot_detail.hpp"
+#include "io/snapshot_files.hpp"
 #include "io/snapshot_read_detail.hpp"
 
 namespace virial::io {
@@ -82,9 +83,7 @@ FileSummary inspect_hdf5(const std::string& path, bool allow_pieces) {
   return f;
 }
 
-}  // namespace
-
-FileSummary inspect(const std::string& path) {
+FileSummary inspect_one(const std::string& path) {
   switch (detect(path)) {
     case Format::Hdf5:
       return inspect_hdf5(path, false);
@@ -98,9 +97,44 @@ FileSummary inspect(const std::string& path) {
                    " check the path, or whether the file is complete)");
 }
 
+}  // namespace
+
+FileSummary inspect(const std::string& path) {
+  const SnapshotFiles files = find_snapshot_files(path);
+  if (files.paths.size() == 1) return inspect_one(files.paths.front());
+  // A set: the first piece's header and fields, with the counts and the
+  // first dimension of each dataset summed over the pieces.
+  FileSummary f = files.hdf5 ? inspect_hdf5(files.paths.front(), true)
+                             : inspect_gadget_binary(files.paths.front());
+  f.count = f.count_total = files.total;
+  for (std::size_t k = 1; k < files.paths.size(); ++k) {
+    const FileSummary g =
+        files.hdf5 ? inspect_hdf5(files.paths[k], true) : inspect_gadget_binary(files.paths[k]);
+    for (auto& d : f.datasets) {
+      if (d.dims.empty() || d.name == "HEAD") continue;
+      for (const auto& e : g.datasets)
+        if (e.group == d.group && e.name == d.name && !e.dims.empty()) d.dims[0] += e.dims[0];
+    }
+    // A type absent from the first piece lists its fields from a later one.
+    for (const auto& e : g.datasets) {
+      bool known = false;
+      for (const auto& d : f.datasets) known = known || (d.group == e.group && d.name == e.name);
+      if (!known) f.datasets.push_back(e);
+    }
+  }
+  return f;
+}
+
 FileSummary inspect_piece(const std::string& path) {
-  if (detect(path) == Format::Hdf5) return inspect_hdf5(path, true);
-  return inspect(path);
+  switch (detect(path)) {
+    case Format::Hdf5:
+      return inspect_hdf5(path, true);
+    case Format::Gadget:
+      return inspect_gadget_header(path);
+    case Format::Unknown:
+      break;
+  }
+  return inspect_one(path);  // its error
 }
 
 }  // namespace virial::io

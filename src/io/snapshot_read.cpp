@@ -11,6 +11,7 @@
 #include "io/gadget_binary.hpp"
 #include "io/snapshot.hpp"
 #include "io/snapshot_detail.hpp"
+#include "io/snapshot_files.hpp"
 #include "io/snapshot_read_detail.hpp"
 
 namespace virial::io {
@@ -446,15 +447,23 @@ Loaded<Dim> read_hdf5(const std::string& path) {
 
 template <int Dim>
 Loaded<Dim> read_particles(const std::string& path) {
-  switch (detect(path)) {
+  const SnapshotFiles files = find_snapshot_files(path);
+  if (files.paths.size() > 1) {
+    std::vector<FilePart> parts;
+    for (std::size_t k = 0; k < files.paths.size(); ++k)
+      parts.push_back({files.paths[k], {{}, files.counts[k]}});
+    return read_particle_parts<Dim>(parts);
+  }
+  const std::string& file = files.paths.front();
+  switch (detect(file)) {
     case Format::Hdf5:
-      return read_hdf5<Dim>(path);
+      return read_hdf5<Dim>(file);
     case Format::Gadget:
-      return read_gadget_binary<Dim>(path);
+      return read_gadget_binary<Dim>(file);
     case Format::Unknown:
       break;
   }
-  throw InputError("file " + quoted(path) +
+  throw InputError("file " + quoted(file) +
                    " is neither HDF5 nor a GADGET format-1/-2 binary (first bytes not recognised;"
                    " check the path, or whether the file is complete)");
 }
@@ -466,20 +475,32 @@ Loaded<Dim> read_particle_parts(const std::vector<FilePart>& parts) {
   if (parts.empty()) return out;
   // Headers first, then the rows; one file open at a time (a process may read many).
   std::array<std::size_t, 6> per_type{};
-  for (const auto& p : parts) {
-    if (detect(p.path) != Format::Hdf5)
-      fail(p.path, "is not HDF5 (a multi-file snapshot is read from HDF5 files only)");
-    const OpenFile<Dim> f = open_checked<Dim>(p.path, true);
-    if (&p == &parts.front()) {
-      out.box = f.box, out.meta = f.meta;
-    } else if (f.box.periodic != out.box.periodic ||
-               (f.box.periodic && !(f.box.size == out.box.size)) || f.meta.time != out.meta.time) {
-      fail(p.path, "disagrees with " + quoted(parts.front().path) +
-                       " on /Header/BoxSize or Time (files of different snapshots?)");
+  std::vector<bool> hdf5(parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const FilePart& p = parts[k];
+    const Format format = detect(p.path);
+    if (format == Format::Unknown)
+      fail(p.path, "is neither HDF5 nor a GADGET format-1/-2 binary (first bytes not recognised)");
+    hdf5[k] = format == Format::Hdf5;
+    std::array<std::uint64_t, 6> count{};
+    if (hdf5[k]) {
+      const OpenFile<Dim> f = open_checked<Dim>(p.path, true);
+      count = f.h.count;
+      if (k == 0) {
+        out.box = f.box, out.meta = f.meta;
+      } else if (f.box.periodic != out.box.periodic ||
+                 (f.box.periodic && !(f.box.size == out.box.size)) ||
+                 f.meta.time != out.meta.time) {
+        fail(p.path, "disagrees with " + quoted(parts.front().path) +
+                         " on /Header/BoxSize or Time (files of different snapshots?)");
+      }
+    } else {
+      // GADGET binaries: the header goes into out with the rows (read_gadget_rows).
+      count = inspect_gadget_header(p.path).count;
     }
     for (int t = 0; t < 6; ++t) {
-      if (p.rows.first[t] + p.rows.count[t] > f.h.count[t])
-        fail(p.path, "holds " + std::to_string(f.h.count[t]) + " particles of type " +
+      if (p.rows.first[t] + p.rows.count[t] > count[t])
+        fail(p.path, "holds " + std::to_string(count[t]) + " particles of type " +
                          std::to_string(t) + ", fewer than the " +
                          std::to_string(p.rows.first[t] + p.rows.count[t]) + " asked for");
       per_type[t] += p.rows.count[t];
@@ -492,8 +513,12 @@ Loaded<Dim> read_particle_parts(const std::vector<FilePart>& parts) {
   auto& s = out.store;
   s.resize(total, per_type[0] > 0);
   detail::zero_fields(s);
-  for (const auto& p : parts) {
-    read_rows_into(p.path, open_checked<Dim>(p.path, true), p.rows, at, s);
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const FilePart& p = parts[k];
+    if (hdf5[k])
+      read_rows_into(p.path, open_checked<Dim>(p.path, true), p.rows, at, s);
+    else
+      read_gadget_rows(p.path, p.rows, at, out);
     for (int t = 0; t < 6; ++t) at[t] += p.rows.count[t];
   }
   validate_particles(s, "file " + quoted(parts.front().path) +

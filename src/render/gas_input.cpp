@@ -12,6 +12,7 @@
 #include "core/primordial_gas.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/snapshot.hpp"
+#include "io/snapshot_files.hpp"
 
 namespace virial::render {
 namespace {
@@ -170,6 +171,28 @@ void read_hdf5_gas(const std::string& path, const io::FileSummary& f, bool need_
     for (auto& x : g.pos) x = g.box.wrap(x);
 }
 
+//! The gas of a multi-file HDF5 snapshot: read_hdf5_gas piece by piece, in
+//! file order (as io::read_particles orders it), the header from the first.
+void read_hdf5_gas_set(const io::SnapshotFiles& files, bool need_u, const std::string& field,
+                       GasInput& g, std::vector<double>& u) {
+  bool first = true;
+  for (const std::string& piece : files.paths) {
+    const io::FileSummary f = io::inspect_piece(piece);
+    if (f.count[0] == 0) continue;
+    GasInput p;
+    std::vector<double> pu;
+    read_hdf5_gas(piece, f, need_u, field, p, pu);
+    if (first) g.time = p.time, g.redshift = p.redshift, g.units = p.units, g.box = p.box;
+    first = false;
+    g.pos.insert(g.pos.end(), p.pos.begin(), p.pos.end());
+    g.mass.insert(g.mass.end(), p.mass.begin(), p.mass.end());
+    g.h.insert(g.h.end(), p.h.begin(), p.h.end());
+    g.rho.insert(g.rho.end(), p.rho.begin(), p.rho.end());
+    g.field.insert(g.field.end(), p.field.begin(), p.field.end());
+    u.insert(u.end(), pu.begin(), pu.end());
+  }
+}
+
 //! The gas of any other file (GADGET binaries) through io::read_particles.
 void read_other_gas(const std::string& path, std::size_t n, GasInput& g, std::vector<double>& u) {
   auto loaded = io::read_particles<3>(path);
@@ -217,8 +240,12 @@ GasInput read_gas(const std::string& path, const std::string& quantity, const st
   GasInput g;
   g.path = path;
   std::vector<double> u;
-  if (hdf5)
-    read_hdf5_gas(path, f, quantity == "temperature", field_ds ? quantity : "", g, u);
+  const io::SnapshotFiles files = io::find_snapshot_files(path);
+  if (hdf5 && files.paths.size() > 1)
+    read_hdf5_gas_set(files, quantity == "temperature", field_ds ? quantity : "", g, u);
+  else if (hdf5)
+    read_hdf5_gas(files.paths.front(), f, quantity == "temperature", field_ds ? quantity : "", g,
+                  u);
   else
     read_other_gas(path, n, g, u);
   check_each(
@@ -228,7 +255,7 @@ GasInput read_gas(const std::string& path, const std::string& quantity, const st
       path, g.rho, "Density", [](double r) { return r > 0 && std::isfinite(r); },
       "is not positive");
 
-  const FileExtras extras = read_extras(path);
+  const FileExtras extras = read_extras(files.paths.front());
   g.hubble = extras.hubble;
   g.cosmological = extras.hubble > 0 && extras.omega0 > 0;
   g.kernel = !kernel.empty() ? kernel : !extras.kernel.empty() ? extras.kernel : "cubic";

@@ -176,7 +176,7 @@ TEST(SnapshotSet, WriteOneFilePerProcess) {
   const int P = world().size();
   EXPECT_EQ(dir.count_files(), static_cast<std::size_t>(P))
       << "one file each, no .tmp left, the old single file gone";
-  const FileSummary f = inspect_piece(piece_path(path, world().rank(), P));
+  const FileSummary f = inspect_piece(io::written_piece_path(path, world().rank(), P));
   EXPECT_EQ(f.num_files, P);
   EXPECT_EQ(f.count[0], mine.count(ParticleType::Gas));
   EXPECT_EQ(f.count[1], mine.count(ParticleType::Collisionless));
@@ -210,7 +210,7 @@ TEST(SnapshotSet, ErrorsReachEveryProcess) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("s.1.h5' is missing"), std::string::npos) << e.what();
   }
-  // The single-file reader and inspect() still refuse a piece (the commands' behaviour).
+  // The commands' reader and inspect() read sets too: they refuse the incomplete one.
   if (world().is_root()) {
     EXPECT_THROW(read_particles<3>(piece_path(path, 0, 3)), InputError);
     EXPECT_THROW(inspect(piece_path(path, 0, 3)), InputError);
@@ -237,6 +237,10 @@ TEST(SnapshotSet, PiecePaths) {
   EXPECT_EQ(piece_path("snap.hdf5", 0, 2), "snap.0.hdf5");
   EXPECT_EQ(piece_path("snap", 1, 2), "snap.1");
   EXPECT_EQ(piece_path("snap.h5", 0, 1), "snap.h5");
+  // Writers name pieces as GADGET-4 and SWIFT do, which yt looks for.
+  EXPECT_EQ(io::written_piece_path("a/snap_005.h5", 3, 4), "a/snap_005.3.hdf5");
+  EXPECT_EQ(io::written_piece_path("snap.hdf5", 0, 2), "snap.0.hdf5");
+  EXPECT_EQ(io::written_piece_path("snap.h5", 0, 1), "snap.h5");
 }
 
 }  // namespace

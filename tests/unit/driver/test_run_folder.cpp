@@ -55,12 +55,14 @@ TEST_F(RunFolder, AFreshOrForeignFolderIsUnused) {
 TEST_F(RunFolder, AnotherRunsOutputsAreRefusedWithoutOverwrite) {
   touch("snapshot_0000.h5");
   touch("snapshot_0003.1.h5");
+  touch("snapshot_0004.1.hdf5");  // the pieces' names of runs on several processes
   touch("statistics.txt");
   touch("restart/checkpoint.h5");
   touch("restart/process-1-of-2/restart/checkpoint.prev.h5");
-  const std::vector<std::string> want{"restart/checkpoint.h5",
-                                      "restart/process-1-of-2/restart/checkpoint.prev.h5",
-                                      "snapshot_0000.h5", "snapshot_0003.1.h5", "statistics.txt"};
+  const std::vector<std::string> want{
+      "restart/checkpoint.h5", "restart/process-1-of-2/restart/checkpoint.prev.h5",
+      "snapshot_0000.h5",      "snapshot_0003.1.h5",
+      "snapshot_0004.1.hdf5",  "statistics.txt"};
   EXPECT_EQ(run_outputs(dir_.string()), want);
   try {
     check_output_dir_unused(dir_.string(), false);
@@ -70,7 +72,7 @@ TEST_F(RunFolder, AnotherRunsOutputsAreRefusedWithoutOverwrite) {
     EXPECT_NE(m.find("'" + dir_.string() + "'"), std::string::npos) << m;
     EXPECT_NE(m.find("--overwrite"), std::string::npos) << m;
     EXPECT_NE(m.find("restart/checkpoint.h5"), std::string::npos) << m;
-    EXPECT_NE(m.find("and 2 more"), std::string::npos) << m;
+    EXPECT_NE(m.find("and 3 more"), std::string::npos) << m;
   }
   EXPECT_NO_THROW(check_output_dir_unused(dir_.string(), true));
   // One file of them is enough.
@@ -85,17 +87,22 @@ TEST_F(RunFolder, OverwriteDeletesOnlyTheRunsFiles) {
         "sinks.txt", "params-used.toml", "restart/checkpoint.h5", "restart/checkpoint.prev.h5",
         "restart/process-0-of-2/restart/checkpoint.h5"})
     touch(f);
-  touch("snapshot_0005.h5");  // the new run's IC file: kept
-  touch("snapshot_0006.0.h5");  // a piece of another run's IC set: kept
+  touch("snapshot_0005.h5");      // the new run's IC file: kept
+  touch("snapshot_0006.0.h5");    // a piece of another run's IC set: kept
+  touch("snapshot_0007.0.hdf5");  // a set named by its stem: kept
+  touch("snapshot_0007.1.hdf5");
+  touch("snapshot_0002.1.hdf5");  // a piece of an old output: deleted
   touch("ics.h5");
   touch("evrard.png");
-  clear_run_outputs(dir_.string(), {path("snapshot_0005.h5"), path("snapshot_0006.h5")});
+  clear_run_outputs(dir_.string(),
+                    {path("snapshot_0005.h5"), path("snapshot_0006.h5"), path("snapshot_0007")});
   std::vector<std::string> left;
   for (const auto& e : fs::recursive_directory_iterator(dir_))
     left.push_back(fs::relative(e.path(), dir_).string());
   std::sort(left.begin(), left.end());
-  const std::vector<std::string> want{"evrard.png", "ics.h5", "snapshot_0005.h5",
-                                      "snapshot_0006.0.h5"};
+  const std::vector<std::string> want{"evrard.png",           "ics.h5",
+                                      "snapshot_0005.h5",     "snapshot_0006.0.h5",
+                                      "snapshot_0007.0.hdf5", "snapshot_0007.1.hdf5"};
   EXPECT_EQ(left, want);
   // A folder under restart/ that holds something else stays, with it.
   touch("restart/checkpoint.h5");

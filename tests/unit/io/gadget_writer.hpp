@@ -21,6 +21,11 @@ struct GadgetFixture {
   double time = 0.25, box = 0;
   int num_files = 1;
   int entropy_flag = 0;
+  //! One file of a multi-file IC: npartTotal (all zero: npart), and the
+  //! index of this file's first particle of each type in the value functions
+  //! below (so that every file of a set holds different particles).
+  std::array<int, 6> npart_total{};
+  int offset = 0;
 
   //! Position component d of particle i (all types in order).
   static double x(int i, int d) { return 0.25 * i + 0.125 * d; }
@@ -80,7 +85,8 @@ struct GadgetFixture {
       f64(0.0);  // redshift
       i32(0);
       i32(0);  // flag_sfr, flag_feedback
-      for (int c : npart) u32(static_cast<std::uint32_t>(c));
+      for (int t = 0; t < 6; ++t)
+        u32(static_cast<std::uint32_t>(npart_total[t] ? npart_total[t] : npart[t]));
       i32(0);  // flag_cooling
       i32(num_files);
       f64(box);
@@ -95,19 +101,19 @@ struct GadgetFixture {
     });
     block("POS", 3 * n * rs, [&] {
       for (int i = 0; i < n; ++i)
-        for (int d = 0; d < 3; ++d) real(x(i, d));
+        for (int d = 0; d < 3; ++d) real(x(i + offset, d));
     });
     block("VEL", 3 * n * rs, [&] {
       for (int i = 0; i < n; ++i)
-        for (int d = 0; d < 3; ++d) real(v(i, d));
+        for (int d = 0; d < 3; ++d) real(v(i + offset, d));
     });
     block("ID", n * (ids64 ? 8 : 4), [&] {
       for (int i = 0; i < n; ++i) {
         if (ids64) {
-          std::uint64_t x = id(i) + (std::uint64_t{1} << 40);
+          std::uint64_t x = id(i + offset) + (std::uint64_t{1} << 40);
           raw(&x, 8);
         } else {
-          u32(static_cast<std::uint32_t>(id(i)));
+          u32(static_cast<std::uint32_t>(id(i + offset)));
         }
       }
     });
@@ -116,11 +122,11 @@ struct GadgetFixture {
       if (mass[t] == 0) nm += npart[t];
     if (nm > 0)
       block("MASS", nm * rs, [&] {
-        for (int i = 0; i < nm; ++i) real(m(i));
+        for (int i = 0; i < nm; ++i) real(m(i + offset));
       });
     if (npart[0] > 0)
       block("U", npart[0] * rs, [&] {
-        for (int i = 0; i < npart[0]; ++i) real(u(i));
+        for (int i = 0; i < npart[0]; ++i) real(u(i + offset));
       });
     return out;
   }

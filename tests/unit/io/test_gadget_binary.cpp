@@ -160,7 +160,8 @@ TEST(GadgetBinary, BadValuesAndFlags) {
   GadgetFixture g;
   g.num_files = 2;
   test::write_bytes(dir.file("t"), g.bytes());
-  EXPECT_NE(error_of(dir.file("t")).find("multi-file"), std::string::npos);
+  // One file of a 2-file IC whose name says nothing of its place in the set.
+  EXPECT_NE(error_of(dir.file("t")).find("is one of 2 files of a snapshot"), std::string::npos);
   g.num_files = 1;
   g.entropy_flag = 1;
   test::write_bytes(dir.file("t"), g.bytes());

@@ -233,7 +233,8 @@ TEST(BadInput, MultiFileAndMissingHeader) {
   f.num_files = 4;
   f.fill_valid();
   f.write(dir.file("snap.0.h5"));
-  expect_input_error(dir.file("snap.0.h5"), {"multi-file", "NumFilesPerSnapshot = 4"});
+  // The first of 4 pieces alone: the set is incomplete, naming the next piece.
+  expect_input_error(dir.file("snap.0.h5"), {"has 4 files", "snap.1.h5' is missing"});
   hid_t h = H5Fcreate(dir.file("nohdr.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   H5Fclose(h);
   expect_input_error(dir.file("nohdr.h5"), {"no /Header"});
