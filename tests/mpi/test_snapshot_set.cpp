@@ -191,6 +191,27 @@ TEST(SnapshotSet, WriteOneFilePerProcess) {
   expect_same_particles(read_snapshot_set<3>(world(), path), all);
 }
 
+TEST(SnapshotSet, SinksCountInTheTotals) {
+  // Sinks (PartType3) in a set written by every process: NumPart_Total[3]
+  // must count them, or the set does not add up when it is read back.
+  auto all = snapshot_set_of(200, 21);
+  for (std::size_t i = all.size() - 3; i < all.size(); ++i) {
+    all.type[i] = ParticleType::Sink;
+    all.accretion_radius[i] = 0.05;
+  }
+  auto mine = rows(all, all.size() * world().rank() / world().size(),
+                   all.size() * (world().rank() + 1) / world().size());
+  SharedDir dir;
+  const std::string path = dir.file("sinks.h5");
+  write_snapshot_set(world(), path, mine, Box<3>::open(), {});
+  world().barrier();
+  const auto got = read_snapshot_set<3>(world(), path);
+  std::uint64_t sinks = got.store.count(ParticleType::Sink);
+  world().allreduce(std::span<std::uint64_t>(&sinks, 1), Op::Sum);
+  EXPECT_EQ(sinks, 3u);
+  expect_same_particles(got, all);
+}
+
 TEST(SnapshotSet, ErrorsReachEveryProcess) {
   SharedDir dir;
   try {

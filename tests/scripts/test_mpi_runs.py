@@ -2,7 +2,7 @@
 """`mpirun -np P virial run` as a user runs it, checked with h5py:
 
 1. An Evrard sphere (gas + tree gravity, time bins) on 2 and 3 processes
-   writes snapshot sets (NAME.0.h5 ...) whose particles are bit-identical to
+   writes snapshot sets (NAME.0.hdf5 ...) whose particles are bit-identical to
    the one-process run's (tree rebuilt at every step on both sides), and the
    same statistics.txt apart from the wall clock and round-off of the sums.
 2. A 2-process run stopped by SIGTERM to one of its processes, continued with
@@ -68,7 +68,7 @@ def run(np_, *args):
 def particles(path_or_set, group="PartType0"):
     """Every field of one particle type (gas by default) of a snapshot (one
     file or a set), sorted by ID."""
-    files = sorted(glob.glob(path_or_set.replace(".h5", ".*.h5"))) or [path_or_set]
+    files = sorted(glob.glob(path_or_set.replace(".h5", ".*.hdf5"))) or [path_or_set]
     parts = {}
     for f in files:
         with h5py.File(f, "r") as h:
@@ -145,7 +145,7 @@ for np_ in (1, 2, 3):
     check(r.returncode == 0, f"run on {np_} process(es) succeeds: " + r.stderr.strip()[-300:])
 for np_ in (2, 3):
     final = os.path.join(outs[np_], "snapshot_0001.h5")
-    pieces = sorted(glob.glob(os.path.join(outs[np_], "snapshot_0001.*.h5")))
+    pieces = sorted(glob.glob(os.path.join(outs[np_], "snapshot_0001.*.hdf5")))
     check(len(pieces) == np_, f"{np_} processes write a set of {np_} files")
     with h5py.File(pieces[0], "r") as h:
         check(h["Header"].attrs["NumFilesPerSnapshot"] == np_, "NumFilesPerSnapshot")
@@ -323,7 +323,7 @@ r = run(2, "run", PARAMS, "--set", f"ic.file={ics}", "--set", "time.t_end=0", "-
 check(r.returncode == 0, "2-process run to t = 0 writes converged smoothing lengths")
 fields = {}
 for k in (0, 1):
-    with h5py.File(os.path.join(z0, f"snapshot_0000.{k}.h5"), "r") as h:
+    with h5py.File(os.path.join(z0, f"snapshot_0000.{k}.hdf5"), "r") as h:
         header = dict(h["Header"].attrs)
         for name in ("Coordinates", "Velocities", "Masses", "ParticleIDs", "InternalEnergy",
                      "SmoothingLength"):
