@@ -10,6 +10,7 @@ command, as a user who ran on several processes meets them:
    either ends with the same particles.
 2. N-GenIC-style GADGET format-1 ICs in 2 files (ics.0, ics.1 with
    num_files = 2) give the same run as the same particles in one file.
+   yt loads the set from its first piece.
 3. A set with a piece missing is refused (exit 2) by every command, naming
    the piece.
 
@@ -87,6 +88,17 @@ check(os.path.exists(single) and all(os.path.exists(p) for p in pieces)
 a, b = particles([single]), particles(pieces)
 check(a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a),
       "the set and the single file hold the same particles bit for bit")
+
+# yt (python3-yt, a dependency of scripts/install-deps) finds the pieces by
+# GADGET-4's and SWIFT's template NAME.%(num)i.hdf5 and sees every particle once.
+try:
+    import yt
+    yt.set_log_level(50)
+    ds = yt.load(pieces[0])
+    n_yt = ds.all_data()["PartType0", "Masses"].size
+    check(n_yt == len(a["Masses"]), f"yt.load of the first piece sees the set's {n_yt} gas particles")
+except ImportError:
+    check(False, "yt is importable (python3-yt)")
 
 # info: the same counts, header, fields (rows summed over the pieces), sums.
 ri, rs = run(1, "info", single), run(1, "info", stem)
