@@ -142,19 +142,20 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     io::SnapshotMeta m = meta;
     m.time = sim.time();
     const std::string path = snapshot_name(st.out_dir, st.next_snapshot);
+    auto write = [&](const ParticleStore<Dim>& s) {
+      if (!several)
+        io::write_snapshot(path, s, sim.box(), m);
+      else if (p.output.single_file)
+        parallel::write_snapshot_gathered(*st.comm, path, s, sim.box(), m);
+      else
+        parallel::write_snapshot_set(*st.comm, path, s, sim.box(), m);
+    };
     if (cosmo) {  // header Time = a, velocities sqrt(a) dx/dt, physical accelerations
       m.time = clock.scale_factor(sim.time());
       m.redshift = 1.0 / m.time - 1.0;
-      if (several)
-        parallel::write_snapshot_set(
-            *st.comm, path, snapshot_store(sim.store(), m.time, m.comoving_gamma), sim.box(), m);
-      else
-        io::write_snapshot(path, snapshot_store(sim.store(), m.time, m.comoving_gamma), sim.box(),
-                           m);
-    } else if (several) {
-      parallel::write_snapshot_set(*st.comm, path, sim.store(), sim.box(), m);
+      write(snapshot_store(sim.store(), m.time, m.comoving_gamma));
     } else {
-      io::write_snapshot(path, sim.store(), sim.box(), m);
+      write(sim.store());
     }
     ++st.next_snapshot;
     return path;

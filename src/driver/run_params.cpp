@@ -27,6 +27,10 @@ const std::array kOutputRows{
       "additional simulated times at which to write snapshots (e.g. a reference solution's)"),
   param_row<&OutputParams::redshifts>("redshifts", at_least(0),
       "cosmological runs: snapshot redshifts, besides the start and time.z_end (interval not used)"),
+  param_row<&OutputParams::single_file>("single_file", any_value(),
+      "runs on several processes: write each snapshot as one file snapshot_NNNN.h5, gathered to "
+      "process 0 (whose memory then holds every particle once more), instead of a set of one "
+      "file per process snapshot_NNNN.K.hdf5"),
 };
 // clang-format on
 

@@ -30,6 +30,7 @@ struct OutputParams {
   double restart_interval = 3600;   //!< wall-clock seconds between checkpoints
   std::vector<double> extra_times;  //!< additional snapshot times (e.g. a reference profile's)
   std::vector<double> redshifts;    //!< cosmological runs: snapshot redshifts (interval not used)
+  bool single_file = false;         //!< several processes: one snapshot file, gathered to process 0
   static std::span<const ParamRow<OutputParams>> rows();
   void validate() const { check_rows(*this); }
 };

@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "io/file_util.hpp"
 #include "parallel/collective.hpp"
+#include "parallel/exchange.hpp"
 #include "parallel/unique_ids.hpp"
 
 namespace virial::parallel {
@@ -36,6 +37,19 @@ void write_snapshot_set(const Communicator& comm, const std::string& path,
   // A single file of the same name (from a run on one process) would shadow
   // the set when it is read back by that name.
   if (comm.is_root()) std::remove(path.c_str());
+}
+
+template <int Dim>
+void write_snapshot_gathered(const Communicator& comm, const std::string& path,
+                             const ParticleStore<Dim>& store, const Box<Dim>& box,
+                             const io::SnapshotMeta& meta) {
+  std::vector<std::uint32_t> idx(store.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<std::uint32_t>(i);
+  const std::vector<int> to_root(idx.size(), 0);
+  const ParticleStore<Dim> all = send_copies(comm, store, idx, to_root);
+  run_collectively(comm, [&] {
+    if (comm.is_root()) io::write_snapshot(path, all, box, meta);
+  });
 }
 
 template <int Dim>
@@ -99,10 +113,13 @@ io::Loaded<Dim> read_snapshot_set(const Communicator& comm, const std::string& p
   return out;
 }
 
-#define VIRIAL_INSTANTIATE(D)                                                  \
-  template void write_snapshot_set<D>(const Communicator&, const std::string&, \
-                                      const ParticleStore<D>&, const Box<D>&,  \
-                                      const io::SnapshotMeta&);                \
+#define VIRIAL_INSTANTIATE(D)                                                       \
+  template void write_snapshot_set<D>(const Communicator&, const std::string&,      \
+                                      const ParticleStore<D>&, const Box<D>&,       \
+                                      const io::SnapshotMeta&);                     \
+  template void write_snapshot_gathered<D>(const Communicator&, const std::string&, \
+                                           const ParticleStore<D>&, const Box<D>&,  \
+                                           const io::SnapshotMeta&);                \
   template io::Loaded<D> read_snapshot_set<D>(const Communicator&, const std::string&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE

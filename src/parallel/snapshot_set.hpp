@@ -32,6 +32,16 @@ void write_snapshot_set(const Communicator& comm, const std::string& path,
                         const ParticleStore<Dim>& store, const Box<Dim>& box,
                         const io::SnapshotMeta& meta);
 
+//! Writes all processes' particles as one file `path`: every process sends
+//! its particles to process 0 (parallel/exchange.hpp send_copies), which
+//! writes them with io::write_snapshot, in rank order. Process 0's memory
+//! holds every particle once more while it writes. A failure is thrown on
+//! every process. Collective.
+template <int Dim>
+void write_snapshot_gathered(const Communicator& comm, const std::string& path,
+                             const ParticleStore<Dim>& store, const Box<Dim>& box,
+                             const io::SnapshotMeta& meta);
+
 //! Reads a snapshot of one or many files (written by any number of
 //! processes) on comm.size() processes: of each particle type's rows in file
 //! order, process r reads rows [N_t r / P, N_t (r + 1) / P). Process 0 finds

@@ -10,7 +10,8 @@ command, as a user who ran on several processes meets them:
    either ends with the same particles.
 2. N-GenIC-style GADGET format-1 ICs in 2 files (ics.0, ics.1 with
    num_files = 2) give the same run as the same particles in one file.
-   yt loads the set from its first piece.
+   yt loads the set from its first piece. With output.single_file = true
+   the 2-process run writes one snapshot_0000.h5 with the same particles.
 3. A set with a piece missing is refused (exit 2) by every command, naming
    the piece.
 
@@ -88,6 +89,22 @@ check(os.path.exists(single) and all(os.path.exists(p) for p in pieces)
 a, b = particles([single]), particles(pieces)
 check(a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a),
       "the set and the single file hold the same particles bit for bit")
+
+# output.single_file: 2 processes gather each snapshot into one file on
+# process 0, the same particles as the one-process file.
+gathered = os.path.join(work, "np2_single")
+r = run(2, "run", PARAMS, "--set", f"ic.file={ics}", *zero, "--set", "output.single_file=true",
+        "--out", gathered)
+check(r.returncode == 0, "2 processes with output.single_file = true: " + r.stderr.strip()[-200:])
+gfile = os.path.join(gathered, "snapshot_0000.h5")
+check(os.path.exists(gfile) and not os.path.exists(os.path.join(gathered, "snapshot_0000.0.hdf5")),
+      "output.single_file: one file snapshot_0000.h5, no pieces")
+if os.path.exists(gfile):
+    c = particles([gfile])
+    with h5py.File(gfile, "r") as h:
+        nf = int(h["Header"].attrs["NumFilesPerSnapshot"])
+    check(nf == 1 and a.keys() == c.keys() and all(np.array_equal(a[k], c[k]) for k in a),
+          "output.single_file: the one process's particles bit for bit, NumFilesPerSnapshot = 1")
 
 # yt (python3-yt, a dependency of scripts/install-deps) finds the pieces by
 # GADGET-4's and SWIFT's template NAME.%(num)i.hdf5 and sees every particle once.
