@@ -54,6 +54,9 @@ void print_particles(const std::string& path, bool has_potential) {
 void info(const std::string& path) {
   const io::FileSummary f = io::inspect(path);
   std::cout << "file:        " << path << "\n";
+  if (f.num_files > 1)
+    std::cout << "files:       " << f.num_files
+              << " (NumFilesPerSnapshot; counts and fields of all of them)\n";
   std::cout << "format:      " << f.format << "\n";
   std::cout << "dimension:   " << f.dimension << "\n";
   std::cout << "particles:  ";

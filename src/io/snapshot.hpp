@@ -65,7 +65,8 @@ void write_snapshot(const std::string& path, const ParticleStore<Dim>& store, co
                     const SnapshotMeta& meta);
 
 //! Where one file sits in a snapshot of several files (GADGET's convention:
-//! NAME.0.h5 ... NAME.(n-1).h5, each with its own NumPart_ThisFile).
+//! NAME.0.hdf5 ... NAME.(n-1).hdf5, each with its own NumPart_ThisFile;
+//! io/snapshot_files.hpp).
 struct FilePiece {
   int num_files = 1;                     //!< NumFilesPerSnapshot
   std::array<std::uint64_t, 6> total{};  //!< NumPart_Total: particles per type in all files
@@ -106,12 +107,17 @@ struct FileSummary {
   double omega0 = 0, omega_lambda = 0, hubble_param = 1;  //!< header cosmology (0: none)
 };
 
-//! Inspects `path` (HDF5 or GADGET binary) without loading particle data.
-//! Throws InputError when the file is missing, unreadable or not a supported format.
+//! Inspects the snapshot `path` (HDF5 or GADGET binary; one file, or a set
+//! by its stem or any piece: find_snapshot_files) without loading particle
+//! data. A set: the first piece's header and fields, `count` and
+//! `count_total` the set's, `num_files` the pieces', each dataset's first
+//! dimension summed over the pieces. Throws InputError when a file is
+//! missing, unreadable or not a supported format, or the set is incomplete.
 FileSummary inspect(const std::string& path);
 
-//! inspect() that also accepts one HDF5 file of a multi-file snapshot
-//! (NumFilesPerSnapshot > 1; `count` is then this file's, `count_total` all files').
+//! The summary of one file that may be a piece of a multi-file snapshot
+//! (NumFilesPerSnapshot > 1; `count` is then this file's, `count_total` all
+//! files'). GADGET binaries: the HEAD block only (no blocks listed).
 FileSummary inspect_piece(const std::string& path);
 
 //! Particles, domain and header of a file.
@@ -123,10 +129,11 @@ struct Loaded {
 };
 
 //! Reads our snapshots, GADGET/SWIFT-style HDF5 from other codes (types 1-5
-//! become collisionless) and GADGET format-1/-2 binaries (3D only). Gas comes
-//! first in the store. Validates everything (shapes, counts, finite values,
-//! masses > 0, internal energies >= 0, unique IDs, dimension) and throws
-//! InputError naming the file, the dataset or block, the problem and a fix.
+//! become collisionless) and GADGET format-1/-2 binaries (3D only), in one
+//! file or as a set by its stem or any piece (find_snapshot_files; read as
+//! read_particle_parts of every file's rows). Gas comes first in the store. Validates everything
+//! (shapes, counts, finite values, masses > 0, internal energies >= 0, unique IDs, dimension) and
+//! throws InputError naming the file, the dataset or block, the problem and a fix.
 template <int Dim>
 Loaded<Dim> read_particles(const std::string& path);
 
@@ -141,10 +148,10 @@ struct FilePart {
   RowRange rows;
 };
 
-//! Reads the given rows of HDF5 files that may be pieces of a multi-file
-//! snapshot (NumFilesPerSnapshot > 1) into one store: the type-0 rows of every
-//! part (gas) first, then type 1 of every part, ...; box and header from the
-//! first part (the others must agree on BoxSize and Time). Validates like
+//! Reads the given rows of files (HDF5 or GADGET binaries) that may be pieces
+//! of a multi-file snapshot (NumFilesPerSnapshot > 1) into one store: the
+//! type-0 rows of every part (gas) first, then type 1 of every part, ...; box
+//! and header from the first part (HDF5 parts must agree on BoxSize and Time). Validates like
 //! read_particles; IDs are unique among the rows read (read_snapshot_set
 //! checks them over all processes).
 template <int Dim>

@@ -64,8 +64,9 @@ def particles(files, group="PartType0"):
 
 
 def info_lines(text):
-    """`virial info` output without the file line (the name differs)."""
-    return [l for l in text.splitlines() if not l.startswith("file:")]
+    """`virial info` output without the file line (the name differs) and the
+    line a set adds (`files:`)."""
+    return [l for l in text.splitlines() if not l.startswith(("file:", "files:"))]
 
 
 work = tempfile.mkdtemp(prefix="virial-sets-")
@@ -129,6 +130,7 @@ exact = [l for l in li if not l.startswith(("E_", "mass:"))]
 check(exact == [l for l in ls if not l.startswith(("E_", "mass:"))],
       "virial info: counts, header and fields identical on the set")
 check(info_lines(rp.stdout) == ls, "virial info: the set by its first piece as by its stem")
+check("files:       2 (NumFilesPerSnapshot" in rs.stdout, "virial info says the set has 2 files")
 check(any(f"PartType0/Coordinates  {len(a['Masses'])} x 3" in l for l in ls),
       "virial info: a dataset's rows summed over the pieces")
 
