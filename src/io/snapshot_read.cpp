@@ -102,7 +102,8 @@ Header read_header(hid_t file, const std::string& path, bool allow_pieces) {
     if (h.num_files > 1 && !allow_pieces)
       fail(path, "is part of a multi-file snapshot (NumFilesPerSnapshot = " +
                      std::to_string(h.num_files) +
-                     "); combine the pieces into one file first (not supported yet)");
+                     ") but was read as a single file; read the set through "
+                     "find_snapshot_files (read_particles, inspect)");
     const bool has_total = h5::has_attr(g, "NumPart_Total");
     for (int t = 0; t < 6; ++t) {
       h.count[t] = static_cast<std::uint64_t>(this_file[t]);
