@@ -33,6 +33,10 @@ const std::array kOutputRows{
       "snapshot particle datasets: none, or gzip:N (deflate level N = 1 fastest .. 9 smallest, "
       "after HDF5's shuffle filter; chunks of 65536 values; lossless, read by any HDF5 reader). "
       "Checkpoints stay uncompressed", kCompressionNames),
+  param_row<&OutputParams::single_file>("single_file", any_value(),
+      "runs on several processes: write each snapshot as one file snapshot_NNNN.h5, gathered to "
+      "process 0 (whose memory then holds every particle once more), instead of a set of one "
+      "file per process snapshot_NNNN.K.hdf5"),
 };
 // clang-format on
 

@@ -176,7 +176,7 @@ TEST(SnapshotSet, WriteOneFilePerProcess) {
   const int P = world().size();
   EXPECT_EQ(dir.count_files(), static_cast<std::size_t>(P))
       << "one file each, no .tmp left, the old single file gone";
-  const FileSummary f = inspect_piece(piece_path(path, world().rank(), P));
+  const FileSummary f = inspect_piece(io::written_piece_path(path, world().rank(), P));
   EXPECT_EQ(f.num_files, P);
   EXPECT_EQ(f.count[0], mine.count(ParticleType::Gas));
   EXPECT_EQ(f.count[1], mine.count(ParticleType::Collisionless));
@@ -189,6 +189,27 @@ TEST(SnapshotSet, WriteOneFilePerProcess) {
     EXPECT_EQ(a.store.size(), all.size());
   }
   expect_same_particles(read_snapshot_set<3>(world(), path), all);
+}
+
+TEST(SnapshotSet, SinksCountInTheTotals) {
+  // Sinks (PartType3) in a set written by every process: NumPart_Total[3]
+  // must count them, or the set does not add up when it is read back.
+  auto all = snapshot_set_of(200, 21);
+  for (std::size_t i = all.size() - 3; i < all.size(); ++i) {
+    all.type[i] = ParticleType::Sink;
+    all.accretion_radius[i] = 0.05;
+  }
+  auto mine = rows(all, all.size() * world().rank() / world().size(),
+                   all.size() * (world().rank() + 1) / world().size());
+  SharedDir dir;
+  const std::string path = dir.file("sinks.h5");
+  write_snapshot_set(world(), path, mine, Box<3>::open(), {});
+  world().barrier();
+  const auto got = read_snapshot_set<3>(world(), path);
+  std::uint64_t sinks = got.store.count(ParticleType::Sink);
+  world().allreduce(std::span<std::uint64_t>(&sinks, 1), Op::Sum);
+  EXPECT_EQ(sinks, 3u);
+  expect_same_particles(got, all);
 }
 
 TEST(SnapshotSet, ErrorsReachEveryProcess) {
@@ -210,7 +231,7 @@ TEST(SnapshotSet, ErrorsReachEveryProcess) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("s.1.h5' is missing"), std::string::npos) << e.what();
   }
-  // The single-file reader and inspect() still refuse a piece (the commands' behaviour).
+  // The commands' reader and inspect() read sets too: they refuse the incomplete one.
   if (world().is_root()) {
     EXPECT_THROW(read_particles<3>(piece_path(path, 0, 3)), InputError);
     EXPECT_THROW(inspect(piece_path(path, 0, 3)), InputError);
@@ -237,6 +258,10 @@ TEST(SnapshotSet, PiecePaths) {
   EXPECT_EQ(piece_path("snap.hdf5", 0, 2), "snap.0.hdf5");
   EXPECT_EQ(piece_path("snap", 1, 2), "snap.1");
   EXPECT_EQ(piece_path("snap.h5", 0, 1), "snap.h5");
+  // Writers name pieces as GADGET-4 and SWIFT do, which yt looks for.
+  EXPECT_EQ(io::written_piece_path("a/snap_005.h5", 3, 4), "a/snap_005.3.hdf5");
+  EXPECT_EQ(io::written_piece_path("snap.hdf5", 0, 2), "snap.0.hdf5");
+  EXPECT_EQ(io::written_piece_path("snap.h5", 0, 1), "snap.h5");
 }
 
 }  // namespace
