@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "io/hdf5_util.hpp"
+#include "io/snapshot_files.hpp"
 
 namespace virial::render {
 namespace {
@@ -44,28 +45,42 @@ std::vector<double> images(double x, double lo, double hi, double period) {
 
 }  // namespace
 
-PointParticles read_point_particles(const std::string& path) {
-  PointParticles p;
+namespace {
+
+//! The sinks and stars of one HDF5 file, appended to p.
+void append_point_particles(const std::string& path, PointParticles& p) {
   io::h5::QuietErrors quiet;
-  if (H5Fis_hdf5(path.c_str()) <= 0) return p;  // GADGET binaries carry no sinks
+  if (H5Fis_hdf5(path.c_str()) <= 0) return;  // GADGET binaries carry no sinks
   io::h5::Handle file = io::h5::open_readonly(path);
-  if (!file.valid()) return p;
+  if (!file.valid()) return;
   if (io::h5::exists(file.get(), "PartType3")) {
-    p.sinks = read_positions(file.get(), path, "PartType3");
-    p.accretion_radius.assign(p.sinks.size(), 0.0);
+    const std::vector<Vec<3>> sinks = read_positions(file.get(), path, "PartType3");
+    std::vector<double> radius(sinks.size(), 0.0);
     if (io::h5::exists(file.get(), "PartType3/AccretionRadius")) {
       const auto info = io::h5::dataset_info(file.get(), "PartType3/AccretionRadius");
-      if (info.dims.empty() || info.dims[0] != p.sinks.size())
+      if (info.dims.empty() || info.dims[0] != sinks.size())
         fail(path, "PartType3/AccretionRadius does not have one value per sink");
-      if (!p.sinks.empty())
+      if (!sinks.empty())
         io::h5::read_dataset(file.get(), "PartType3/AccretionRadius", H5T_NATIVE_DOUBLE,
-                             p.accretion_radius.data());
-      for (double& r : p.accretion_radius)
+                             radius.data());
+      for (double& r : radius)
         if (!(r >= 0 && std::isfinite(r))) r = 0;  // drawn as the smallest mark
     }
+    p.sinks.insert(p.sinks.end(), sinks.begin(), sinks.end());
+    p.accretion_radius.insert(p.accretion_radius.end(), radius.begin(), radius.end());
   }
-  if (io::h5::exists(file.get(), "PartType4"))
-    p.stars = read_positions(file.get(), path, "PartType4");
+  if (io::h5::exists(file.get(), "PartType4")) {
+    const std::vector<Vec<3>> stars = read_positions(file.get(), path, "PartType4");
+    p.stars.insert(p.stars.end(), stars.begin(), stars.end());
+  }
+}
+
+}  // namespace
+
+PointParticles read_point_particles(const std::string& path) {
+  PointParticles p;
+  for (const std::string& piece : io::find_snapshot_files(path).paths)  // every piece of a set
+    append_point_particles(piece, p);
   return p;
 }
 

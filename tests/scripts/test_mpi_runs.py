@@ -278,6 +278,13 @@ a, b = stats(os.path.join(work, "sinks1", "statistics.txt")), stats(
     os.path.join(work, "sinks2", "statistics.txt"))
 check(a.shape == b.shape and np.allclose(a, b, rtol=1e-12, atol=1e-13),
       "sinks on 2 processes: statistics.txt (mass, n_sinks too) as one process's to round-off")
+# The 2-process set's sink is marked on its picture whichever name the set is
+# given by (the stem, or a piece that does not hold the sink).
+for name in ("snapshot_0001", "snapshot_0001.0.hdf5", "snapshot_0001.1.hdf5"):
+    r = run(1, "render", os.path.join(work, "sinks2", name), "-o",
+            os.path.join(work, "sinks2.png"), "--width", "0.5")
+    check(r.returncode == 0 and "1 sink/star marks" in r.stdout,
+          f"render of the 2-process sink set by {name} marks its sink: " + r.stdout.strip()[-120:])
 # A 2-process sink run stopped (SIGTERM) after the sink formed and restarted
 # on 2 processes ends bit-identical to the uninterrupted one: the sinks and
 # their accretion history are in the checkpoint pieces.
