@@ -68,9 +68,11 @@ Verdict judge(const ParticleStore<3>& s, const Box<3>& box, std::size_t i,
   // test asks 2h < h_acc, its h half our kernel support).
   if (!(s.h[i] < p.accretion_radius)) return Verdict::Unresolved;
   if (!(s.div_v[i] < 0)) return Verdict::Diverging;
-  // BBP95's div a < 0: the gas is not only converging but its accelerations
-  // converge too, so pressure is not about to halt the collapse (a bounce).
-  if (!(acceleration_divergence(s, box, i, members, g) < 0)) return Verdict::AccelerationDiverging;
+  // BBP95's div a < 0, when asked for: the gas is not only converging but
+  // its accelerations converge too, so pressure is not about to halt the
+  // collapse (a bounce).
+  if (p.acceleration_test && !(acceleration_divergence(s, box, i, members, g) < 0))
+    return Verdict::AccelerationDiverging;
   // The candidate's own step ends now (its velocity is a full-step value);
   // members in mid-step enter with the state drift_bins predicted for this
   // tick (position, velocity, density, pressure: integrate/block_step.cpp).

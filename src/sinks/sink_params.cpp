@@ -21,6 +21,9 @@ const std::array kRows{
       "(> 0 and above the initial maximum density when enabled)"),
   param_row<&P::accretion_radius>("accretion_radius", at_least(0),
       "accretion radius of new sinks (>= gravity.softening when enabled)"),
+  param_row<&P::acceleration_test>("acceleration_test", any_value(),
+      "also require div a < 0 to create a sink (Bate, Bonnell & Price 1995); off: Phantom's "
+      "tests, under which the Boss-Bodenheimer binary forms (docs/physics.md §24.2)"),
 };
 // clang-format on
 

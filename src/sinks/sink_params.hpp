@@ -14,6 +14,9 @@ struct SinkParams {
   bool enabled = false;
   double density_threshold = 0;  //!< creation density [M/L^3, code units]; > 0 when enabled
   double accretion_radius = 0;   //!< accretion radius [L]; >= gravity.softening when enabled
+  //! BBP95's creation test div a < 0 too (off: Phantom's set of tests;
+  //! docs/physics.md §24.2 says why that is the default).
+  bool acceleration_test = false;
 
   //! The rows of [sinks].
   static std::span<const ParamRow<SinkParams>> rows();

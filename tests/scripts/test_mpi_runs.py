@@ -246,17 +246,16 @@ check(a.shape == b.shape and np.allclose(a[:, :7], b[:, :7], rtol=0, atol=1e-12 
       and np.allclose(a[:, 7:13], b[:, 7:13], rtol=0, atol=1e-12 * mv)
       and np.array_equal(a[:, 13:], b[:, 13:]),
       "cosmological box on 2 processes: statistics as one process's to round-off")
-# Sinks: a cold isothermal Evrard sphere (u = 0.001) forms a sink at t = 0.546
-# (the first step at which the densest particle's accelerations converge,
-# div a < 0) that accretes 24 particles bound in the softened potential by
-# t = 0.6 (trees refitted between rebuilds, as by default): on 2 processes
-# the same sink (ID, mass, position, velocity, spin) and statistics as on
-# one, to round-off.
+# Sinks: a cold isothermal Evrard sphere (u = 0.001) forms a sink at t = 0.36
+# that accretes 9 particles by t = 0.4 (trees refitted between rebuilds, as
+# by default): on 2 processes the same sink (ID, mass, position, velocity,
+# spin) and statistics as on one, to round-off (measured: mass and
+# acceleration equal, position 1e-19, spin 3e-21; ~2.5 s wall on 2 processes).
 cold = os.path.join(work, "cold.h5")
 r = run(1, "ic", "evrard", "--n", "2000", "--seed", "5", "--u", "0.001", "-o", cold)
 check(r.returncode == 0, "virial ic evrard --u 0.001 writes a cold sphere")
-sink_opts = ["--set", f"ic.file={cold}", "--set", "time.t_end=0.6", "--set",
-             "output.interval=0.6", "--set", "hydro.eos=isothermal", "--set",
+sink_opts = ["--set", f"ic.file={cold}", "--set", "time.t_end=0.4", "--set",
+             "output.interval=0.4", "--set", "hydro.eos=isothermal", "--set",
              "hydro.sound_speed=0.03", "--set", "sinks.enabled=true", "--set",
              "sinks.density_threshold=30", "--set", "sinks.accretion_radius=0.05",
              "--threads", "1"]
@@ -287,9 +286,10 @@ for name in ("snapshot_0001", "snapshot_0001.0.hdf5", "snapshot_0001.1.hdf5"):
           f"render of the 2-process sink set by {name} marks its sink: " + r.stdout.strip()[-120:])
 # A 2-process sink run stopped (SIGTERM) after the sink formed and restarted
 # on 2 processes ends bit-identical to the uninterrupted one: the sinks and
-# their accretion history are in the checkpoint pieces.
-sink_long = [o if o != "time.t_end=0.6" else "time.t_end=0.8" for o in sink_opts]
-sink_long = [o if o != "output.interval=0.6" else "output.interval=0.8" for o in sink_long]
+# their accretion history are in the checkpoint pieces. To t = 0.6 the run
+# takes ~1.5 s of wall time, the sink forms after ~0.15 s.
+sink_long = [o if o != "time.t_end=0.4" else "time.t_end=0.6" for o in sink_opts]
+sink_long = [o if o != "output.interval=0.4" else "output.interval=0.6" for o in sink_long]
 whole = os.path.join(work, "sinks_whole")
 r = run(2, "run", PARAMS, *sink_long, "--out", whole)
 check(r.returncode == 0, "the uninterrupted 2-process sink run succeeds: " + r.stderr.strip()[-200:])

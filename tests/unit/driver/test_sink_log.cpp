@@ -142,7 +142,8 @@ TEST_F(SinkRunLog, FinalRowsMatchTheLastSnapshot) {
   // sinks by t = 0.6, some still accreting in the last step. Mutation:
   // removing the run loop's per-step hook leaves only the rows of step 0
   // (none: no sinks in the ICs) and fails.
-  const ParticleStore<3> ball = test_support::cold_lattice_ball(0);
+  ParticleStore<3> ball = test_support::cold_lattice_ball(0);
+  for (auto& a : ball.acc) a.setZero();  // not computed yet: an IC's Acceleration must be finite
   io::SnapshotMeta meta;
   io::write_snapshot(path("ball.h5"), ball, Box<3>::open(), meta);
   std::ofstream(path("params.toml"))

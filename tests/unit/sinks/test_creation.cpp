@@ -120,9 +120,13 @@ TEST(SinkCreation, EachTestCanRefuse) {
   {
     // Bouncing: the accelerations point outwards (pressure winning, a =
     // +0.5 x), while the gas still converges (div v < 0) and is cold and bound.
+    // Only with sinks.acceleration_test: by default (Phantom's tests) it forms.
     auto t = s;
     for (std::size_t j = 0; j < t.size(); ++j) t.acc[j] = 0.5 * t.pos[j];
-    EXPECT_EQ(judge(t, box, i, m, p, g, {}), Verdict::AccelerationDiverging);
+    EXPECT_EQ(judge(t, box, i, m, p, g, {}), Verdict::Formed);
+    SinkParams with_div_a = p;
+    with_div_a.acceleration_test = true;
+    EXPECT_EQ(judge(t, box, i, m, with_div_a, g, {}), Verdict::AccelerationDiverging);
   }
   {
     auto t = s;
