@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks a finished Boss-Bodenheimer run against issue #14 (docs/validation.md,
+"""Checks a finished Boss-Bodenheimer run against the required figures (docs/validation.md,
 "Collapse and sinks"); run by `scripts/validate-long boss-bodenheimer`.
 
   - exactly two sinks at the end, mass ratio above 0.5;

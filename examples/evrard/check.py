@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """Checks a finished Evrard run (the README example, N = 2e4, to t = 3) against
-the published behaviour and issue #10's energy goal (docs/validation.md,
+the published behaviour and the energy goal of the time bins (docs/validation.md,
 "Evrard collapse"); run by `scripts/validate-long evrard`.
 
   - max |E_tot - E_tot(0)| / |E_tot(0)| over [0, 3], every row: < 2e-3
-    (issue #10's goal for the time bins; the global step gives 1.1e-3);
+    (the goal for the time bins; the global step gives 1.1e-3);
   - peak E_kin at t = 0.82-0.92 and minimum E_pot at t = 1.03-1.12 (Evrard
     1988, Springel 2005: ~0.9 and 1.05-1.1; measured 0.867 and 1.067);
   - profiles at t = 0.778 against the 1D PPM solution of Steinmetz & Mueller

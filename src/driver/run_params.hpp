@@ -32,7 +32,7 @@ struct OutputParams {
   std::vector<double> redshifts;    //!< cosmological runs: snapshot redshifts (interval not used)
   //! Snapshot particle datasets: "none" or "gzip:N", N = 1..9 (the row's choices).
   std::string compression = "none";
-  bool single_file = false;         //!< several processes: one snapshot file, gathered to process 0
+  bool single_file = false;  //!< several processes: one snapshot file, gathered to process 0
   static std::span<const ParamRow<OutputParams>> rows();
   void validate() const { check_rows(*this); }
   //! The deflate level of `compression` (0 for "none").
