@@ -173,7 +173,9 @@ TEST(SnapshotSets, GadgetBinaryInTwoFilesReadsAsOne) {
         EXPECT_EQ(s.vel[k][2], static_cast<float>(GadgetFixture::v(i, 2)));
         EXPECT_EQ(s.type[k], k < 5 ? ParticleType::Gas : ParticleType::Collisionless);
         EXPECT_EQ(s.mass[k], k < 5 ? static_cast<float>(GadgetFixture::m(mass_index[k])) : 0.5);
-        if (k < 5) EXPECT_EQ(s.u[k], static_cast<float>(GadgetFixture::u(mass_index[k])));
+        if (k < 5) {
+          EXPECT_EQ(s.u[k], static_cast<float>(GadgetFixture::u(mass_index[k])));
+        }
       }
     }
     const FileSummary f = inspect(dir.file("ics"));
