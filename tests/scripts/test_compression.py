@@ -22,13 +22,7 @@ import numpy as np
 
 VIRIAL, SRC = sys.argv[1], sys.argv[2]
 PARAMS = os.path.join(SRC, "examples", "evrard", "params.toml")
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what, flush=True)
-    if not cond:
-        failures.append(what)
+from script_support import check, failures  # noqa: E402
 
 
 def virial(*args):

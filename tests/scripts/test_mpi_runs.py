@@ -45,15 +45,7 @@ MPIRUN = shutil.which("mpirun")
 if MPIRUN is None:
     print("skip: no mpirun")
     sys.exit(0)
-ENV = dict(os.environ, OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1",
-           OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what, flush=True)
-    if not cond:
-        failures.append(what)
+from script_support import ENV, check, failures  # noqa: E402
 
 
 def launch(np_, *args):

@@ -1,0 +1,16 @@
+"""What the script tests share: the checks they print and count, and the
+environment of the runs they start (one OpenMP thread; Open MPI allowed to
+oversubscribe the cores and to run as root, as in CI containers). Not a
+test itself (CTest runs tests/scripts/test_*.py)."""
+import os
+
+ENV = dict(os.environ, OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1",
+           OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+failures = []
+
+
+def check(cond, what):
+    """Prints `ok` or `FAIL` and what was checked; a failure is kept in `failures`."""
+    print(("ok   " if cond else "FAIL ") + what, flush=True)
+    if not cond:
+        failures.append(what)
