@@ -128,8 +128,10 @@ virial_module(ics ics virial_core virial_tree virial_sph virial_cosmology PkgCon
 # Sink particles (creation, accretion): gas neighbours from the tree, the
 # softened pair potential from gravity.
 virial_module(sinks src/sinks virial_gravity virial_tree)
+# Radiative cooling and heating of the gas (docs/architecture.md's worked example).
+virial_module(cooling src/cooling virial_sph)
 virial_module(integrate src/integrate virial_gravity virial_sph virial_cosmology virial_sinks
-              virial_parallel)
+              virial_cooling virial_parallel)
 virial_module(driver src/driver virial_integrate virial_io tomlplusplus::tomlplusplus)
 # Pictures (`virial render`): SPH projections and slices, PNG through Cairo.
 virial_module(render src/render virial_sph virial_io PkgConfig::CAIRO)
