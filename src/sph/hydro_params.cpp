@@ -51,7 +51,7 @@ const std::array kRows{
       "Newton/bisection steps of the h iteration before giving up"),
   param_row<&P::conduction>("conduction", any_value(),
       "artificial conduction of u (docs/physics.md, Price 2008): price08 (velocity signal speed, "
-      "per-particle switch alpha_u) or none; price08 needs eos = adiabatic", kConductionNames),
+      "per-particle switch alpha_u) or none; inert for isothermal and barotropic gas", kConductionNames),
   param_row<&P::alpha_u_max>("alpha_u_max", closed(0, 10),
       "upper bound of the conduction switch alpha_u (Price 2008: 1)"),
 };

@@ -74,15 +74,6 @@ class HydroScheme final : public HydroSolver<K::dim> {
   C conduction_;
 };
 
-//! [[noreturn]] stand-in of a solver the factory refuses (its return type only).
-template <int Dim>
-[[noreturn]] std::unique_ptr<HydroSolver<Dim>> refuse_conduction(const HydroParams& p) {
-  throw InputError("hydro.conduction = \"" + p.conduction +
-                   "\" needs hydro.eos = \"adiabatic\" (got \"" + p.eos +
-                   "\"): conduction exchanges thermal energy, which only adiabatic gas "
-                   "evolves; set hydro.conduction = \"none\" or hydro.eos = \"adiabatic\"");
-}
-
 template <int Dim>
 double HydroSolver<Dim>::timestep(const ParticleStore<Dim>& store) const {
   std::vector<double> dt(store.size());
@@ -102,13 +93,13 @@ std::unique_ptr<HydroSolver<Dim>> make_hydro_solver(const HydroParams& given) {
       return Viscosities::select(p.viscosity, "hydro.viscosity", [&](auto v) {
         return Conductions::select(p.conduction, "hydro.conduction", [&](auto c) {
           using E = typename decltype(e)::type;
-          using C = typename decltype(c)::type;
-          if constexpr (C::enabled && !E::evolves_entropy) {
-            return refuse_conduction<Dim>(p);
-          } else {
-            using S = HydroScheme<typename decltype(k)::type, E, typename decltype(v)::type, C>;
-            return std::unique_ptr<HydroSolver<Dim>>(std::make_unique<S>(p));
-          }
+          // Isothermal and barotropic gas take u from the density: there is
+          // no thermal energy to conduct, so the conduction is inert there
+          // (docs/physics.md §25).
+          using C =
+              std::conditional_t<E::evolves_entropy, typename decltype(c)::type, NoConduction>;
+          using S = HydroScheme<typename decltype(k)::type, E, typename decltype(v)::type, C>;
+          return std::unique_ptr<HydroSolver<Dim>>(std::make_unique<S>(p));
         });
       });
     });

@@ -18,6 +18,7 @@ inline sph::HydroParams classic_hydro() {
   p.n_ngb = 0;  // 5, 20, 50
   p.viscosity = "balsara";
   p.alpha = 0.8;
+  p.conduction = "none";
   return p;
 }
 

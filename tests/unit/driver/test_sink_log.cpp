@@ -149,7 +149,8 @@ TEST_F(SinkRunLog, FinalRowsMatchTheLastSnapshot) {
   std::ofstream(path("params.toml"))
       << "[ic]\nfile = \"" << path("ball.h5") << "\"\n[output]\ndir = \"" << path("out")
       << "\"\ninterval = 0.2\n[time]\nt_end = 0.6\n"
-         "[hydro]\neos = \"isothermal\"\nsound_speed = 0.03\n"
+         "[hydro]\neos = \"isothermal\"\nsound_speed = 0.03\nkernel = \"cubic\"\n"
+         "viscosity = \"balsara\"\n"
          "[gravity]\nsoftening = 0.02\n"
          "[sinks]\nenabled = true\ndensity_threshold = 0.3\n"
          "accretion_radius = 0.3\n";

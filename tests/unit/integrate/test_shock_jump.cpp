@@ -20,6 +20,7 @@
 
 #include "integrate/diagnostics.hpp"
 #include "integrate/simulation.hpp"
+#include "tests/validation/hydro_schemes.hpp"
 
 namespace virial::integrate {
 namespace {
@@ -89,8 +90,10 @@ double swept_mass(const ParticleStore<1>& s, double rho_half) {
 TEST(ShockJump, PostShockStateFollowsRankineHugoniot) {
   SimulationParams p;
   p.gravity.enabled = false;
+  // The classic scheme (5 neighbours in 1D, Balsara alpha = 0.8), whose
+  // viscous dA/dt the jump conditions check.
+  p.hydro = validation::classic_hydro();
   p.hydro.gamma = kGamma;
-  // hydro.n_ngb left at its default: 5 neighbours in 1D
   Simulation<1> sim(p, colliding_streams(), Box<1>::cubic(kLength), 0.0);
   sim.start();
   const auto c0 = measure(sim.store());

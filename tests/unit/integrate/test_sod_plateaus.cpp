@@ -18,6 +18,7 @@
 
 #include "integrate/simulation.hpp"
 #include "sod_tube.hpp"
+#include "tests/validation/hydro_schemes.hpp"
 
 namespace virial::integrate {
 namespace {
@@ -37,10 +38,10 @@ Plateaus sod_plateaus(const std::string& viscosity, double alpha) {
   ParticleStore<1> s = test_support::sod_tube(400, 50);
   SimulationParams p;
   p.gravity.enabled = false;
+  p.hydro = validation::classic_hydro();  // cubic, 5 neighbours in 1D
   p.hydro.gamma = gamma;
   p.hydro.viscosity = viscosity;
   p.hydro.alpha = alpha;
-  // hydro.n_ngb left at its default: 5 neighbours in 1D
   Simulation<1> sim(p, std::move(s), Box<1>::cubic(2.0), 0.0);
   sim.start();
   const double t_end = 0.2;

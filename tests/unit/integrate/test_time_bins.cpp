@@ -13,6 +13,7 @@
 #include "integrate/simulation.hpp"
 #include "integrate/time_bins.hpp"
 #include "sph/hydro_solver.hpp"
+#include "tests/validation/hydro_schemes.hpp"
 #include "tree/octree.hpp"
 
 namespace virial::integrate {
@@ -139,6 +140,7 @@ struct NeighbourDensities {
 };
 NeighbourDensities neighbour_densities(bool refresh) {
   SimulationParams p;
+  p.hydro = validation::classic_hydro();  // 50 neighbours: few enough for a 1000-particle ball
   p.gravity.softening = 0.5;
   p.time.refresh_neighbours = refresh;
   Simulation<3> sim(p, gas_sphere(10, /*stretched=*/true), Box<3>::open(), 0.0);

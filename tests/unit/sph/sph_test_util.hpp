@@ -90,10 +90,15 @@ double rho_at(const ParticleStore<Dim>& s, const Box<Dim>& box, std::size_t i, d
   return rho;
 }
 
-//! Default hydro parameters for tests in Dim dimensions (cubic kernel).
+//! Hydro parameters of the unit tests in Dim dimensions: the classic
+//! scheme (cubic spline with 5 / 20 / 50 neighbours, Balsara viscosity, no
+//! conduction), whose hand-made references the tests compare with.
 template <int Dim>
 HydroParams test_params() {
   HydroParams p;
+  p.kernel = "cubic";
+  p.viscosity = "balsara";
+  p.conduction = "none";
   p.n_ngb = Dim == 1 ? 5 : Dim == 2 ? 20 : 50;
   p.h_tolerance = 1e-8;
   return p;

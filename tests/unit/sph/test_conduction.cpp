@@ -188,21 +188,18 @@ TEST(Conduction, SwitchRelaxesTowardsSourceTimesDecayTime) {
   EXPECT_EQ(s.alpha_cond[2], 0.2);
 }
 
-TEST(Conduction, RefusedForGasWithoutEvolvedEntropy) {
+TEST(Conduction, InertForGasWithoutEvolvedEntropy) {
+  // Isothermal and barotropic gas have no thermal energy of their own to
+  // conduct: price08 (the default) builds the scheme without conduction
+  // there, so it has no switch to advance. Mutation: instantiating
+  // Price08Conduction for every EOS makes has_switches() true.
   for (const char* eos : {"isothermal", "barotropic"}) {
     HydroParams p = conduction_params<3>();
     p.eos = eos;
-    try {
-      make_hydro_solver<3>(p);
-      FAIL() << "conduction accepted with eos = " << eos;
-    } catch (const InputError& e) {
-      const std::string m = e.what();
-      EXPECT_NE(m.find("hydro.conduction"), std::string::npos) << m;
-      EXPECT_NE(m.find("hydro.eos"), std::string::npos) << m;
-      EXPECT_NE(m.find(eos), std::string::npos) << m;
-    }
+    EXPECT_FALSE(make_hydro_solver<3>(p)->has_switches()) << eos;
   }
   HydroParams p = conduction_params<3>();
+  EXPECT_TRUE(make_hydro_solver<3>(p)->has_switches());
   p.conduction = "wadsley";
   EXPECT_THROW(make_hydro_solver<3>(p), InputError);
 }
