@@ -157,8 +157,11 @@ class DensitySolver {
     s_.rho[i] = ds.rho;
     out.neighbours = ds.n_within;
     if (out.failed) return out;
-    const double f = grad_h_factor(h, ds.rho, ds.drho_dh, Dim);
-    out.clamped = grad_h_clamped(h, ds.rho, ds.drho_dh, Dim);
+    // A capped h is a constant, not the root of c_D h^D rho = N_ngb m: the
+    // equations of motion of a fixed h (f = 1) conserve energy with it, where
+    // the grad-h factor of rho(h) would not (docs/notes/sph.md "Cap").
+    const double f = out.capped ? 1.0 : grad_h_factor(h, ds.rho, ds.drho_dh, Dim);
+    out.clamped = !out.capped && grad_h_clamped(h, ds.rho, ds.drho_dh, Dim);
     s_.grad_h[i] = f;
     VelocitySums vs;
     const Vec<Dim> vi = s_.vel[i];
