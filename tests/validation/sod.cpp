@@ -90,8 +90,17 @@ double contact_pressure_blip(const std::string& snapshot) {
 //! A run's errors against the exact solution at t = 0.2.
 struct SodErrors {
   L1 l1;
-  double blip = 0;  //!< contact_pressure_blip
+  double blip = 0;          //!< contact_pressure_blip
+  double energy_error = 0;  //!< max |E_tot - E_tot(0)| / |E_tot(0)| over the run's steps
 };
+
+//! max |E_tot / E_tot(0) - 1| over the rows of a run's statistics.txt.
+double max_energy_error(const std::string& statistics) {
+  const auto e = read_statistics(statistics)["E_tot"];
+  double worst = 0;
+  for (double x : e) worst = std::max(worst, std::abs(x / e.front() - 1));
+  return worst;
+}
 
 //! `virial ic sod` and `virial run` of examples/sod/params.toml with the
 //! scheme's [hydro] (hydro_schemes.hpp) into validation-runs/sod_<D>d_<N>_<label>.
@@ -108,10 +117,12 @@ SodErrors run_sod(std::size_t n, const std::string& ic_options, const sph::Hydro
             0);
   const std::string snapshot = dir + "/out/snapshot_0002.h5";
   const SodErrors e{sod_errors<Dim>(snapshot, dir + "/profile.csv"),
-                    contact_pressure_blip<Dim>(snapshot)};
+                    contact_pressure_blip<Dim>(snapshot),
+                    max_energy_error(dir + "/out/statistics.txt")};
   std::printf(
-      "%s: L1 rho = %.4f, v = %.4f, P = %.4f; max |P - P*| / P* across the contact = %.4f\n",
-      name.c_str(), e.l1.rho, e.l1.vel, e.l1.pressure, e.blip);
+      "%s: L1 rho = %.4f, v = %.4f, P = %.4f; max |P - P*| / P* across the contact = %.4f; "
+      "max |dE/E| = %.2e\n",
+      name.c_str(), e.l1.rho, e.l1.vel, e.l1.pressure, e.blip, e.energy_error);
   return e;
 }
 
@@ -179,13 +190,20 @@ TEST(Sod, ModernSchemeOneDimensionPressureFlatAcrossTheContact) {
 
 TEST(Sod, ModernSchemeThreeDimensionsPressureFlatAcrossTheContact) {
   const SodErrors e = run_sod<3>(10000, "--glass", modern_hydro(3), "modern");
-  // Measured 0.0113 / 0.0369 / 0.0104 (classic 0.0110 / 0.0391 / 0.0122);
+  // The tube is 0.114 wide: 200 neighbours at rho = 0.125 would need h =
+  // 0.082, so the light gas has h capped at half the width (0.057, about 65
+  // neighbours; docs/validation.md "Classic and modern SPH").
+  // Measured 0.0109 / 0.0366 / 0.0101 (classic 0.0110 / 0.0391 / 0.0122);
   // bounds about 15 % above.
   EXPECT_LT(e.l1.rho, 0.013);
   EXPECT_LT(e.l1.vel, 0.042);
   EXPECT_LT(e.l1.pressure, 0.012);
-  // Measured 0.135 (classic 0.240); bound 0.15, which the classic scheme fails.
-  EXPECT_LT(e.blip, 0.15);
+  // Measured 0.102 (classic 0.240); bound 0.12, which the classic scheme fails.
+  EXPECT_LT(e.blip, 0.12);
+  // Measured 2.0e-5 (classic 1.3e-5); bound 3e-5. The capped particles'
+  // grad-h factor taken from rho(h) instead of f = 1 gave 3.6e-4, growing
+  // from the first steps (sph/density_pass.hpp).
+  EXPECT_LT(e.energy_error, 3e-5);
 }
 
 }  // namespace
