@@ -177,9 +177,12 @@ TEST(Sod, ThreeDimensionsConvergesToExactSolution) {
 TEST(Sod, ModernSchemeOneDimensionPressureFlatAcrossTheContact) {
   const SodErrors e = run_sod<1>(1800, "", modern_hydro(1), "modern");
   // Measured 0.0035 / 0.0134 / 0.0038, worse than the classic scheme's
-  // 0.0024 / 0.0044 / 0.0026 (the wider kernel and a viscosity that decays
-  // behind the shock are the candidates; not separated here); bounds about
-  // 20 % above.
+  // 0.0024 / 0.0044 / 0.0026: Wendland C4 at 10 neighbours is 1.8 times
+  // wider than the cubic spline at 5 (the shock's share of L1(v) 0.0034 ->
+  // 0.0077), and the Cullen-Dehnen alpha, 0.4 at most in this shock, leaves
+  // the post-shock plateau ringing (the star region's share 0.0004 ->
+  // 0.0043; docs/validation.md "The modern scheme's regressions
+  // separated"); bounds about 20 % above.
   EXPECT_LT(e.l1.rho, 0.0042);
   EXPECT_LT(e.l1.vel, 0.016);
   EXPECT_LT(e.l1.pressure, 0.0046);
