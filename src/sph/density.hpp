@@ -13,6 +13,8 @@
 //!   tiny system), h = h_cap: half the smallest periodic side, or twice the
 //!   open root cell (everything in reach); if the open root has zero size
 //!   (one particle, or all at one point), the previous h (or 1 if none).
+//!   A capped h does not follow rho: its f is 1 (the fixed-h equations,
+//!   which conserve energy; sph/density_pass.hpp).
 //! - Floor: when coincident particles alone exceed N_ngb, F(h) is constant
 //!   below the nearest particle at a different position, so h is set to that
 //!   distance (or to the search radius if none lies within it).
