@@ -129,7 +129,7 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
                   // w, not mu: with the comoving u, rho and dW/dr the sum is
                   // a^2 times the physical du/dt times d A / du, as dA above.
                   const double du_ab = s.u[i] - s.u[j];
-                  du_cond += mj * du_ab * viscosity.conduction_limit(a.visc, state[j].visc) *
+                  du_cond += mj * du_ab *
                              C::pair_coefficient(s.alpha_cond[i], s.alpha_cond[j], w, pt.dw_a,
                                                  pt.dw_b, a.rho, state[j].rho);
                   lap_u += C::laplacian_term(mj, state[j].rho, du_ab, pt.dw_a, r);

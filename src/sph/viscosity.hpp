@@ -36,9 +36,6 @@ concept Viscosity = requires(const V& v, const HydroParams& p, double x) {
   { v.particle_switch(x, x, x, x, x) } -> std::same_as<double>;
   //! S(s_a, s_b), symmetric in its arguments bit for bit.
   { V::pair_switch(x, x) } -> std::same_as<double>;
-  //! The factor in [0, 1] on the pair's artificial conduction from s_a and
-  //! s_b, symmetric bit for bit (docs/physics.md §25, the diffusion limiter).
-  { v.conduction_limit(x, x) } -> std::same_as<double>;
 };
 
 //! Balsara (1995) factor |div v| / (|div v| + |curl v| + 1e-4 c / h) (0 if all vanish).
@@ -63,7 +60,6 @@ struct ConstantViscosity {
   static ConstantViscosity from(const HydroParams& p) { return {p.alpha}; }
   double particle_switch(double, double, double, double, double) const { return 1.0; }
   static double pair_switch(double, double) { return 1.0; }
-  double conduction_limit(double, double) const { return 1.0; }
   template <int Dim>
   void update(ParticleStore<Dim>& s, std::span<const std::uint8_t> active, std::span<const double>,
               double, bool) const {
@@ -81,7 +77,6 @@ struct BalsaraViscosity {
     return balsara_factor(div_v, curl_v, c, h);
   }
   static double pair_switch(double fa, double fb) { return 0.5 * (fa + fb); }
-  double conduction_limit(double, double) const { return 1.0; }
   template <int Dim>
   void update(ParticleStore<Dim>& s, std::span<const std::uint8_t> active, std::span<const double>,
               double, bool) const {
@@ -101,13 +96,6 @@ struct CullenDehnenViscosity {
   }
   double particle_switch(double, double, double, double, double alpha_i) const { return alpha_i; }
   static double pair_switch(double aa, double ab) { return 0.5 * (aa + ab); }
-  //! 1 - max(alpha_a, alpha_b) / alpha_max, at least 0: conduction fades out
-  //! where the viscosity switch sees a shock, so that a blast's thermal
-  //! energy does not leak ahead of it (the pair form of the diffusion
-  //! limiter of SPHENIX, Borrow et al. 2022, MNRAS 511, 2367; docs/physics.md §25).
-  double conduction_limit(double aa, double ab) const {
-    return std::max(0.0, 1.0 - std::max(aa, ab) / constants.alpha_max);
-  }
   //! alpha_visc of the gas particles with active[i] != 0 (all when empty) at
   //! `time` [T], from their div v, visc_limiter and h (this step's density
   //! pass), sound speed c[i] and the v_sig of their last force pass, over

@@ -188,37 +188,6 @@ TEST(Conduction, SwitchRelaxesTowardsSourceTimesDecayTime) {
   EXPECT_EQ(s.alpha_cond[2], 0.2);
 }
 
-TEST(Conduction, FadesWhereTheViscositySwitchSeesAShock) {
-  // The diffusion limiter (docs/physics.md §25): with the Cullen-Dehnen
-  // switch, a pair conducts with the factor 1 - max(alpha_a, alpha_b) /
-  // alpha_max. At alpha_visc = 0 everywhere the run is the conduction alone
-  // (no viscous term: S = 0); at alpha_visc = alpha_max it is the viscosity
-  // alone. Mutations: a limiter of 1 fails the second, one of 0 the first.
-  const Box<3> box = Box<3>::cubic(1.0);
-  const auto gas = conducting_gas<3>(1500, 17);
-  HydroParams cd = conduction_params<3>();
-  cd.viscosity = "cullen-dehnen";
-  cd.alpha_min = 0.0;
-  cd.alpha_max = 1.5;
-  auto dentropy = [&](const HydroParams& p, double alpha_visc) {
-    auto s = gas;
-    for (auto& a : s.alpha_visc) a = alpha_visc;
-    hydro_step(s, box, p);
-    return s.dentropy_dt;
-  };
-  const auto quiet = dentropy(cd, 0.0), conduction_only = dentropy(conduction_params<3>(), 0.0);
-  HydroParams no_conduction = cd;
-  no_conduction.conduction = "none";
-  const auto shocked = dentropy(cd, 1.5), viscosity_only = dentropy(no_conduction, 1.5);
-  double scale = 0;
-  for (double x : conduction_only) scale = std::max(scale, std::abs(x));
-  ASSERT_GT(scale, 0.0);
-  for (std::size_t i = 0; i < gas.size(); ++i) {
-    EXPECT_NEAR(quiet[i], conduction_only[i], 1e-12 * scale) << i;
-    EXPECT_NEAR(shocked[i], viscosity_only[i], 1e-12 * scale) << i;
-  }
-}
-
 TEST(Conduction, InertForGasWithoutEvolvedEntropy) {
   // Isothermal and barotropic gas have no thermal energy of their own to
   // conduct: price08 (the default) builds the scheme without conduction
