@@ -209,17 +209,15 @@ template <int Dim>
 void Simulation<Dim>::advance_switches(std::span<const Tick> steps) {
   // The particles that start a step now, over the step they start, in the
   // time of the switch's rates: physical time, or for comoving runs (rates
-  // of the comoving u, h and v_sig: a^-(1 + 3 (gamma_c - 1) / 2) times the
-  // physical ones) the drift factor int dt / a^2 times a^(1 - 3 (gamma_c - 1)
-  // / 2) at the step's start, exact for gamma_c = 5/3.
+  // of the comoving u, h and v_sig: a^((3 gamma_c - 1) / 2) times the
+  // physical ones) int dt / a^((3 gamma_c - 1) / 2) over the step (the drift
+  // factor for gamma_c = 5/3).
   const double tau = line_.time(ti_now_);
-  const double a = coord_.scale_factor(tau);
-  const double a_factor = coord_.comoving() ? std::pow(a, 1 - 1.5 * (coord_.gamma() - 1)) : 1.0;
   std::vector<double> dt(store_.size(), 0.0);
   for (std::size_t i = 0; i < store_.size(); ++i) {
     if (store_.ti_end[i] != ti_now_) continue;
     const double span = line_.span(steps[i]);
-    dt[i] = coord_.comoving() ? coord_.factors(tau, tau + span).drift * a_factor : span;
+    dt[i] = coord_.comoving() ? coord_.switch_factor(tau, tau + span) : span;
   }
   hydro_->advance_switches(store_, dt);
 }

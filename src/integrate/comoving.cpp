@@ -1,6 +1,6 @@
 //! Comoving integration (Springel 2005, MNRAS 364, 1105, sec. 3-4;
 //! docs/physics.md §22): the checks of a cosmological Simulation, the Hubble
-//! flow of the SPH viscosity and the capped comoving softening before each
+//! flow and the factors of a of the SPH viscosity and the capped comoving softening before each
 //! force computation, the time-step criteria in ln a, and the energies of
 //! statistics.txt in physical peculiar terms.
 #include <cmath>
@@ -41,13 +41,6 @@ void Simulation<Dim>::setup_comoving() {
     const auto solver = hydro_on() ? nullptr : sph::make_hydro_solver<Dim>(params_.hydro);
     const sph::HydroSolver<Dim>& hydro = hydro_on() ? *hydro_ : *solver;
     gamma_c = hydro.comoving_gamma();
-    // The switch's d(div v)/dt, h and v_sig would need the peculiar divergence
-    // and physical time with their factors of a (docs/physics.md §22).
-    if (hydro.viscosity_evolves())
-      throw InputError("hydro.viscosity = \"" + params_.hydro.viscosity +
-                       "\" with [cosmology] enabled = true is not supported: its switch is "
-                       "written for Newtonian time and velocities; use hydro.viscosity = "
-                       "\"balsara\" or \"constant\" in comoving runs");
     if (!(gamma_c > 0))
       throw InputError("hydro.eos = \"" + params_.hydro.eos +
                        "\" with [cosmology] enabled = true is not supported: its density scale "
@@ -62,10 +55,11 @@ template <int Dim>
 void Simulation<Dim>::prepare_comoving_forces() {
   const double a = coord_.scale_factor(time_);
   // Relative velocities of the viscosity are physical ones times a: p_ij +
-  // a^2 H x_ij; fac_mu puts them on the comoving sound speed's scale.
+  // a^2 H x_ij; fac_mu puts them on the comoving sound speed's scale; the
+  // time-dependent switch works in physical units with a (sph/comoving_viscosity.hpp).
   if (hydro_on())
     hydro_->set_comoving_viscosity(
-        {a * a * coord_.background().hubble(a), coord_.viscosity_velocity_factor(time_)});
+        {a * a * coord_.background().hubble(a), coord_.viscosity_velocity_factor(time_), a});
   if constexpr (Dim == 3) {
     const double cap = params_.gravity.max_physical_softening;
     double eps = params_.gravity.softening;

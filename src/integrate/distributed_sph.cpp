@@ -362,7 +362,8 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
   hydro_->update_eos(store_);
   // The active particles' alpha_visc, here; refresh_ghosts takes it to the
   // rows and ghosts that the force pass reads.
-  hydro_->update_viscosity(store_, active, time_, first);
+  // The switch runs on physical time (cosmic time in comoving runs).
+  hydro_->update_viscosity(store_, active, coord_.time(time_), first);
   // Forces: the same ghosts, updated: the pairs are within max(h_i, h_j),
   // and no h grew beyond the density pass's margin, so the density halo
   // holds them all. Their targets: the active particles only.

@@ -310,7 +310,8 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
     {
       ScopedTimer t(times_.hydro);
       hydro_->update_eos(store_);
-      hydro_->update_viscosity(store_, active, time_, first);
+      // The switch runs on physical time (cosmic time in comoving runs).
+      hydro_->update_viscosity(store_, active, coord_.time(time_), first);
       if (active.empty() || !params_.time.limiter) {
         hydro_->forces(store_, tree_, box_, active, nullptr);
       } else {

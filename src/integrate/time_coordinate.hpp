@@ -58,6 +58,15 @@ class TimeCoordinate {
   double viscosity_velocity_factor(double tau) const {
     return comoving() ? std::pow(std::exp(tau), 1.5 * (gamma_ - 1) - 1) : 1.0;
   }
+  //! int dt / a^((3 gamma_c - 1) / 2) over [tau0, tau1] [T]: the time over
+  //! which rates of comoving h, speeds on the comoving sound speed's scale
+  //! and u (a^((3 gamma_c - 1) / 2) times the physical rates) advance a
+  //! per-particle switch as the physical rates over the step (the conduction's
+  //! alpha_u; the drift factor for gamma_c = 5/3). Newtonian: tau1 - tau0.
+  double switch_factor(double tau0, double tau1) const {
+    if (!comoving()) return tau1 - tau0;
+    return bg_->integral(std::exp(tau0), std::exp(tau1), 0.5 * (3 * gamma_ - 1));
+  }
   //! A step of physical (cosmic) time dt at tau in the variable: H(a) dt for comoving runs.
   double variable_step(double dt, double tau) const {
     return comoving() ? bg_->hubble(std::exp(tau)) * dt : dt;

@@ -29,6 +29,7 @@
 #include "core/box.hpp"
 #include "core/particle_store.hpp"
 #include "core/vec.hpp"
+#include "sph/comoving_viscosity.hpp"
 #include "sph/cullen_dehnen.hpp"
 #include "sph/hydro_params.hpp"
 #include "sph/kernels.hpp"
@@ -81,12 +82,15 @@ inline void add_warning_counts(DensityStats& step, const DensityStats& pass) {
 //! gets 1 for every gas particle within the final h of some target: the
 //! particles whose density the targets' force pass reads most (individual
 //! time steps refresh the inactive ones among them; docs/physics.md §18).
+//! `comoving`: the Hubble flow that the viscosity switch's limiter adds to
+//! div v (sph/comoving_viscosity.hpp; div_v itself stays that of store.vel).
 //! Instantiated for every kernel (sph/density_pass.hpp).
 template <Kernel K>
 DensityStats compute_density(ParticleStore<K::dim>& store, const tree::Octree<K::dim>& tree,
                              const Box<K::dim>& box, const HydroParams& params,
                              std::span<const std::uint8_t> active = {},
-                             std::span<std::uint8_t> neighbours = {});
+                             std::span<std::uint8_t> neighbours = {},
+                             const ComovingViscosity& comoving = {});
 
 // --- per-particle kernels (pure: spans and scalars in) ---
 

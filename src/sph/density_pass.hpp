@@ -65,8 +65,14 @@ class DensitySolver {
  public:
   DensitySolver(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Dim>& b,
                 const HydroParams& p, std::span<const std::uint8_t> active,
-                std::span<std::uint8_t> neighbours)
-      : s_(s), t_(t), b_(b), p_(p), active_(active), neighbours_(neighbours) {}
+                std::span<std::uint8_t> neighbours, const ComovingViscosity& comoving)
+      : s_(s),
+        t_(t),
+        b_(b),
+        p_(p),
+        active_(active),
+        neighbours_(neighbours),
+        comoving_(comoving) {}
 
   //! Is i a gas particle whose density this pass computes?
   bool is_target(std::uint32_t i) const {
@@ -180,7 +186,9 @@ class DensitySolver {
   //! CD10's limiter xi_i (sph/cullen_dehnen.hpp) of particle i at h: its
   //! velocity gradient, grad-h corrected as div v, and R_i from the signs of
   //! the neighbours' div v at their last viscosity update (div_v_prev, which
-  //! no density pass changes: the result does not depend on the order).
+  //! no density pass changes: the result does not depend on the order). In
+  //! comoving runs div v has the Hubble flow (the physical one times a^2, on
+  //! the scale of the shear of p, which the isotropic Hubble flow lacks).
   double shear_limiter(std::uint32_t i, const Vec<Dim>& x, const Vec<Dim>& vi, double h, double f,
                        double rho, const Scratch<Dim>& w) const {
     ShearSums<Dim> ss;
@@ -194,7 +202,8 @@ class DensitySolver {
     }
     const Eigen::Matrix<double, Dim, Dim> V = (-f / rho) * ss.grad;
     const double R = K::w_norm(hinv) * ss.sign_w / rho;
-    return cd_limiter(s_.div_v[i], R, traceless_shear2<Dim>(V));
+    return cd_limiter(comoving_.div_v_with_hubble_flow<Dim>(s_.div_v[i]), R,
+                      traceless_shear2<Dim>(V));
   }
 
   //! neighbours_[j] = 1 for the candidates within h (several threads may mark
@@ -318,6 +327,7 @@ class DensitySolver {
   const HydroParams& p_;
   std::span<const std::uint8_t> active_;
   std::span<std::uint8_t> neighbours_;
+  ComovingViscosity comoving_;
 };
 
 }  // namespace detail_density
@@ -326,9 +336,11 @@ template <Kernel K>
 DensityStats compute_density(ParticleStore<K::dim>& store, const tree::Octree<K::dim>& tree,
                              const Box<K::dim>& box, const HydroParams& params,
                              std::span<const std::uint8_t> active,
-                             std::span<std::uint8_t> neighbours) {
+                             std::span<std::uint8_t> neighbours,
+                             const ComovingViscosity& comoving) {
   if (store.count(ParticleType::Gas) == 0) return {};
-  return detail_density::DensitySolver<K::dim, K>(store, tree, box, params, active, neighbours)
+  return detail_density::DensitySolver<K::dim, K>(store, tree, box, params, active, neighbours,
+                                                  comoving)
       .run();
 }
 

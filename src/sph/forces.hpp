@@ -19,6 +19,7 @@
 
 #include "core/box.hpp"
 #include "core/particle_store.hpp"
+#include "sph/comoving_viscosity.hpp"
 #include "sph/conduction.hpp"
 #include "sph/kernels.hpp"
 #include "sph/viscosity.hpp"
@@ -39,19 +40,6 @@ struct StepLimiterData {
   std::span<double> min_neighbour_step;
   //! Out, per target: the longest step of its neighbours [T] (0 if none).
   std::span<double> max_neighbour_step;
-};
-
-//! The comoving terms of the viscosity (docs/physics.md §22; Springel 2005,
-//! MNRAS 364, 1105, sec. 3-4, GADGET-2's fac_mu). With the velocity variable p =
-//! a^2 dx/dt the pair's approach speed w = (p_ij + hubble_flow x_ij) . x_ij /
-//! |x_ij| is a times the physical one, and the comoving sound speed is
-//! a^(3 (gamma_c - 1) / 2) times the physical: mu = velocity_factor w, with
-//! velocity_factor = a^(3 (gamma_c - 1) / 2) / a, puts w on the sound speed's
-//! scale in the signal velocity, Pi_ij and the Balsara switch's c / h term.
-//! Newtonian runs: {0, 1}, the plain equations.
-struct ComovingViscosity {
-  double hubble_flow = 0;      //!< a^2 H: the Hubble flow across a pair [1/T]
-  double velocity_factor = 1;  //!< fac_mu = a^(3 (gamma_c - 1) / 2 - 1)
 };
 
 //! The cost of one neighbour pair of the force pass, in gravity walk

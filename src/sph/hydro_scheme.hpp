@@ -36,7 +36,7 @@ class HydroScheme final : public HydroSolver<K::dim> {
   DensityStats density(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Dim>& b,
                        std::span<const std::uint8_t> active,
                        std::span<std::uint8_t> neighbours) const override {
-    return compute_density<K>(s, t, b, params_, active, neighbours);
+    return compute_density<K>(s, t, b, params_, active, neighbours, this->comoving_);
   }
   void entropy_from_internal_energy(ParticleStore<Dim>& s) const override {
     sph::entropy_from_internal_energy(s, params_.gamma);
@@ -53,7 +53,7 @@ class HydroScheme final : public HydroSolver<K::dim> {
                         bool first) const override {
     std::vector<double> c;
     if constexpr (V::evolves) sound_speeds(s, eos_, c);
-    viscosity_.update(s, active, std::span<const double>(c), time, first);
+    viscosity_.update(s, active, std::span<const double>(c), time, first, this->comoving_);
   }
   bool viscosity_evolves() const override { return V::evolves; }
   void advance_switches(ParticleStore<Dim>& s, std::span<const double> dt) const override {

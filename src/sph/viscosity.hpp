@@ -10,7 +10,8 @@
 //! evolved per-particle alpha_i as s_i, S = (alpha_a + alpha_b) / 2.
 //! Each variant also updates the stored alpha_visc of the particles whose
 //! forces are computed (`update`), once per force computation, after their
-//! density pass: the constant ones store their alpha, Cullen & Dehnen evolve it.
+//! density pass: the constant ones store their alpha, Cullen & Dehnen evolve it
+//! (in physical quantities: in comoving runs through sph/comoving_viscosity.hpp).
 #include <algorithm>
 #include <cmath>
 #include <concepts>
@@ -20,6 +21,7 @@
 
 #include "core/particle_store.hpp"
 #include "core/type_list.hpp"
+#include "sph/comoving_viscosity.hpp"
 #include "sph/cullen_dehnen.hpp"
 #include "sph/hydro_params.hpp"
 
@@ -62,7 +64,7 @@ struct ConstantViscosity {
   static double pair_switch(double, double) { return 1.0; }
   template <int Dim>
   void update(ParticleStore<Dim>& s, std::span<const std::uint8_t> active, std::span<const double>,
-              double, bool) const {
+              double, bool, const ComovingViscosity&) const {
     store_constant_alpha(s, active, alpha);
   }
 };
@@ -79,7 +81,7 @@ struct BalsaraViscosity {
   static double pair_switch(double fa, double fb) { return 0.5 * (fa + fb); }
   template <int Dim>
   void update(ParticleStore<Dim>& s, std::span<const std::uint8_t> active, std::span<const double>,
-              double, bool) const {
+              double, bool, const ComovingViscosity&) const {
     store_constant_alpha(s, active, alpha);
   }
 };
@@ -97,14 +99,18 @@ struct CullenDehnenViscosity {
   double particle_switch(double, double, double, double, double alpha_i) const { return alpha_i; }
   static double pair_switch(double aa, double ab) { return 0.5 * (aa + ab); }
   //! alpha_visc of the gas particles with active[i] != 0 (all when empty) at
-  //! `time` [T], from their div v, visc_limiter and h (this step's density
-  //! pass), sound speed c[i] and the v_sig of their last force pass, over
-  //! the time since their last update; `first`: the run's first evaluation
-  //! (the ICs' alpha_visc, clamped: alpha_min when absent). Records div v and
-  //! the time for the next update.
+  //! the physical time `time` [T] (cosmic time in comoving runs), from their
+  //! div v, visc_limiter and h (this step's density pass), sound speed c[i]
+  //! and the v_sig of their last force pass, over the time since their last
+  //! update; `first`: the run's first evaluation (the ICs' alpha_visc,
+  //! clamped: alpha_min when absent). `frame` turns the stored comoving
+  //! quantities into physical ones (sph/comoving_viscosity.hpp), so the law
+  //! of sph/cullen_dehnen.hpp sees the physical div v with the Hubble flow,
+  //! h and speeds. Records the physical div v and the time for the next update.
   template <int Dim>
   void update(ParticleStore<Dim>& s, std::span<const std::uint8_t> active,
-              std::span<const double> c, double time, bool first) const {
+              std::span<const double> c, double time, bool first,
+              const ComovingViscosity& frame) const {
     const auto n = static_cast<std::ptrdiff_t>(s.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -113,10 +119,12 @@ struct CullenDehnenViscosity {
       // CD10's v_sig,i = max_j (c_ij - min(0, w_ij)), c_ij the pair's mean
       // sound speed, taken as half the last force pass's max_j (c_i + c_j -
       // 3 min(0, w_ij)) (the approach speed weighted 1.5, not 1), at least c_i.
-      const double v_sig = std::max(c[i], 0.5 * s.v_sig[i]);
-      s.alpha_visc[i] = cd_update(s.alpha_visc[i], s.div_v[i], s.div_v_prev[i], dt,
-                                  s.visc_limiter[i], s.h[i], v_sig, constants);
-      s.div_v_prev[i] = s.div_v[i];
+      const double v_sig =
+          std::max(frame.physical_speed(c[i]), 0.5 * frame.physical_speed(s.v_sig[i]));
+      const double div_v = frame.physical_div_v<Dim>(s.div_v[i]);
+      s.alpha_visc[i] = cd_update(s.alpha_visc[i], div_v, s.div_v_prev[i], dt, s.visc_limiter[i],
+                                  frame.physical_length(s.h[i]), v_sig, constants);
+      s.div_v_prev[i] = div_v;
       s.t_div_v_prev[i] = time;
     }
   }

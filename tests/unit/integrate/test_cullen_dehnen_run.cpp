@@ -2,12 +2,14 @@
 //! (hydro.viscosity = "cullen-dehnen"; docs/physics.md "Time-dependent
 //! viscosity"): alpha stays at alpha_min in a uniform flow, a run continued
 //! from a copy of its fields (what a checkpoint holds) is bit-identical, the
-//! result does not depend on the thread count, and comoving runs are refused.
+//! result does not depend on the thread count, and a comoving run's Hubble
+//! flow leaves it at alpha_min.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -148,34 +150,60 @@ TEST(CullenDehnenRun, ResultDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(alpha[0], alpha[1]);
 }
 
-TEST(CullenDehnenRun, ComovingRunsAreRefusedNamingTheKeys) {
-  // Exit status 2 (InputError) naming both keys and the alternatives.
-  // Mutation (checked): without the check in setup_comoving the run is accepted.
+//! A comoving run (flat LCDM 0.3 / 0.7, H0 = 0.1, Ewald gravity) of a 7^3
+//! lattice of cold gas (u = 1e-4, total mass 1e-4, G = 1: gravity and
+//! pressure negligible) in the unit box with the comoving velocities p of
+//! `peculiar` (0: none), from a = 0.5 to a = 0.6; returns the largest alpha.
+double hubble_flow_alpha_max(double peculiar, int* steps_out) {
+  constexpr int n = 7;
+  ParticleStore<3> s;
+  s.resize(n * n * n, true);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < n * n * n; ++k) {
+    s.pos[k] = (Vec<3>(k % n, k / n % n, k / (n * n)) + Vec<3>::Constant(0.5)) / n;
+    s.vel[k] = peculiar * Vec<3>(u(rng), u(rng), u(rng));
+    s.mass[k] = 1e-4 / (n * n * n);
+    s.id[k] = k + 1;
+    s.type[k] = ParticleType::Gas;
+    s.u[k] = 1e-4;
+    s.h[k] = 0;
+  }
   SimulationParams p;
   p.cosmology.enabled = true;
   p.hubble0 = 0.1;
   p.gravity.softening = 0.02;
   p.gravity.periodic_method = "ewald";
   p.hydro.viscosity = "cullen-dehnen";
-  ParticleStore<3> s;
-  s.resize(8, true);
-  for (int i = 0; i < 8; ++i) {
-    s.pos[i] = Vec<3>((i & 1) * 0.5 + 0.25, ((i >> 1) & 1) * 0.5 + 0.25, (i >> 2) * 0.5 + 0.25);
-    s.vel[i].setZero();
-    s.mass[i] = 1e-5;
-    s.id[i] = i + 1;
-    s.type[i] = ParticleType::Gas;
-    s.u[i] = 1.0;
-  }
-  try {
-    Simulation<3> sim(p, s, Box<3>::cubic(1.0), std::log(0.5));
-    FAIL() << "a comoving cullen-dehnen run was accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("hydro.viscosity = \"cullen-dehnen\""), std::string::npos) << m;
-    EXPECT_NE(m.find("[cosmology] enabled = true"), std::string::npos) << m;
-    EXPECT_NE(m.find("\"balsara\""), std::string::npos) << m;
-  }
+  Simulation<3> sim(p, std::move(s), Box<3>::cubic(1.0), std::log(0.5));
+  sim.start();
+  int steps = 0;
+  for (bool done = false; !done && steps < 400; ++steps)
+    done = sim.step_bins(std::log(0.6)).synchronised;
+  *steps_out = steps;
+  double alpha_max = 0;
+  for (const double a : sim.store().alpha_visc) alpha_max = std::max(alpha_max, a);
+  return alpha_max;
+}
+
+TEST(CullenDehnenRun, AHubbleFlowLeavesAlphaAtAlphaMin) {
+  // The physical div v of the Hubble flow is 3 H > 0, its rate 3 dH/dt < 0:
+  // the indicator -d(div v)/dt is positive, but every neighbour expands (R
+  // = 1), so CD10's limiter xi is 0 and alpha keeps alpha_min = 0 exactly.
+  // For this cold gas (c = 0.01 against H h_phys = 0.03 at a = 0.5) an
+  // indicator that passed would raise alpha near alpha_max: h^2 A / (v_sig^2
+  // + h^2 A) ~ 0.9. Lattice at rest (p = 0) and with random p of 0.02 a^2 H
+  // dx per component (a peculiar div v of either sign, 2 % of 3 H).
+  // Measured: alpha max 0 and 0 (bound: == 0) over the steps printed.
+  // Mutations (each checked to fail): the switch's div v without the Hubble
+  // term (the random p: alpha max 0.8); the limiter's div v without it.
+  int steps = 0;
+  EXPECT_EQ(hubble_flow_alpha_max(0.0, &steps), 0.0);
+  std::printf("Hubble flow at rest: %d steps\n", steps);
+  const double H = 0.1 * std::sqrt(0.3 / 0.125 + 0.7);
+  const double alpha_noisy = hubble_flow_alpha_max(0.02 * 0.25 * H / 7, &steps);
+  std::printf("Hubble flow with random p: %d steps, alpha max %.3g\n", steps, alpha_noisy);
+  EXPECT_EQ(alpha_noisy, 0.0);
 }
 
 }  // namespace
