@@ -194,9 +194,12 @@ TEST(CullenDehnenRun, AHubbleFlowLeavesAlphaAtAlphaMin) {
   // indicator that passed would raise alpha near alpha_max: h^2 A / (v_sig^2
   // + h^2 A) ~ 0.9. Lattice at rest (p = 0) and with random p of 0.02 a^2 H
   // dx per component (a peculiar div v of either sign, 2 % of 3 H).
-  // Measured: alpha max 0 and 0 (bound: == 0) over the steps printed.
-  // Mutations (each checked to fail): the switch's div v without the Hubble
-  // term (the random p: alpha max 0.8); the limiter's div v without it.
+  // At rest R is 1 to the last bit (its sum and rho's are the same sum), so
+  // xi is 0 exactly although there is no shear either. Measured: alpha max 0
+  // in both, 8 steps each (bound: == 0). Mutation (checked): the switch's div
+  // v without the Hubble term fails with the random p (alpha max 0.233: R
+  // then mixes signs and the falling 1 / a^2 of the peculiar part reads as
+  // a compression).
   int steps = 0;
   EXPECT_EQ(hubble_flow_alpha_max(0.0, &steps), 0.0);
   std::printf("Hubble flow at rest: %d steps\n", steps);
