@@ -66,13 +66,7 @@ class DensitySolver {
   DensitySolver(ParticleStore<Dim>& s, const tree::Octree<Dim>& t, const Box<Dim>& b,
                 const HydroParams& p, std::span<const std::uint8_t> active,
                 std::span<std::uint8_t> neighbours, const ComovingViscosity& comoving)
-      : s_(s),
-        t_(t),
-        b_(b),
-        p_(p),
-        active_(active),
-        neighbours_(neighbours),
-        comoving_(comoving) {}
+      : s_(s), t_(t), b_(b), p_(p), active_(active), neighbours_(neighbours), comoving_(comoving) {}
 
   //! Is i a gas particle whose density this pass computes?
   bool is_target(std::uint32_t i) const {

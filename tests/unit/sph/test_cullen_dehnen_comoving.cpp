@@ -45,8 +45,8 @@ struct Frame {
 //! r / a, p = a (v - H (r - c)) (the peculiar velocity times a), h = h_phys
 //! / a (a start for the iteration), then the passes as the integrator runs
 //! them: density, eos, the switch's update at the flow's time, forces.
-void evaluate(ParticleStore<3>& s, const std::map<std::uint64_t, Vec<3>>& r_of_id,
-              const Flow& flow, const Frame& frame, HydroSolver<3>& solver, bool first) {
+void evaluate(ParticleStore<3>& s, const std::map<std::uint64_t, Vec<3>>& r_of_id, const Flow& flow,
+              const Frame& frame, HydroSolver<3>& solver, bool first) {
   const double a = frame.comoving ? frame.a : 1.0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const Vec<3> r = r_of_id.at(s.id[i]);
@@ -137,10 +137,10 @@ TEST(CullenDehnenComoving, UpdateEqualsThePhysicalOneForTheSameState) {
   const Updates com = alpha_updates({true, 0.5}, margin);
   ASSERT_GT(phys.rise.size(), 100u);
   const Comparison rise = compare(phys.rise, com.rise), decay = compare(phys.decay, com.decay);
-  std::printf("%zu particles: after the rise alpha in [%.6f, %.6f], max |comoving - physical| "
-              "%.3e; after the decay [%.6f, %.6f], %.3e\n",
-              phys.rise.size(), rise.lo, rise.hi, rise.max_diff, decay.lo, decay.hi,
-              decay.max_diff);
+  std::printf(
+      "%zu particles: after the rise alpha in [%.6f, %.6f], max |comoving - physical| "
+      "%.3e; after the decay [%.6f, %.6f], %.3e\n",
+      phys.rise.size(), rise.lo, rise.hi, rise.max_diff, decay.lo, decay.hi, decay.max_diff);
   EXPECT_LT(rise.max_diff, 1e-12);
   EXPECT_LT(decay.max_diff, 1e-12);
   // Both branches of the law are exercised: a rise above the start, then a decay.
