@@ -116,6 +116,28 @@ TEST(ComovingHydro, IsothermalFactorsAreThoseOfGammaOne) {
   EXPECT_DOUBLE_EQ(c.viscosity_velocity_factor(std::log(a0)), 2.0);
 }
 
+TEST(ComovingHydro, SwitchFactorIsTheIntegralOfThePhysicalRates) {
+  // The conduction switch's rates of comoving h, u and v_sig are
+  // a^((3 gamma - 1) / 2) times the physical ones, so it advances over int dt
+  // / a^((3 gamma - 1) / 2). Einstein-de Sitter (dt = da / (H0 a^-1/2)),
+  // gamma = 1.4: int dt / a^1.6 = (a1^-0.1 - a0^-0.1) / (-0.1 H0) = 1.93637
+  // for a = 0.5 to 0.6, to 1e-12 (the quadrature's error is 1e-14). The
+  // drift factor times a0^(1 - 3 (gamma - 1) / 2), the step's start held
+  // fixed, gives 1.86765 (-3.5 %, computed by hand). gamma = 5/3: the drift
+  // factor bit for bit.
+  cosmology::CosmologyParams eds;
+  eds.enabled = true;
+  eds.omega_m = 1.0;
+  eds.omega_lambda = 0.0;
+  const double H0 = 0.1, a0 = 0.5, a1 = 0.6;
+  const TimeCoordinate c(cosmology::Background(eds, H0), 1.4);
+  const double expected = (std::pow(a1, -0.1) - std::pow(a0, -0.1)) / (-0.1 * H0);
+  EXPECT_NEAR(c.switch_factor(std::log(a0), std::log(a1)), expected, 1e-12 * expected);
+  const TimeCoordinate c53(cosmology::Background(eds, H0), 5.0 / 3.0);
+  EXPECT_EQ(c53.switch_factor(std::log(a0), std::log(a1)),
+            c53.factors(std::log(a0), std::log(a1)).drift);
+}
+
 TEST(ComovingHydro, StaticIsothermalBoxStaysStatic) {
   // A lattice at rest in comoving coordinates is a static solution (no
   // pressure gradient; the Hubble flow does not trigger the viscosity). Over
