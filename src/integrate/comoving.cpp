@@ -1,8 +1,8 @@
 //! Comoving integration (Springel 2005, MNRAS 364, 1105, sec. 3-4;
 //! docs/physics.md §22): the checks of a cosmological Simulation, the Hubble
-//! flow and the factors of a of the SPH viscosity and the capped comoving softening before each
-//! force computation, the time-step criteria in ln a, and the energies of
-//! statistics.txt in physical peculiar terms.
+//! flow and the factors of a of the SPH viscosity and the capped comoving
+//! softening before each force computation, the time-step criteria in ln a,
+//! and the energies of statistics.txt in physical peculiar terms.
 #include <cmath>
 #include <limits>
 #include <unordered_map>
