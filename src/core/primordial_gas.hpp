@@ -30,6 +30,21 @@ constexpr double mean_molecular_weight(Ionisation state, double x = kHydrogenMas
   return state == Ionisation::Neutral ? 1.0 / (x + y / 4.0) : 1.0 / (2.0 * x + 3.0 * y / 4.0);
 }
 
+//! Temperature [K] of an ideal gas of specific internal energy u [erg/g]:
+//! T = (gamma - 1) mu m_p u / k_B.
+constexpr double temperature_of_energy(double u, double gamma, double mu) {
+  return (gamma - 1.0) * mu * kProtonMass_cgs * u / kBoltzmann_cgs;
+}
+//! Its inverse: u [erg/g] of temperature T [K].
+constexpr double energy_of_temperature(double T, double gamma, double mu) {
+  return kBoltzmann_cgs * T / ((gamma - 1.0) * mu * kProtonMass_cgs);
+}
+//! Hydrogen nuclei per cm^3 of gas of density rho [g/cm^3]: n_H = X rho / m_p
+//! (m_H taken as m_p, as GADGET and SWIFT do).
+constexpr double hydrogen_number_density(double rho, double x = kHydrogenMassFraction) {
+  return x * rho / kProtonMass_cgs;
+}
+
 //! Temperature [K] of one code unit of specific internal energy,
 //! (gamma - 1) mu m_p V^2 / k_B with V the velocity unit of `units` [cm/s].
 inline double kelvin_per_specific_energy(const UnitSystem& units, double gamma, double mu) {

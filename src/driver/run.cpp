@@ -13,6 +13,7 @@
 
 #include "core/errors.hpp"
 #include "core/units_params.hpp"
+#include "driver/cooling_fields.hpp"
 #include "driver/cosmological_run.hpp"
 #include "driver/distributed_summary.hpp"
 #include "driver/output_dir.hpp"
@@ -100,7 +101,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     if (!root) return;
     const UnitSystem units = p.units.system();
     stats.emplace((fs::path(st.out_dir) / "statistics.txt").string(), appending, cosmo,
-                  p.sinks.enabled, p.units.given() ? &units : nullptr);
+                  p.sinks.enabled, p.units.given() ? &units : nullptr, sim.cooling() != nullptr);
     if (p.sinks.enabled)
       sink_log.emplace((fs::path(st.out_dir) / "sinks.txt").string(), appending, st.step,
                        p.units.given() ? std::optional(units) : std::nullopt);
@@ -142,6 +143,12 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     ScopedTimer t(sim.times().io);
     io::SnapshotMeta m = meta;
     m.time = sim.time();
+    if (sim.cooling()) {
+      const double a = clock.scale_factor(sim.time());
+      m.derived_gas = [&sim, a](std::span<const double> rho, std::span<const double> u) {
+        return cooling_fields(*sim.cooling(), a, rho, u);
+      };
+    }
     const std::string path = snapshot_name(st.out_dir, st.next_snapshot);
     auto write = [&](const ParticleStore<Dim>& s) {
       if (!several)
@@ -181,6 +188,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     cs.pm_end = tl.pm_end;
     cs.sinks_formed = sim.sinks_formed();
     cs.sink_accretions = sim.sink_accretions();
+    cs.E_radiated = sim.radiated();
     if (several) {  // one piece per process, restartable with as many
       const std::string piece = checkpoint_piece(st.out_dir, st.comm->rank(), st.comm->size());
       parallel::run_collectively(*st.comm,
@@ -190,14 +198,15 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     }
     last_checkpoint = omp_get_wtime();
   };
-  // |dE/E| is reported only where E_tot is conserved: not in comoving
+  // |dE/E| is reported only where E_tot (+ E_radiated with cooling) is conserved: not in comoving
   // coordinates (the Layzer-Irvine term is not integrated), not for
   // isothermal or barotropic gas (the EOS radiates the work of compression)
   // and not with sinks (accreted gas takes its internal energy along).
   const bool energy_conserved =
       !cosmo && !p.sinks.enabled && (!sim.hydro() || sim.hydro()->evolves_entropy());
   auto rel_error = [&](const Conserved& c) {
-    return st.E_tot0 != 0 ? std::abs(c.E_tot() - st.E_tot0) / std::abs(st.E_tot0) : 0.0;
+    return st.E_tot0 != 0 ? std::abs(c.E_tot() + c.E_radiated - st.E_tot0) / std::abs(st.E_tot0)
+                          : 0.0;
   };
 
   // "t = ..." or, in cosmological runs (whose variable is ln a), "a = ..., z = ..." for the
@@ -410,6 +419,7 @@ int run_restart_dim(const std::string& dir, const parallel::Communicator& comm) 
   sim.set_timeline(
       {cs.segment_open, {cs.segment_begin, cs.segment_end}, cs.tick_now, cs.pm_begin, cs.pm_end});
   sim.set_sink_counts(cs.sinks_formed, cs.sink_accretions);
+  sim.set_radiated(cs.E_radiated);
   const double wall0 = omp_get_wtime();
   sim.resume();
   LoopState st;

@@ -87,6 +87,7 @@ void RunParams::validate() const {
         format_double(units.system().gravitational_constant()) +
         "); remove gravity.G or the [units] section");
   sinks.validate();
+  cooling.validate();
 }
 
 std::vector<BoundParam> bind(RunParams& p) {

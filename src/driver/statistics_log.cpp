@@ -8,10 +8,12 @@
 
 namespace virial::driver {
 
-std::string statistics_units_header(bool cosmological, bool sinks, const UnitSystem* units) {
+std::string statistics_units_header(bool cosmological, bool sinks, const UnitSystem* units,
+                                    bool cooling) {
   std::string line = "# units: - T T E E E E P P P J J J s -";
   if (cosmological) line += " - -";
   if (sinks) line += " M -";
+  if (cooling) line += " E";
   line += "; T time, E = M L^2/T^2, P = M L/T, J = M L^2/T";
   if (units) {
     const char* per_h = cosmological ? "/h" : "";
@@ -31,8 +33,8 @@ std::string statistics_units_header(bool cosmological, bool sinks, const UnitSys
 }
 
 StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmological, bool sinks,
-                             const UnitSystem* units)
-    : cosmological_(cosmological), sinks_(sinks), path_(path) {
+                             const UnitSystem* units, bool cooling)
+    : cosmological_(cosmological), sinks_(sinks), cooling_(cooling), path_(path) {
   file_ = std::fopen(path.c_str(), append ? "a" : "w");
   if (!file_) {
     throw RuntimeFailure("cannot open '" + path + "' for writing: " + std::strerror(errno) +
@@ -40,9 +42,9 @@ StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmolog
   }
   if (!append) {
     std::fprintf(
-        file_, "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active%s%s\n",
-        cosmological ? " a z" : "", sinks ? " mass n_sinks" : "");
-    std::fputs(statistics_units_header(cosmological, sinks, units).c_str(), file_);
+        file_, "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active%s%s%s\n",
+        cosmological ? " a z" : "", sinks ? " mass n_sinks" : "", cooling ? " E_radiated" : "");
+    std::fputs(statistics_units_header(cosmological, sinks, units, cooling).c_str(), file_);
     std::fflush(file_);
   }
 }
@@ -60,6 +62,7 @@ void StatisticsLog::write(std::uint64_t step, double time, double dt, const Cons
       c.p[1], c.p[2], c.L[0], c.L[1], c.L[2], wall, n_active);
   if (n >= 0 && cosmological_) n = std::fprintf(file_, " %.17g %.17g", a, 1.0 / a - 1.0);
   if (n >= 0 && sinks_) n = std::fprintf(file_, " %.17g %zu", c.mass, c.n_sinks);
+  if (n >= 0 && cooling_) n = std::fprintf(file_, " %.17g", c.E_radiated);
   if (n >= 0) n = std::fprintf(file_, "\n");
   if (n < 0 || std::fflush(file_) != 0) {
     throw RuntimeFailure("writing '" + path_ + "' failed: " + std::strerror(errno) +

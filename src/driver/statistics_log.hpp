@@ -22,7 +22,8 @@ using integrate::Conserved;
 //! wall-clock seconds, - a number), then the code units in cgs when `units`
 //! is given (per h in cosmological runs) and, in cosmological runs, what
 //! time and the energies are there (docs/physics.md §22.3).
-std::string statistics_units_header(bool cosmological, bool sinks, const UnitSystem* units);
+std::string statistics_units_header(bool cosmological, bool sinks, const UnitSystem* units,
+                                    bool cooling = false);
 
 class StatisticsLog {
  public:
@@ -30,8 +31,10 @@ class StatisticsLog {
   //! `cosmological`: two more columns, a and z (docs/interface.md "Cosmology");
   //! `sinks`: two more, the total mass and the number of sinks ("Sinks").
   //! `units`: the run's [units] (null: code units without cgs factors).
+  //! `cooling`: one more, E_radiated, the net energy radiated since the start
+  //! (docs/interface.md "Cooling"), last.
   StatisticsLog(const std::string& path, bool append, bool cosmological = false, bool sinks = false,
-                const UnitSystem* units = nullptr);
+                const UnitSystem* units = nullptr, bool cooling = false);
   ~StatisticsLog();
   StatisticsLog(const StatisticsLog&) = delete;
   StatisticsLog& operator=(const StatisticsLog&) = delete;
@@ -42,6 +45,7 @@ class StatisticsLog {
  private:
   bool cosmological_ = false;
   bool sinks_ = false;
+  bool cooling_ = false;
   std::FILE* file_ = nullptr;
   std::string path_;
 };

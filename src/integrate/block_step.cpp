@@ -71,6 +71,7 @@ BinStep Simulation<Dim>::step_bins(double target) {
   compute_forces(/*first=*/false, active_, params_.time.refresh_neighbours);
   if (distributed()) r.n_active = comm_->allreduce(std::uint64_t{r.n_active}, parallel::Op::Sum);
   close_kicks();
+  cool(active_, 0.0);
   sink_pass(active_);
   update_internal_energy();
   r.dt = time_ - t_before;
@@ -107,6 +108,7 @@ double Simulation<Dim>::assign_steps() {
     }
   }
   sink_timesteps(crit);
+  cooling_timesteps(crit, /*starting_only=*/true);
   // TreePM: a new PM step where the last one ended (every particle is
   // synchronised there); no particle's step is longer (pm_step.cpp).
   const bool new_pm_step = pm_split_ && ti_now_ == pm_end_;

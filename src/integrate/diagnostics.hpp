@@ -15,6 +15,9 @@ struct Conserved {
   double L[3] = {0, 0, 0};  //!< orbital, plus the spins of sinks
   double mass = 0;          //!< total mass (sinks included)
   std::size_t n_sinks = 0;  //!< sink particles
+  //! Net energy radiated by cooling since the start (Simulation::radiated;
+  //! not a sum over particles): E_tot + E_radiated is conserved.
+  double E_radiated = 0;
   //! E_kin + E_int + E_pot.
   double E_tot() const { return E_kin + E_int + E_pot; }
 };

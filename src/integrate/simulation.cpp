@@ -69,6 +69,7 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
     store_.spin[i].setZero();
   }
   if (params_.cosmology.enabled) setup_comoving();
+  setup_cooling();
 }
 
 template <int Dim>
@@ -135,6 +136,11 @@ double Simulation<Dim>::timestep() const {
     sink_timesteps(dts);
     for (const double d : dts) dt = std::min(dt, d);
   }
+  if (cooling_) {
+    std::vector<double> dts(store_.size(), dt);
+    cooling_timesteps(dts, /*starting_only=*/false);
+    for (const double d : dts) dt = std::min(dt, d);
+  }
   if (distributed()) dt = comm_->allreduce(dt, parallel::Op::Min);
   return dt;
 }
@@ -159,6 +165,7 @@ void Simulation<Dim>::step(double dt) {
   predict(0.5 * dt);
   compute_forces(/*first=*/false);
   correct(0.5 * dt);
+  cool({}, dt);
   sink_pass({});
   update_internal_energy();
 }
@@ -439,11 +446,13 @@ Conserved Simulation<Dim>::conserved() const {
                   v[9],
                   static_cast<std::size_t>(v[10])};
     if (coord_.comoving()) comoving_scale(c);
+    c.E_radiated = radiated_;
     return c;
   }
-  if (!block_steps()) return measure(store_);
-  Conserved c = measure(store_, std::span<const double>(predicted_potentials()));
-  if (coord_.comoving()) comoving_scale(c);
+  Conserved c =
+      block_steps() ? measure(store_, std::span<const double>(predicted_potentials())) : measure(store_);
+  if (block_steps() && coord_.comoving()) comoving_scale(c);
+  c.E_radiated = radiated_;
   return c;
 }
 

@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "cooling/cooling_solver.hpp"
 #include "core/box.hpp"
 #include "core/particle_store.hpp"
 #include "gravity/gravity_solver.hpp"
@@ -138,6 +139,13 @@ class Simulation {
   std::uint64_t sink_accretions() const { return sink_accretions_; }
   //! The hydro solver, its variants resolved (null without hydro or gas).
   const sph::HydroSolver<Dim>* hydro() const { return hydro_.get(); }
+  //! The cooling solver (null without cooling: cooling.enabled = false).
+  const cooling::CoolingSolver* cooling() const { return cooling_.get(); }
+  //! Net energy radiated by cooling since the start (radiated minus heating
+  //! gained; over all processes, alike on each) [code units].
+  double radiated() const { return radiated_; }
+  //! Restores it (a restart from a checkpoint).
+  void set_radiated(double e) { radiated_ = e; }
   //! Restores both counts (a restart from a checkpoint).
   void set_sink_counts(std::uint64_t formed, std::uint64_t accreted) {
     sinks_formed_ = formed;
@@ -231,6 +239,19 @@ class Simulation {
   //! Sink creation and accretion for the active particles (all when empty),
   //! after the closing kicks (integrate/sink_hooks.cpp).
   void sink_pass(std::span<const std::uint8_t> active);
+  // Cooling (integrate/cooling_hooks.cpp).
+  void setup_cooling();
+  //! Gas particle i's physical density and specific energy [code units].
+  double physical_density(std::size_t i) const;
+  double physical_energy(std::size_t i) const;
+  //! Cools the gas particles with active[i] != 0 over their step that ends
+  //! now (all gas, over `dt`, when empty), at fixed density: A scales with u;
+  //! adds the energy lost to radiated(). Collective.
+  void cool(std::span<const std::uint8_t> active, double dt);
+  //! Lowers `crit` (in the integration variable) to timestep_fraction times
+  //! the net cooling time of each gas particle (only those starting a step
+  //! now when `starting_only`).
+  void cooling_timesteps(std::span<double> crit, bool starting_only) const;
   //! Lowers the sinks' entries of `dt` to their orbital criterion.
   void sink_timesteps(std::span<double> dt) const;
   // Time bins (integrate/block_step.cpp).
@@ -266,6 +287,8 @@ class Simulation {
   // The physics bundle: null where that physics is off (or has no gas).
   std::unique_ptr<sph::HydroSolver<Dim>> hydro_;
   std::unique_ptr<gravity::GravitySolver> gravity_;
+  std::unique_ptr<cooling::CoolingSolver> cooling_;
+  double radiated_ = 0;
   sph::DensityStats density_stats_;
   ParticleStore<Dim> store_;
   Box<Dim> box_;

@@ -1,6 +1,10 @@
 #pragma once
 //! The parameters of the physics of a step: the sections a Simulation reads.
 //! (The run's parameter file adds [ic] and [output]: driver/run_params.hpp.)
+#include <optional>
+
+#include "cooling/cooling_params.hpp"
+#include "core/units.hpp"
 #include "cosmology/cosmology_params.hpp"
 #include "gravity/gravity_params.hpp"
 #include "integrate/time_params.hpp"
@@ -19,6 +23,9 @@ struct SimulationParams {
   //! H0 in code units (comoving runs; from [units]: 100 km/s/Mpc with lengths in L/h).
   double hubble0 = 0;
   sinks::SinkParams sinks;
+  cooling::CoolingParams cooling;
+  //! The run's physical units ([units] or the IC file's /Units); none: code units.
+  std::optional<UnitSystem> units;
 };
 
 }  // namespace virial::integrate

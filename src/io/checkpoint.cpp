@@ -23,12 +23,14 @@ using h5::Handle;
 // 2: the time bins' state; 3: the PM step; 4: the sink counters; 5: the
 // particles' force_cost (the decomposition's weights); 6: the viscosity
 // switch's per-particle state (alpha_visc, div_v_prev, t_div_v_prev,
-// visc_limiter) and the conduction switch (alpha_cond and its source).
+// visc_limiter) and the conduction switch (alpha_cond and its source); 7:
+// the energy radiated by cooling (ERadiated; 0 for older formats, whose
+// runs had no cooling).
 // Formats 4 and 5 are read too: force_cost of format 4 is 0 (never measured:
 // unit cost until the next evaluation), and without the switches' state
 // their runs (balsara or constant viscosity, no conduction, the only ones
 // those versions had) continue as they were.
-constexpr std::int64_t kFormatVersion = 6;
+constexpr std::int64_t kFormatVersion = 7;
 constexpr std::int64_t kOldestReadable = 4;
 
 //! The store members that format 6 added (the viscosity switch's state).
@@ -82,6 +84,7 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
   h5::write_attr(g, "PmEnd", static_cast<std::int64_t>(st.pm_end));
   h5::write_attr(g, "SinksFormed", static_cast<std::int64_t>(st.sinks_formed));
   h5::write_attr(g, "SinkAccretions", static_cast<std::int64_t>(st.sink_accretions));
+  h5::write_attr(g, "ERadiated", st.E_radiated);
   const std::vector<std::uint8_t> text(st.params_toml.begin(), st.params_toml.end());
   h5::write_dataset(file, "ParamsToml", H5T_STD_U8LE, H5T_NATIVE_UINT8, {text.size()}, text.data());
   Handle grp = h5::create_group(file, "Store");
@@ -161,6 +164,7 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
     st.pm_end = static_cast<std::uint64_t>(one_int("PmEnd"));
     st.sinks_formed = static_cast<std::uint64_t>(one_int("SinksFormed"));
     st.sink_accretions = static_cast<std::uint64_t>(one_int("SinkAccretions"));
+    if (version >= 7) st.E_radiated = one_double("ERadiated");
     auto ti = h5::dataset_info(file.get(), "ParamsToml");
     if (ti.dims.size() != 1) throw std::runtime_error("bad ParamsToml");
     std::vector<std::uint8_t> text(ti.dims[0]);

@@ -35,6 +35,9 @@ struct CheckpointState {
   //! Sinks formed and gas particles accreted since the run began (src/sinks),
   //! so that the counts of a restarted run are those of the whole run.
   std::uint64_t sinks_formed = 0, sink_accretions = 0;
+  //! Net energy radiated by cooling since the run began (statistics.txt's
+  //! E_radiated) [code units].
+  double E_radiated = 0;
 };
 
 //! Writes DIR/restart/checkpoint.h5 atomically (creates DIR/restart/ if needed).

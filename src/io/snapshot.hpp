@@ -5,6 +5,8 @@
 //! format-1/-2 binaries (io/gadget_binary.hpp), and validates what it reads.
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -15,6 +17,16 @@
 #include "core/units.hpp"
 
 namespace virial::io {
+
+//! A gas dataset that is not a store field but follows from each written
+//! particle's density and specific energy (the cooling module's Temperature,
+//! ElectronAbundance, ...): physical values in cgs, dimensionless or in K.
+struct DerivedGasField {
+  std::string name;                 //!< dataset name, e.g. "Temperature"
+  std::string description;          //!< the Description attribute
+  double temperature_exponent = 0;  //!< U_T exponent: 1 for kelvin, 0 for a number
+  std::vector<double> values;       //!< one per gas particle written, in file order
+};
 
 //! Header quantities that are not particle fields.
 struct SnapshotMeta {
@@ -39,6 +51,11 @@ struct SnapshotMeta {
   //! Deflate level 1..9 of the particle datasets (chunked, shuffle filter
   //! first; output.compression "gzip:N"); 0 stores them uncompressed.
   int gzip_level = 0;
+  //! Empty, or the derived gas datasets of the gas particles with these
+  //! densities and specific energies (as stored: comoving density in
+  //! cosmological files), written after the store's fields.
+  std::function<std::vector<DerivedGasField>(std::span<const double> rho, std::span<const double> u)>
+      derived_gas = {};
 };
 
 //! SWIFT's cosmological exponents of a dataset: physical = a^a h^h x stored.

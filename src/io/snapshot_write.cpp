@@ -182,6 +182,32 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
   });
 }
 
+//! The derived gas datasets of the gas rows `idx` (SnapshotMeta::derived_gas).
+template <int Dim>
+void write_derived_gas(hid_t group, const ParticleStore<Dim>& store,
+                       const std::vector<std::size_t>& idx, const SnapshotMeta& meta) {
+  std::vector<double> rho(idx.size()), u(idx.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) rho[k] = store.rho[idx[k]], u[k] = store.u[idx[k]];
+  for (const DerivedGasField& f : meta.derived_gas(rho, u)) {
+    if (f.values.size() != idx.size())
+      throw std::runtime_error("derived gas field " + f.name + " has " +
+                               std::to_string(f.values.size()) + " values for " +
+                               std::to_string(idx.size()) + " gas particles");
+    Handle dset = h5::write_dataset(group, f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                                    {idx.size()}, f.values.data(), meta.gzip_level);
+    for (const char* e : {"U_L exponent", "U_M exponent", "U_t exponent", "U_I exponent"})
+      h5::write_attr(dset.get(), e, 0.0);
+    h5::write_attr(dset.get(), "U_T exponent", f.temperature_exponent);
+    h5::write_attr(dset.get(), "a-scale exponent", 0.0);  // physical values
+    h5::write_attr(dset.get(), "h-scale exponent", 0.0);
+    h5::write_attr(dset.get(), "Conversion factor to CGS (not including cosmological corrections)",
+                   1.0);
+    h5::write_attr(dset.get(),
+                   "Conversion factor to physical CGS (including cosmological corrections)", 1.0);
+    h5::write_attr(dset.get(), "Description", f.description);
+  }
+}
+
 template <int Dim>
 void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
                const SnapshotMeta& meta, const FilePiece& piece) {
@@ -193,7 +219,12 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
     std::vector<std::size_t> idx;
     for (std::size_t i = 0; i < store.size(); ++i)
       if (store.type[i] == want) idx.push_back(i);
-    if (!idx.empty()) write_type(file, t, store, idx, meta);
+    if (idx.empty()) continue;
+    write_type(file, t, store, idx, meta);
+    if (t == 0 && meta.derived_gas && store.has_gas_fields()) {
+      Handle grp(H5Gopen2(file, detail::type_group(0).c_str(), H5P_DEFAULT));
+      write_derived_gas(grp.get(), store, idx, meta);
+    }
   }
 }
 

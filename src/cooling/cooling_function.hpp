@@ -1,0 +1,41 @@
+#pragma once
+//! The cooling functions: types with a `name` that satisfy CoolingFunction,
+//! listed in CoolingFunctions (the choices of cooling.function), one of them
+//! chosen once by make_cooling_solver (cooling_solver.hpp).
+#include <concepts>
+#include <string_view>
+
+#include "cooling/cooling_params.hpp"
+#include "cooling/gas_state.hpp"
+#include "cooling/koyama_inutsuka.hpp"
+#include "core/type_list.hpp"
+
+namespace virial::cooling {
+
+//! A cooling function in cgs: made from the parameters and the adiabatic
+//! index; the temperature of specific energy u [erg/g] at density rho
+//! [g/cm^3] and redshift z (and the energy of a temperature, for the floor),
+//! the net heating rate du/dt [erg g^-1 s^-1] (< 0 cools) and the gas state.
+template <class F>
+concept CoolingFunction = std::constructible_from<F, const CoolingParams&, double> &&
+    requires(const F& f, double rho, double u, double z) {
+  { F::name } -> std::convertible_to<std::string_view>;
+  { f.temperature(rho, u, z) } -> std::same_as<double>;
+  { f.energy(rho, u, z) } -> std::same_as<double>;
+  { f.net_heating(rho, u, z) } -> std::same_as<double>;
+  { f.state(rho, u, z) } -> std::same_as<GasState>;
+};
+
+//! "primordial" (H and He in ionisation equilibrium, Katz, Weinberg &
+//! Hernquist 1996): its rates are not in this build, so it is a name only,
+//! refused by CoolingParams::validate with cooling.function's supported
+//! choice.
+struct PrimordialUnavailable {
+  static constexpr std::string_view name = "primordial";
+};
+
+using CoolingFunctions = TypeList<PrimordialUnavailable, KoyamaInutsuka>;
+
+static_assert(CoolingFunction<KoyamaInutsuka>);
+
+}  // namespace virial::cooling

@@ -1,0 +1,68 @@
+//! make_cooling_solver and the one solver template over the cooling
+//! functions (cooling/cooling_solver.hpp): code units to cgs, the floor, and
+//! the sub-cycled update of cooling/energy_integrator.hpp.
+#include "cooling/cooling_solver.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "cooling/cooling_function.hpp"
+#include "cooling/energy_integrator.hpp"
+
+namespace virial::cooling {
+namespace {
+
+template <CoolingFunction F>
+class Solver final : public CoolingSolver {
+ public:
+  Solver(const CoolingParams& p, double gamma, const CodeUnits& units)
+      : params_(p), f_(p, gamma), units_(units) {}
+
+  double cooled(double rho, double u, double dt, double z) const override {
+    const double rho_cgs = rho * units_.density_in_g_per_cm3;
+    const double to_erg = units_.energy_in_erg_per_g;
+    const double u_floor = f_.energy(rho_cgs, params_.temperature_floor, z);
+    const double dt_s = dt * units_.time_in_s;
+    auto rate = [&](double e) { return f_.net_heating(rho_cgs, e, z); };
+    return integrate_energy(rate, u * to_erg, dt_s, u_floor).u / to_erg;
+  }
+
+  double cooling_time(double rho, double u, double z) const override {
+    const double rho_cgs = rho * units_.density_in_g_per_cm3;
+    const double e = u * units_.energy_in_erg_per_g;
+    const double rate = f_.net_heating(rho_cgs, e, z);
+    const bool held = rate < 0 && e <= f_.energy(rho_cgs, params_.temperature_floor, z);
+    if (rate == 0 || held) return std::numeric_limits<double>::infinity();
+    return e / std::abs(rate) / units_.time_in_s;
+  }
+
+  GasState state(double rho, double u, double z) const override {
+    return f_.state(rho * units_.density_in_g_per_cm3, u * units_.energy_in_erg_per_g, z);
+  }
+
+  const CoolingParams& params() const override { return params_; }
+
+ private:
+  CoolingParams params_;
+  F f_;
+  CodeUnits units_;
+};
+
+}  // namespace
+
+std::unique_ptr<CoolingSolver> make_cooling_solver(const CoolingParams& params, double gamma,
+                                                   const CodeUnits& units) {
+  CoolingParams p = params;
+  p.enabled = true;  // the function's own rules
+  p.validate();
+  return CoolingFunctions::select(
+      params.function, "cooling.function",
+      [&]<class F>(std::type_identity<F>) -> std::unique_ptr<CoolingSolver> {
+        if constexpr (CoolingFunction<F>)
+          return std::make_unique<Solver<F>>(params, gamma, units);
+        else
+          return nullptr;  // validate() refused it
+      });
+}
+
+}  // namespace virial::cooling

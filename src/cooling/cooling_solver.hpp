@@ -1,0 +1,51 @@
+#pragma once
+//! The cooling of gas particles in code units (docs/physics.md §26): the
+//! interface the integrator calls per active particle, and
+//! make_cooling_solver, which chooses the cooling function once.
+#include <memory>
+
+#include "cooling/cooling_params.hpp"
+#include "cooling/gas_state.hpp"
+#include "core/units.hpp"
+
+namespace virial::cooling {
+
+//! Code units in cgs for physical densities, energies and times: with
+//! cosmology, lengths and masses per h and times per h (GADGET), h = 1
+//! otherwise.
+struct CodeUnits {
+  double density_in_g_per_cm3 = 1;
+  double energy_in_erg_per_g = 1;  //!< of u
+  double time_in_s = 1;
+
+  CodeUnits() = default;
+  CodeUnits(const UnitSystem& u, double h)
+      : density_in_g_per_cm3(u.mass_in_g / (u.length_in_cm * u.length_in_cm * u.length_in_cm) * h *
+                             h),
+        energy_in_erg_per_g(u.velocity_in_cm_per_s * u.velocity_in_cm_per_s),
+        time_in_s(u.time_in_s() / h) {}
+};
+
+class CoolingSolver {
+ public:
+  virtual ~CoolingSolver() = default;
+  //! The specific energy after time dt >= 0 at physical density rho, from
+  //! u (all physical, code units) at redshift z, integrated to the accuracy
+  //! of cooling/energy_integrator.hpp and never below the temperature floor
+  //! (gas below it is raised to it).
+  virtual double cooled(double rho, double u, double dt, double z) const = 0;
+  //! The net cooling time u / |du/dt| [code time] (+inf without net change,
+  //! and for gas at the floor that would cool).
+  virtual double cooling_time(double rho, double u, double z) const = 0;
+  //! Temperature and ionisation state of gas at rho and u (code units).
+  virtual GasState state(double rho, double u, double z) const = 0;
+  //! The parameters.
+  virtual const CoolingParams& params() const = 0;
+};
+
+//! The solver of params.function, for gas of adiabatic index gamma in
+//! `units`. Throws InputError naming cooling.function when it is unknown.
+std::unique_ptr<CoolingSolver> make_cooling_solver(const CoolingParams& params, double gamma,
+                                                   const CodeUnits& units);
+
+}  // namespace virial::cooling

@@ -1,0 +1,90 @@
+#pragma once
+//! The change of a gas element's specific energy under a rate du/dt = f(u)
+//! at fixed density over one step (docs/physics.md §26.3): sub-steps of the
+//! embedded Dormand & Prince (1980) 5(4) Runge-Kutta pair, each accepted
+//! when its error estimate is below `tolerance` times u, so that a step of
+//! many cooling times follows the temperature path; with a floor u_floor
+//! below which no cooling goes. A step that would need more than
+//! `max_substeps` sub-steps (stiff gas held at its equilibrium) finishes
+//! with one backward-Euler solve, stable at any length, whose error there is
+//! that of the equilibrium itself.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace virial::cooling {
+
+//! The relative error per sub-step of integrate_energy in runs (§26.3).
+inline constexpr double kEnergyTolerance = 1e-7;
+//! Sub-steps before the backward-Euler finish.
+inline constexpr int kMaxSubsteps = 2000;
+
+struct EnergyStep {
+  double u = 0;           //!< the energy at the end of the step
+  int substeps = 0;       //!< accepted Runge-Kutta sub-steps
+  bool implicit = false;  //!< the remainder was one backward-Euler solve
+};
+
+//! u' = u + dt f(u') for u' >= u_floor, by bisection in ln u' (f continuous).
+template <class Rate>
+double backward_euler(Rate&& f, double u, double dt, double u_floor) {
+  auto g = [&](double x) { return x - u - dt * f(x); };
+  if (g(u_floor) >= 0) return u_floor;
+  double lo = u_floor, hi = std::max(u, u_floor);
+  for (int k = 0; k < 200 && g(hi) < 0; ++k) hi *= 2;
+  for (int k = 0; k < 100 && hi - lo > 1e-15 * hi; ++k) {
+    const double mid = std::sqrt(lo * hi);
+    (g(mid) < 0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+//! u after time dt >= 0 of du/dt = f(u), starting at u0 >= u_floor > 0.
+template <class Rate>
+EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
+                            double tolerance = kEnergyTolerance, int max_substeps = kMaxSubsteps) {
+  // The rate seen by the stages: u never below the floor.
+  auto rate = [&](double u) { return f(std::max(u, u_floor)); };
+  EnergyStep r{std::max(u0, u_floor), 0, false};
+  double left = dt;
+  double k1 = rate(r.u);
+  // The first sub-step: a tenth of the e-folding time of the initial rate.
+  double h = std::abs(k1) > 0 ? std::min(dt, 0.1 * r.u / std::abs(k1)) : dt;
+  while (left > 0) {
+    if (r.substeps >= max_substeps) {
+      r.u = backward_euler(rate, r.u, left, u_floor);
+      r.implicit = true;
+      return r;
+    }
+    h = std::min(h, left);
+    // Dormand & Prince (1980) RK5(4), first same as last.
+    const double u = r.u;
+    const double k2 = rate(u + h * (k1 / 5));
+    const double k3 = rate(u + h * (3.0 / 40 * k1 + 9.0 / 40 * k2));
+    const double k4 = rate(u + h * (44.0 / 45 * k1 - 56.0 / 15 * k2 + 32.0 / 9 * k3));
+    const double k5 = rate(u + h * (19372.0 / 6561 * k1 - 25360.0 / 2187 * k2 +
+                                    64448.0 / 6561 * k3 - 212.0 / 729 * k4));
+    const double k6 = rate(u + h * (9017.0 / 3168 * k1 - 355.0 / 33 * k2 + 46732.0 / 5247 * k3 +
+                                    49.0 / 176 * k4 - 5103.0 / 18656 * k5));
+    const double u_new =
+        std::max(u_floor, u + h * (35.0 / 384 * k1 + 500.0 / 1113 * k3 + 125.0 / 192 * k4 -
+                                   2187.0 / 6784 * k5 + 11.0 / 84 * k6));
+    const double k7 = rate(u_new);
+    const double err = std::abs(h * (71.0 / 57600 * k1 - 71.0 / 16695 * k3 + 71.0 / 1920 * k4 -
+                                     17253.0 / 339200 * k5 + 22.0 / 525 * k6 - 1.0 / 40 * k7));
+    const double scale = tolerance * std::max(u, u_new);
+    if (err <= scale || h <= 1e-12 * dt) {
+      r.u = u_new;
+      left = h >= left ? 0.0 : left - h;
+      ++r.substeps;
+      k1 = k7;
+      // At the floor with the gas still cooling: it stays there.
+      if (u_new <= u_floor && k7 <= 0) return r;
+    }
+    const double grow = err > 0 ? 0.9 * std::pow(scale / err, 0.2) : 5.0;
+    h *= std::clamp(grow, 0.2, 5.0);
+  }
+  return r;
+}
+
+}  // namespace virial::cooling
