@@ -21,6 +21,8 @@ FIELD_NAMES = {
     "Pressure": "pressures", "Acceleration": "accelerations", "Potential": "potentials",
     "AccretionRadius": "accretion_radii", "AngularMomentum": "angular_momenta",
     "ViscosityParameters": "viscosity_parameters", "DiffusionParameters": "diffusion_parameters",
+    "Temperature": "temperatures", "ElectronAbundance": "electron_abundances",
+    "NeutralHydrogenAbundance": "neutral_hydrogen_abundances", "Metallicity": "metallicities",
 }
 
 # (U_L, U_M, U_t) exponents and the a- and h-scale exponents of the IC fields
@@ -76,8 +78,9 @@ class Header:
 class ParticleType:
     """One particle type of a snapshot. Every dataset of the type is an
     attribute (FIELD_NAMES, else the name in snake case), read from the
-    pieces on first use and kept; `temperatures` for gas is derived from
-    `internal_energies` (virial.gas_physics). `fields`: the attribute names
+    pieces on first use and kept; `temperatures` for gas is the Temperature
+    dataset of runs with cooling, else derived from `internal_energies`
+    (virial.gas_physics). `fields`: the attribute names
     available; `datasets`: the HDF5 names."""
 
     def __init__(self, snapshot, group):
@@ -95,7 +98,10 @@ class ParticleType:
             t = int(group[-1])
             if snapshot.header.mass_table[t] > 0:
                 self._by_attr["masses"] = "Masses"
-        if group == "PartType0" and "internal_energies" in self._by_attr:
+        # Runs with cooling write Temperature (their cooling function's mu);
+        # otherwise it is derived from the internal energy.
+        if group == "PartType0" and "internal_energies" in self._by_attr \
+                and "temperatures" not in self._by_attr:
             self._by_attr["temperatures"] = None
 
     @property
@@ -118,7 +124,7 @@ class ParticleType:
                 f"{self._snap.name}: {self.group} has no field '{attr}' "
                 f"(fields: {', '.join(self.fields) or 'none'})")
         if attr not in self._cache:
-            if attr == "temperatures":
+            if attr == "temperatures" and self._by_attr[attr] is None:
                 self._cache[attr] = gas_physics.temperatures(self._snap, self)
             else:
                 self._cache[attr] = self._snap._read_field(self.group, self._by_attr[attr])
@@ -215,7 +221,10 @@ class Snapshot:
             factor *= self.header.scale_factor ** a_exp
         if h_exp:
             factor *= self.header.hubble_param ** h_exp
-        return with_units(values * factor, cgs_unit(*dims))
+        unit = cgs_unit(*dims)
+        if float(np.asarray(attrs.get("U_T exponent", 0.0)).reshape(-1)[0]) == 1:  # kelvin
+            unit = "K" if unit == "dimensionless" else unit + "*K"
+        return with_units(values * factor, unit)
 
 
 def _text(v):
