@@ -192,7 +192,7 @@ TEST(Checkpoint, MissingOrWrongDimensionIsInputError) {
 
 // Format 4 (before force_cost, the decomposition's measured costs) still
 // restarts, with every cost 0 (never measured: unit weights until the next
-// force evaluation); formats before 4 and after 5 are refused.
+// force evaluation); formats before 4 and after 7 are refused.
 TEST(Checkpoint, FormatFourRestartsWithoutCosts) {
   TempDir dir;
   const auto s = test::random_store<3>(6, 4, 3);
@@ -220,7 +220,7 @@ TEST(Checkpoint, FormatFourRestartsWithoutCosts) {
   // Only format 4 may lack the costs: a format-5 file without them is damaged.
   set_version(5, false);
   EXPECT_THROW(read_checkpoint(dir.str(), r, b), InputError);
-  for (const std::int64_t v : {3, 7}) {
+  for (const std::int64_t v : {3, 8}) {
     set_version(v, false);
     try {
       read_checkpoint(dir.str(), r, b);
@@ -229,6 +229,29 @@ TEST(Checkpoint, FormatFourRestartsWithoutCosts) {
       EXPECT_NE(std::string(e.what()).find("incompatible version"), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(Checkpoint, TheRadiatedEnergyRoundTripsAndFormatSixHasNone) {
+  // Format 7 carries the energy radiated by cooling (statistics.txt's
+  // E_radiated); format 6 predates cooling: 0. Mutation: not writing or not
+  // reading ERadiated fails the first expectation.
+  TempDir dir;
+  CheckpointState st = state(1.0, 1);
+  st.E_radiated = 0.1 + 0.2;  // an inexact double, bit for bit
+  write_checkpoint(dir.str(), test::random_store<3>(6, 4, 7), Box<3>::open(), st);
+  ParticleStore<3> r;
+  Box<3> b;
+  EXPECT_EQ(read_checkpoint(dir.str(), r, b).E_radiated, 0.1 + 0.2);
+  {
+    h5::QuietErrors q;
+    const std::string path = dir.file("restart/checkpoint.h5");
+    h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    h5::Handle hdr(H5Gopen2(f.get(), "Header", H5P_DEFAULT));
+    ASSERT_GE(H5Adelete(hdr.get(), "ERadiated"), 0);
+    ASSERT_GE(H5Adelete(hdr.get(), "FormatVersion"), 0);
+    h5::write_attr(hdr.get(), "FormatVersion", std::int64_t{6});
+  }
+  EXPECT_EQ(read_checkpoint(dir.str(), r, b).E_radiated, 0.0);
 }
 
 TEST(Checkpoint, FormatFiveRestartsWithoutTheConductionSwitch) {
