@@ -130,6 +130,13 @@ virial_module(ics ics virial_core virial_tree virial_sph virial_cosmology PkgCon
 virial_module(sinks src/sinks virial_gravity virial_tree)
 # Radiative cooling and heating of the gas (docs/architecture.md's worked example).
 virial_module(cooling src/cooling virial_sph)
+# The UV background table (data/cooling/uv_background.txt) compiled into the
+# library as a string, so runs need no data path; editing it reconfigures.
+set(VIRIAL_UV_BACKGROUND_FILE ${PROJECT_SOURCE_DIR}/data/cooling/uv_background.txt)
+file(READ ${VIRIAL_UV_BACKGROUND_FILE} VIRIAL_UV_BACKGROUND_TEXT)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VIRIAL_UV_BACKGROUND_FILE})
+configure_file(src/cooling/uv_background_table.cpp.in ${PROJECT_BINARY_DIR}/generated/uv_background_table.cpp @ONLY)
+target_sources(virial_cooling PRIVATE ${PROJECT_BINARY_DIR}/generated/uv_background_table.cpp)
 virial_module(integrate src/integrate virial_gravity virial_sph virial_cosmology virial_sinks
               virial_cooling virial_parallel)
 virial_module(driver src/driver virial_integrate virial_io tomlplusplus::tomlplusplus)
