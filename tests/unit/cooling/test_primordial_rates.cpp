@@ -99,8 +99,8 @@ TEST(PrimordialCooling, CollisionalEquilibriumAgainstSutherlandDopita) {
   // SD93 mzero.cie, log Lambda_N = log(Lambda_net / (n_e n_t)) with n_t the
   // H + He nuclei; compared in that normalisation so that the helium
   // abundance (0.064 there, 0.079 here) enters only through the He terms.
-  // Measured differences (here - SD93) in dex: 5.0 -0.026, 5.5 -0.040,
-  // 6.0 -0.013, 6.5 +0.018, 7.0 +0.013, 7.5 +0.013, 8.0 +0.005; margin 0.05 dex.
+  // Measured differences (here - SD93) in dex: 5.0 -0.026, 5.5 -0.039,
+  // 6.0 -0.013, 6.5 +0.018, 7.0 +0.013, 7.5 +0.007, 8.0 +0.005; margin 0.05 dex.
   const struct {
     double log_T, log_lambda_N;
   } sd93[] = {{5.0, -22.33}, {5.5, -23.13}, {6.0, -23.33}, {6.5, -23.28},
