@@ -97,6 +97,41 @@ IonisationState ionisation_equilibrium(double n_H, double T, const PhotoRates& p
   return s;
 }
 
+EquilibriumGas equilibrium_at_energy(double n_H, double u, double gamma, const PhotoRates& photo) {
+  // T = c mu(T); the ionised and neutral limits of mu bracket the root of
+  // h(log T) = log T - log(c mu(T)), which rises with T.
+  const double c = (gamma - 1.0) * kProtonMass_cgs * u / kBoltzmann_cgs;
+  if (!(c > 0)) return {0.0, ionisation_equilibrium(n_H, 0.0, photo)};
+  auto excess = [&](double log_T, EquilibriumGas& g) {
+    g.T = std::exp(log_T);
+    g.state = ionisation_equilibrium(n_H, g.T, photo);
+    return log_T - std::log(c * mean_molecular_weight(g.state));
+  };
+  const double mu_ionised = virial::mean_molecular_weight(Ionisation::FullyIonised);
+  const double mu_neutral = virial::mean_molecular_weight(Ionisation::Neutral);
+  EquilibriumGas g_lo{}, g_hi{}, g{};
+  double lo = std::log(c * mu_ionised) - 1e-9, hi = std::log(c * mu_neutral) + 1e-9;
+  double f_lo = excess(lo, g_lo), f_hi = excess(hi, g_hi);
+  if (f_lo >= 0) return g_lo;
+  if (f_hi <= 0) return g_hi;
+  int side = 0;
+  for (int it = 0; it < kMaximumIterations; ++it) {
+    const double x = lo - f_lo * (hi - lo) / (f_hi - f_lo);
+    const double f = excess(x, g);
+    if (std::abs(f) <= 1e-12 || hi - lo <= 1e-12) return g;
+    if (f > 0) {
+      hi = x, f_hi = f;
+      if (side == 1) f_lo *= 0.5;
+      side = 1;
+    } else {
+      lo = x, f_lo = f;
+      if (side == -1) f_hi *= 0.5;
+      side = -1;
+    }
+  }
+  return g;
+}
+
 double compton_cooling_per_electron(double T, double redshift) {
   const double T_cmb = kCmbTemperatureToday * (1.0 + redshift);
   const double T_cmb4 = T_cmb * T_cmb * T_cmb * T_cmb;

@@ -54,6 +54,19 @@ double net_cooling_rate(double n_H, double T, double redshift, const PhotoRates&
 //! (negative, heating, below T_CMB).
 double compton_cooling_per_electron(double T, double redshift);
 
+//! A temperature and the ionisation equilibrium at it.
+struct EquilibriumGas {
+  double T;  //!< [K]
+  IonisationState state;
+};
+
+//! The temperature of gas of specific internal energy u [erg g^-1] at n_H
+//! [cm^-3] in ionisation equilibrium: T = (gamma - 1) mu(T) m_p u / k_B with
+//! mu of the equilibrium state at T, to 1e-12 relative. mu falls as T rises,
+//! so there is one root between the fully ionised and the neutral limits.
+//! u <= 0 gives T = 0 and the state of cold gas.
+EquilibriumGas equilibrium_at_energy(double n_H, double u, double gamma, const PhotoRates& photo);
+
 //! Mean mass per free particle in units of m_p, (n_H + 4 n_He) / (n_H +
 //! n_He + n_e): 1.2195 neutral and 0.5882 fully ionised at X = 0.76
 //! (core/primordial_gas.hpp's two limits).

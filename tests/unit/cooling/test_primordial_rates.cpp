@@ -243,5 +243,33 @@ TEST(PrimordialGas, MeanMolecularWeightLimits) {
   EXPECT_NEAR(mean_molecular_weight(s), 1.0 / (0.76 * (1 + kHeliumPerHydrogen + s.e)), 1e-12);
 }
 
+TEST(PrimordialGas, TemperatureOfEnergyInEquilibrium) {
+  // T = (gamma - 1) mu(T) m_p u / k_B with mu of the equilibrium state:
+  // the round trip through the temperature returns u (measured <= 1.0e-12
+  // relative; margin 1e-10) across the hydrogen and helium ionisation.
+  const double gamma = 5.0 / 3.0;
+  const PhotoRates photo{1e-12, 9e-13, 6e-14, 7.7e-24, 2.0e-23, 1.9e-24};
+  for (const PhotoRates& p : {PhotoRates{}, photo}) {
+    for (double T_guess = 1e2; T_guess < 1e8; T_guess *= 1.7) {
+      const double u = 1.5 * kBoltzmann_cgs * T_guess / kProtonMass_cgs;  // mu = 1 energies
+      const EquilibriumGas g = equilibrium_at_energy(1e-2, u, gamma, p);
+      const double mu = mean_molecular_weight(g.state);
+      EXPECT_NEAR(kBoltzmann_cgs * g.T / ((gamma - 1) * mu * kProtonMass_cgs) / u, 1.0, 1e-10)
+          << T_guess;
+      const IonisationState at_T = ionisation_equilibrium(1e-2, g.T, p);
+      EXPECT_NEAR(at_T.e, g.state.e, 1e-12) << T_guess;
+    }
+  }
+  // Limits: neutral below ~8000 K (mu = 1.2195), ionised above 1e6 K (0.5882).
+  const double u_cold = 1.5 * kBoltzmann_cgs * 1000.0 / kProtonMass_cgs;
+  EXPECT_NEAR(equilibrium_at_energy(1.0, u_cold, gamma, PhotoRates{}).T,
+              1000.0 * virial::mean_molecular_weight(Ionisation::Neutral), 1e-6);
+  const double u_hot = 1.5 * kBoltzmann_cgs * 1e7 / kProtonMass_cgs;
+  EXPECT_NEAR(equilibrium_at_energy(1.0, u_hot, gamma, PhotoRates{}).T /
+                  (1e7 * virial::mean_molecular_weight(Ionisation::FullyIonised)),
+              1.0, 1e-6);
+  EXPECT_EQ(equilibrium_at_energy(1.0, 0.0, gamma, photo).T, 0.0);
+}
+
 }  // namespace
 }  // namespace virial::cooling
