@@ -78,8 +78,11 @@ def main():
     unit = {s: rates_for_unit_J21(s) for s in ("HI", "HeI", "HeII")}
     j21 = GAMMA_HI_TARGET / unit["HI"][0]
     print("# Power-law UV background (alpha = 1, J_21 = %.4f, KWH96 redshift shape F(z))," % j21)
-    print("# written by data/cooling/make_power_law_uvb.py; model and sources in its")
-    print("# docstring and docs/notes/cooling_rates.md. Zero above z = %.1f (the last row)." % Z_START)
+    print("# written by data/cooling/make_power_law_uvb.py (model: its docstring, docs/physics.md")
+    print("# section 26.4). A stand-in, not a published synthesis table. Sources: spectral index")
+    print("# and F(z) of Katz, Weinberg & Hernquist 1996 (ApJS 105, 19); Gamma_HI normalised to")
+    print("# Becker & Bolton 2013 (MNRAS 436, 1023); cross-sections hydrogenic (HI, HeII) and")
+    print("# Osterbrock 1989 Table 2.1 (HeI). Zero above z = %.1f (the last row)." % Z_START)
     print("# Columns (TREECOOL layout): log10(1+z), Gamma_HI, Gamma_HeI, Gamma_HeII [s^-1],")
     print("#   heat_HI, heat_HeI, heat_HeII [erg s^-1] (per atom of the species).")
     step = 0.01

@@ -6,9 +6,9 @@
 //! collisional-ionisation-equilibrium table (Sutherland & Dopita 1993,
 //! solar minus zero-metal net cooling, scaled with Z / Z_sun) has not been
 //! added to data/cooling/. Metal-free gas (metallicity 0) is exact; any
-//! metallicity > 0 is refused (InputError), and a run's parameter check
-//! refuses `[cooling] metallicity > 0` and ICs with a nonzero `Metallicity`
-//! before the run starts (`kMetalLineCoolingAvailable`).
+//! metallicity > 0 is refused (InputError); `kMetalLineCoolingAvailable`
+//! lets a parameter check refuse `[cooling] metallicity > 0` and ICs with a
+//! nonzero `Metallicity` before a run starts.
 namespace virial::cooling {
 
 //! False while no metal cooling table is compiled in.
