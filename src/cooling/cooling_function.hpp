@@ -8,6 +8,7 @@
 #include "cooling/cooling_params.hpp"
 #include "cooling/gas_state.hpp"
 #include "cooling/koyama_inutsuka.hpp"
+#include "cooling/primordial.hpp"
 #include "core/type_list.hpp"
 
 namespace virial::cooling {
@@ -26,15 +27,9 @@ concept CoolingFunction = std::constructible_from<F, const CoolingParams&, doubl
   { f.state(rho, u, z) } -> std::same_as<GasState>;
 };
 
-//! "primordial" (H and He in ionisation equilibrium, Katz, Weinberg &
-//! Hernquist 1996): its rates are not in this build, so it is a name only,
-//! refused by CoolingParams::validate with cooling.function's supported
-//! choice.
-struct PrimordialUnavailable {
-  static constexpr std::string_view name = "primordial";
-};
+using CoolingFunctions = TypeList<Primordial, KoyamaInutsuka>;
 
-using CoolingFunctions = TypeList<PrimordialUnavailable, KoyamaInutsuka>;
+static_assert(CoolingFunction<Primordial>);
 
 static_assert(CoolingFunction<KoyamaInutsuka>);
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cooling/cooling_function.hpp"
+#include "cooling/metal_cooling.hpp"
 #include "core/errors.hpp"
 
 namespace virial::cooling {
@@ -19,8 +20,8 @@ const std::array kRows{
       "radiative cooling and heating of the gas (docs/physics.md §26); needs physical units "
       "([units] or the IC file's /Units), a 3D run and hydro.eos = \"adiabatic\""),
   param_row<&P::function>("function", any_value(),
-      "the cooling function: primordial (refused: its rates are not in this build) or "
-      "koyama-inutsuka (the atomic ISM of Koyama & Inutsuka 2002 as "
+      "the cooling function: primordial (H and He in ionisation equilibrium, Katz, Weinberg & "
+      "Hernquist 1996, with the UV background and Compton cooling) or koyama-inutsuka (the atomic ISM of Koyama & Inutsuka 2002 as "
       "corrected by Vazquez-Semadeni et al. 2007, neutral gas mu = 1.22)", kFunctionNames),
   param_row<&P::uv_background>("uv_background", any_value(),
       "primordial gas: photo-ionisation and photo-heating by the UV background (not read by "
@@ -28,8 +29,9 @@ const std::array kRows{
   param_row<&P::temperature_floor>("temperature_floor", greater_than(0),
       "temperature [K] below which no gas cools (gas below it is raised to it at its next step)"),
   param_row<&P::metallicity>("metallicity", closed(0, 1),
-      "absolute metal mass fraction Z for metal-line cooling of primordial gas (0: none; "
-      "koyama-inutsuka's fit includes the ISM's metal lines: 0 only)"),
+      "absolute metal mass fraction Z for metal-line cooling of primordial gas (0 only: this "
+      "build has no metal table, docs/physics.md §26.5; koyama-inutsuka's fit includes the "
+      "ISM's metal lines)"),
   param_row<&P::timestep_fraction>("timestep_fraction", at_least(0),
       "time steps at most this fraction of the net cooling time u / |du/dt| of each gas "
       "particle (0: no cooling limit; the update within a step is sub-cycled either way)"),
@@ -45,15 +47,14 @@ std::span<const ParamRow<CoolingParams>> CoolingParams::rows() {
 void CoolingParams::validate() const {
   check_rows(*this);
   if (!enabled) return;
-  if (function == PrimordialUnavailable::name)
-    throw InputError(
-        "cooling.function = \"primordial\" is not available in this build: the primordial "
-        "H/He rates with the UV background are not part of it; the supported function is "
-        "\"koyama-inutsuka\" (set cooling.function = \"koyama-inutsuka\")");
   if (metallicity > 0 && function == KoyamaInutsuka::name)
     throw InputError("cooling.metallicity = " + format_double(metallicity) +
                      " with cooling.function = \"koyama-inutsuka\": its fit already includes the "
                      "metal lines of the solar-metallicity ISM; set cooling.metallicity = 0");
+  if (metallicity > 0 && !kMetalLineCoolingAvailable)
+    throw InputError("cooling.metallicity = " + format_double(metallicity) +
+                     ": this build has no metal-line cooling table (docs/physics.md §26.5); "
+                     "only metal-free primordial gas is supported: set cooling.metallicity = 0");
 }
 
 }  // namespace virial::cooling

@@ -1,5 +1,5 @@
 #pragma once
-//! [cooling]: radiative cooling and heating of the gas (docs/physics.md §26),
+//! [cooling]: radiative cooling and heating of the gas (docs/physics.md §26-27),
 //! with its rows (core/param_rows.hpp).
 #include <span>
 #include <string>

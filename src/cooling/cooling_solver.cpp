@@ -58,10 +58,7 @@ std::unique_ptr<CoolingSolver> make_cooling_solver(const CoolingParams& params, 
   return CoolingFunctions::select(
       params.function, "cooling.function",
       [&]<class F>(std::type_identity<F>) -> std::unique_ptr<CoolingSolver> {
-        if constexpr (CoolingFunction<F>)
-          return std::make_unique<Solver<F>>(params, gamma, units);
-        else
-          return nullptr;  // validate() refused it
+        return std::make_unique<Solver<F>>(params, gamma, units);
       });
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-//! The cooling of gas particles in code units (docs/physics.md §26): the
+//! The cooling of gas particles in code units (docs/physics.md §26-27): the
 //! interface the integrator calls per active particle, and
 //! make_cooling_solver, which chooses the cooling function once.
 #include <memory>

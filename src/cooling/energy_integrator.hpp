@@ -1,6 +1,6 @@
 #pragma once
 //! The change of a gas element's specific energy under a rate du/dt = f(u)
-//! at fixed density over one step (docs/physics.md §26.3): sub-steps of the
+//! at fixed density over one step (docs/physics.md §27.3): sub-steps of the
 //! embedded Dormand & Prince (1980) 5(4) Runge-Kutta pair, each accepted
 //! when its error estimate is below `tolerance` times u, so that a step of
 //! many cooling times follows the temperature path; with a floor u_floor
@@ -14,7 +14,7 @@
 
 namespace virial::cooling {
 
-//! The relative error per sub-step of integrate_energy in runs (§26.3).
+//! The relative error per sub-step of integrate_energy in runs (docs/physics.md §27.3).
 inline constexpr double kEnergyTolerance = 1e-7;
 //! Sub-steps before the backward-Euler finish.
 inline constexpr int kMaxSubsteps = 2000;

@@ -5,7 +5,7 @@
 //!   rho du/dt = n_H Gamma - n_H^2 Lambda(T),  Gamma = 2e-26 erg/s,
 //!   Lambda / Gamma = 1e7 exp(-1.184e5 / (T + 1000)) + 1.4e-2 sqrt(T) exp(-92 / T) cm^3,
 //! per hydrogen nucleus, n_H = X rho / m_p, for neutral atomic gas (mu =
-//! 1.22): docs/physics.md §26.2.
+//! 1.22): docs/physics.md §27.2.
 #include <cmath>
 #include <string_view>
 

@@ -1,5 +1,5 @@
 //! The Simulation's hooks into the cooling module (src/cooling;
-//! docs/physics.md §26): the checks and the solver at construction, the
+//! docs/physics.md §27): the checks and the solver at construction, the
 //! cooling of the particles whose step ended, operator-split after their
 //! closing kick (each over its own step, at its end-of-step density), and
 //! the cooling time-step limit. Comoving runs cool with the physical density

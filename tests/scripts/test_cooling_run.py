@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Runs with [cooling] (docs/physics.md §26) through the command line: the
+"""Runs with [cooling] (docs/physics.md §26-27) through the command line: the
 input errors of a run without physical units and of the refused
 "primordial" function (exit 2, naming the keys); a uniform box of warm
 atomic gas at n_H = 10 cm^-3 cooling from 5000 K with "koyama-inutsuka":

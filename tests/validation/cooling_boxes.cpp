@@ -1,4 +1,4 @@
-//! Isochoric cooling and heating (docs/physics.md §26): uniform periodic
+//! Isochoric cooling and heating (docs/physics.md §26-27): uniform periodic
 //! boxes of warm atomic gas at rest, n_H = 0.1, 1, 10 and 100 cm^-3 from
 //! 5000 K, with the Koyama & Inutsuka function. The static lattice keeps its
 //! density, so each particle's temperature follows dT/dt of its own density

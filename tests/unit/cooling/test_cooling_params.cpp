@@ -29,12 +29,15 @@ TEST(CoolingParams, DefaultsOfTheInterface) {
   EXPECT_EQ(refusal(p), "");  // off: the default function is not asked for
 }
 
-TEST(CoolingParams, PrimordialIsRefusedNamingTheSupportedFunction) {
+TEST(CoolingParams, PrimordialRunsMetalFreeOnly) {
+  // No metal table in this build (cooling/metal_cooling.hpp): Z > 0 is
+  // refused naming the key.
   CoolingParams p;
   p.enabled = true;
+  EXPECT_EQ(refusal(p), "");
+  p.metallicity = 0.01;
   const std::string e = refusal(p);
-  EXPECT_NE(e.find("cooling.function"), std::string::npos) << e;
-  EXPECT_NE(e.find("koyama-inutsuka"), std::string::npos) << e;
+  EXPECT_NE(e.find("cooling.metallicity"), std::string::npos) << e;
 }
 
 TEST(CoolingParams, RefusalsNameTheKey) {
