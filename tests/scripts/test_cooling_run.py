@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Runs with [cooling] (docs/physics.md §26-27) through the command line: the
-input errors of a run without physical units and of the refused
-"primordial" function (exit 2, naming the keys); a uniform box of warm
+input errors of a run without physical units and of metals without a
+metal table (exit 2, naming the keys); a uniform box of warm
 atomic gas at n_H = 10 cm^-3 cooling from 5000 K with "koyama-inutsuka":
 statistics.txt's E_radiated keeps E_tot + E_radiated constant, the snapshots
 carry Temperature (K), ElectronAbundance and NeutralHydrogenAbundance
@@ -50,11 +50,12 @@ params = os.path.join(work, "params.toml")
 UNITS = "[units]\nlength_in_cm = 3.085678e18\nmass_in_g = 1.989e33\nvelocity_in_cm_per_s = 1e5\n"
 
 
-def write_params(units=True, function="koyama-inutsuka"):
+def write_params(units=True, function="koyama-inutsuka", metallicity=0.0):
     with open(params, "w") as f:
         f.write(f'[ic]\nfile = "{ics}"\n[output]\ninterval = 10.0\n[time]\nt_end = 20.0\n'
                 "dt_max = 0.05\n[gravity]\nenabled = false\n"
-                f'[cooling]\nenabled = true\nfunction = "{function}"\n' + (UNITS if units else ""))
+                f'[cooling]\nenabled = true\nfunction = "{function}"\n'
+                f"metallicity = {metallicity}\n" + (UNITS if units else ""))
 
 
 write_params(units=False)
@@ -62,11 +63,11 @@ r = virial("run", params, "--out", os.path.join(work, "nounits"))
 msg = r.stdout + r.stderr
 check(r.returncode == 2 and "cooling.enabled" in msg and "[units]" in msg and "/Units" in msg,
       f"cooling in code units: exit 2 naming cooling.enabled, [units] and /Units ({msg.strip()[-200:]})")
-write_params(function="primordial")
-r = virial("run", params, "--out", os.path.join(work, "primordial"))
+write_params(function="primordial", metallicity=0.02)
+r = virial("run", params, "--out", os.path.join(work, "metals"))
 msg = r.stdout + r.stderr
-check(r.returncode == 2 and "cooling.function" in msg and "koyama-inutsuka" in msg,
-      f"primordial: exit 2 naming cooling.function and koyama-inutsuka ({msg.strip()[-200:]})")
+check(r.returncode == 2 and "cooling.metallicity" in msg and "metal" in msg,
+      f"metals without a metal table: exit 2 naming cooling.metallicity ({msg.strip()[-200:]})")
 
 write_params()
 ref = os.path.join(work, "ref")
