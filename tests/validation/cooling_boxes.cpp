@@ -173,5 +173,29 @@ TEST(CoolingBoxes, TimeBinsReachTheEquilibriumTemperatures) {
   }
 }
 
+TEST(CoolingBoxes, TheCoolingLimitBoundsTheSteps) {
+  // n_H = 100 from 5000 K: the net cooling time is 18 kyr (0.018 time
+  // units), far below the Courant step of 5000 K gas 1 kpc apart (23 time
+  // units). The global step is timestep_fraction times it, and the time
+  // bins' first step at most that (a power-of-two fraction of the 10 time
+  // units to the target). Without the limit in Simulation::timestep: 12495
+  // times longer; without it in assign_steps: the whole 10 time units.
+  for (const bool bins : {false, true}) {
+    integrate::Simulation<3> sim(cooling_params(bins, 0.1), box_of(100),
+                                 Box<3>::cubic(6 * kSpacing), 0.0);
+    sim.start();
+    const double rho = sim.store().rho[0], u = sim.store().u[0];
+    const double t_cool = sim.cooling()->cooling_time(rho, u, 0);
+    EXPECT_NEAR(t_cool * kUnits.time_in_s() / 3.15576e10, 18.0, 1.0);  // kyr
+    if (!bins) {
+      EXPECT_NEAR(sim.timestep() / (0.1 * t_cool), 1.0, 1e-12);
+    } else {
+      const integrate::BinStep r = sim.step_bins(10.0);
+      EXPECT_LE(r.dt, 0.1 * t_cool);
+      EXPECT_GT(r.dt, 0.05 * t_cool);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace virial::validation
