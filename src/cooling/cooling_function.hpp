@@ -14,17 +14,18 @@
 namespace virial::cooling {
 
 //! A cooling function in cgs: made from the parameters and the adiabatic
-//! index; the temperature of specific energy u [erg/g] at density rho
-//! [g/cm^3] and redshift z (and the energy of a temperature, for the floor),
-//! the net heating rate du/dt [erg g^-1 s^-1] (< 0 cools) and the gas state.
+//! index; at(z) gives its rates at redshift z (looked up once per particle
+//! update): the temperature of specific energy u [erg/g] at density rho
+//! [g/cm^3] (and the energy of a temperature, for the floor), the net heating
+//! rate du/dt [erg g^-1 s^-1] (< 0 cools) and the gas state.
 template <class F>
 concept CoolingFunction = std::constructible_from<F, const CoolingParams&, double> &&
     requires(const F& f, double rho, double u, double z) {
   { F::name } -> std::convertible_to<std::string_view>;
-  { f.temperature(rho, u, z) } -> std::same_as<double>;
-  { f.energy(rho, u, z) } -> std::same_as<double>;
-  { f.net_heating(rho, u, z) } -> std::same_as<double>;
-  { f.state(rho, u, z) } -> std::same_as<GasState>;
+  { f.at(z).temperature(rho, u) } -> std::same_as<double>;
+  { f.at(z).energy(rho, u) } -> std::same_as<double>;
+  { f.at(z).net_heating(rho, u) } -> std::same_as<double>;
+  { f.at(z).state(rho, u) } -> std::same_as<GasState>;
 };
 
 using CoolingFunctions = TypeList<Primordial, KoyamaInutsuka>;

@@ -21,23 +21,25 @@ class Solver final : public CoolingSolver {
   double cooled(double rho, double u, double dt, double z) const override {
     const double rho_cgs = rho * units_.density_in_g_per_cm3;
     const double to_erg = units_.energy_in_erg_per_g;
-    const double u_floor = f_.energy(rho_cgs, params_.temperature_floor, z);
+    const auto rates = f_.at(z);
+    const double u_floor = rates.energy(rho_cgs, params_.temperature_floor);
     const double dt_s = dt * units_.time_in_s;
-    auto rate = [&](double e) { return f_.net_heating(rho_cgs, e, z); };
+    auto rate = [&](double e) { return rates.net_heating(rho_cgs, e); };
     return integrate_energy(rate, u * to_erg, dt_s, u_floor).u / to_erg;
   }
 
   double cooling_time(double rho, double u, double z) const override {
     const double rho_cgs = rho * units_.density_in_g_per_cm3;
     const double e = u * units_.energy_in_erg_per_g;
-    const double rate = f_.net_heating(rho_cgs, e, z);
-    const bool held = rate < 0 && e <= f_.energy(rho_cgs, params_.temperature_floor, z);
+    const auto rates = f_.at(z);
+    const double rate = rates.net_heating(rho_cgs, e);
+    const bool held = rate < 0 && e <= rates.energy(rho_cgs, params_.temperature_floor);
     if (rate == 0 || held) return std::numeric_limits<double>::infinity();
     return e / std::abs(rate) / units_.time_in_s;
   }
 
   GasState state(double rho, double u, double z) const override {
-    return f_.state(rho * units_.density_in_g_per_cm3, u * units_.energy_in_erg_per_g, z);
+    return f_.at(z).state(rho * units_.density_in_g_per_cm3, u * units_.energy_in_erg_per_g);
   }
 
   const CoolingParams& params() const override { return params_; }

@@ -48,6 +48,7 @@ EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
   EnergyStep r{std::max(u0, u_floor), 0, false};
   double left = dt;
   double k1 = rate(r.u);
+  if (r.u <= u_floor && k1 <= 0) return r;  // held at the floor: one evaluation
   // The first sub-step: a tenth of the e-folding time of the initial rate.
   double h = std::abs(k1) > 0 ? std::min(dt, 0.1 * r.u / std::abs(k1)) : dt;
   while (left > 0) {

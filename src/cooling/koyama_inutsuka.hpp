@@ -29,25 +29,23 @@ class KoyamaInutsuka {
   static double mu() { return mean_molecular_weight(Ionisation::Neutral); }
 
   KoyamaInutsuka(const CoolingParams&, double gamma) : gamma_(gamma) {}
+  //! The rates at redshift z: the same at every z.
+  const KoyamaInutsuka& at(double /*redshift*/) const { return *this; }
 
   //! T [K] of specific energy u [erg/g].
-  double temperature(double /*rho*/, double u, double /*redshift*/) const {
+  double temperature(double /*rho*/, double u) const {
     return temperature_of_energy(u, gamma_, mu());
   }
   //! u [erg/g] of temperature T [K].
-  double energy(double /*rho*/, double T, double /*redshift*/) const {
-    return energy_of_temperature(T, gamma_, mu());
-  }
+  double energy(double /*rho*/, double T) const { return energy_of_temperature(T, gamma_, mu()); }
   //! du/dt [erg g^-1 s^-1] at density rho [g/cm^3] and u [erg/g]: > 0 heats.
-  double net_heating(double rho, double u, double redshift) const {
+  double net_heating(double rho, double u) const {
     const double n_H = hydrogen_number_density(rho);
-    const double T = temperature(rho, u, redshift);
+    const double T = temperature(rho, u);
     return n_H * kHeating * (1.0 - n_H * lambda_over_gamma(T)) / rho;
   }
   //! Neutral gas: no free electrons, all hydrogen atomic.
-  GasState state(double rho, double u, double redshift) const {
-    return {temperature(rho, u, redshift), mu(), 0.0, 1.0};
-  }
+  GasState state(double rho, double u) const { return {temperature(rho, u), mu(), 0.0, 1.0}; }
 
  private:
   double gamma_;

@@ -5,7 +5,8 @@
 //! photo-ionisation and photo-heating of the UV background at the redshift
 //! (none before its start), inverse Compton off the CMB, and metal lines of
 //! cooling.metallicity. The temperature of a specific energy iterates mu of
-//! the equilibrium state (equilibrium_at_energy).
+//! the equilibrium state.
+#include <cmath>
 #include <string_view>
 
 #include "cooling/cooling_params.hpp"
@@ -21,33 +22,56 @@ class Primordial {
  public:
   static constexpr std::string_view name = "primordial";
 
+  //! The rates at one redshift (the photo rates looked up once).
+  class AtRedshift {
+   public:
+    AtRedshift(double gamma, double metallicity, double z, const PhotoRates& photo)
+        : gamma_(gamma), metallicity_(metallicity), z_(z), photo_(photo) {}
+    //! T and the state of specific energy u [erg/g] at density rho [g/cm^3]:
+    //! T = (gamma - 1) mu(T) m_p u / k_B by fixed-point steps from the
+    //! neutral mu (one equilibrium where mu does not change with T: neutral
+    //! or fully ionised gas), to 1e-12; where they do not settle within four
+    //! (mu falling fast with T), equilibrium_at_energy's bracketing solve.
+    EquilibriumGas equilibrium(double rho, double u) const {
+      const double n_H = hydrogen_number_density(rho);
+      double T = temperature_of_energy(u, gamma_, mean_molecular_weight(Ionisation::Neutral));
+      for (int k = 0; k < 4; ++k) {
+        const IonisationState s = ionisation_equilibrium(n_H, T, photo_);
+        const double T_new = temperature_of_energy(u, gamma_, mean_molecular_weight(s));
+        if (std::abs(T_new - T) <= 1e-12 * T) return {T, s};
+        T = T_new;
+      }
+      return equilibrium_at_energy(n_H, u, gamma_, photo_);
+    }
+    double temperature(double rho, double u) const { return equilibrium(rho, u).T; }
+    //! u of temperature T with mu of the equilibrium state at T.
+    double energy(double rho, double T) const {
+      const IonisationState s = ionisation_equilibrium(hydrogen_number_density(rho), T, photo_);
+      return energy_of_temperature(T, gamma_, mean_molecular_weight(s));
+    }
+    //! du/dt = -n_H^2 L / rho, L = (Lambda - Gamma) / n_H^2 [erg g^-1 s^-1].
+    double net_heating(double rho, double u) const {
+      const double n_H = hydrogen_number_density(rho);
+      const EquilibriumGas g = equilibrium(rho, u);
+      double lambda = net_cooling_rate(n_H, g.T, z_, photo_, g.state);
+      if (metallicity_ > 0) lambda += metal_line_cooling_rate(g.T, metallicity_);
+      return -n_H * n_H * lambda / rho;
+    }
+    GasState state(double rho, double u) const {
+      const EquilibriumGas g = equilibrium(rho, u);
+      return {g.T, mean_molecular_weight(g.state), g.state.e, g.state.HI};
+    }
+
+   private:
+    double gamma_, metallicity_, z_;
+    PhotoRates photo_;
+  };
+
   Primordial(const CoolingParams& p, double gamma)
       : gamma_(gamma), uv_(p.uv_background), metallicity_(p.metallicity) {}
 
-  //! The photo rates at z (zero without the background).
-  PhotoRates photo(double z) const { return uv_ ? UVBackground::published().at(z) : PhotoRates{}; }
-
-  double temperature(double rho, double u, double z) const {
-    return equilibrium_at_energy(hydrogen_number_density(rho), u, gamma_, photo(z)).T;
-  }
-  //! u of temperature T with mu of the equilibrium state at T.
-  double energy(double rho, double T, double z) const {
-    const IonisationState s = ionisation_equilibrium(hydrogen_number_density(rho), T, photo(z));
-    return energy_of_temperature(T, gamma_, mean_molecular_weight(s));
-  }
-  //! du/dt = -n_H^2 (Lambda - Gamma) / n_H^2 / rho [erg g^-1 s^-1].
-  double net_heating(double rho, double u, double z) const {
-    const double n_H = hydrogen_number_density(rho);
-    const PhotoRates ph = photo(z);
-    const EquilibriumGas g = equilibrium_at_energy(n_H, u, gamma_, ph);
-    double lambda = net_cooling_rate(n_H, g.T, z, ph, g.state);
-    if (metallicity_ > 0) lambda += metal_line_cooling_rate(g.T, metallicity_);
-    return -n_H * n_H * lambda / rho;
-  }
-  GasState state(double rho, double u, double z) const {
-    const EquilibriumGas g =
-        equilibrium_at_energy(hydrogen_number_density(rho), u, gamma_, photo(z));
-    return {g.T, mean_molecular_weight(g.state), g.state.e, g.state.HI};
+  AtRedshift at(double z) const {
+    return {gamma_, metallicity_, z, uv_ ? UVBackground::published().at(z) : PhotoRates{}};
   }
 
  private:

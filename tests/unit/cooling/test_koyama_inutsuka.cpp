@@ -29,10 +29,10 @@ TEST(KoyamaInutsuka, NetRatePerHydrogenNucleus) {
   const double mu = 1.0 / (X + (1 - X) / 4);
   const double rho = m_p / X;  // n_H = 1
   const double u = k_B * 1000 / ((2.0 / 3.0) * mu * m_p);
-  EXPECT_NEAR(ki.temperature(rho, u, 0) / 1000, 1.0, 1e-14);
+  EXPECT_NEAR(ki.temperature(rho, u) / 1000, 1.0, 1e-14);
   const double want = 2e-26 * (1 - 0.4038061633383369) / rho;
-  EXPECT_NEAR(ki.net_heating(rho, u, 0) / want, 1.0, 1e-12);
-  const GasState s = ki.state(rho, u, 0);
+  EXPECT_NEAR(ki.net_heating(rho, u) / want, 1.0, 1e-12);
+  const GasState s = ki.state(rho, u);
   EXPECT_DOUBLE_EQ(s.mu, mu);
   EXPECT_EQ(s.electron_abundance, 0.0);
   EXPECT_EQ(s.neutral_hydrogen, 1.0);
@@ -58,7 +58,7 @@ TEST(KoyamaInutsuka, SolverInCodeUnitsReachesTheEquilibriumTemperature) {
   // The cooling time at the start: u / |du/dt| in code time.
   const double rate =
       std::abs(KoyamaInutsuka(p, 5.0 / 3.0)
-                   .net_heating(rho * cu.density_in_g_per_cm3, u * cu.energy_in_erg_per_g, 0));
+                   .net_heating(rho * cu.density_in_g_per_cm3, u * cu.energy_in_erg_per_g));
   EXPECT_NEAR(solver->cooling_time(rho, u, 0) / (u * cu.energy_in_erg_per_g / rate / cu.time_in_s),
               1.0, 1e-14);
 }
