@@ -28,18 +28,29 @@ class Primordial {
     AtRedshift(double gamma, double metallicity, double z, const PhotoRates& photo)
         : gamma_(gamma), metallicity_(metallicity), z_(z), photo_(photo) {}
     //! T and the state of specific energy u [erg/g] at density rho [g/cm^3]:
-    //! T = (gamma - 1) mu(T) m_p u / k_B by fixed-point steps from the
-    //! neutral mu (one equilibrium where mu does not change with T: neutral
-    //! or fully ionised gas), to 1e-12; where they do not settle within four
+    //! the root of g(T) = (gamma - 1) mu(T) m_p u / k_B - T, from the
+    //! neutral mu by a fixed-point step and then secant steps (one
+    //! equilibrium each: neutral or fully ionised gas settles at once,
+    //! photo-ionised gas in a few), to 1e-12; where eight do not settle it
     //! (mu falling fast with T), equilibrium_at_energy's bracketing solve.
     EquilibriumGas equilibrium(double rho, double u) const {
       const double n_H = hydrogen_number_density(rho);
-      double T = temperature_of_energy(u, gamma_, mean_molecular_weight(Ionisation::Neutral));
-      for (int k = 0; k < 4; ++k) {
-        const IonisationState s = ionisation_equilibrium(n_H, T, photo_);
-        const double T_new = temperature_of_energy(u, gamma_, mean_molecular_weight(s));
-        if (std::abs(T_new - T) <= 1e-12 * T) return {T, s};
-        T = T_new;
+      auto step = [&](double T, IonisationState& s) {
+        s = ionisation_equilibrium(n_H, T, photo_);
+        return temperature_of_energy(u, gamma_, mean_molecular_weight(s));
+      };
+      IonisationState s;
+      double T0 = temperature_of_energy(u, gamma_, mean_molecular_weight(Ionisation::Neutral));
+      double g0 = step(T0, s) - T0;
+      if (std::abs(g0) <= 1e-12 * T0) return {T0, s};
+      double T1 = T0 + g0;
+      for (int k = 0; k < 8; ++k) {
+        const double g1 = step(T1, s) - T1;
+        if (std::abs(g1) <= 1e-12 * T1) return {T1, s};
+        if (g1 == g0) break;
+        const double T2 = T1 - g1 * (T1 - T0) / (g1 - g0);
+        if (!(T2 > 0)) break;
+        T0 = T1, g0 = g1, T1 = T2;
       }
       return equilibrium_at_energy(n_H, u, gamma_, photo_);
     }
