@@ -7,7 +7,8 @@
 //! below which no cooling goes. A step that would need more than
 //! `max_substeps` sub-steps (stiff gas held at its equilibrium) finishes
 //! with one backward-Euler solve, stable at any length, whose error there is
-//! that of the equilibrium itself.
+//! that of the equilibrium itself. Steps short against the cooling time
+//! (most gas) take one Heun step instead.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,6 +17,11 @@ namespace virial::cooling {
 
 //! The relative error per sub-step of integrate_energy in runs (docs/physics.md §27.3).
 inline constexpr double kEnergyTolerance = 1e-7;
+//! Steps below this fraction of the cooling time u / |du/dt| try one Heun
+//! step, accepted when the rate changes by less than this fraction over it
+//! and the step is within kHeunTolerance u of the Euler step.
+inline constexpr double kHeunFraction = 0.01;
+inline constexpr double kHeunTolerance = 1e-5;
 //! Sub-steps before the backward-Euler finish.
 inline constexpr int kMaxSubsteps = 2000;
 
@@ -49,6 +55,21 @@ EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
   double left = dt;
   double k1 = rate(r.u);
   if (r.u <= u_floor && k1 <= 0) return r;  // held at the floor: one evaluation
+  // A step of at most 1 % of the cooling time: one Heun step (two
+  // evaluations) when the rate changes by at most 1 % over it and the step
+  // differs from the Euler step by at most 1e-5 u (its own error, about dt
+  // |du/dt| (dt / tau)^2 / 12 for a rate varying on the time tau, is then
+  // below ~1e-7 u; gas relaxing to its equilibrium fast, tau << dt, fails
+  // the first test); else the sub-steps below.
+  if (std::abs(k1) * dt <= kHeunFraction * r.u) {
+    const double k2 = rate(r.u + dt * k1);
+    if (std::abs(k2 - k1) <= kHeunFraction * std::abs(k1) &&
+        0.5 * dt * std::abs(k2 - k1) <= kHeunTolerance * r.u) {
+      r.u = std::max(u_floor, r.u + 0.5 * dt * (k1 + k2));
+      r.substeps = 1;
+      return r;
+    }
+  }
   // The first sub-step: a tenth of the e-folding time of the initial rate.
   double h = std::abs(k1) > 0 ? std::min(dt, 0.1 * r.u / std::abs(k1)) : dt;
   while (left > 0) {

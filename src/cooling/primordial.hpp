@@ -29,7 +29,7 @@ class Primordial {
         : gamma_(gamma), metallicity_(metallicity), z_(z), photo_(photo) {}
     //! T and the state of specific energy u [erg/g] at density rho [g/cm^3]:
     //! the root of g(T) = (gamma - 1) mu(T) m_p u / k_B - T, from the
-    //! neutral mu by a fixed-point step and then secant steps (one
+    //! last solve's (or the neutral) mu by a fixed-point step and then secant steps (one
     //! equilibrium each: neutral or fully ionised gas settles at once,
     //! photo-ionised gas in a few), to 1e-12; where eight do not settle it
     //! (mu falling fast with T), equilibrium_at_energy's bracketing solve.
@@ -39,20 +39,30 @@ class Primordial {
         s = ionisation_equilibrium(n_H, T, photo_);
         return temperature_of_energy(u, gamma_, mean_molecular_weight(s));
       };
+      // The start: the T of the last solve's mu (the stages of one update
+      // are near each other), else the neutral mu's.
+      const double mu0 = mu_last_ > 0 ? mu_last_ : mean_molecular_weight(Ionisation::Neutral);
       IonisationState s;
-      double T0 = temperature_of_energy(u, gamma_, mean_molecular_weight(Ionisation::Neutral));
+      double T0 = temperature_of_energy(u, gamma_, mu0);
       double g0 = step(T0, s) - T0;
-      if (std::abs(g0) <= 1e-12 * T0) return {T0, s};
+      EquilibriumGas found{T0, s};
+      bool settled = std::abs(g0) <= 1e-12 * T0;
       double T1 = T0 + g0;
-      for (int k = 0; k < 8; ++k) {
+      for (int k = 0; k < 8 && !settled; ++k) {
         const double g1 = step(T1, s) - T1;
-        if (std::abs(g1) <= 1e-12 * T1) return {T1, s};
+        if (std::abs(g1) <= 1e-12 * T1) {
+          found = {T1, s};
+          settled = true;
+          break;
+        }
         if (g1 == g0) break;
         const double T2 = T1 - g1 * (T1 - T0) / (g1 - g0);
         if (!(T2 > 0)) break;
         T0 = T1, g0 = g1, T1 = T2;
       }
-      return equilibrium_at_energy(n_H, u, gamma_, photo_);
+      if (!settled) found = equilibrium_at_energy(n_H, u, gamma_, photo_);
+      mu_last_ = mean_molecular_weight(found.state);
+      return found;
     }
     double temperature(double rho, double u) const { return equilibrium(rho, u).T; }
     //! u of temperature T with mu of the equilibrium state at T.
@@ -76,6 +86,9 @@ class Primordial {
    private:
     double gamma_, metallicity_, z_;
     PhotoRates photo_;
+    //! The mu of the last solve (0: none yet). An AtRedshift serves one
+    //! particle update on one thread.
+    mutable double mu_last_ = 0;
   };
 
   Primordial(const CoolingParams& p, double gamma)

@@ -152,7 +152,7 @@ TEST(CoolingBoxes, TimeBinsReachTheEquilibriumTemperatures) {
   // cooling time) to 200 Myr, many relaxation times at every density:
   // T_eq = 7489.3, 4987.7, 160.00, 41.716 K for the SPH density's n_H (from
   // n_H Lambda/Gamma(T_eq) = 1 by bisection; 7491.7, 5006.3, 160.53, 41.770 K
-  // at the nominal n_H). Measured max |T / T_eq - 1|: 4.1e-8; bound 1e-5
+  // at the nominal n_H). Measured max |T / T_eq - 1|: 7.3e-8; bound 1e-5
   // (1.18e5 for the rates' 1.184e5: 3.8e-3). E_tot + E_radiated: measured
   // 1.3e-12, bound 1e-6.
   for (const double n_H : {0.1, 1.0, 10.0, 100.0}) {

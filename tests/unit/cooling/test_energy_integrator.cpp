@@ -45,6 +45,25 @@ TEST(EnergyIntegrator, RelaxationToEquilibriumInAStepOfThousandsOfTimes) {
   EXPECT_NEAR(integrate_energy(f, 10.0, 3e-3, 1e-6).u / exact - 1, 0.0, 5e-7);
 }
 
+TEST(EnergyIntegrator, AShortStepTakesOneHeunStep) {
+  // du/dt = -sqrt(u) from u = 1 over 0.5 % of the cooling time: one Heun
+  // step (two evaluations), measured relative error 7.9e-9 against (1 - t /
+  // 2)^2 (bound 2e-8); the Euler step alone would be 6.3e-6 off. A steep rate
+  // (u^-20) over 0.9 % of its cooling time fails the Heun test (its Euler
+  // difference is 9e-4) and takes the Runge-Kutta sub-steps.
+  int calls = 0;
+  auto f = [&](double u) { return ++calls, -std::sqrt(u); };
+  const double t = 0.005, exact = std::pow(1.0 - 0.5 * t, 2);
+  const EnergyStep r = integrate_energy(f, 1.0, t, 1e-12);
+  EXPECT_EQ(r.substeps, 1);
+  EXPECT_EQ(calls, 2);
+  EXPECT_NEAR(r.u / exact - 1, 0.0, 2e-8);
+  int steep_calls = 0;
+  auto steep = [&](double u) { return ++steep_calls, -1e-3 * std::pow(u, -20.0); };
+  integrate_energy(steep, 1.0, 9.0, 1e-12);
+  EXPECT_GT(steep_calls, 2);
+}
+
 TEST(EnergyIntegrator, HeatingFromBelowTheFloorStartsAtTheFloor) {
   auto f = [](double) { return 1.0; };
   EXPECT_NEAR(integrate_energy(f, 0.1, 2.0, 1.0).u, 3.0, 1e-12);
