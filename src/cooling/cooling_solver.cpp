@@ -16,16 +16,27 @@ template <CoolingFunction F>
 class Solver final : public CoolingSolver {
  public:
   Solver(const CoolingParams& p, double gamma, const CodeUnits& units)
-      : params_(p), f_(p, gamma), units_(units) {}
+      : params_(p), f_(p, gamma), units_(units), gamma_(gamma) {}
 
-  double cooled(double rho, double u, double dt, double z) const override {
+  double cooled(double rho, double u, double dt, double z, double dlnrho_dt) const override {
     const double rho_cgs = rho * units_.density_in_g_per_cm3;
     const double to_erg = units_.energy_in_erg_per_g;
     const auto rates = f_.at(z);
     const double u_floor = rates.energy(rho_cgs, params_.temperature_floor);
     const double dt_s = dt * units_.time_in_s;
-    auto rate = [&](double e) { return rates.net_heating(rho_cgs, e); };
-    return integrate_energy(rate, u * to_erg, dt_s, u_floor).u / to_erg;
+    if (dlnrho_dt == 0) {
+      auto rate = [&](double e) { return rates.net_heating(rho_cgs, e); };
+      return integrate_energy(rate, u * to_erg, dt_s, u_floor).u / to_erg;
+    }
+    // rho(t) = rho_end exp(s (t - dt)) over the step; u follows it
+    // adiabatically, (gamma - 1) u s, from its start value, and cools at it.
+    const double s = dlnrho_dt / units_.time_in_s;
+    const double gm1 = gamma_ - 1;
+    auto rate = [&](double t, double e) {
+      return rates.net_heating(rho_cgs * std::exp(s * (t - dt_s)), e) + gm1 * s * e;
+    };
+    const double u_start = u * to_erg * std::exp(-gm1 * s * dt_s);
+    return integrate_energy(rate, u_start, dt_s, u_floor).u / to_erg;
   }
 
   double cooling_time(double rho, double u, double z) const override {
@@ -48,6 +59,7 @@ class Solver final : public CoolingSolver {
   CoolingParams params_;
   F f_;
   CodeUnits units_;
+  double gamma_;
 };
 
 }  // namespace

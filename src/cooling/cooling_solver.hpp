@@ -29,11 +29,14 @@ struct CodeUnits {
 class CoolingSolver {
  public:
   virtual ~CoolingSolver() = default;
-  //! The specific energy after time dt >= 0 at physical density rho, from
-  //! u (all physical, code units) at redshift z, integrated to the accuracy
-  //! of cooling/energy_integrator.hpp and never below the temperature floor
-  //! (gas below it is raised to it).
-  virtual double cooled(double rho, double u, double dt, double z) const = 0;
+  //! The specific energy after time dt >= 0 that ends at physical density
+  //! rho with u (all physical, code units) at redshift z, integrated to the
+  //! accuracy of cooling/energy_integrator.hpp and never below the
+  //! temperature floor (gas below it is raised to it). `dlnrho_dt` [1 /
+  //! code time]: the density's rate of change over the step (comoving runs:
+  //! -3 H), along which the rates are evaluated, u having followed it
+  //! adiabatically (the SPH step's change, already in u).
+  virtual double cooled(double rho, double u, double dt, double z, double dlnrho_dt = 0) const = 0;
   //! The net cooling time u / |du/dt| [code time] (+inf without net change,
   //! and for gas at the floor that would cool).
   virtual double cooling_time(double rho, double u, double z) const = 0;

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace virial::cooling {
 
@@ -45,15 +46,21 @@ double backward_euler(Rate&& f, double u, double dt, double u_floor) {
   return 0.5 * (lo + hi);
 }
 
-//! u after time dt >= 0 of du/dt = f(u), starting at u0 >= u_floor > 0.
+//! u after time dt >= 0 of du/dt = f(t, u) (t from the step's start; or
+//! f(u)), starting at u0 >= u_floor > 0.
 template <class Rate>
 EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
                             double tolerance = kEnergyTolerance, int max_substeps = kMaxSubsteps) {
   // The rate seen by the stages: u never below the floor.
-  auto rate = [&](double u) { return f(std::max(u, u_floor)); };
+  auto rate = [&](double t, double u) {
+    if constexpr (std::is_invocable_v<Rate&, double, double>)
+      return f(t, std::max(u, u_floor));
+    else
+      return f(std::max(u, u_floor));
+  };
   EnergyStep r{std::max(u0, u_floor), 0, false};
   double left = dt;
-  double k1 = rate(r.u);
+  double k1 = rate(0.0, r.u);
   if (r.u <= u_floor && k1 <= 0) return r;  // held at the floor: one evaluation
   // A step of at most 1 % of the cooling time: one Heun step (two
   // evaluations) when the rate changes by at most 1 % over it and the step
@@ -62,7 +69,7 @@ EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
   // below ~1e-7 u; gas relaxing to its equilibrium fast, tau << dt, fails
   // the first test); else the sub-steps below.
   if (std::abs(k1) * dt <= kHeunFraction * r.u) {
-    const double k2 = rate(r.u + dt * k1);
+    const double k2 = rate(dt, r.u + dt * k1);
     if (std::abs(k2 - k1) <= kHeunFraction * std::abs(k1) &&
         0.5 * dt * std::abs(k2 - k1) <= kHeunTolerance * r.u) {
       r.u = std::max(u_floor, r.u + 0.5 * dt * (k1 + k2));
@@ -74,24 +81,26 @@ EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
   double h = std::abs(k1) > 0 ? std::min(dt, 0.1 * r.u / std::abs(k1)) : dt;
   while (left > 0) {
     if (r.substeps >= max_substeps) {
-      r.u = backward_euler(rate, r.u, left, u_floor);
+      const double t1 = dt;
+      r.u = backward_euler([&](double u) { return rate(t1, u); }, r.u, left, u_floor);
       r.implicit = true;
       return r;
     }
     h = std::min(h, left);
     // Dormand & Prince (1980) RK5(4), first same as last.
-    const double u = r.u;
-    const double k2 = rate(u + h * (k1 / 5));
-    const double k3 = rate(u + h * (3.0 / 40 * k1 + 9.0 / 40 * k2));
-    const double k4 = rate(u + h * (44.0 / 45 * k1 - 56.0 / 15 * k2 + 32.0 / 9 * k3));
-    const double k5 = rate(u + h * (19372.0 / 6561 * k1 - 25360.0 / 2187 * k2 +
-                                    64448.0 / 6561 * k3 - 212.0 / 729 * k4));
-    const double k6 = rate(u + h * (9017.0 / 3168 * k1 - 355.0 / 33 * k2 + 46732.0 / 5247 * k3 +
-                                    49.0 / 176 * k4 - 5103.0 / 18656 * k5));
+    const double u = r.u, t = dt - left;
+    const double k2 = rate(t + h / 5, u + h * (k1 / 5));
+    const double k3 = rate(t + 0.3 * h, u + h * (3.0 / 40 * k1 + 9.0 / 40 * k2));
+    const double k4 = rate(t + 0.8 * h, u + h * (44.0 / 45 * k1 - 56.0 / 15 * k2 + 32.0 / 9 * k3));
+    const double k5 = rate(t + 8.0 / 9 * h, u + h * (19372.0 / 6561 * k1 - 25360.0 / 2187 * k2 +
+                                                     64448.0 / 6561 * k3 - 212.0 / 729 * k4));
+    const double k6 =
+        rate(t + h, u + h * (9017.0 / 3168 * k1 - 355.0 / 33 * k2 + 46732.0 / 5247 * k3 +
+                             49.0 / 176 * k4 - 5103.0 / 18656 * k5));
     const double u_new =
         std::max(u_floor, u + h * (35.0 / 384 * k1 + 500.0 / 1113 * k3 + 125.0 / 192 * k4 -
                                    2187.0 / 6784 * k5 + 11.0 / 84 * k6));
-    const double k7 = rate(u_new);
+    const double k7 = rate(t + h, u_new);
     const double err = std::abs(h * (71.0 / 57600 * k1 - 71.0 / 16695 * k3 + 71.0 / 1920 * k4 -
                                      17253.0 / 339200 * k5 + 22.0 / 525 * k6 - 1.0 / 40 * k7));
     const double scale = tolerance * std::max(u, u_new);

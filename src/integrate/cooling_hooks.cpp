@@ -82,6 +82,9 @@ void Simulation<Dim>::cool(std::span<const std::uint8_t> active, double dt) {
     todo.push_back(i);
     steps.push_back(step_of(i));
   }
+  // Comoving runs: the physical density falls as a^-3 along the step (the
+  // comoving one is held at its end value), so the rates see -3 H.
+  const double dlnrho_dt = coord_.comoving() ? -3 * coord_.background().hubble(a) : 0.0;
   std::vector<double> lost(todo.size(), 0.0);
   const auto m = static_cast<std::int64_t>(todo.size());
   // Dense gas takes more sub-steps: dynamic chunks balance the threads.
@@ -89,7 +92,7 @@ void Simulation<Dim>::cool(std::span<const std::uint8_t> active, double dt) {
   for (std::int64_t k = 0; k < m; ++k) {
     const std::size_t i = todo[k];
     const double u = physical_energy(i);
-    const double u_new = cooling_->cooled(physical_density(i), u, steps[k], z);
+    const double u_new = cooling_->cooled(physical_density(i), u, steps[k], z, dlnrho_dt);
     // At fixed density, A scales with u.
     store_.entropy[i] *= u_new / u;
     lost[k] = store_.mass[i] * (u - u_new);
