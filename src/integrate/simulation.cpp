@@ -449,8 +449,8 @@ Conserved Simulation<Dim>::conserved() const {
     c.E_radiated = radiated_;
     return c;
   }
-  Conserved c =
-      block_steps() ? measure(store_, std::span<const double>(predicted_potentials())) : measure(store_);
+  Conserved c = block_steps() ? measure(store_, std::span<const double>(predicted_potentials()))
+                              : measure(store_);
   if (block_steps() && coord_.comoving()) comoving_scale(c);
   c.E_radiated = radiated_;
   return c;

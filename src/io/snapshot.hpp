@@ -54,7 +54,8 @@ struct SnapshotMeta {
   //! Empty, or the derived gas datasets of the gas particles with these
   //! densities and specific energies (as stored: comoving density in
   //! cosmological files), written after the store's fields.
-  std::function<std::vector<DerivedGasField>(std::span<const double> rho, std::span<const double> u)>
+  std::function<std::vector<DerivedGasField>(std::span<const double> rho,
+                                             std::span<const double> u)>
       derived_gas = {};
 };
 

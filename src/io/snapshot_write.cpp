@@ -193,8 +193,8 @@ void write_derived_gas(hid_t group, const ParticleStore<Dim>& store,
       throw std::runtime_error("derived gas field " + f.name + " has " +
                                std::to_string(f.values.size()) + " values for " +
                                std::to_string(idx.size()) + " gas particles");
-    Handle dset = h5::write_dataset(group, f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
-                                    {idx.size()}, f.values.data(), meta.gzip_level);
+    Handle dset = h5::write_dataset(group, f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {idx.size()},
+                                    f.values.data(), meta.gzip_level);
     for (const char* e : {"U_L exponent", "U_M exponent", "U_t exponent", "U_I exponent"})
       h5::write_attr(dset.get(), e, 0.0);
     h5::write_attr(dset.get(), "U_T exponent", f.temperature_exponent);
