@@ -4,17 +4,23 @@
 //! Hernquist (1996) with, when cooling.uv_background is on, the
 //! photo-ionisation and photo-heating of the UV background at the redshift
 //! (none before its start), inverse Compton off the CMB, and metal lines of
-//! cooling.metallicity. The temperature of a specific energy iterates mu of
-//! the equilibrium state.
+//! cooling.metallicity. Rates and states come from tables
+//! (cooling/primordial_table.hpp) at the UV background's rows, interpolated
+//! in redshift; outside them, and for exact_at, from the direct evaluation
+//! (cooling/primordial_exact.hpp).
+#include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "cooling/cooling_params.hpp"
 #include "cooling/gas_state.hpp"
-#include "cooling/metal_cooling.hpp"
-#include "cooling/primordial_rates.hpp"
+#include "cooling/primordial_exact.hpp"
+#include "cooling/primordial_table.hpp"
 #include "cooling/uv_background.hpp"
-#include "core/primordial_gas.hpp"
 
 namespace virial::cooling {
 
@@ -22,86 +28,116 @@ class Primordial {
  public:
   static constexpr std::string_view name = "primordial";
 
-  //! The rates at one redshift (the photo rates looked up once).
+  //! The rates at one redshift: interpolated between the tables of the two
+  //! UV-background rows that bracket it (one table without the background)
+  //! where they have the gas, else the direct evaluation's.
   class AtRedshift {
    public:
-    AtRedshift(double gamma, double metallicity, double z, const PhotoRates& photo)
-        : gamma_(gamma), metallicity_(metallicity), z_(z), photo_(photo) {}
-    //! T and the state of specific energy u [erg/g] at density rho [g/cm^3]:
-    //! the root of g(T) = (gamma - 1) mu(T) m_p u / k_B - T, from the
-    //! last solve's (or the neutral) mu by a fixed-point step and then secant steps (one
-    //! equilibrium each: neutral or fully ionised gas settles at once,
-    //! photo-ionised gas in a few), to 1e-12; where eight do not settle it
-    //! (mu falling fast with T), equilibrium_at_energy's bracketing solve.
-    EquilibriumGas equilibrium(double rho, double u) const {
-      const double n_H = hydrogen_number_density(rho);
-      auto step = [&](double T, IonisationState& s) {
-        s = ionisation_equilibrium(n_H, T, photo_);
-        return temperature_of_energy(u, gamma_, mean_molecular_weight(s));
-      };
-      // The start: the T of the last solve's mu (the stages of one update
-      // are near each other), else the neutral mu's.
-      const double mu0 = mu_last_ > 0 ? mu_last_ : mean_molecular_weight(Ionisation::Neutral);
-      IonisationState s;
-      double T0 = temperature_of_energy(u, gamma_, mu0);
-      double g0 = step(T0, s) - T0;
-      EquilibriumGas found{T0, s};
-      bool settled = std::abs(g0) <= 1e-12 * T0;
-      double T1 = T0 + g0;
-      for (int k = 0; k < 8 && !settled; ++k) {
-        const double g1 = step(T1, s) - T1;
-        if (std::abs(g1) <= 1e-12 * T1) {
-          found = {T1, s};
-          settled = true;
-          break;
-        }
-        if (g1 == g0) break;
-        const double T2 = T1 - g1 * (T1 - T0) / (g1 - g0);
-        if (!(T2 > 0)) break;
-        T0 = T1, g0 = g1, T1 = T2;
-      }
-      if (!settled) found = equilibrium_at_energy(n_H, u, gamma_, photo_);
-      mu_last_ = mean_molecular_weight(found.state);
-      return found;
+    AtRedshift(const PrimordialExact& exact, std::shared_ptr<const PrimordialTable> lower,
+               std::shared_ptr<const PrimordialTable> upper, double weight)
+        : exact_(exact), lower_(std::move(lower)), upper_(std::move(upper)), weight_(weight) {}
+    double temperature(double rho, double u) const {
+      PrimordialTable::Gas g;
+      return lookup(hydrogen_number_density(rho), u, g) ? g.T : exact_.temperature(rho, u);
     }
-    double temperature(double rho, double u) const { return equilibrium(rho, u).T; }
-    //! u of temperature T with mu of the equilibrium state at T.
-    double energy(double rho, double T) const {
-      const IonisationState s = ionisation_equilibrium(hydrogen_number_density(rho), T, photo_);
-      return energy_of_temperature(T, gamma_, mean_molecular_weight(s));
-    }
-    //! du/dt = -n_H^2 L / rho, L = (Lambda - Gamma) / n_H^2 [erg g^-1 s^-1].
+    //! The floor's energy: one equilibrium, exact.
+    double energy(double rho, double T) const { return exact_.energy(rho, T); }
     double net_heating(double rho, double u) const {
       const double n_H = hydrogen_number_density(rho);
-      const EquilibriumGas g = equilibrium(rho, u);
-      double lambda = net_cooling_rate(n_H, g.T, z_, photo_, g.state);
-      if (metallicity_ > 0) lambda += metal_line_cooling_rate(g.T, metallicity_);
+      PrimordialTable::Gas g;
+      if (!lookup(n_H, u, g)) return exact_.net_heating(rho, u);
+      double lambda = g.atomic_cooling - g.photo_heating +
+                      g.e * compton_cooling_per_electron(g.T, exact_.redshift()) / n_H;
+      if (exact_.metallicity() > 0) lambda += metal_line_cooling_rate(g.T, exact_.metallicity());
       return -n_H * n_H * lambda / rho;
     }
     GasState state(double rho, double u) const {
-      const EquilibriumGas g = equilibrium(rho, u);
-      return {g.T, mean_molecular_weight(g.state), g.state.e, g.state.HI};
+      PrimordialTable::Gas g;
+      if (!lookup(hydrogen_number_density(rho), u, g)) return exact_.state(rho, u);
+      return {g.T, g.mu, g.e, g.HI};
     }
 
    private:
-    double gamma_, metallicity_, z_;
-    PhotoRates photo_;
-    //! The mu of the last solve (0: none yet). An AtRedshift serves one
-    //! particle update on one thread.
-    mutable double mu_last_ = 0;
+    //! The two tables' gas, weighted linearly in log10(1 + z) as the
+    //! background's rates are (geometrically for the positive values).
+    bool lookup(double n_H, double u, PrimordialTable::Gas& g) const {
+      if (!lower_->lookup(n_H, u, g)) return false;
+      PrimordialTable::Gas h;
+      if (weight_ == 0 || !upper_->lookup(n_H, u, h)) return weight_ == 0;
+      const double w = weight_;
+      auto blend = [w](double a, double b) {
+        return a > 0 && b > 0 ? a * std::pow(b / a, w) : a + w * (b - a);
+      };
+      g.mu += w * (h.mu - g.mu);
+      g.T = temperature_of_energy(u, exact_.gamma(), g.mu);
+      g.e = blend(g.e, h.e);
+      g.HI = blend(g.HI, h.HI);
+      g.atomic_cooling = blend(g.atomic_cooling, h.atomic_cooling);
+      g.photo_heating = blend(g.photo_heating, h.photo_heating);
+      return true;
+    }
+
+    PrimordialExact exact_;
+    std::shared_ptr<const PrimordialTable> lower_, upper_;
+    double weight_;
   };
 
   Primordial(const CoolingParams& p, double gamma)
-      : gamma_(gamma), uv_(p.uv_background), metallicity_(p.metallicity) {}
+      : gamma_(gamma),
+        uv_(p.uv_background),
+        metallicity_(p.metallicity),
+        tables_(std::make_shared<Tables>()) {}
 
-  AtRedshift at(double z) const {
+  //! The direct evaluation at redshift z (the tables' reference).
+  PrimordialExact exact_at(double z) const {
     return {gamma_, metallicity_, z, uv_ ? UVBackground::published().at(z) : PhotoRates{}};
   }
 
+  //! The rates at z. Tables are built on first use: one without the
+  //! background (its rates do not depend on z: inverse Compton is added
+  //! exactly), one per row of the background's table.
+  AtRedshift at(double z) const {
+    const UVBackground& uvb = UVBackground::published();
+    const double x = std::log10(1.0 + std::max(z, 0.0));
+    if (!uv_ || x > uvb.row_log10_1pz(uvb.rows() - 1))
+      return {exact_at(z), table_of_row(-1), nullptr, 0.0};
+    std::size_t k = 0;
+    while (k + 2 < uvb.rows() && uvb.row_log10_1pz(k + 1) <= x) ++k;
+    const double x0 = uvb.row_log10_1pz(k), x1 = uvb.row_log10_1pz(k + 1);
+    const double w = std::clamp((x - x0) / (x1 - x0), 0.0, 1.0);
+    const int row = static_cast<int>(k);
+    return {exact_at(z), table_of_row(row), w > 0 ? table_of_row(row + 1) : nullptr, w};
+  }
+
  private:
+  struct Tables {
+    std::mutex lock;
+    //! The latest few, by background row (-1: no background).
+    std::vector<std::pair<int, std::shared_ptr<const PrimordialTable>>> kept;
+  };
+  static constexpr std::size_t kTablesKept = 4;
+
+  std::shared_ptr<const PrimordialTable> table_of_row(int row) const {
+    std::lock_guard<std::mutex> hold(tables_->lock);
+    auto& kept = tables_->kept;
+    for (const auto& [r, t] : kept)
+      if (r == row) return t;
+    const UVBackground& uvb = UVBackground::published();
+    const PrimordialExact exact =
+        row < 0
+            ? PrimordialExact{gamma_, metallicity_, 0.0, PhotoRates{}}
+            : PrimordialExact{gamma_, metallicity_, std::pow(10.0, uvb.row_log10_1pz(row)) - 1.0,
+                              uvb.row_rates(static_cast<std::size_t>(row))};
+    if (kept.size() >= kTablesKept) kept.erase(kept.begin());
+    kept.emplace_back(row, std::make_shared<const PrimordialTable>(exact));
+    return kept.back().second;
+  }
+
   double gamma_;
   bool uv_;
   double metallicity_;
+  //! Shared by copies; guarded by its lock (at is called from every thread).
+  std::shared_ptr<Tables> tables_;
 };
 
 }  // namespace virial::cooling

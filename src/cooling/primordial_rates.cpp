@@ -32,8 +32,9 @@ IonisationState balance_at(double x_e, double n_H, const RateCoefficients& r,
   const double n_e = std::max(x_e, kMinimumElectronFraction) * n_H;
   IonisationState s{};
   const double ionise_HI = r.collis_ion_HI + photo.gamma_HI / n_e;
+  // Each fraction from its own ratio: 1 - HI would lose HII below 1e-16.
   s.HI = r.recomb_HII / (r.recomb_HII + ionise_HI);
-  s.HII = 1.0 - s.HI;
+  s.HII = ionise_HI / (r.recomb_HII + ionise_HI);
 
   const double ionise_HeI = r.collis_ion_HeI + photo.gamma_HeI / n_e;
   const double ionise_HeII = r.collis_ion_HeII + photo.gamma_HeII / n_e;
@@ -139,19 +140,27 @@ double compton_cooling_per_electron(double T, double redshift) {
          (kElectronMass * kSpeedOfLight);
 }
 
-double net_cooling_rate(double n_H, double T, double redshift, const PhotoRates& photo,
-                        const IonisationState& s) {
+double atomic_cooling_rate(double T, const IonisationState& s) {
   const RateCoefficients r = kwh96_rate_coefficients(T);
-  n_H = std::max(n_H, kMinimumDensity);
   const double per_electron =
       r.excitation_HI * s.HI + r.excitation_HeII * s.HeII + r.ionisation_HI * s.HI +
       r.ionisation_HeI * s.HeI + r.ionisation_HeII * s.HeII + r.recombination_HII * s.HII +
       (r.recombination_HeII + r.dielectronic_HeII) * s.HeII + r.recombination_HeIII * s.HeIII +
       r.free_free * (s.HII + s.HeII + 4.0 * s.HeIII);
-  const double lambda = s.e * per_electron + s.e * compton_cooling_per_electron(T, redshift) / n_H;
-  const double heating =
-      (s.HI * photo.heat_HI + s.HeI * photo.heat_HeI + s.HeII * photo.heat_HeII) / n_H;
-  return lambda - heating;
+  return s.e * per_electron;
+}
+
+double photo_heating_rate(double n_H, const PhotoRates& photo, const IonisationState& s) {
+  n_H = std::max(n_H, kMinimumDensity);
+  return (s.HI * photo.heat_HI + s.HeI * photo.heat_HeI + s.HeII * photo.heat_HeII) / n_H;
+}
+
+double net_cooling_rate(double n_H, double T, double redshift, const PhotoRates& photo,
+                        const IonisationState& s) {
+  n_H = std::max(n_H, kMinimumDensity);
+  const double lambda =
+      atomic_cooling_rate(T, s) + s.e * compton_cooling_per_electron(T, redshift) / n_H;
+  return lambda - photo_heating_rate(n_H, photo, s);
 }
 
 double mean_molecular_weight(const IonisationState& s) {

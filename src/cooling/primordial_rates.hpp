@@ -49,6 +49,13 @@ IonisationState ionisation_equilibrium(double n_H, double T, const PhotoRates& p
 double net_cooling_rate(double n_H, double T, double redshift, const PhotoRates& photo,
                         const IonisationState& s);
 
+//! The two-body part of net_cooling_rate, Lambda / n_H^2 without Compton
+//! [erg cm^3 s^-1]: a function of T and the state alone.
+double atomic_cooling_rate(double T, const IonisationState& s);
+
+//! The photo-heating part of net_cooling_rate, Gamma / n_H^2 [erg cm^3 s^-1].
+double photo_heating_rate(double n_H, const PhotoRates& photo, const IonisationState& s);
+
 //! Inverse Compton cooling off the CMB per n_e [erg s^-1]:
 //! 4 sigma_T a T_CMB^4 k_B (T - T_CMB) / (m_e c) at T_CMB = 2.7255 (1 + z)
 //! (negative, heating, below T_CMB).

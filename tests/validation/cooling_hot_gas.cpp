@@ -46,7 +46,7 @@ TEST(CoolingHotGas, PrimordialHistoryFollowsTheRatesOde) {
   // through the cooling peak near 1e5 K to 8800 K (steps of 4.9 Myr, the
   // cooling limit off). n_H = 1e-3 (bremsstrahlung): every 0.98 Gyr to 7.8
   // Gyr, 1e7 to 5.2e6 K. Measured max |u / u_ode - 1| over the 8 outputs:
-  // 3.5e-7 (n_H = 1), 1.4e-6 (1e-3); bound 1e-5. One backward-Euler solve
+  // 2.9e-7 (n_H = 1), 1.4e-6 (1e-3); bound 1e-5. One backward-Euler solve
   // per step instead of the sub-steps: 1.0 and 4.1e-3.
   // |E_tot + E_radiated - E_0| / E_0: measured 1e-12, bound 1e-6.
   struct Case {

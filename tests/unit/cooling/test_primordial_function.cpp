@@ -1,4 +1,4 @@
-// The "primordial" cooling function (cooling/primordial.hpp) on the rate
+// The "primordial" cooling function's direct evaluation (cooling/primordial_exact.hpp) on the rate
 // library: its temperature of a specific energy against the library's own
 // bracketing solve, and its rate against the library's net cooling.
 #include <gtest/gtest.h>
@@ -25,7 +25,7 @@ TEST(PrimordialFunction, TemperatureOfEnergyAgreesWithTheBracketingSolve) {
   for (const bool uv : {false, true}) {
     p.uv_background = uv;
     const Primordial f(p, 5.0 / 3.0);
-    const auto at = f.at(3.0);
+    const auto at = f.exact_at(3.0);
     const PhotoRates photo = uv ? UVBackground::published().at(3.0) : PhotoRates{};
     for (double lg_n = -5; lg_n <= 2; lg_n += 0.5) {
       const double n_H = std::pow(10.0, lg_n), rho = n_H * kProtonMass_cgs / kHydrogenMassFraction;
@@ -57,8 +57,8 @@ TEST(PrimordialFunction, NetHeatingIsTheLibrarysNetCooling) {
   const IonisationState s = ionisation_equilibrium(n_H, T, photo);
   const double u = energy_of_temperature(T, 5.0 / 3.0, mean_molecular_weight(s));
   const double want = -n_H * n_H * net_cooling_rate(n_H, T, 3.0, photo, s) / rho;
-  EXPECT_NEAR(f.at(3.0).net_heating(rho, u) / want, 1.0, 1e-9);
-  const GasState g = f.at(3.0).state(rho, u);
+  EXPECT_NEAR(f.exact_at(3.0).net_heating(rho, u) / want, 1.0, 1e-9);
+  const GasState g = f.exact_at(3.0).state(rho, u);
   EXPECT_NEAR(g.temperature / T, 1.0, 1e-10);
   EXPECT_NEAR(g.electron_abundance / s.e, 1.0, 1e-9);
   EXPECT_NEAR(g.neutral_hydrogen / s.HI, 1.0, 1e-6);
