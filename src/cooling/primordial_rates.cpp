@@ -8,6 +8,26 @@
 namespace virial::cooling {
 namespace {
 
+//! The bracket [lo, hi] of the root of a rising function, f(lo) < 0 < f(hi),
+//! narrowed by regula falsi with the Illinois modification: when the same
+//! end moves twice, the value at the other end is halved, so the bracket
+//! shrinks from both sides (Dowell & Jarratt 1971).
+struct IllinoisBracket {
+  double lo, f_lo, hi, f_hi;
+  int side = 0;  //!< the end that moved last: -1 lo, +1 hi, 0 none
+  void narrow(double x, double f) {
+    if (f > 0) {
+      hi = x, f_hi = f;
+      if (side == 1) f_lo *= 0.5;
+      side = 1;
+    } else {
+      lo = x, f_lo = f;
+      if (side == -1) f_hi *= 0.5;
+      side = -1;
+    }
+  }
+};
+
 // Physical constants of the Compton term [cgs] (CODATA 2018).
 constexpr double kThomsonCrossSection = 6.6524587321e-25;  // cm^2
 constexpr double kRadiationConstant = 7.565733e-15;        // erg cm^-3 K^-4
@@ -76,24 +96,16 @@ IonisationState ionisation_equilibrium(double n_H, double T, const PhotoRates& p
   double lo = std::max(s_hi.e, kMinimumElectronFraction);
   double f_lo = excess(lo, s_lo);
   if (f_lo >= 0) return s_lo;
-  int side = 0;
+  IllinoisBracket b{lo, f_lo, hi, f_hi};
   s = s_lo;
   for (int it = 0; it < kMaximumIterations; ++it) {
     // The secant point in log x_e: the root can sit decades below x_max.
-    const double log_lo = std::log(lo), log_hi = std::log(hi);
-    const double x = std::exp(log_lo - f_lo * (log_hi - log_lo) / (f_hi - f_lo));
+    const double log_lo = std::log(b.lo), log_hi = std::log(b.hi);
+    const double x = std::exp(log_lo - b.f_lo * (log_hi - log_lo) / (b.f_hi - b.f_lo));
     const double f = excess(x, s);
     if (std::abs(f) <= kElectronDensityTolerance * x) return s;
-    if (f > 0) {
-      hi = x, f_hi = f;
-      if (side == 1) f_lo *= 0.5;
-      side = 1;
-    } else {
-      lo = x, f_lo = f;
-      if (side == -1) f_hi *= 0.5;
-      side = -1;
-    }
-    if (hi - lo <= kElectronDensityTolerance * lo) return s;
+    b.narrow(x, f);
+    if (b.hi - b.lo <= kElectronDensityTolerance * b.lo) return s;
   }
   return s;
 }
@@ -115,20 +127,12 @@ EquilibriumGas equilibrium_at_energy(double n_H, double u, double gamma, const P
   double f_lo = excess(lo, g_lo), f_hi = excess(hi, g_hi);
   if (f_lo >= 0) return g_lo;
   if (f_hi <= 0) return g_hi;
-  int side = 0;
+  IllinoisBracket b{lo, f_lo, hi, f_hi};
   for (int it = 0; it < kMaximumIterations; ++it) {
-    const double x = lo - f_lo * (hi - lo) / (f_hi - f_lo);
+    const double x = b.lo - b.f_lo * (b.hi - b.lo) / (b.f_hi - b.f_lo);
     const double f = excess(x, g);
-    if (std::abs(f) <= 1e-12 || hi - lo <= 1e-12) return g;
-    if (f > 0) {
-      hi = x, f_hi = f;
-      if (side == 1) f_lo *= 0.5;
-      side = 1;
-    } else {
-      lo = x, f_lo = f;
-      if (side == -1) f_hi *= 0.5;
-      side = -1;
-    }
+    if (std::abs(f) <= 1e-12 || b.hi - b.lo <= 1e-12) return g;
+    b.narrow(x, f);
   }
   return g;
 }
