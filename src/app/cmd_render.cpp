@@ -32,7 +32,7 @@ struct RenderArgs {
   std::optional<double> width, depth;
   int pixels = 800;
   bool slice = false, log = false, no_sinks = false;
-  double mu = render::kDefaultMu;
+  std::optional<double> mu;  //!< unset: the snapshot's Temperature, else render::kDefaultMu
 };
 
 //! "a,b,c" as exactly `count` finite numbers, or InputError naming the option.
@@ -72,7 +72,7 @@ void run_render(const RenderArgs& a) {
   if (a.cmap != "viridis" && a.cmap != "magma" && a.cmap != "inferno")
     throw InputError("render: --cmap '" + a.cmap +
                      "' is not a colour map; valid: " + std::string(render::kColourMaps));
-  if (!(a.mu > 0)) throw InputError("render: --mu must be positive");
+  if (a.mu && !(*a.mu > 0)) throw InputError("render: --mu must be positive");
   render::View view;
   view.quantity = a.quantity;
   view.slice = a.slice;
@@ -202,9 +202,9 @@ void add_render_command(CLI::App& root) {
                   "kernel to use (" + kernel_names +
                       "); default: the snapshot's hydro:kernel parameter, else cubic");
   cmd->add_option("--mu", a->mu,
-                  "mean molecular weight for temperatures in K (physical units only); default "
-                  "fully ionised primordial gas (X = 0.76), 1.22 for neutral gas")
-      ->capture_default_str();
+                  "mean molecular weight for temperatures in K (physical units only); default: "
+                  "the snapshot's Temperature (runs with [cooling]), else fully ionised "
+                  "primordial gas (X = 0.76, mu = 0.588); 1.22 for neutral gas");
   cmd->callback([a] { run_render(*a); });
 }
 

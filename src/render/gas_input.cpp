@@ -211,7 +211,7 @@ void read_other_gas(const std::string& path, std::size_t n, GasInput& g, std::ve
 }  // namespace
 
 GasInput read_gas(const std::string& path, const std::string& quantity, const std::string& kernel,
-                  double mu) {
+                  std::optional<double> mu) {
   const io::FileSummary f = io::inspect(path);
   if (f.dimension != 3)
     fail(path, "is " + std::to_string(f.dimension) +
@@ -222,9 +222,14 @@ GasInput read_gas(const std::string& path, const std::string& quantity, const st
       fail(path, std::string("has no PartType0/") + need +
                      " (an IC file?); render a snapshot written by `virial run`, which has "
                      "Density and SmoothingLength");
+  // A run with cooling wrote each particle's temperature: read it, unless
+  // --mu asks for the temperature of one fixed molecular weight.
+  const bool stored_temperature =
+      quantity == "temperature" && !mu && find_dataset(f, "Temperature") != nullptr;
   const bool builtin =
       quantity == "column-density" || quantity == "density" || quantity == "temperature";
-  const io::DatasetSummary* field_ds = nullptr;
+  const io::DatasetSummary* field_ds =
+      stored_temperature ? find_dataset(f, "Temperature") : nullptr;
   if (!builtin) {
     field_ds = find_dataset(f, quantity);
     if (!field_ds)
@@ -241,11 +246,12 @@ GasInput read_gas(const std::string& path, const std::string& quantity, const st
   g.path = path;
   std::vector<double> u;
   const io::SnapshotFiles files = io::find_snapshot_files(path);
+  const bool need_u = quantity == "temperature" && !stored_temperature;
+  const std::string field = field_ds ? field_ds->name : "";
   if (hdf5 && files.paths.size() > 1)
-    read_hdf5_gas_set(files, quantity == "temperature", field_ds ? quantity : "", g, u);
+    read_hdf5_gas_set(files, need_u, field, g, u);
   else if (hdf5)
-    read_hdf5_gas(files.paths.front(), f, quantity == "temperature", field_ds ? quantity : "", g,
-                  u);
+    read_hdf5_gas(files.paths.front(), f, need_u, field, g, u);
   else
     read_other_gas(path, n, g, u);
   check_each(
@@ -265,10 +271,13 @@ GasInput read_gas(const std::string& path, const std::string& quantity, const st
     if (end != extras.gamma.c_str() && gm > 1.0) g.gamma = gm;
   }
 
-  if (quantity == "temperature") {
+  if (stored_temperature) {
+    g.field_units = "K";
+  } else if (quantity == "temperature") {
     const bool physical = !g.units.is_code_units();
     const double factor =
-        physical ? kelvin_per_specific_energy(g.units, g.gamma, mu) : (g.gamma - 1.0);
+        physical ? kelvin_per_specific_energy(g.units, g.gamma, mu.value_or(kDefaultMu))
+                 : (g.gamma - 1.0);
     g.field.resize(n);
     for (std::size_t i = 0; i < n; ++i) g.field[i] = factor * u[i];
     g.field_units = physical ? "K" : "(gamma - 1) u, code units";

@@ -2,6 +2,7 @@
 //! What `virial render` reads from a snapshot: the gas particles (positions,
 //! masses, smoothing lengths, densities), the field to show, the box, the
 //! header's time and the run's kernel and adiabatic index.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,13 +43,16 @@ inline constexpr double kDefaultMu = mean_molecular_weight(Ionisation::FullyIoni
 
 //! Reads the gas of `path` for `quantity` (column-density, density,
 //! temperature, or the name of any scalar PartType0 dataset). `kernel` non-empty
-//! overrides the file's kernel. Temperatures: with physical /Units
-//! T = (gamma - 1) mu m_p u V^2 / k_B in K (V the velocity unit); in code
-//! units (gamma - 1) u.
+//! overrides the file's kernel. Temperatures: without `mu`, the snapshot's
+//! PartType0/Temperature when it has one (runs with [cooling]: the
+//! temperature of each particle's own ionisation state, docs/physics.md §27);
+//! otherwise, with physical /Units, T = (gamma - 1) mu m_p u V^2 / k_B in K
+//! (V the velocity unit, mu = kDefaultMu when not given); in code units
+//! (gamma - 1) u.
 //! Throws InputError (naming the file and the field, and the fix) for a file
 //! that is not 3D, has no gas, lacks Density or SmoothingLength, has h <= 0 or
 //! rho <= 0, or has no such field.
 GasInput read_gas(const std::string& path, const std::string& quantity, const std::string& kernel,
-                  double mu);
+                  std::optional<double> mu);
 
 }  // namespace virial::render

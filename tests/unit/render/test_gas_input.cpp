@@ -85,6 +85,32 @@ TEST(GasInput, TemperatureInKelvinFromTheUnits) {
   }
 }
 
+// A snapshot of a run with cooling carries PartType0/Temperature (K, each
+// particle's own ionisation state): the temperature map takes it as it is,
+// and --mu (given) computes it from u instead. Mutation: ignoring the stored
+// field gives 47.5088 K per u instead of the stored 1e4 + i K.
+TEST(GasInput, StoredTemperatureUnlessMuIsGiven) {
+  TempDir dir;
+  ParticleStore<3> s = random_store<3>(40, 15, 78);
+  io::SnapshotMeta meta;
+  meta.units = UnitSystem{3.085678e21, 1.989e43, 1e5};
+  meta.derived_gas = [](std::span<const double> rho, std::span<const double>) {
+    io::DerivedGasField t{"Temperature", "Temperature of the gas", 1.0, {}};
+    for (std::size_t i = 0; i < rho.size(); ++i) t.values.push_back(1e4 + static_cast<double>(i));
+    return std::vector<io::DerivedGasField>{t};
+  };
+  const std::string path = dir.file("cooled.h5");
+  io::write_snapshot(path, s, Box<3>::cubic(0.7), meta);
+  const auto ref = io::read_particles<3>(path);
+  const GasInput stored = read_gas(path, "temperature", "", std::nullopt);
+  EXPECT_EQ(stored.field_units, "K");
+  ASSERT_EQ(stored.field.size(), 40u);
+  for (std::size_t i = 0; i < 40; ++i) EXPECT_EQ(stored.field[i], 1e4 + static_cast<double>(i));
+  const GasInput from_u = read_gas(path, "temperature", "", kDefaultMu);
+  for (std::size_t i = 0; i < 40; ++i)
+    EXPECT_NEAR(from_u.field[i] / (47.5088 * ref.store.u[i]), 1.0, 1e-5) << i;
+}
+
 // Without PartType0/Masses the masses come from /Header/MassTable[0].
 TEST(GasInput, MassesFromTheMassTable) {
   TempDir dir;
