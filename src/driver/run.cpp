@@ -61,21 +61,29 @@ using integrate::PhaseTimes;
 using integrate::ScopedTimer;
 using integrate::Simulation;
 
-//! Reports the particles whose grad-h factor was clamped (f <= 10): at the
-//! first step that has any, and whenever the count doubles.
-class ClampReport {
+//! Reports the gas particles a density pass had to limit (`what`, with the
+//! cause and the fix in `why`): at the first step that has any, and whenever
+//! the count doubles.
+class LimitReport {
  public:
+  LimitReport(std::string what, std::string why) : what_(std::move(what)), why_(std::move(why)) {}
   void check(std::size_t n, const std::string& when, ProgressLine& progress) {
     if (n == 0 || n < 2 * reported_) return;
     reported_ = n;
     max_ = std::max(max_, n);
-    progress.message("virial: warning: the grad-h factor was clamped (f <= 10) for " +
-                     std::to_string(n) + " gas particles at " + when +
-                     " ((nearly) coincident particles; docs/physics.md §3)");
+    progress.message("virial: warning: " + what_ + " for " + std::to_string(n) +
+                     " gas particles at " + when + " (" + why_ + ")");
   }
-  std::size_t max() const { return max_; }
+  //! The closing summary line (to anything with message()), when any step had some.
+  template <class Out>
+  void summary(Out& progress) const {
+    if (max_ > 0)
+      progress.message("virial: " + what_ + " for up to " + std::to_string(max_) +
+                       " gas particles in a step");
+  }
 
  private:
+  std::string what_, why_;
   std::size_t reported_ = 0, max_ = 0;
 };
 
@@ -137,7 +145,13 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     meta.hubble_param = p.cosmology.h;
     meta.comoving_gamma = sim.coordinate().gamma();
   }
-  ClampReport clamps;
+  LimitReport clamps("the grad-h factor was clamped (f <= 10)",
+                     "(nearly) coincident particles; docs/physics.md §3");
+  // Periodic boxes only: in open boxes the cap (twice the root cell) holds
+  // particles that have left the gas, which is no error of the run.
+  LimitReport caps("the smoothing length was capped at half the periodic box",
+                   "fewer than hydro.n_ngb neighbours fit within half the box: lower "
+                   "hydro.n_ngb or use more particles; docs/physics.md §3");
 
   auto write_snapshot = [&] {
     ScopedTimer t(sim.times().io);
@@ -271,7 +285,10 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
       stats->write(st.step, sim.time(), dt, c, wall, n_active);
     }
     log_sinks(sink_log, sim, comm, st.step, lands);
-    if (root) clamps.check(sim.density_stats().n_grad_h_clamped, when(), *progress_line);
+    if (root) {
+      clamps.check(sim.density_stats().n_grad_h_clamped, when(), *progress_line);
+      if (sim.box().periodic) caps.check(sim.density_stats().n_capped, when(), *progress_line);
+    }
     if (lands) {
       const std::string path = write_snapshot();
       char line[256];
@@ -330,9 +347,8 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   if (sim.sinks_formed() > 0 || sim.sink_accretions() > 0)
     progress.message("virial: " + std::to_string(sim.sinks_formed()) + " sinks formed, " +
                      std::to_string(sim.sink_accretions()) + " gas particles accreted");
-  if (clamps.max() > 0)
-    progress.message("virial: the grad-h factor was clamped for up to " +
-                     std::to_string(clamps.max()) + " gas particles in a step");
+  clamps.summary(progress);
+  caps.summary(progress);
   return 0;
 }
 

@@ -357,6 +357,8 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
   });
   density_stats_.n_grad_h_clamped = static_cast<std::size_t>(
       comm_->allreduce(std::uint64_t{density_stats_.n_grad_h_clamped}, parallel::Op::Sum));
+  density_stats_.n_capped = static_cast<std::size_t>(
+      comm_->allreduce(std::uint64_t{density_stats_.n_capped}, parallel::Op::Sum));
   if (first) hydro_->entropy_from_internal_energy(store_);
   ScopedTimer t(times_.hydro);
   hydro_->update_eos(store_);
