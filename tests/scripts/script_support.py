@@ -14,3 +14,18 @@ def check(cond, what):
     print(("ok   " if cond else "FAIL ") + what, flush=True)
     if not cond:
         failures.append(what)
+
+
+def gas_of(paths):
+    """PartType0 of the files of one snapshot (a set's pieces), in ID order."""
+    import h5py  # here, so that the scripts that read no snapshot need no h5py
+    import numpy as np
+
+    fields = {}
+    for path in paths:
+        with h5py.File(path, "r") as f:
+            for name, d in f["PartType0"].items():
+                fields.setdefault(name, []).append(d[:])
+    fields = {k: np.concatenate(v) for k, v in fields.items()}
+    order = np.argsort(fields["ParticleIDs"])
+    return {k: v[order] for k, v in fields.items()}

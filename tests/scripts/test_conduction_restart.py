@@ -23,7 +23,7 @@ import time
 import h5py
 import numpy as np
 
-from script_support import ENV, check, failures
+from script_support import ENV, check, failures, gas_of
 
 VIRIAL, SRC = sys.argv[1], sys.argv[2]
 PARAMS = os.path.join(SRC, "examples", "evrard", "params.toml")
@@ -83,18 +83,6 @@ with h5py.File(os.path.join(ref, final), "r") as f:
     print(f"     alpha_u at t = 0.6: max {alpha.max():.3g}, mean {alpha.mean():.3g}")
     check(alpha.max() > 0 and alpha.min() >= 0 and alpha.max() <= 0.8,
           "the switch acts and stays in [0, alpha_u_max]")
-
-
-def gas_of(paths):
-    """PartType0 of the files of one snapshot (a set's pieces), in ID order."""
-    fields = {}
-    for path in paths:
-        with h5py.File(path, "r") as f:
-            for name, d in f["PartType0"].items():
-                fields.setdefault(name, []).append(d[:])
-    fields = {k: np.concatenate(v) for k, v in fields.items()}
-    order = np.argsort(fields["ParticleIDs"])
-    return {k: v[order] for k, v in fields.items()}
 
 
 if shutil.which("mpirun"):

@@ -26,7 +26,7 @@ import time
 import h5py
 import numpy as np
 
-from script_support import ENV, check, failures
+from script_support import ENV, check, failures, gas_of
 
 VIRIAL, SRC = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(SRC, "python"))
@@ -131,18 +131,6 @@ check(proc.returncode == 3 and not os.path.exists(os.path.join(cut, final)),
       f"SIGTERM stops the run mid-way with a checkpoint (status {proc.returncode})")
 r = virial("restart", cut, "--threads", "1")
 check(r.returncode == 0, "virial restart continues the cooling run: " + r.stderr[-300:])
-
-
-def gas_of(paths):
-    """PartType0 of the files of one snapshot (a set's pieces), in ID order."""
-    fields = {}
-    for path in paths:
-        with h5py.File(path, "r") as f:
-            for name, d in f["PartType0"].items():
-                fields.setdefault(name, []).append(d[:])
-    fields = {k: np.concatenate(v) for k, v in fields.items()}
-    order = np.argsort(fields["ParticleIDs"])
-    return {k: v[order] for k, v in fields.items()}
 
 
 a, b = gas_of([os.path.join(ref, final)]), gas_of([os.path.join(cut, final)])

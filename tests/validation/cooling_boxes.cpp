@@ -14,6 +14,7 @@
 
 #include "ics/lattice.hpp"
 #include "integrate/simulation.hpp"
+#include "rk4.hpp"
 
 namespace virial::validation {
 namespace {
@@ -34,17 +35,6 @@ double dT_dt(double n_H, double T) {
   const double rho = n_H * kMp / kX;
   const double du_dt = n_H * 2e-26 * (1 - n_H * lambda_over_gamma(T)) / rho;
   return (kGamma - 1) * kMu * kMp / kKb * du_dt;
-}
-//! T after time t [s] from T0, classical RK4 in `steps` steps.
-double rk4(double n_H, double T0, double t, int steps) {
-  double T = T0;
-  const double h = t / steps;
-  for (int k = 0; k < steps; ++k) {
-    const double k1 = dT_dt(n_H, T), k2 = dT_dt(n_H, T + 0.5 * h * k1);
-    const double k3 = dT_dt(n_H, T + 0.5 * h * k2), k4 = dT_dt(n_H, T + h * k3);
-    T += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
-  return T;
 }
 double equilibrium_temperature(double n_H) {  // n_H Lambda/Gamma increases with T
   double lo = 5, hi = 1e5;
@@ -136,7 +126,7 @@ TEST(CoolingBoxes, TemperatureHistoryFollowsTheRatesOdeInStepsOfSeveralCoolingTi
     run_box(sim, times, [&](double t, const Sample& s) {
       if (n_sph == 0) n_sph = sim.store().rho[0] * kRhoUnit * kX / kMp;
       const double t_s = t * kUnits.time_in_s();
-      const double T_ode = rk4(n_sph, 5000, t_s, 200000);
+      const double T_ode = rk4([&](double T) { return dT_dt(n_sph, T); }, 5000, t_s, 200000);
       worst = std::max(worst, std::abs(s.T / T_ode - 1));
       worst_energy = std::max(worst_energy, s.energy_error);
     });

@@ -12,6 +12,7 @@
 #include "cooling/primordial_rates.hpp"
 #include "ics/lattice.hpp"
 #include "integrate/simulation.hpp"
+#include "rk4.hpp"
 
 namespace virial::validation {
 namespace {
@@ -29,16 +30,6 @@ double du_dt(double n_H, double u) {  // erg g^-1 s^-1, no radiation field
   const cooling::PhotoRates none;
   const cooling::EquilibriumGas g = cooling::equilibrium_at_energy(n_H, u, kGamma, none);
   return -n_H * n_H * cooling::net_cooling_rate(n_H, g.T, 0.0, none, g.state) / (n_H * kMp / kX);
-}
-double rk4(double n_H, double u0, double t, int steps) {
-  double u = u0;
-  const double h = t / steps;
-  for (int k = 0; k < steps; ++k) {
-    const double k1 = du_dt(n_H, u), k2 = du_dt(n_H, u + 0.5 * h * k1);
-    const double k3 = du_dt(n_H, u + 0.5 * h * k2), k4 = du_dt(n_H, u + h * k3);
-    u += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
-  return u;
 }
 
 TEST(CoolingHotGas, PrimordialHistoryFollowsTheRatesOde) {
@@ -86,7 +77,8 @@ TEST(CoolingHotGas, PrimordialHistoryFollowsTheRatesOde) {
     for (int k = 1; k <= 8; ++k) {
       const double t = c.t_first * k;
       while (sim.time() < t) sim.step(std::min(sim.timestep(), t - sim.time()));
-      u_prev = rk4(n_sph, u_prev, (t - t_prev) * kUnits.time_in_s(), 20000);
+      u_prev = rk4([&](double u) { return du_dt(n_sph, u); }, u_prev,
+                   (t - t_prev) * kUnits.time_in_s(), 20000);
       t_prev = t;
       worst = std::max(worst, std::abs(sim.store().u[0] * 1e10 / u_prev - 1));
       const integrate::Conserved e = sim.conserved();
