@@ -23,11 +23,13 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/galaxy_snapshot.hpp"
 #include "core/errors.hpp"
 #include "core/gadget_units.hpp"
 #include "core/units.hpp"
 #include "ics/boss_bodenheimer.hpp"
 #include "ics/cosmo/cosmo_ic.hpp"
+#include "ics/disk_galaxy.hpp"
 #include "ics/evrard.hpp"
 #include "ics/gresho.hpp"
 #include "ics/kelvin_helmholtz.hpp"
@@ -88,6 +90,7 @@ struct Sets {
   Member<ics::BossBodenheimerOptions> bb = {};
   Member<ics::GreshoOptions> gresho = {};
   Member<ics::KelvinHelmholtzOptions> kh = {};
+  Member<ics::DiskGalaxyOptions> disk = {};
 };
 
 //! One option: declared once for every problem that takes it. Its default in
@@ -113,6 +116,7 @@ const std::vector<Option>& options() {
   using B = ics::BossBodenheimerOptions;
   using G = ics::GreshoOptions;
   using K = ics::KelvinHelmholtzOptions;
+  using D = ics::DiskGalaxyOptions;
   static const std::vector<Option> table = {
       {"--dim", "dimension 1, 2 or 3 (sod: 1 or 3)", {.uniform = &U::dim, .sod = &S::dim}},
       {"--glass",
@@ -143,7 +147,8 @@ const std::vector<Option>& options() {
         .turbulent = &T::gamma,
         .bb = &B::gamma,
         .gresho = &G::gamma,
-        .kh = &K::gamma}},
+        .kh = &K::gamma,
+        .disk = &D::gamma}},
       {"--n-ngb",
        "neighbour number for h",
        {.uniform = &U::n_ngb,
@@ -153,7 +158,8 @@ const std::vector<Option>& options() {
         .turbulent = &T::n_ngb,
         .bb = &B::n_ngb,
         .gresho = &G::n_ngb,
-        .kh = &K::n_ngb},
+        .kh = &K::n_ngb,
+        .disk = &D::n_ngb},
        "5, 20, 50 in 1D, 2D, 3D"},
       {"--width", "3D: target tube width", {.sod = &S::width}},
       {"--softening",
@@ -161,7 +167,8 @@ const std::vector<Option>& options() {
        {.evrard = &E::softening,
         .plummer = &P::softening,
         .turbulent = &T::softening,
-        .bb = &B::softening},
+        .bb = &B::softening,
+        .disk = &D::softening},
        "none"},
       {"--G", "gravitational constant", {.plummer = &P::G}},
       {"--mass", "total mass M", {.plummer = &P::mass, .turbulent = &T::mass}},
@@ -186,7 +193,7 @@ const std::vector<Option>& options() {
       {"--omega-m", "Omega_m (dark matter + baryons)", {.cosmo = &C::omega_m}},
       {"--omega-lambda", "Omega_Lambda", {.cosmo = &C::omega_lambda}},
       {"--omega-b", "Omega_b (> 0: gas particles too)", {.cosmo = &C::omega_b}},
-      {"--h", "Hubble parameter h = H0 / (100 km/s/Mpc)", {.cosmo = &C::h}},
+      {"--h", "Hubble parameter h = H0 / (100 km/s/Mpc)", {.cosmo = &C::h, .disk = &D::hubble}},
       {"--sigma8",
        "sigma8 at z = 0",
        {.cosmo = &C::sigma8},
@@ -197,6 +204,33 @@ const std::vector<Option>& options() {
        {.cosmo = &C::power},
        "Eisenstein & Hu 1998"},
       {"--lpt", "1: Zel'dovich, 2: second-order LPT", {.cosmo = &C::lpt}},
+      {"--n-halo", "halo particles (PartType1)", {.disk = &D::n_halo}, "a share of --n"},
+      {"--n-disk", "stellar disc particles (PartType2)", {.disk = &D::n_disk}, "a share of --n"},
+      {"--n-gas", "gas disc particles (PartType0)", {.disk = &D::n_gas}, "a share of --n"},
+      {"--n-bulge", "bulge particles (PartType3)", {.disk = &D::n_bulge}, "a share of --n"},
+      {"--v200", "circular velocity at R200 [km/s]", {.disk = &D::v200}},
+      {"--concentration", "NFW concentration c = R200 / r_s", {.disk = &D::concentration}},
+      {"--spin", "halo spin parameter lambda (sets R_d)", {.disk = &D::spin}},
+      {"--disk-fraction", "m_d: disc (stars + gas) mass / M200", {.disk = &D::disk_fraction}},
+      {"--bulge-fraction", "m_b: bulge mass / M200", {.disk = &D::bulge_fraction}, "0: no bulge"},
+      {"--gas-fraction", "f_gas: gas mass / disc mass", {.disk = &D::gas_fraction}},
+      {"--disk-spin-fraction",
+       "j_d: disc / halo angular momentum",
+       {.disk = &D::disk_spin_fraction},
+       "m_d"},
+      {"--scale-length",
+       "disc scale length R_d [kpc]",
+       {.disk = &D::scale_length},
+       "from --spin (Mo, Mao & White 1998)"},
+      {"--disk-height", "z0 / R_d of the stellar sech^2(z / z0)", {.disk = &D::disk_height}},
+      {"--bulge-scale", "bulge Hernquist scale b / R_d", {.disk = &D::bulge_scale}},
+      {"--radial-dispersion",
+       "f = sigma_R^2 / sigma_z^2 of the stellar disc",
+       {.disk = &D::radial_dispersion}},
+      {"--temperature", "gas temperature [K] (isothermal)", {.disk = &D::temperature}},
+      {"--mu", "mean molecular weight of the gas (neutral primordial)", {.disk = &D::mu}},
+      {"--halo-cut", "halo and bulge truncation radius [R200]", {.disk = &D::halo_cut}},
+      {"--disk-cut", "disc truncation radius [R_d]", {.disk = &D::disk_cut}},
   };
   return table;
 }
@@ -394,6 +428,18 @@ void generate_boss_bodenheimer(const ics::BossBodenheimerOptions& o, const std::
   write<3>(out, o.n, ics::boss_bodenheimer(o), ics::kBossBodenheimerUnits);
 }
 
+//! Writes `virial ic disk` with its physical /Units and GADGET's types 0-3.
+void generate_disk(const ics::DiskGalaxyOptions& o, const std::string& out) {
+  const ics::DiskGalaxyIc g = ics::disk_galaxy(o);
+  io::SnapshotMeta meta;
+  meta.units = ics::kDiskGalaxyUnits;
+  meta.softening = g.ic.softening;
+  meta.gamma = g.ic.gamma;
+  write_galaxy_snapshot(out, g.ic.store, g.count, meta);
+  std::cout << "N = " << g.ic.store.size() << " (requested " << o.n << ")\n"
+            << g.ic.description << "\nwrote " << out << "\n";
+}
+
 // --- the problems ---
 
 const std::vector<Problem>& problems() {
@@ -454,6 +500,16 @@ of width 0.025, P = 2.5, v_y = 0.01 sin(4 pi x). Equal masses: two square
 lattices (spacing a in the band, ~sqrt(2) a outside) in rows placed on the
 integral of rho(y); about 3 n^2 particles for n across the band (128: --n
 49152).)"),
+      make_problem<ics::DiskGalaxyOptions>("disk", &Sets::disk, generate_disk, R"(
+Isolated disc galaxy (Springel, Di Matteo & Hernquist 2005; kpc, Msun, km/s in
+/Units; G = 4.302e-6): Hernquist halo (PartType1) of the NFW halo of --v200,
+--concentration (M200 = V200^3 / (10 G H0)), exponential stellar disc
+(PartType2, sech^2 layer), isothermal exponential gas disc (PartType0) in
+vertical hydrostatic equilibrium, optional Hernquist bulge (PartType3); R_d
+from --spin (Mo, Mao & White 1998) unless --scale-length. Velocities: Jeans
+equations in the total potential (halo, bulge: isotropic Gaussian; stellar
+disc: epicyclic sigma_phi, sigma_R^2 = f sigma_z^2; gas: v_c^2 + pressure
+gradient). Counts not given by --n-* share --n with equal particle masses.)"),
   };
   return list;
 }
@@ -498,14 +554,15 @@ Kind kind_of(const Option& opt) {
   look(s.bb);
   look(s.gresho);
   look(s.kh);
+  look(s.disk);
   return k;
 }
 
 //! The --help text below the option list: each problem with its options and defaults.
 std::string problems_help() {
   std::ostringstream o;
-  o << "Problems (defaults in brackets; --seed [1] only matters with --glass, plummer, cosmo or "
-       "turbulent-sphere):\n";
+  o << "Problems (defaults in brackets; --seed [1] only matters with --glass, plummer, cosmo, "
+       "turbulent-sphere or disk):\n";
   const auto option_line = [&](std::string_view name, std::string_view meaning,
                                const std::string& value) {
     std::string left(name);
