@@ -3,12 +3,10 @@
 //! M200, R200 and the Hernquist halo of SDH05 eqs. 1-2, the disc scale
 //! length from the spin (Mo, Mao & White 1998 eqs. 28-32 without adiabatic
 //! contraction, as SDH05), and the forces of all components: Hernquist
-//! halo and bulge exactly, the exponential disc (stars + gas, one profile)
-//! in the midplane by Freeman's (1970) thin-disc formula, and the discs'
-//! vertical field in the plane-parallel (slab) approximation, which is
-//! accurate to O(z / R_d) for the thin layers it is used for.
-#include <vector>
-
+//! halo and bulge exactly, the exponential discs (stars + gas) in the
+//! midplane by Freeman's (1970) thin-disc formula plus the stellar layer's
+//! thickness (ThicknessCorrection). The discs' vertical fields are in
+//! ics/disk_field.hpp (stars) and ics/disk_vertical.hpp (gas).
 #include "ics/disk_galaxy.hpp"
 #include "ics/hernquist.hpp"
 

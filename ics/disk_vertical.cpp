@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "ics/disk_field.hpp"
+
 namespace virial::ics {
 namespace {
 
@@ -74,6 +76,7 @@ DiskTables::DiskTables(const GalaxyPotential& pot, double f) {
   z_.resize(kHeights + 1);
   for (int k = 0; k <= kHeights; ++k) z_[k] = Z * std::pow(static_cast<double>(k) / kHeights, 2);
 
+  const StellarDiskField star_field_of(Rd, z0, s.star_mass / (2 * kPi * Rd * Rd), G, s.disk_cut, Z);
   const std::size_t nR = kRadii + 1, nz = z_.size();
   const auto table = [&] { return Table(nR, std::vector<double>(nz, 0.0)); };
   ln_rho_gas_ = table(), gas_fraction_ = table(), gas_vphi_ = table();
@@ -84,7 +87,7 @@ DiskTables::DiskTables(const GalaxyPotential& pot, double f) {
     const double R = j * dR_, e = std::exp(-R / Rd);
     const double sigma_star = s.star_mass / (2 * kPi * Rd * Rd) * e;
     const double sigma_gas = s.gas_mass / (2 * kPi * Rd * Rd) * e;
-    const auto star_field = [&](double z) { return 2 * kPi * G * sigma_star * std::tanh(z / z0); };
+    const auto star_field = [&](double z) { return star_field_of(R, z); };
     const auto external = [&](double z) {
       return pot.spherical_vertical_field(R, z) + star_field(z);
     };

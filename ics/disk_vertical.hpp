@@ -5,8 +5,10 @@
 //! Gas: isothermal (P = c_s^2 rho, the SDH05 construction without their
 //! effective equation of state) in vertical hydrostatic equilibrium,
 //! d ln rho / dz = -g_z / c_s^2, solved per radius by iterating the gas's own
-//! field with the halo's and bulge's exact vertical field and the stellar
-//! and gas layers' plane-parallel fields 2 pi G Sigma(-z, z).
+//! field, in the halo's and bulge's exact vertical field, the stellar
+//! layer's (StellarDiskField, ics/disk_field.hpp) and the gas layer's own
+//! plane-parallel field 2 pi G Sigma_gas(-z, z) (the layer is thin: a few
+//! 10 pc at 1e4 K against R_d of kpc).
 //! Stars: sech^2(z / z0) at the given z0, sigma_z^2 from the vertical Jeans
 //! equation in the total field (for an isolated sheet pi G Sigma z0, Springel
 //! 2005 / Hernquist 1993), sigma_R^2 = f sigma_z^2, sigma_phi^2 = sigma_R^2
@@ -25,6 +27,8 @@ namespace virial::ics {
 //! One isothermal layer on the grid z (z[0] = 0, increasing) of surface
 //! density sigma (both sides) and c_s^2, in the external field g_ext(z) >= 0
 //! (towards the midplane) plus its own plane-parallel field 4 pi G int_0^z rho.
+//! The self field is under-relaxed (half the new value each iteration) to
+//! relative changes < 1e-12.
 struct IsothermalLayer {
   std::vector<double> ln_rho;         //!< ln rho(z)
   std::vector<double> mass_fraction;  //!< int_0^z rho / (sigma / 2)

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <vector>
 
+#include "ics/disk_field.hpp"
 #include "ics/disk_galaxy.hpp"
 #include "ics/disk_galaxy_model.hpp"
 #include "ics/disk_vertical.hpp"
@@ -194,7 +195,7 @@ TEST(DiskGalaxy, StellarSurfaceDensityIsExponential) {
     const double M = t == 0 ? s.gas_mass : s.star_mass, Rd = s.scale_length;
     const int bins = 12;
     std::vector<double> mass(bins, 0.0);
-    // The centre of mass sits within ~0.01 kpc of the origin.
+    // The discs are centred on the origin (positions are not recentred).
     for (std::size_t i = a; i < b; ++i) {
       const double R = std::hypot(g.ic.store.pos[i][0], g.ic.store.pos[i][1]);
       const int k = static_cast<int>(R / (0.5 * Rd));
@@ -244,11 +245,74 @@ TEST(DiskGalaxy, ParticlesCircularVelocityIsTheModels) {
   }
 }
 
+TEST(DiskGalaxy, StellarVerticalFieldIsTheParticles) {
+  // F_z of the sech^2 exponential layer (Hankel transform) against the
+  // direct sum over 100000 sampled disc particles (softening 0.01 kpc, 8
+  // azimuths) at z = z0, 2 z0 and R = 0.5, 1, 2 R_d; the plane-parallel
+  // field is 24 - 35 % too strong at 0.5 R_d. Measured: particles / model =
+  // 0.979, 1.002, 0.998, 0.995, 0.979, 1.022 (shot noise ~2 %); margin 0.05.
+  DiskGalaxyOptions o;
+  o.n_halo = 1;
+  o.n_gas = 1;
+  o.n_disk = 100000;
+  const DiskGalaxyIc g = disk_galaxy(o);
+  const DiskGalaxyStructure& s = g.structure;
+  const double Rd = s.scale_length, z0 = s.scale_height;
+  const StellarDiskField field(Rd, z0, s.star_mass / (2 * kPi * Rd * Rd), s.G, s.disk_cut, 30.0);
+  const auto [a, b] = range_of(g, 2);
+  for (double x : {0.5, 1.0, 2.0})
+    for (double h : {1.0, 2.0}) {
+      const double R = x * Rd, z = h * z0;
+      double F = 0;
+      for (int k = 0; k < 8; ++k) {
+        const double phi = 2 * kPi * (k + 0.5) / 8;
+        const Vec<3> p(R * std::cos(phi), R * std::sin(phi), z);
+        for (std::size_t i = a; i < b; ++i) {
+          const Vec<3> d = g.ic.store.pos[i] - p;
+          const double r2 = d.squaredNorm() + 1e-4;
+          F -= s.G * g.ic.store.mass[i] * d[2] / (r2 * std::sqrt(r2)) / 8;
+        }
+      }
+      EXPECT_NEAR(F / field(R, z), 1.0, 0.05) << "R = " << x << " R_d, z = " << h << " z0";
+      if (x == 0.5) {
+        EXPECT_GT(field.slab(R, z) / field(R, z), 1.2);
+      }
+    }
+}
+
+TEST(DiskGalaxy, StellarDispersionsFollowTheEpicyclicRatio) {
+  // Stars in 2.5 .. 3.5 R_d: sigma_phi^2 / sigma_R^2 against kappa^2 /
+  // (4 Omega^2) = 1/2 + R dv_c^2/dR / (4 v_c^2) from central differences of
+  // the model's v_c^2 here, and sigma_R^2 / sigma_z^2 against f = 1 (v_phi
+  // about the tabulated mean). Measured: 0.5057 vs 0.5023 (+0.7 %), 1.0003
+  // (2963 stars); margins 10 % (the noise of the variances is ~4 %).
+  const DiskGalaxyIc& g = small_galaxy();
+  const DiskGalaxyStructure& s = g.structure;
+  const GalaxyPotential pot(s);
+  const DiskTables tables(pot, 1.0);
+  const auto [a, b] = range_of(g, 2);
+  double sR = 0, sphi = 0, sz = 0, ratio = 0, n = 0;
+  for (std::size_t i = a; i < b; ++i) {
+    const Vec<3>& x = g.ic.store.pos[i];
+    const Vec<3>& v = g.ic.store.vel[i];
+    const double R = std::hypot(x[0], x[1]);
+    if (R < 2.5 * s.scale_length || R > 3.5 * s.scale_length) continue;
+    const double vR = (x[0] * v[0] + x[1] * v[1]) / R, vphi = (x[0] * v[1] - x[1] * v[0]) / R;
+    const double dv = vphi - tables.star_mean_vphi(R, x[2]);
+    sR += vR * vR, sphi += dv * dv, sz += v[2] * v[2], n += 1;
+    const double d = 1e-3 * R, v2 = pot.vc2(R, 0);
+    ratio += 0.5 + R * (pot.vc2(R + d, 0) - pot.vc2(R - d, 0)) / (2 * d) / (4 * v2);
+  }
+  EXPECT_GT(n, 2000);
+  EXPECT_NEAR(sphi / sR / (ratio / n), 1.0, 0.1);
+  EXPECT_NEAR(sR / sz, 1.0, 0.1);
+}
+
 TEST(DiskGalaxy, GasHeightsFollowTheHydrostaticSolution) {
   // Each gas particle's |z| mapped through the cumulative mass of the
   // isothermal layer solved afresh at its own radius (the halo's and bulge's
-  // exact field, the stellar layer's 2 pi G Sigma_* tanh(z / z0), the gas's
-  // own): uniform on (0, 1) when the heights follow the hydrostatic profile.
+  // exact field, the stellar layer's StellarDiskField, the gas's own): uniform
+  // on (0, 1) when the heights follow the hydrostatic profile.
   // Kolmogorov-Smirnov over the particles in 0.5 .. 3 R_d (first 600):
   // D < 1.63 / sqrt(n) (1 % level). Measured: D sqrt(n) = 1.22 (n = 600).
   const DiskGalaxyIc& g = small_galaxy();
@@ -256,17 +320,17 @@ TEST(DiskGalaxy, GasHeightsFollowTheHydrostaticSolution) {
   const GalaxyPotential pot(s);
   const auto [a, b] = range_of(g, 0);
   const double Rd = s.scale_length;
+  const StellarDiskField stars(Rd, s.scale_height, s.star_mass / (2 * kPi * Rd * Rd), s.G,
+                               s.disk_cut, 20 * s.scale_height);
   std::vector<double> F;
   for (std::size_t i = a; i < b && F.size() < 600; ++i) {
     const Vec<3>& x = g.ic.store.pos[i];
     const double R = std::hypot(x[0], x[1]);
     if (R < 0.5 * Rd || R > 3 * Rd) continue;
-    const double e = std::exp(-R / Rd), sg = s.gas_mass / (2 * kPi * Rd * Rd) * e,
-                 ss = s.star_mass / (2 * kPi * Rd * Rd) * e;
+    const double sg = s.gas_mass / (2 * kPi * Rd * Rd) * std::exp(-R / Rd);
     const std::vector<double> z = z_grid(20 * s.scale_height, 2048);
     const IsothermalLayer L = isothermal_layer(z, sg, s.sound_speed2, s.G, [&](double h) {
-      return pot.spherical_vertical_field(R, h) +
-             2 * kPi * s.G * ss * std::tanh(h / s.scale_height);
+      return pot.spherical_vertical_field(R, h) + stars(R, h);
     });
     const double h = std::abs(x[2]);
     const std::size_t k = std::upper_bound(z.begin(), z.end(), h) - z.begin();
