@@ -94,7 +94,7 @@ TEST(DiskGalaxy, StaysADisc) {
   EXPECT_NEAR(a.median_height, 0.430, 0.02);
   // The layer thickens by two-body heating from the halo particles (4.3
   // times the disc particles' mass here; 16 times: +16 % in the same time)
-  // and the spiral structure of a disc near Toomre Q = 1 at R_d.
+  // and the spiral structure of a disc of Toomre Q ~ 1.2 (stars) at 1-2 R_d.
   // Measured: 0.424 -> 0.421 -> 0.451 kpc (+6 %); margin 15 %.
   EXPECT_NEAR(b.median_height / a.median_height, 1.0, 0.15);
   // Rotation: the spiral arms move angular momentum outwards (inner disc
