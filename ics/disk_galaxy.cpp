@@ -92,7 +92,11 @@ Vec<3> cylindrical_velocity(const Vec<3>& x, double vR, double vphi, double vz) 
 
 //! A spherical Hernquist component: positions inside the cut, isotropic
 //! Gaussian velocities of the Jeans dispersion in the total potential,
-//! redrawn above 0.95 v_esc (as GADGET's MakeDiskGalaxy does).
+//! redrawn above 0.95 v_esc (as GADGET's MakeDiskGalaxy does), in
+//! antipodal pairs (x, v), (-x, -v): the component's centre of mass is at
+//! the origin with the discs and its momentum is zero, instead of scattering
+//! by kpc and km/s with the sampled outer particles (an odd count leaves the
+//! last particle unpaired).
 void sample_spherical(ParticleStore<3>& st, std::size_t first, std::size_t n, double m,
                       const Hernquist& h, const GalaxyPotential& pot, std::mt19937_64& rng) {
   const DiskGalaxyStructure& s = pot.structure();
@@ -102,6 +106,12 @@ void sample_spherical(ParticleStore<3>& st, std::size_t first, std::size_t n, do
   const double q_cut = h.mass_within(s.cut_radius) / h.mass;
   std::normal_distribution<double> gauss;
   for (std::size_t i = first; i < first + n; ++i) {
+    st.mass[i] = m;
+    if ((i - first) % 2 == 1) {
+      st.pos[i] = -st.pos[i - 1];
+      st.vel[i] = -st.vel[i - 1];
+      continue;
+    }
     const double r = h.radius_of_mass_fraction(q_cut * uniform01(rng));
     st.pos[i] = r * random_direction(rng);
     const double sigma = std::sqrt(sigma2(r));
@@ -111,7 +121,6 @@ void sample_spherical(ParticleStore<3>& st, std::size_t first, std::size_t n, do
       v = Vec<3>(gauss(rng), gauss(rng), gauss(rng)) * sigma;
     } while (v.squaredNorm() > v_max2);
     st.vel[i] = v;
-    st.mass[i] = m;
   }
 }
 
@@ -201,8 +210,8 @@ DiskGalaxyIc disk_galaxy(const DiskGalaxyOptions& o) {
     auto r = rng(3);
     sample_spherical(st, first[3], out.count[3], m(3), pot.bulge(), pot, r);
   }
-  // No net momentum. The positions keep the model's centre at the origin:
-  // the centre of mass of the sampled outer halo scatters by kpc.
+  // No net momentum (the discs' is left: ~0.01 km/s). The positions keep
+  // the model's centre at the origin.
   double M = 0;
   Vec<3> p = Vec<3>::Zero();
   for (std::size_t i = 0; i < total; ++i) {

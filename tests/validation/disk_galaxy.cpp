@@ -3,7 +3,7 @@
 //! examples/disk-galaxy/params.toml for 0.25 time units (244 Myr, 1.8
 //! rotations at R_d = 3.92 kpc): a disc in equilibrium stays a disc. The
 //! stellar layer's median |z| and the stellar and gas rotation curves at the
-//! end against the start (docs/physics.md §13.9). One core: ~50 s.
+//! end against the start (docs/physics.md §13.9). One core: ~40 s.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -95,11 +95,11 @@ TEST(DiskGalaxy, StaysADisc) {
   // The layer thickens by two-body heating from the halo particles (4.3
   // times the disc particles' mass here; 16 times: +16 % in the same time)
   // and the spiral structure of a disc of Toomre Q ~ 1.2 (stars) at 1-2 R_d.
-  // Measured: 0.424 -> 0.421 -> 0.451 kpc (+6 %); margin 15 %.
+  // Measured: 0.424 -> 0.429 -> 0.453 kpc (+6.9 %); margin 15 %.
   EXPECT_NEAR(b.median_height / a.median_height, 1.0, 0.15);
   // Rotation: the spiral arms move angular momentum outwards (inner disc
-  // slower, outer faster). Measured: stars -9.3, -1.7, +2.3, +5.1 %, gas
-  // -14, -2.2, +1.5, +3.6 % in annuli [0, 1) .. [3, 4) R_d; margins 15 %
+  // slower, outer faster). Measured: stars -10.6, -6.3, -0.1, +2.2 %, gas
+  // -9.0, -7.4, +0.0, +0.6 % in annuli [0, 1) .. [3, 4) R_d; margins 15 %
   // for the stars' inner annulus, 10 % outside it (the gas's inner annulus,
   // a layer thinner than the softening and the smoothing length, is only
   // printed).

@@ -34,7 +34,7 @@ std::vector<double> z_grid(double Z, int n = 1024) {
 const DiskGalaxyIc& small_galaxy() {
   static const DiskGalaxyIc g = [] {
     DiskGalaxyOptions o;
-    o.n_halo = 20000;
+    o.n_halo = 100000;  // in antipodal pairs: the halo's shot noise in v_c is that of 50000
     o.n_disk = 20000;
     o.n_gas = 10000;
     o.bulge_fraction = 0.01;
@@ -219,8 +219,8 @@ TEST(DiskGalaxy, ParticlesCircularVelocityIsTheModels) {
   // Plummer softening 0.05 kpc, 16 azimuths) against the model's v_c^2 at
   // R = 1 .. 5 R_d (the stellar layer's thickness included: the thin-disc
   // formula alone is 4.8 % too fast at 1 R_d). Measured: v_c(particles) /
-  // v_c(model) - 1 = -0.014, -0.017, 0.0007, 0.0008 at 1, 2, 3, 5 R_d (the
-  // softening and the halo's shot noise); margin 0.03.
+  // v_c(model) - 1 = +0.0014, -0.0126, -0.0011, -0.0017 at 1, 2, 3, 5 R_d
+  // (the softening and the halo's shot noise); margin 0.03.
   const DiskGalaxyIc& g = small_galaxy();
   const DiskGalaxyStructure& s = g.structure;
   const GalaxyPotential pot(s);
@@ -284,7 +284,7 @@ TEST(DiskGalaxy, StellarDispersionsFollowTheEpicyclicRatio) {
   // Stars in 2.5 .. 3.5 R_d: sigma_phi^2 / sigma_R^2 against kappa^2 /
   // (4 Omega^2) = 1/2 + R dv_c^2/dR / (4 v_c^2) from central differences of
   // the model's v_c^2 here, and sigma_R^2 / sigma_z^2 against f = 1 (v_phi
-  // about the tabulated mean). Measured: 0.5057 vs 0.5023 (+0.7 %), 1.0003
+  // about the tabulated mean). Measured: 0.5037 vs 0.5023 (+0.3 %), 1.0034
   // (2963 stars); margins 10 % (the noise of the variances is ~4 %).
   const DiskGalaxyIc& g = small_galaxy();
   const DiskGalaxyStructure& s = g.structure;
@@ -306,6 +306,42 @@ TEST(DiskGalaxy, StellarDispersionsFollowTheEpicyclicRatio) {
   EXPECT_GT(n, 2000);
   EXPECT_NEAR(sphi / sR / (ratio / n), 1.0, 0.1);
   EXPECT_NEAR(sR / sz, 1.0, 0.1);
+}
+
+TEST(DiskGalaxy, HaloDispersionIsTheJeansSolutionInTheTotalPotential) {
+  // Halo particles at 5 .. 20 kpc: mean |v|^2 / 3 against the mean of the
+  // isotropic Jeans sigma_r^2 in the potential of halo + bulge + discs at
+  // their radii, times the variance a Gaussian keeps when redrawn above u =
+  // 0.95 v_esc / sigma, P5(u) / P3(u) (P_k: the chi distribution's cumulative
+  // with k degrees of freedom); and the halo-alone value (Hernquist 1990 eq.
+  // 10), which the discs and the bulge (m_b = 0.01) raise by ~60 % here.
+  // Measured: particles / model = 1.017 (9956 particles in pairs: noise
+  // ~1.5 %), model / alone = 1.51; margins 4 % and > 1.3.
+  const DiskGalaxyIc& g = small_galaxy();
+  const DiskGalaxyStructure& s = g.structure;
+  const GalaxyPotential pot(s);
+  const Hernquist& h = pot.halo();
+  const JeansDispersion total([&](double r) { return h.density(r); },
+                              [&](double r) { return pot.spherical_mass_within(r); }, s.G, 1e-3,
+                              s.cut_radius);
+  const auto kept_variance = [](double u) {
+    const double tail = std::sqrt(2 / kPi) * u * std::exp(-0.5 * u * u);
+    const double p3 = std::erf(u / std::sqrt(2.0)) - tail;
+    return (p3 - tail * u * u / 3) / p3;
+  };
+  const auto [a, b] = range_of(g, 1);
+  double v2 = 0, model = 0, alone = 0, n = 0;
+  for (std::size_t i = a; i < b; ++i) {
+    const double r = g.ic.store.pos[i].norm();
+    if (r < 5 || r > 20) continue;
+    const double sigma2 = total(r);
+    const double u = 0.95 * std::sqrt(2 * std::abs(pot.spherical_potential(r)) / sigma2);
+    v2 += g.ic.store.vel[i].squaredNorm() / 3, model += sigma2 * kept_variance(u);
+    alone += h.isotropic_dispersion2(r, s.G), n += 1;
+  }
+  EXPECT_GT(n, 5000);
+  EXPECT_NEAR(v2 / model, 1.0, 0.04);
+  EXPECT_GT(model / alone, 1.3);
 }
 
 TEST(DiskGalaxy, GasHeightsFollowTheHydrostaticSolution) {
