@@ -77,9 +77,16 @@ std::array<std::size_t, 4> component_counts(const DiskGalaxyOptions& o,
                      " particles for the " + std::to_string(shared) +
                      " components without --n-halo/--n-disk/--n-gas/--n-bulge (raise --n)");
   const double per_mass = static_cast<double>(o.n - given_total) / shared_mass;
+  int largest = -1;
+  std::size_t shared_total = 0;
   for (int t = 0; t < 4; ++t)
-    if (given[t] == 0 && mass[t] > 0)
+    if (given[t] == 0 && mass[t] > 0) {
       n[t] = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(mass[t] * per_mass)));
+      shared_total += n[t];
+      if (largest < 0 || n[t] > n[largest]) largest = t;
+    }
+  // The rounding remainder goes to the largest share, so that the total is --n.
+  n[largest] = n[largest] + (o.n - given_total) - shared_total;
   return n;
 }
 

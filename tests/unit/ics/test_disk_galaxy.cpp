@@ -179,7 +179,7 @@ TEST(DiskGalaxy, SharedCountsGiveEqualParticleMasses) {
   EXPECT_EQ(g.count[3], 0u);
   const auto [h0, h1] = range_of(g, 1);
   const auto [d0, d1] = range_of(g, 2);
-  EXPECT_NEAR(g.count[1] + g.count[2], 29000.0, 1.0);
+  EXPECT_EQ(g.count[1] + g.count[2], 29000u);
   EXPECT_NEAR(g.ic.store.mass[h0] / g.ic.store.mass[d0], 1.0, 1e-3);  // rounding of the counts
 }
 
