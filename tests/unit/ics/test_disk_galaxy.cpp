@@ -383,6 +383,44 @@ TEST(DiskGalaxy, GasHeightsFollowTheHydrostaticSolution) {
   EXPECT_LT(D * std::sqrt(n), 1.63);
 }
 
+TEST(DiskGalaxy, GasRotationHasThePressureGradient) {
+  // v_phi^2 - v_c^2(R, z) of the gas against c_s^2 R d ln rho / dR at its (R,
+  // |z|), from isothermal layers solved here at R -+ 0.02 R_d, summed over
+  // 200 particles in 0.5 .. 3 R_d (the term is ~0.3 % of v_c^2: -112
+  // (km/s)^2 on average; the halo pairs leave the gas's bulk velocity at
+  // ~0.01 km/s). Measured: ratio 1.0035; margin 10 %.
+  const DiskGalaxyIc& g = small_galaxy();
+  const DiskGalaxyStructure& s = g.structure;
+  const GalaxyPotential pot(s);
+  const double Rd = s.scale_length;
+  const StellarDiskField stars(Rd, s.scale_height, s.star_mass / (2 * kPi * Rd * Rd), s.G,
+                               s.disk_cut, 20 * s.scale_height);
+  const std::vector<double> z = z_grid(20 * s.scale_height, 2048);
+  const auto ln_rho = [&](double R, double h) {
+    const double sg = s.gas_mass / (2 * kPi * Rd * Rd) * std::exp(-R / Rd);
+    const IsothermalLayer L = isothermal_layer(z, sg, s.sound_speed2, s.G, [&](double y) {
+      return pot.spherical_vertical_field(R, y) + stars(R, y);
+    });
+    const std::size_t k = std::upper_bound(z.begin(), z.end(), h) - z.begin();
+    const double w = (h - z[k - 1]) / (z[k] - z[k - 1]);
+    return (1 - w) * L.ln_rho[k - 1] + w * L.ln_rho[k];
+  };
+  const auto [a, b] = range_of(g, 0);
+  double measured = 0, expected = 0;
+  int n = 0;
+  for (std::size_t i = a; i < b && n < 200; ++i) {
+    const Vec<3>& x = g.ic.store.pos[i];
+    const Vec<3>& v = g.ic.store.vel[i];
+    const double R = std::hypot(x[0], x[1]), h = std::abs(x[2]);
+    if (R < 0.5 * Rd || R > 3 * Rd) continue;
+    const double vphi = (x[0] * v[1] - x[1] * v[0]) / R, d = 0.02 * Rd;
+    measured += vphi * vphi - pot.vc2(R, h);
+    expected += s.sound_speed2 * R * (ln_rho(R + d, h) - ln_rho(R - d, h)) / (2 * d);
+    ++n;
+  }
+  EXPECT_NEAR(measured / expected, 1.0, 0.1);
+}
+
 TEST(DiskGalaxy, BadOptionsNameTheOption) {
   const auto message = [](auto change) {
     DiskGalaxyOptions o;
