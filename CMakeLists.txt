@@ -137,8 +137,11 @@ file(READ ${VIRIAL_UV_BACKGROUND_FILE} VIRIAL_UV_BACKGROUND_TEXT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VIRIAL_UV_BACKGROUND_FILE})
 configure_file(src/cooling/uv_background_table.cpp.in ${PROJECT_BINARY_DIR}/generated/uv_background_table.cpp @ONLY)
 target_sources(virial_cooling PRIVATE ${PROJECT_BINARY_DIR}/generated/uv_background_table.cpp)
+# Star formation: the laws and the stochastic conversion (the multiphase
+# model asks the cooling function for its hot phase's rates).
+virial_module(star_formation src/star_formation virial_cooling)
 virial_module(integrate src/integrate virial_gravity virial_sph virial_cosmology virial_sinks
-              virial_cooling virial_parallel)
+              virial_cooling virial_star_formation virial_parallel)
 virial_module(driver src/driver virial_integrate virial_io tomlplusplus::tomlplusplus)
 # Pictures (`virial render`): SPH projections and slices, PNG through Cairo.
 virial_module(render src/render virial_sph virial_io PkgConfig::CAIRO)

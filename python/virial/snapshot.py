@@ -23,7 +23,13 @@ FIELD_NAMES = {
     "ViscosityParameters": "viscosity_parameters", "DiffusionParameters": "diffusion_parameters",
     "Temperature": "temperatures", "ElectronAbundance": "electron_abundances",
     "NeutralHydrogenAbundance": "neutral_hydrogen_abundances", "Metallicity": "metallicities",
+    "StellarFormationTime": "stellar_formation_times", "InitialMasses": "initial_masses",
+    "StarFormationRates": "star_formation_rates",
 }
+
+# Datasets stored in fixed astronomical units (GADGET's), not code units:
+# name -> (the unit, its value in cgs, the cgs unit).
+_ASTRONOMICAL = {"StarFormationRates": ("Msun/yr", 1.98841e33 / 3.15576e7, "g/s")}
 
 # (U_L, U_M, U_t) exponents and the a- and h-scale exponents of the IC fields
 # for files without SWIFT's unit attributes (other codes' ICs; docs/interface.md §5).
@@ -204,6 +210,11 @@ class Snapshot:
     def _convert(self, values, dataset, attrs):
         if dataset == "ParticleIDs":
             return values
+        if dataset in _ASTRONOMICAL:
+            unit, cgs, cgs_unit_name = _ASTRONOMICAL[dataset]
+            if not self.physical:
+                return code_values(values, unit)
+            return with_units(values * cgs, cgs_unit_name)
         if not self.physical:  # stored numbers; their unit only described
             try:
                 dims, a_exp, h_exp = self._exponents(dataset, attrs)

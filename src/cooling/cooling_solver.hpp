@@ -40,6 +40,10 @@ class CoolingSolver {
   //! The net cooling time u / |du/dt| [code time] (+inf without net change,
   //! and for gas at the floor that would cool).
   virtual double cooling_time(double rho, double u, double z) const = 0;
+  //! The net heating rate du/dt (< 0 cools) of gas at physical rho and u at
+  //! redshift z [code units] (star formation's multiphase model asks it of
+  //! its hot phase).
+  virtual double net_heating(double rho, double u, double z) const = 0;
   //! Temperature and ionisation state of gas at rho and u (code units).
   virtual GasState state(double rho, double u, double z) const = 0;
   //! The parameters.

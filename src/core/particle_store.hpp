@@ -21,6 +21,7 @@ enum class FieldScope : std::uint8_t {
   All,       //!< every particle type
   GasOnly,   //!< only gas (allocated only when the store holds gas)
   SinkOnly,  //!< only sinks in files (PartType3); allocated for every particle, 0 for others
+  StarOnly,  //!< only stars in files (PartType4); allocated for every particle
 };
 
 //! Static description of one field of the store.
@@ -60,7 +61,7 @@ class ParticleStore {
   std::vector<double> mass;        //!< mass [M]
   std::vector<double> potential;   //!< specific gravitational potential [L^2/T^2]
   std::vector<std::uint64_t> id;   //!< unique particle ID
-  std::vector<ParticleType> type;  //!< gas, collisionless or sink
+  std::vector<ParticleType> type;  //!< gas, collisionless, sink or star
   std::vector<V>
       pos_at_build;  //!< position when the tree was last built [L] (rebuild test, restarts)
   // --- integrator state (not in snapshots; in checkpoints) ---
@@ -113,6 +114,19 @@ class ParticleStore {
   std::vector<double> accretion_radius;  //!< sink accretion radius [L]
   //! Sink spin: angular momentum of the accreted gas about the sink [M L^2/T].
   std::vector<V> spin;
+  // --- star fields (src/star_formation) ---
+  //! Stars: when they formed, the scale factor a in comoving runs and the
+  //! time t otherwise (GADGET's StellarFormationTime); 0 for other types.
+  std::vector<double> formation_time;
+  //! Stars: their mass at formation [M]. Gas in a run with star formation:
+  //! its mass before it formed any star, which sets the mass of each of its
+  //! stars, initial_mass / star_formation.generations (0 until the first
+  //! star-formation pass).
+  std::vector<double> initial_mass;
+  //! Gas: its star-formation rate [Msun/yr] at its last step (0 without star
+  //! formation); a star that a whole gas particle became keeps the rate it
+  //! formed at (not written: star files have no gas fields).
+  std::vector<double> sfr;
 
   //! Calls f(info, field_vector) for every field, in declaration order. This is
   //! the one list of fields; everything generic over fields goes through it.
@@ -290,6 +304,21 @@ class ParticleStore {
                 {2, 1, -1},
                 FS::SinkOnly},
       s.spin);
+    f(FieldInfo{"formation_time",
+                "StellarFormationTime",
+                "When the star formed: the scale factor a in comoving runs, the time t otherwise",
+                {0, 0, 1},
+                FS::StarOnly},
+      s.formation_time);
+    f(FieldInfo{"initial_mass", "InitialMasses", "Stellar mass at formation", {0, 1, 0},
+                FS::StarOnly},
+      s.initial_mass);
+    f(FieldInfo{"sfr",
+                "StarFormationRates",
+                "Star-formation rate of the gas particle in Msun/yr (not code units)",
+                {0, 0, 0},
+                FS::GasOnly},
+      s.sfr);
   }
 };
 

@@ -13,8 +13,11 @@ using Vec = Eigen::Matrix<double, Dim, 1>;
 using Vec3 = Eigen::Matrix<double, 3, 1>;
 
 //! Particle types as in GADGET/SWIFT: 0 gas, 1 collisionless (dark matter,
-//! stars), 3 sink particles (SWIFT's slot; src/sinks).
-enum class ParticleType : std::uint8_t { Gas = 0, Collisionless = 1, Sink = 3 };
+//! an IC file's stellar disc and bulge), 3 sink particles (SWIFT's slot;
+//! src/sinks), 4 stars formed from gas (GADGET's PartType4;
+//! src/star_formation). Stars are collisionless: everything but the gas
+//! passes treats them as type 1.
+enum class ParticleType : std::uint8_t { Gas = 0, Collisionless = 1, Sink = 3, Star = 4 };
 
 //! Number of GADGET particle types in a snapshot header.
 inline constexpr int kNumGadgetTypes = 6;

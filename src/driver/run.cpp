@@ -109,7 +109,8 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     if (!root) return;
     const UnitSystem units = p.units.system();
     stats.emplace((fs::path(st.out_dir) / "statistics.txt").string(), appending, cosmo,
-                  p.sinks.enabled, p.units.given() ? &units : nullptr, sim.cooling() != nullptr);
+                  p.sinks.enabled, p.units.given() ? &units : nullptr, sim.cooling() != nullptr,
+                  sim.star_formation() != nullptr);
     if (p.sinks.enabled)
       sink_log.emplace((fs::path(st.out_dir) / "sinks.txt").string(), appending, st.step,
                        p.units.given() ? std::optional(units) : std::nullopt);
@@ -157,6 +158,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     ScopedTimer t(sim.times().io);
     io::SnapshotMeta m = meta;
     m.time = sim.time();
+    m.star_formation = sim.star_formation() != nullptr;
     if (sim.cooling()) {
       const double a = clock.scale_factor(sim.time());
       m.derived_gas = [&sim, a](std::span<const double> rho, std::span<const double> u) {
@@ -215,9 +217,10 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   // |dE/E| is reported only where E_tot (+ E_radiated with cooling) is conserved: not in comoving
   // coordinates (the Layzer-Irvine term is not integrated), not for
   // isothermal or barotropic gas (the EOS radiates the work of compression)
-  // and not with sinks (accreted gas takes its internal energy along).
-  const bool energy_conserved =
-      !cosmo && !p.sinks.enabled && (!sim.hydro() || sim.hydro()->evolves_entropy());
+  // and not with sinks or star formation (accreted gas and new stars take
+  // the gas's internal energy along).
+  const bool energy_conserved = !cosmo && !p.sinks.enabled && !sim.star_formation() &&
+                                (!sim.hydro() || sim.hydro()->evolves_entropy());
   auto rel_error = [&](const Conserved& c) {
     return st.E_tot0 != 0 ? std::abs(c.E_tot() + c.E_radiated - st.E_tot0) / std::abs(st.E_tot0)
                           : 0.0;

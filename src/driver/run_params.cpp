@@ -88,6 +88,7 @@ void RunParams::validate() const {
         "); remove gravity.G or the [units] section");
   sinks.validate();
   cooling.validate();
+  star_formation.validate();
 }
 
 std::vector<BoundParam> bind(RunParams& p) {

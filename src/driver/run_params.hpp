@@ -51,12 +51,13 @@ struct RunParams {
   cosmology::CosmologyParams cosmology;
   sinks::SinkParams sinks;
   cooling::CoolingParams cooling;
+  star_formation::StarFormationParams star_formation;
 
   //! Calls f(section) for every section, in file order.
   template <class F>
   void for_each_section(F&& f) {
     f(ic), f(units), f(time), f(output), f(hydro), f(gravity), f(tree), f(cosmology), f(sinks),
-        f(cooling);
+        f(cooling), f(star_formation);
   }
   //! The keys the parameter file or a --set gave ("section.key"; not a row).
   std::vector<std::string> given;
@@ -66,9 +67,16 @@ struct RunParams {
   void resolve_units();
   //! The sections the physics reads.
   integrate::SimulationParams simulation() const {
-    return {time,  hydro,     gravity,
-            tree,  cosmology, units.given() ? units.system().hubble_100() : 0,
-            sinks, cooling,   units.given() ? std::optional(units.system()) : std::nullopt};
+    return {time,
+            hydro,
+            gravity,
+            tree,
+            cosmology,
+            units.given() ? units.system().hubble_100() : 0,
+            sinks,
+            cooling,
+            star_formation,
+            units.given() ? std::optional(units.system()) : std::nullopt};
   }
   //! Checks every row of every section once, and the cross-key rules.
   void validate() const;

@@ -9,11 +9,12 @@
 namespace virial::driver {
 
 std::string statistics_units_header(bool cosmological, bool sinks, const UnitSystem* units,
-                                    bool cooling) {
+                                    bool cooling, bool star_formation) {
   std::string line = "# units: - T T E E E E P P P J J J s -";
   if (cosmological) line += " - -";
   if (sinks) line += " M -";
   if (cooling) line += " E";
+  if (star_formation) line += " M";
   line += "; T time, E = M L^2/T^2, P = M L/T, J = M L^2/T";
   if (units) {
     const char* per_h = cosmological ? "/h" : "";
@@ -33,8 +34,12 @@ std::string statistics_units_header(bool cosmological, bool sinks, const UnitSys
 }
 
 StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmological, bool sinks,
-                             const UnitSystem* units, bool cooling)
-    : cosmological_(cosmological), sinks_(sinks), cooling_(cooling), path_(path) {
+                             const UnitSystem* units, bool cooling, bool star_formation)
+    : cosmological_(cosmological),
+      sinks_(sinks),
+      cooling_(cooling),
+      star_formation_(star_formation),
+      path_(path) {
   file_ = std::fopen(path.c_str(), append ? "a" : "w");
   if (!file_) {
     throw RuntimeFailure("cannot open '" + path + "' for writing: " + std::strerror(errno) +
@@ -43,9 +48,12 @@ StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmolog
   if (!append) {
     std::fprintf(
         file_,
-        "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active%s%s%s\n",
-        cosmological ? " a z" : "", sinks ? " mass n_sinks" : "", cooling ? " E_radiated" : "");
-    std::fputs(statistics_units_header(cosmological, sinks, units, cooling).c_str(), file_);
+        "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active%s%s%s%s\n",
+        cosmological ? " a z" : "", sinks ? " mass n_sinks" : "", cooling ? " E_radiated" : "",
+        star_formation ? " M_stars" : "");
+    std::fputs(
+        statistics_units_header(cosmological, sinks, units, cooling, star_formation).c_str(),
+        file_);
     std::fflush(file_);
   }
 }
@@ -64,6 +72,7 @@ void StatisticsLog::write(std::uint64_t step, double time, double dt, const Cons
   if (n >= 0 && cosmological_) n = std::fprintf(file_, " %.17g %.17g", a, 1.0 / a - 1.0);
   if (n >= 0 && sinks_) n = std::fprintf(file_, " %.17g %zu", c.mass, c.n_sinks);
   if (n >= 0 && cooling_) n = std::fprintf(file_, " %.17g", c.E_radiated);
+  if (n >= 0 && star_formation_) n = std::fprintf(file_, " %.17g", c.M_stars);
   if (n >= 0) n = std::fprintf(file_, "\n");
   if (n < 0 || std::fflush(file_) != 0) {
     throw RuntimeFailure("writing '" + path_ + "' failed: " + std::strerror(errno) +

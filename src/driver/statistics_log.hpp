@@ -23,7 +23,7 @@ using integrate::Conserved;
 //! is given (per h in cosmological runs) and, in cosmological runs, what
 //! time and the energies are there (docs/physics.md §22.3).
 std::string statistics_units_header(bool cosmological, bool sinks, const UnitSystem* units,
-                                    bool cooling = false);
+                                    bool cooling = false, bool star_formation = false);
 
 class StatisticsLog {
  public:
@@ -32,9 +32,11 @@ class StatisticsLog {
   //! `sinks`: two more, the total mass and the number of sinks ("Sinks").
   //! `units`: the run's [units] (null: code units without cgs factors).
   //! `cooling`: one more, E_radiated, the net energy radiated since the start
-  //! (docs/interface.md "Cooling"), last.
+  //! (docs/interface.md "Cooling"); `star_formation`: one more after it,
+  //! M_stars, the mass in star particles.
   StatisticsLog(const std::string& path, bool append, bool cosmological = false, bool sinks = false,
-                const UnitSystem* units = nullptr, bool cooling = false);
+                const UnitSystem* units = nullptr, bool cooling = false,
+                bool star_formation = false);
   ~StatisticsLog();
   StatisticsLog(const StatisticsLog&) = delete;
   StatisticsLog& operator=(const StatisticsLog&) = delete;
@@ -46,6 +48,7 @@ class StatisticsLog {
   bool cosmological_ = false;
   bool sinks_ = false;
   bool cooling_ = false;
+  bool star_formation_ = false;
   std::FILE* file_ = nullptr;
   std::string path_;
 };

@@ -71,7 +71,10 @@ BinStep Simulation<Dim>::step_bins(double target) {
   compute_forces(/*first=*/false, active_, params_.time.refresh_neighbours);
   if (distributed()) r.n_active = comm_->allreduce(std::uint64_t{r.n_active}, parallel::Op::Sum);
   close_kicks();
-  cool(active_, 0.0);
+  const std::vector<std::uint8_t> multiphase = star_forming_gas(active_, 0.0);
+  cool(active_, 0.0, multiphase);
+  form_stars(active_, 0.0);
+  active_.resize(store_.size(), 0);  // stars spawned now end no step
   sink_pass(active_);
   update_internal_energy();
   r.dt = time_ - t_before;

@@ -56,32 +56,20 @@ double Simulation<Dim>::physical_energy(std::size_t i) const {
 }
 
 template <int Dim>
-void Simulation<Dim>::cool(std::span<const std::uint8_t> active, double dt) {
+void Simulation<Dim>::cool(std::span<const std::uint8_t> active, double dt,
+                           std::span<const std::uint8_t> skip) {
   if (!cooling_) return;  // alike on every process
   ScopedTimer t(times_.integrate);
   const std::size_t n = hydro_on() ? store_.size() : 0;
   const double a = coord_.scale_factor(time_);
   const double z = coord_.comoving() ? 1.0 / a - 1.0 : 0.0;
-  // The physical time of each particle's step: `dt` for global steps; the
-  // step from ti_begin to now in the time bins (in comoving runs the cosmic
-  // time between its ends, one per step length).
-  std::map<Tick, double> cosmic;
-  auto step_of = [&](std::size_t i) {
-    if (active.empty()) return dt;
-    const Tick len = store_.ti_end[i] - store_.ti_begin[i];
-    if (!coord_.comoving()) return line_.span(len);
-    auto [it, fresh] = cosmic.try_emplace(len, 0.0);
-    if (fresh)
-      it->second = coord_.time(line_.time(ti_now_)) - coord_.time(line_.time(ti_now_ - len));
-    return it->second;
-  };
   std::vector<std::size_t> todo;
-  std::vector<double> steps;
   for (std::size_t i = 0; i < n; ++i) {
     if (store_.type[i] != ParticleType::Gas || (!active.empty() && !active[i])) continue;
+    if (!skip.empty() && skip[i]) continue;
     todo.push_back(i);
-    steps.push_back(step_of(i));
   }
+  const std::vector<double> steps = physical_steps(active, dt, todo);
   // Comoving runs: the physical density falls as a^-3 along the step (the
   // comoving one is held at its end value), so the rates see -3 H.
   const double dlnrho_dt = coord_.comoving() ? -3 * coord_.background().hubble(a) : 0.0;
@@ -123,7 +111,8 @@ void Simulation<Dim>::cooling_timesteps(std::span<double> crit, bool starting_on
   template void Simulation<Dim>::setup_cooling();                             \
   template double Simulation<Dim>::physical_density(std::size_t) const;       \
   template double Simulation<Dim>::physical_energy(std::size_t) const;        \
-  template void Simulation<Dim>::cool(std::span<const std::uint8_t>, double); \
+  template void Simulation<Dim>::cool(std::span<const std::uint8_t>, double,  \
+                                      std::span<const std::uint8_t>);         \
   template void Simulation<Dim>::cooling_timesteps(std::span<double>, bool) const;
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE

@@ -23,6 +23,7 @@ Conserved measure(const ParticleStore<Dim>& s, std::span<const double> potential
     c.E_kin += 0.5 * m * v.squaredNorm();
     c.mass += m;
     c.n_sinks += s.type[i] == ParticleType::Sink;
+    if (s.type[i] == ParticleType::Star) c.M_stars += m;
     c.E_pot += 0.5 * m * potential[i];
     if (gas && s.type[i] == ParticleType::Gas) c.E_int += m * s.u[i];
     const Vec3 mom = m * v;

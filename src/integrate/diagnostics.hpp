@@ -18,6 +18,7 @@ struct Conserved {
   //! Net energy radiated by cooling since the start (Simulation::radiated;
   //! not a sum over particles): E_tot + E_radiated is conserved.
   double E_radiated = 0;
+  double M_stars = 0;  //!< total mass of the star particles
   //! E_kin + E_int + E_pot.
   double E_tot() const { return E_kin + E_int + E_pot; }
 };

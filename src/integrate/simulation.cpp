@@ -70,6 +70,17 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   }
   if (params_.cosmology.enabled) setup_comoving();
   setup_cooling();
+  // Star fields: zero for every particle that is not a star (gas keeps its
+  // initial mass, which sets the mass of its stars).
+  if (store_.formation_time.size() != n) store_.formation_time.assign(n, 0.0);
+  if (store_.initial_mass.size() != n) store_.initial_mass.assign(n, 0.0);
+  if (store_.has_gas_fields() && store_.sfr.size() != n) store_.sfr.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (store_.type[i] == ParticleType::Star) continue;
+    store_.formation_time[i] = 0;
+    if (store_.type[i] != ParticleType::Gas) store_.initial_mass[i] = 0;
+  }
+  setup_star_formation();
 }
 
 template <int Dim>
@@ -165,7 +176,9 @@ void Simulation<Dim>::step(double dt) {
   predict(0.5 * dt);
   compute_forces(/*first=*/false);
   correct(0.5 * dt);
-  cool({}, dt);
+  const std::vector<std::uint8_t> multiphase = star_forming_gas({}, dt);
+  cool({}, dt, multiphase);
+  form_stars({}, dt);
   sink_pass({});
   update_internal_energy();
 }
@@ -437,7 +450,7 @@ Conserved Simulation<Dim>::conserved() const {
                     c.L[2],
                     c.mass,
                     static_cast<double>(c.n_sinks),
-                    0};
+                    c.M_stars};
     comm_->allreduce(std::span<double>(v, 12), parallel::Op::Sum);
     c = Conserved{v[0],
                   v[1],
@@ -446,6 +459,7 @@ Conserved Simulation<Dim>::conserved() const {
                   {v[6], v[7], v[8]},
                   v[9],
                   static_cast<std::size_t>(v[10])};
+    c.M_stars = v[11];
     if (coord_.comoving()) comoving_scale(c);
     c.E_radiated = radiated_;
     return c;

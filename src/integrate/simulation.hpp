@@ -25,6 +25,7 @@
 #include "parallel/domain.hpp"
 #include "parallel/halo.hpp"
 #include "sph/hydro_solver.hpp"
+#include "star_formation/star_formation_solver.hpp"
 #include "tree/octree.hpp"
 
 namespace virial::integrate {
@@ -141,6 +142,10 @@ class Simulation {
   const sph::HydroSolver<Dim>* hydro() const { return hydro_.get(); }
   //! The cooling solver (null without cooling: cooling.enabled = false).
   const cooling::CoolingSolver* cooling() const { return cooling_.get(); }
+  //! The star-formation law (null without star formation).
+  const star_formation::StarFormationSolver* star_formation() const {
+    return star_formation_.get();
+  }
   //! Net energy radiated by cooling since the start (radiated minus heating
   //! gained; over all processes, alike on each) [code units].
   double radiated() const { return radiated_; }
@@ -246,8 +251,27 @@ class Simulation {
   double physical_energy(std::size_t i) const;
   //! Cools the gas particles with active[i] != 0 over their step that ends
   //! now (all gas, over `dt`, when empty), at fixed density: A scales with u;
-  //! adds the energy lost to radiated(). Collective.
-  void cool(std::span<const std::uint8_t> active, double dt);
+  //! adds the energy lost to radiated(). Skips the particles with
+  //! skip[i] != 0 (the multiphase gas of star formation). Collective.
+  void cool(std::span<const std::uint8_t> active, double dt,
+            std::span<const std::uint8_t> skip = {});
+  //! The physical length of the step that ends now of each particle
+  //! todo[k]: `dt` for global steps (active empty), else its step in the
+  //! time bins (in comoving runs the cosmic time between its ends).
+  std::vector<double> physical_steps(std::span<const std::uint8_t> active, double dt,
+                                     std::span<const std::size_t> todo) const;
+  // Star formation (integrate/star_formation_hooks.cpp).
+  void setup_star_formation();
+  //! The law's verdict on the active gas (all gas when empty) at the end of
+  //! its step: each one's rate (sfr, and its specific rate for form_stars)
+  //! and, for multiphase gas, the relaxation of u to u_eff over the step
+  //! (the energy change to radiated()). Returns 1 per multiphase particle
+  //! (empty without star formation). Collective.
+  std::vector<std::uint8_t> star_forming_gas(std::span<const std::uint8_t> active, double dt);
+  //! Turns the active star-forming gas into stars, stochastically
+  //! (star_formation/stochastic.hpp); appends the spawned stars to the
+  //! store and rebuilds the tree when any formed. Collective.
+  void form_stars(std::span<const std::uint8_t> active, double dt);
   //! Lowers `crit` (in the integration variable) to timestep_fraction times
   //! the net cooling time of each gas particle (only those starting a step
   //! now when `starting_only`).
@@ -288,6 +312,9 @@ class Simulation {
   std::unique_ptr<sph::HydroSolver<Dim>> hydro_;
   std::unique_ptr<gravity::GravitySolver> gravity_;
   std::unique_ptr<cooling::CoolingSolver> cooling_;
+  std::unique_ptr<star_formation::StarFormationSolver> star_formation_;
+  //! Per particle: rho_dot_* / rho [1 / code time] of the last star_forming_gas pass.
+  std::vector<double> sf_rate_;
   double radiated_ = 0;
   sph::DensityStats density_stats_;
   ParticleStore<Dim> store_;

@@ -10,6 +10,7 @@
 #include "integrate/time_params.hpp"
 #include "sinks/sink_params.hpp"
 #include "sph/hydro_params.hpp"
+#include "star_formation/star_formation_params.hpp"
 #include "tree/tree_run_params.hpp"
 
 namespace virial::integrate {
@@ -24,6 +25,7 @@ struct SimulationParams {
   double hubble0 = 0;
   sinks::SinkParams sinks;
   cooling::CoolingParams cooling;
+  star_formation::StarFormationParams star_formation;
   //! The run's physical units ([units] or the IC file's /Units); none: code units.
   std::optional<UnitSystem> units;
 };

@@ -25,13 +25,19 @@ using h5::Handle;
 // switch's per-particle state (alpha_visc, div_v_prev, t_div_v_prev,
 // visc_limiter) and the conduction switch (alpha_cond and its source); 7:
 // the energy radiated by cooling (ERadiated; 0 for older formats, whose
-// runs had no cooling).
+// runs had no cooling); 8: stars (type 4) and the store's formation_time,
+// initial_mass and sfr (0 for older formats, whose runs had no star formation).
 // Formats 4 and 5 are read too: force_cost of format 4 is 0 (never measured:
 // unit cost until the next evaluation), and without the switches' state
 // their runs (balsara or constant viscosity, no conduction, the only ones
 // those versions had) continue as they were.
-constexpr std::int64_t kFormatVersion = 7;
+constexpr std::int64_t kFormatVersion = 8;
 constexpr std::int64_t kOldestReadable = 4;
+
+//! The store members that format 8 added (stars and star formation).
+bool is_star_formation_state(std::string_view member) {
+  return member == "formation_time" || member == "initial_mass" || member == "sfr";
+}
 
 //! The store members that format 6 added (the viscosity switch's state).
 bool is_viscosity_state(std::string_view member) {
@@ -182,6 +188,8 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
         if (version < 6 && is_viscosity_state(info.member)) return;  // 0: not read by their runs
         if (version < 6 && (info.member == "alpha_cond" || info.member == "alpha_cond_source"))
           return;  // resized: 0, the switch of a run without conduction
+        if (version < 8 && is_star_formation_state(info.member))
+          return;  // resized: 0, a run without stars
         fail("has no field " + name + " (written by an older virial? restart from a snapshot)");
       }
       auto di = h5::dataset_info(grp.get(), name);
@@ -201,7 +209,8 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
       }
     });
     for (auto t : s.type)
-      if (t != ParticleType::Gas && t != ParticleType::Collisionless && t != ParticleType::Sink)
+      if (t != ParticleType::Gas && t != ParticleType::Collisionless && t != ParticleType::Sink &&
+          t != ParticleType::Star)
         fail("holds an invalid particle type");
     store = std::move(s);
   } catch (const InputError&) {

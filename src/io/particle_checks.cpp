@@ -40,9 +40,11 @@ void validate_particles(const ParticleStore<Dim>& s, const std::string& what) {
     const std::string name(info.dataset);
     const bool gas_only = info.scope == FieldScope::GasOnly;
     const bool sink_only = info.scope == FieldScope::SinkOnly;
+    const bool star_only = info.scope == FieldScope::StarOnly;
     auto applies = [&](std::size_t i) {
       return (!gas_only || s.type[i] == ParticleType::Gas) &&
-             (!sink_only || s.type[i] == ParticleType::Sink);
+             (!sink_only || s.type[i] == ParticleType::Sink) &&
+             (!star_only || s.type[i] == ParticleType::Star);
     };
     if constexpr (detail::is_vec_v<T>) {
       std::size_t bad = 0, first = 0;

@@ -51,6 +51,8 @@ struct SnapshotMeta {
   //! Deflate level 1..9 of the particle datasets (chunked, shuffle filter
   //! first; output.compression "gzip:N"); 0 stores them uncompressed.
   int gzip_level = 0;
+  //! Runs with star formation: gas carries StarFormationRates (written only then).
+  bool star_formation = false;
   //! Empty, or the derived gas datasets of the gas particles with these
   //! densities and specific energies (as stored: comoving density in
   //! cosmological files), written after the store's fields.

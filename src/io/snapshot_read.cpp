@@ -396,16 +396,21 @@ void read_rows_into(const std::string& path, const OpenFile<Dim>& f, const RowRa
                      " particles of type " + std::to_string(t));
     Handle grp(H5Gopen2(file.get(), gname.c_str(), H5P_DEFAULT));
     if (!grp.valid()) fail(path, "/" + gname + " cannot be opened (damaged file?)");
-    // PartType3 with AccretionRadius: our sinks; other types 1..5: collisionless.
+    // PartType3 with AccretionRadius: our sinks; PartType4: stars (GADGET's
+    // new stars, with or without their formation times); types 1, 2, 3 and 5:
+    // collisionless.
     const bool sinks = t == 3 && h5::exists(grp.get(), "AccretionRadius");
+    const bool stars = t == 4;
     const auto ptype = t == 0  ? ParticleType::Gas
                        : sinks ? ParticleType::Sink
+                       : stars ? ParticleType::Star
                                : ParticleType::Collisionless;
     for (std::size_t k = 0; k < n; ++k) s.type[offset + k] = ptype;
     s.for_each_field([&](const FieldInfo& info, auto& v) {
       if (info.dataset.empty()) return;
       if (info.scope == FieldScope::GasOnly && t != 0) return;
       if (info.scope == FieldScope::SinkOnly && !sinks) return;
+      if (info.scope == FieldScope::StarOnly && !stars) return;
       const std::string name(info.dataset);
       if (!h5::exists(grp.get(), name)) {
         if (info.member == "mass" && h.mass_table[t] > 0) {

@@ -15,7 +15,9 @@ namespace virial::io {
 namespace detail {
 
 void write_unit_attrs(hid_t dset, const FieldInfo& info, const SnapshotMeta& meta) {
-  const Dimensions dims = info.dims_at(meta.gamma);
+  // Comoving runs record a star's formation as the scale factor, a number.
+  const bool scale_factor = meta.omega0 > 0 && info.dataset == "StellarFormationTime";
+  const Dimensions dims = scale_factor ? Dimensions{} : info.dims_at(meta.gamma);
   const ScaleExponents e = scale_exponents(info.dataset, dims, meta);
   const double cgs = meta.units.to_cgs(dims);
   const double physical = cgs * (e.a != 0 ? std::pow(meta.time, e.a) : 1.0) *
@@ -67,6 +69,9 @@ ScaleExponents scale_exponents(std::string_view name, const Dimensions& dims,
       {"AngularMomentum", 0},                   // x x m p = (a x) x m v_pec
       {"ViscosityParameters", 0},               // dimensionless alpha
       {"DiffusionParameters", 0},               // the conduction switch, a number
+      {"StellarFormationTime", 0},              // the scale factor a, a number
+      {"InitialMasses", 0},
+      {"StarFormationRates", 0},  // Msun/yr, physical
   };
   for (const Entry& e : table)
     if (e.name == name) return {e.a, h};
@@ -90,6 +95,7 @@ void write_header(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& b
   n[0] = store.count(ParticleType::Gas);
   n[1] = store.count(ParticleType::Collisionless);
   n[3] = store.count(ParticleType::Sink);
+  n[4] = store.count(ParticleType::Star);
   h5::write_attr(hdr.get(), "NumPart_ThisFile", n);
   if (piece.num_files == 1) {
     h5::write_attr(hdr.get(), "NumPart_Total", n);
@@ -153,6 +159,8 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
     if (info.dataset.empty()) return;
     if (info.scope == FieldScope::GasOnly && t != 0) return;
     if (info.scope == FieldScope::SinkOnly && t != 3) return;
+    if (info.scope == FieldScope::StarOnly && t != 4) return;
+    if (info.member == "sfr" && !meta.star_formation) return;
     if (v.size() != store.size())
       throw std::runtime_error("store field " + std::string(info.member) + " has " +
                                std::to_string(v.size()) + " entries for " +
@@ -214,7 +222,7 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
   write_header(file, store, box, meta, piece);
   write_units(file, meta.units);
   write_parameters(file, meta);
-  for (int t : {0, 1, 3}) {
+  for (int t : {0, 1, 3, 4}) {
     const auto want = static_cast<ParticleType>(t);
     std::vector<std::size_t> idx;
     for (std::size_t i = 0; i < store.size(); ++i)

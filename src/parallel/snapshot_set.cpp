@@ -26,6 +26,7 @@ void write_snapshot_set(const Communicator& comm, const std::string& path,
   piece.total[0] = store.count(ParticleType::Gas);
   piece.total[1] = store.count(ParticleType::Collisionless);
   piece.total[3] = store.count(ParticleType::Sink);
+  piece.total[4] = store.count(ParticleType::Star);
   comm.allreduce(std::span<std::uint64_t>(piece.total), Op::Sum);
   const std::string mine = io::written_piece_path(path, comm.rank(), P);
   try {

@@ -1,0 +1,164 @@
+#!/usr/bin/python3
+"""Runs with [star_formation] (docs/physics.md §28) through the command line:
+springel-hernquist without cooling is an input error (exit 2 naming
+star_formation.model and cooling.enabled); a uniform periodic box of gas at
+n_H = 1 cm^-3 (8 times the threshold) with primordial cooling forms star
+particles: statistics.txt ends with M_stars, the snapshots carry PartType4
+with StellarFormationTime and InitialMasses and the gas StarFormationRates
+(read by python/virial as .stars and .gas.star_formation_rates), gas plus
+stars keep the mass and the momentum of the box; a run stopped by SIGTERM
+and continued with `virial restart` ends bit-identical to the uninterrupted
+one (gas and stars); with mpirun, two processes form the same stars (the
+same IDs, masses and formation times: the draws hash the particle ID and
+the time) and the same gas.
+
+usage: test_star_formation_run.py VIRIAL_BINARY SOURCE_DIR
+"""
+import glob
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+import h5py
+import numpy as np
+
+from script_support import ENV, check, failures, gas_of
+
+VIRIAL, SRC = sys.argv[1], sys.argv[2]
+sys.path.insert(0, os.path.join(SRC, "python"))
+import virial as vpy  # noqa: E402
+
+MSUN, PC, KMS = 1.989e33, 3.085678e18, 1e5
+MP, KB, X = 1.67262192e-24, 1.380649e-16, 0.76
+
+
+def virial(*args):
+    return subprocess.run([VIRIAL, *args], capture_output=True, text=True, env=ENV)
+
+
+def stars_of(paths):
+    """PartType4's datasets of a snapshot (one file or the pieces of a set), by ID."""
+    parts = {}
+    for p in paths:
+        with h5py.File(p, "r") as f:
+            if "PartType4" not in f:
+                continue
+            for name, d in f["PartType4"].items():
+                parts.setdefault(name, []).append(d[...])
+    if not parts:
+        return {}
+    out = {k: np.concatenate(v) for k, v in parts.items()}
+    order = np.argsort(out["ParticleIDs"])
+    return {k: v[order] for k, v in out.items()}
+
+
+work = tempfile.mkdtemp(prefix="virial-starform-")
+ics = os.path.join(work, "ics.h5")
+# 8^3 particles 100 pc apart, n_H = 1 cm^-3 (rho in Msun / pc^3), at 1e4 K
+# for neutral gas (mu = 1.22), at rest.
+rho = 1.0 * MP / X / (MSUN / PC ** 3)
+u = KB * 1e4 / (2.0 / 3.0 * 1.22 * MP) / KMS ** 2
+r = virial("ic", "uniform", "--dim", "3", "--n", "512", "--box", "800", "--rho", repr(rho),
+           "--u", repr(u), "-o", ics)
+check(r.returncode == 0, "virial ic uniform writes the box: " + r.stderr[-200:])
+params = os.path.join(work, "params.toml")
+
+
+def write_params(cooling=True):
+    with open(params, "w") as f:
+        f.write(f'[ic]\nfile = "{ics}"\n[output]\ninterval = 50.0\n[time]\nt_end = 100.0\n'
+                "dt_max = 2.0\n[gravity]\nenabled = false\n"
+                f"[cooling]\nenabled = {'true' if cooling else 'false'}\n"
+                'function = "primordial"\nuv_background = false\n'
+                "[star_formation]\nenabled = true\n"
+                f"[units]\nlength_in_cm = {PC}\nmass_in_g = {MSUN}\nvelocity_in_cm_per_s = {KMS}\n")
+
+
+write_params(cooling=False)
+r = virial("run", params, "--out", os.path.join(work, "nocool"))
+msg = r.stdout + r.stderr
+check(r.returncode == 2 and "star_formation.model" in msg and "cooling.enabled" in msg,
+      f"springel-hernquist without cooling: exit 2 naming the keys ({msg.strip()[-200:]})")
+
+write_params()
+ref = os.path.join(work, "ref")
+r = virial("run", params, "--threads", "1", "--out", ref)
+check(r.returncode == 0, "the star-forming run succeeds: " + r.stderr[-300:])
+with open(os.path.join(ref, "statistics.txt")) as f:
+    header = f.readline().split()[1:]
+    units = f.readline()
+rows = np.loadtxt(os.path.join(ref, "statistics.txt"))
+col = {name: k for k, name in enumerate(header)}
+check(header[-1] == "M_stars" and units.split(";")[0].split()[-1] == "M",
+      "statistics.txt ends with M_stars, a mass")
+final = "snapshot_0002.h5"
+path = os.path.join(ref, final)
+gas, stars = gas_of([path]), stars_of([path])
+M0 = 512 * rho * 100.0 ** 3
+n_stars = len(stars.get("ParticleIDs", []))
+M_stars = stars["Masses"].sum() if n_stars else 0.0
+# Measured: ... stars, M_stars / M = ..., the box's mass to ...
+check(n_stars > 10 and abs(M_stars / rows[-1, col["M_stars"]] - 1) < 1e-12,
+      f"{n_stars} stars of {M_stars / M0:.4f} of the mass, as M_stars says")
+dm = abs(gas["Masses"].sum() + M_stars - M0) / M0
+p = np.abs((gas["Masses"][:, None] * gas["Velocities"]).sum(0)
+           + (stars["Masses"][:, None] * stars["Velocities"]).sum(0)).max()
+check(dm < 1e-13 and p < 1e-9 * M0, f"mass conserved to {dm:.1e}, momentum |p| = {p:.1e}")
+with h5py.File(path, "r") as f:
+    g4, g0 = f["PartType4"], f["PartType0"]
+    check("StellarFormationTime" in g4 and "InitialMasses" in g4
+          and "StarFormationRates" in g0 and "SmoothingLength" not in g4,
+          "PartType4 carries StellarFormationTime and InitialMasses, the gas StarFormationRates")
+    t_form = g4["StellarFormationTime"][:]
+    check(np.all((t_form > 0) & (t_form <= 100.0)), "formation times within the run")
+snap = vpy.read(path)
+im = np.sort(np.asarray(snap.stars.initial_masses))
+check(len(snap.stars) == n_stars and np.allclose(im, np.sort(stars["InitialMasses"]) * MSUN,
+                                                 rtol=1e-14)
+      and np.asarray(snap.stars.stellar_formation_times).max() > 0,
+      "python/virial reads .stars: initial_masses in g, stellar_formation_times")
+sfr = snap.gas.star_formation_rates
+check(str(getattr(sfr, "units", "")) == "g/s" and np.all(np.asarray(sfr) > 0),
+      f"python/virial reads StarFormationRates in g/s ({getattr(sfr, 'units', None)})")
+
+cut = os.path.join(work, "cut")
+proc = subprocess.Popen([VIRIAL, "run", params, "--threads", "1", "--out", cut],
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+stats = os.path.join(cut, "statistics.txt")
+deadline = time.time() + 300
+while time.time() < deadline and proc.poll() is None:
+    if os.path.exists(stats) and sum(1 for ln in open(stats) if ln[:1] != "#") >= 30:
+        break
+    time.sleep(0.01)
+proc.send_signal(signal.SIGTERM)
+proc.communicate(timeout=300)
+check(proc.returncode == 3 and not os.path.exists(os.path.join(cut, final)),
+      f"SIGTERM stops the run mid-way with a checkpoint (status {proc.returncode})")
+r = virial("restart", cut, "--threads", "1")
+check(r.returncode == 0, "virial restart continues the run: " + r.stderr[-300:])
+b, sb = gas_of([os.path.join(cut, final)]), stars_of([os.path.join(cut, final)])
+differ = [k for k in gas if not np.array_equal(gas[k], b[k])]
+differ += ["PartType4/" + k for k in stars if k not in sb or not np.array_equal(stars[k], sb[k])]
+check(not differ, f"restart with star formation: gas and stars bit-identical (differ: {differ})")
+
+if shutil.which("mpirun"):
+    two = os.path.join(work, "two")
+    r = subprocess.run(["mpirun", "-np", "2", VIRIAL, "run", params, "--threads", "1", "--out",
+                        two], capture_output=True, text=True, env=ENV)
+    check(r.returncode == 0, "the run on 2 processes succeeds: " + r.stderr[-300:])
+    pieces = sorted(glob.glob(os.path.join(two, "snapshot_0002.*.hdf5")))
+    c, sc = gas_of(pieces), stars_of(pieces)
+    differ = [k for k in gas if k not in c or not np.array_equal(gas[k], c[k])]
+    differ += ["PartType4/" + k for k in stars
+               if k not in sc or not np.array_equal(stars[k], sc[k])]
+    check(not differ, f"2 processes: gas and stars bit-identical to one (differ: {differ})")
+
+if failures:
+    print(f"{len(failures)} check(s) failed")
+    sys.exit(1)
+print("all checks passed")
+shutil.rmtree(work)
