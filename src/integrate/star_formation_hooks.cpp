@@ -36,12 +36,13 @@ void Simulation<Dim>::setup_star_formation() {
     throw InputError(
         "star_formation.enabled = true with sinks.enabled = true: a run forms either sinks or "
         "star particles from its gas; set one of them to false");
-  std::uint64_t largest = 0;
-  for (const std::uint64_t id : store_.id) largest = std::max(largest, id);
+  std::uint64_t largest = 0;  // of the gas: stars' IDs may carry a generation
+  for (std::size_t i = 0; i < store_.size(); ++i)
+    if (store_.type[i] == ParticleType::Gas) largest = std::max(largest, store_.id[i]);
   if (distributed()) largest = comm_->allreduce(largest, parallel::Op::Max);
   if (largest > sf::kLargestGasId)
     throw InputError("star_formation.enabled = true needs ParticleIDs below 2^56 (the top 8 bits "
-                     "number the stars a gas particle forms), and the IC file has ID " +
+                     "number the stars a gas particle forms), and the IC file has gas ID " +
                      std::to_string(largest) + "; renumber the particles");
   const double h = params_.cosmology.enabled ? params_.cosmology.h : 1.0;
   star_formation_ = sf::make_star_formation_solver(
@@ -130,8 +131,9 @@ void Simulation<Dim>::form_stars(std::span<const std::uint8_t> active, double dt
     const double p = sf::conversion_probability(store_.mass[i], m_star, sf_rate_[i], steps[k]);
     if (!(sf::uniform_draw(store_.id[i], time_) < p)) continue;
     ++changed;
-    // The star keeps the gas particle's position and velocity: mass and
-    // momentum move exactly; its next kicks are gravity's only.
+    // The star keeps the gas particle's position, velocity and acceleration:
+    // mass and momentum move exactly, and its opening kick completes the
+    // pair forces of the last SPH pass (gravity's only from its next step).
     std::size_t s = i;
     if (store_.mass[i] > 1.5 * m_star) {  // a new particle; the gas keeps the rest
       const auto spawned = static_cast<std::uint64_t>(
@@ -148,7 +150,6 @@ void Simulation<Dim>::form_stars(std::span<const std::uint8_t> active, double dt
     store_.type[s] = ParticleType::Star;
     store_.formation_time[s] = born;
     store_.initial_mass[s] = store_.mass[s];
-    store_.acc[s] = store_.acc_grav[s];
   }
   if (distributed()) changed = comm_->allreduce(changed, parallel::Op::Sum);
   if (changed == 0) return;

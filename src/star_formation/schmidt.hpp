@@ -30,6 +30,8 @@ class Schmidt {
 
   //! The physical threshold density [g/cm^3].
   double threshold_density() const { return rho_th_; }
+  //! The law leaves the gas one phase.
+  bool multiphase_at(double) const { return false; }
   //! The free-fall time of gas of density rho [s].
   static double free_fall_time(double rho) {
     return std::sqrt(3 * std::numbers::pi / (32 * kNewtonG_cgs * rho));

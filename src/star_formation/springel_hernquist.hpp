@@ -42,6 +42,8 @@ class SpringelHernquist {
 
   //! The physical threshold density rho_th [g/cm^3].
   double threshold_density() const { return rho_th_; }
+  //! Gas denser than rho_th is multiphase.
+  bool multiphase_at(double rho) const { return rho >= rho_th_; }
   //! The specific energies [erg/g] of the supernovae, the clouds and gas at 10^4 K.
   double u_sn() const { return u_sn_; }
   double u_c() const { return u_c_; }

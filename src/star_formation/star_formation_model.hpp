@@ -15,7 +15,9 @@ namespace virial::star_formation {
 //! A law in cgs, made from the parameters, the adiabatic index and the
 //! cooling of gas without a UV background: its physical threshold density,
 //! and its verdict on gas of density rho and specific energy u;
-//! needs_primordial_cooling: the law asks the primordial cooling function.
+//! needs_primordial_cooling: the law asks the primordial cooling function;
+//! multiphase_at(rho): its multiphase model holds gas of density rho (which
+//! the cooling then neither updates nor limits the steps of).
 template <class M>
 concept StarFormationModel =
     std::constructible_from<M, const StarFormationParams&, double, const GasRates&> &&
@@ -23,6 +25,7 @@ concept StarFormationModel =
   { M::name } -> std::convertible_to<std::string_view>;
   { M::needs_primordial_cooling } -> std::convertible_to<bool>;
   { m.threshold_density() } -> std::same_as<double>;
+  { m.multiphase_at(rho) } -> std::same_as<bool>;
   { m.evaluate(rho, u, rates) } -> std::same_as<StarFormingGas>;
 };
 

@@ -56,6 +56,9 @@ class Solver final : public StarFormationSolver {
     g.u_eff /= units_.energy_in_erg_per_g;
     return g;
   }
+  bool multiphase_at(double rho) const override {
+    return model_.multiphase_at(rho * units_.density_in_g_per_cm3);
+  }
   double threshold_density() const override {
     return model_.threshold_density() / units_.density_in_g_per_cm3;
   }

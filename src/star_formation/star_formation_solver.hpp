@@ -17,6 +17,9 @@ class StarFormationSolver {
   //! units) at redshift z: specific_rate per code time, u_eff in code units,
   //! relax_time in code time.
   virtual StarFormingGas evaluate(double rho, double u, double z) const = 0;
+  //! True when the law's multiphase model holds gas of physical density
+  //! rho (code units): its energy is the model's, not the cooling's.
+  virtual bool multiphase_at(double rho) const = 0;
   //! The physical threshold density [code units].
   virtual double threshold_density() const = 0;
   //! A mass rate in code units in Msun/yr.

@@ -88,16 +88,17 @@ TEST(StarFormationRun, SpringelHernquistWithoutCoolingNamesTheKeys) {
 }
 
 TEST(StarFormationRun, UniformBoxFormsStarsAtTheModelsRateWithItsEffectivePressure) {
-  // SH03 for the SPH density of the box (n_H = 1.0000 within 1e-3 of the
-  // lattice's), with the cooling solver's net heating of the hot phase:
-  // x = 0.9486, t_* = 0.742 Gyr. Measured: total rate / model = 1 to
-  // 2e-16 (bound 1e-9; beta = 0.2 in the model here: 11 % off); pressure /
-  // P_eff - 1 = 1e-8 after 40 steps of 5 Myr (relaxation time 3.4 Myr;
-  // bound 1e-4; without the relaxation: the pressure of 1e4 K gas, 0.3).
+  // After 60 time units (59 Myr, about 200 Courant steps) a gas particle's
+  // rate against SH03 written out here for its SPH density (n_H = 0.9401:
+  // stars hold 6 % of the mass), with the cooling solver's net heating of
+  // the hot phase: x = 0.8389, t_* = 0.782 Gyr. Measured: rate / model - 1 =
+  // 0 (bound 1e-9; the rate without its (1 - beta): 0.11); pressure / P_eff
+  // - 1 = -4.0e-6 (the relaxation time is 7 Myr; bound 1e-4; without the
+  // relaxation, cooled gas: -0.94).
   SimulationParams p = sf_params();
   Simulation<3> sim(p, box_of(1), kBox, 0.0);
   sim.start();
-  for (int k = 0; k < 40; ++k) sim.step(std::min(sim.timestep(), 5.0));
+  while (sim.time() < 60) sim.step(std::min(sim.timestep(), 60 - sim.time()));
   const auto& s = sim.store();
   std::size_t i = 0;
   while (s.type[i] != ParticleType::Gas) ++i;
@@ -118,32 +119,38 @@ TEST(StarFormationRun, UniformBoxFormsStarsAtTheModelsRateWithItsEffectivePressu
   const double P_eff = (kGamma - 1) * rho * ((1 - x) * u_h + x * u_c);
   const double P = s.pressure[i] * kUnits.mass_in_g / kUnits.length_in_cm /
                    std::pow(kUnits.time_in_s(), 2);
-  std::printf("n_H = %.4f, x = %.4f, t_* = %.3f Gyr, SFR %.6e vs %.6e Msun/yr, P/P_eff - 1 = %.2e\n",
-              kX * rho / kMp, x, t_star / kGyr, s.sfr[i], rate, P / P_eff - 1);
+  std::printf("n_H = %.4f, x = %.4f, t_* = %.3f Gyr, SFR / model - 1 = %.1e, P/P_eff - 1 = %.2e\n",
+              kX * rho / kMp, x, t_star / kGyr, s.sfr[i] / rate - 1, P / P_eff - 1);
   EXPECT_NEAR(s.sfr[i] / rate, 1.0, 1e-9);
   EXPECT_NEAR(P / P_eff, 1.0, 1e-4);
 }
 
 TEST(StarFormationRun, StellarMassIsTheIntegralOfTheRatesWithinPoissonNoise) {
-  // 512 gas particles, 2 generations, 60 steps of 5 Myr (300 Myr, about
-  // 0.4 t_*): each step's expected new stellar mass is sum m_i (1 -
-  // exp(-s_i dt)) over the gas at the draw (the rates the run reports, of
-  // the gas and of the particles that just became stars whole), its
-  // variance sum m_*^2 p (1 - p). Measured: M_stars = ... (bound 4 sigma).
-  // Mass and momentum to round-off: |dM| / M = ..., |p| / (M v_sound) = ...
+  // 512 gas particles, 2 generations, t_0^* = 0.1 Gyr with n_H,th = 0.13
+  // (t_* = 36 Myr), 20 time units (20 Myr, about 70 steps): each step's
+  // expected new stellar mass is sum p_i m_moved,i over the gas at the draw
+  // (the rates the run reports, of the gas and of the particles that just
+  // became stars whole), its variance sum m_moved^2 p (1 - p). Measured:
+  // 183 stars, M_stars = 2.975e6 Msun against 3.205e6 +- 0.228e6 (-1.0
+  // sigma; bound 4 sigma; p without its m / m_*: -6.8 sigma). Mass and
+  // momentum to round-off: |dM| / M = 2.6e-15 (bound 1e-13), |p| / sum m |v|
+  // = 1.6e-16 (bound 1e-12; the stars' next kick without the last SPH
+  // forces: 7e-4).
   SimulationParams p = sf_params();
+  p.star_formation.t_star_gyr = 0.1;
+  p.star_formation.density_threshold = 0.13;
   Simulation<3> sim(p, box_of(1), kBox, 0.0);
   sim.start();
   const double M0 = sim.conserved().mass;
   const double msun_yr = kUnits.mass_in_g / 1.98841e33 * 3.15576e7 / kUnits.time_in_s();
   const double m_star = sim.store().mass[0] / 2;  // every gas particle starts alike
   double expected = 0, variance = 0;
-  for (int k = 0; k < 60; ++k) {
+  while (sim.time() < 20) {
     // Each gas particle's mass at the draw, by ID (the step reorders the store).
     std::unordered_map<std::uint64_t, double> m_draw;
     for (std::size_t i = 0; i < sim.store().size(); ++i)
       if (sim.store().type[i] == ParticleType::Gas) m_draw[sim.store().id[i]] = sim.store().mass[i];
-    const double dt = std::min(sim.timestep(), 5.0);
+    const double dt = std::min(sim.timestep(), 20 - sim.time());
     sim.step(dt);
     const auto& s = sim.store();
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -162,14 +169,17 @@ TEST(StarFormationRun, StellarMassIsTheIntegralOfTheRatesWithinPoissonNoise) {
   const std::size_t n_stars = sim.store().count(ParticleType::Star);
   const double sigma = std::sqrt(variance);
   const double p_abs = std::sqrt(c.p[0] * c.p[0] + c.p[1] * c.p[1] + c.p[2] * c.p[2]);
+  double p_scale = 0;  // sum m |v|: the momenta that cancel
+  for (std::size_t i = 0; i < sim.store().size(); ++i)
+    p_scale += sim.store().mass[i] * sim.store().vel[i].norm();
   std::printf("%zu stars: M_stars = %.6e, expected %.6e +- %.3e (%.2f sigma); |dM|/M = %.1e, "
-              "|p| = %.1e\n",
+              "|p| / sum m |v| = %.1e\n",
               n_stars, c.M_stars, expected, sigma, (c.M_stars - expected) / sigma,
-              std::abs(c.mass - M0) / M0, p_abs);
+              std::abs(c.mass - M0) / M0, p_abs / p_scale);
   EXPECT_GT(n_stars, 100u);
   EXPECT_LT(std::abs(c.M_stars - expected), 4 * sigma);
   EXPECT_LT(std::abs(c.mass - M0) / M0, 1e-13);
-  EXPECT_LT(p_abs, 1e-9 * M0);
+  EXPECT_LT(p_abs, 1e-12 * p_scale);
   // Every ID once, the spawned stars' above 2^56.
   std::vector<std::uint64_t> ids(sim.store().id);
   std::sort(ids.begin(), ids.end());

@@ -11,7 +11,7 @@ namespace virial::star_formation {
 namespace {
 
 TEST(Schmidt, RateIsEfficiencyOverFreeFallTimeOfColdDenseGas) {
-  // t_ff = sqrt(3 pi / (32 G rho)) at n_H = 10: 1.64e7 yr (written out with
+  // t_ff = sqrt(3 pi / (32 G rho)) at n_H = 10: 1.419e7 yr (written out with
   // G = 6.6743e-8); the rate to 1e-12. Below n_H = 0.1 and above 15000 K: none.
   StarFormationParams p;
   p.model = "schmidt";
@@ -20,7 +20,7 @@ TEST(Schmidt, RateIsEfficiencyOverFreeFallTimeOfColdDenseGas) {
   const Schmidt law(p, 5.0 / 3.0, rates);
   const double rho = 10 * 1.67262192e-24 / 0.76;
   const double t_ff = std::sqrt(3 * std::numbers::pi / (32 * 6.6743e-8 * rho));
-  EXPECT_NEAR(t_ff / 3.15576e7, 1.64e7, 0.01e7);
+  EXPECT_NEAR(t_ff / 3.15576e7, 1.419e7, 0.001e7);
   EXPECT_NEAR(law.evaluate(rho, 1.0, rates).specific_rate * t_ff / 0.05, 1.0, 1e-12);
   EXPECT_FALSE(law.evaluate(rho, 1.0, rates).multiphase);
   EXPECT_EQ(law.evaluate(0.09 * 1.67262192e-24 / 0.76, 1.0, rates).specific_rate, 0.0);

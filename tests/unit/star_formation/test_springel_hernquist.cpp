@@ -96,10 +96,11 @@ TEST(SpringelHernquist, EffectivePressureFollowsTheSelfRegulatedCloudFraction) {
 }
 
 TEST(SpringelHernquist, CloudFractionIsTheRootOfTheSelfRegulation) {
-  // x solves y (1 - x)^2 = x; the code's form keeps its digits where
-  // SH03's (1 + 1/(2y) - sqrt(...)) loses them (y = 1e12: x = 1 - 1e-6).
-  // Measured max |y (1 - x)^2 / x - 1| = 4e-16 for y = 1e-6 .. 1e12;
-  // bound 1e-12.
+  // x solves y (1 - x)^2 = x: measured max |y (1 - x)^2 / x - 1| = 6e-16
+  // for y = 1e-6 .. 1e6 (bound 1e-12). At y = 1e12, where SH03's form
+  // 1 + 1/(2y) - sqrt(1/y + 1/(4y^2)) keeps 4 digits of 1 - x, the code's
+  // 4y / (1 + sqrt(1 + 4y))^2 has 1 - x = 1e-6 - 5e-13 (the series
+  // 1/sqrt(y) - 1/(2y)) to 1e-10 of it (the double's resolution of x).
   StarFormationParams p;
   p.density_threshold = 1;
   const GasRates none{[](double, double) { return 0.0; }, [](double, double) { return 0.0; }};
@@ -107,12 +108,15 @@ TEST(SpringelHernquist, CloudFractionIsTheRootOfTheSelfRegulation) {
   const double rho = model.threshold_density();
   const double scale = 2.1 * kGyr / (0.1 * kUsn - 0.9 * kUc);  // y per unit cooling at threshold
   double worst = 0;
-  for (double y = 1e-6; y <= 1e12; y *= 10) {
+  for (double y = 1e-6; y <= 1e6; y *= 10) {
     const double x = model.cold_fraction(rho, y / scale);
     worst = std::max(worst, std::abs(y * (1 - x) * (1 - x) / x - 1));
   }
   std::printf("max |y (1 - x)^2 / x - 1| = %.2e\n", worst);
   EXPECT_LT(worst, 1e-12);
+  const double w = 1 - model.cold_fraction(rho, 1e12 / scale);
+  std::printf("y = 1e12: (1 - x) / (1e-6 - 5e-13) - 1 = %.2e\n", w / (1e-6 - 5e-13) - 1);
+  EXPECT_NEAR(w / (1e-6 - 5e-13), 1.0, 1e-9);
   EXPECT_EQ(model.cold_fraction(rho, 0.0), 0.0);
 }
 
