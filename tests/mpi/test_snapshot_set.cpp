@@ -99,6 +99,10 @@ void expect_same_particles(const Loaded<3>& got, const ParticleStore<3>& all) {
       if (info.dataset.empty() || (info.scope == FieldScope::GasOnly && !gas)) return;
       // Sink fields are in files for sinks only (PartType3).
       if (info.scope == FieldScope::SinkOnly && all.type[j] != ParticleType::Sink) return;
+      // Star fields for stars only (PartType4); the gas's StarFormationRates
+      // in runs with star formation only.
+      if (info.scope == FieldScope::StarOnly && all.type[j] != ParticleType::Star) return;
+      if (info.member == "sfr") return;
       s.for_each_field([&](const FieldInfo& i2, const auto& v) {
         if constexpr (std::is_same_v<decltype(ref), decltype(v)>)
           if (i2.member == info.member && std::memcmp(&v[i], &ref[j], sizeof v[i]) != 0) ++bad;

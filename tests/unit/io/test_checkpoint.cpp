@@ -220,7 +220,7 @@ TEST(Checkpoint, FormatFourRestartsWithoutCosts) {
   // Only format 4 may lack the costs: a format-5 file without them is damaged.
   set_version(5, false);
   EXPECT_THROW(read_checkpoint(dir.str(), r, b), InputError);
-  for (const std::int64_t v : {3, 8}) {
+  for (const std::int64_t v : {3, 9}) {
     set_version(v, false);
     try {
       read_checkpoint(dir.str(), r, b);
@@ -252,6 +252,47 @@ TEST(Checkpoint, TheRadiatedEnergyRoundTripsAndFormatSixHasNone) {
     h5::write_attr(hdr.get(), "FormatVersion", std::int64_t{6});
   }
   EXPECT_EQ(read_checkpoint(dir.str(), r, b).E_radiated, 0.0);
+}
+
+TEST(Checkpoint, StarsRoundTripAndFormatSevenRestartsWithoutThem) {
+  // Format 8 carries stars (type 4) and the star-formation fields
+  // formation_time, initial_mass and sfr bit for bit; format 7 predates
+  // them: they read as 0; a format-8 file without them is damaged.
+  TempDir dir;
+  auto s = test::random_store<3>(6, 4, 8);
+  s.type[7] = ParticleType::Star;
+  ASSERT_GT(s.initial_mass[7], 0.0);  // random_store sets every field
+  write_checkpoint(dir.str(), s, Box<3>::open(), state(1.0, 1));
+  ParticleStore<3> r;
+  Box<3> b;
+  read_checkpoint(dir.str(), r, b);
+  EXPECT_EQ(r.type, s.type);
+  EXPECT_EQ(r.formation_time, s.formation_time);
+  EXPECT_EQ(r.initial_mass, s.initial_mass);
+  EXPECT_EQ(r.sfr, s.sfr);
+  const std::string path = dir.file("restart/checkpoint.h5");
+  {
+    h5::QuietErrors q;
+    h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    ASSERT_TRUE(f.valid());
+    for (const char* name : {"Store/formation_time", "Store/initial_mass", "Store/sfr"})
+      ASSERT_GE(H5Ldelete(f.get(), name, H5P_DEFAULT), 0);
+  }
+  EXPECT_THROW(read_checkpoint(dir.str(), r, b), InputError);
+  {
+    h5::QuietErrors q;
+    h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    h5::Handle hdr(H5Gopen2(f.get(), "Header", H5P_DEFAULT));
+    ASSERT_GE(H5Adelete(hdr.get(), "FormatVersion"), 0);
+    h5::write_attr(hdr.get(), "FormatVersion", std::int64_t{7});
+  }
+  read_checkpoint(dir.str(), r, b);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    EXPECT_EQ(r.formation_time[i], 0.0);
+    EXPECT_EQ(r.initial_mass[i], 0.0);
+    EXPECT_EQ(r.sfr[i], 0.0);
+  }
+  EXPECT_EQ(r.mass, s.mass);
 }
 
 TEST(Checkpoint, FormatFiveRestartsWithoutTheConductionSwitch) {

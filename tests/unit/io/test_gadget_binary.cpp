@@ -63,7 +63,9 @@ TEST_P(GadgetVariants, ReadsEveryEncoding) {
     const bool table = i >= 3 && i < 5;  // type 1 uses MassTable
     EXPECT_EQ(s.mass[i], table ? 0.5 : GadgetFixture::m(im));
     if (!table) ++im;
-    EXPECT_EQ(s.type[i], i < 3 ? ParticleType::Gas : ParticleType::Collisionless);
+    EXPECT_EQ(s.type[i], i < 3   ? ParticleType::Gas
+                         : i < 5 ? ParticleType::Collisionless
+                                 : ParticleType::Star);  // type 4: GADGET's new stars
   }
   for (int i = 0; i < 3; ++i) EXPECT_EQ(s.u[i], GadgetFixture::u(i));
   const auto f = inspect(dir.file("ic.gadget"));

@@ -82,7 +82,9 @@ TEST(ForeignHdf5, DoubleCoordinates64BitIdsAndOtherTypes) {
   ASSERT_EQ(in.store.size(), 6u);
   EXPECT_FALSE(in.store.has_gas_fields());
   EXPECT_EQ(in.store.id[1], 2000000000000000u);
-  for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(in.store.type[i], ParticleType::Collisionless);
+  // Types 1 and 2 collisionless, type 4 stars (GADGET's new stars).
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(in.store.type[i], ParticleType::Collisionless);
+  EXPECT_EQ(in.store.type[5], ParticleType::Star);
   EXPECT_EQ(in.store.mass[3], 0.5);  // type 2 from MassTable
   EXPECT_EQ(in.store.mass[5], 0.5);  // type 4 per particle
   EXPECT_EQ(in.store.pos[0][0], 0.125 + 0.0625);

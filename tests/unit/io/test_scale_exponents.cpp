@@ -120,7 +120,9 @@ TEST(ScaleExponents, EverySnapshotFieldIsListed) {
     EXPECT_NO_THROW(scale_exponents(info.dataset, info.dims_at(m.gamma), m)) << info.dataset;
     ++listed;
   });
-  EXPECT_EQ(listed, 15);  // with ViscosityParameters and DiffusionParameters
+  // With ViscosityParameters, DiffusionParameters and the star fields
+  // StellarFormationTime, InitialMasses, StarFormationRates.
+  EXPECT_EQ(listed, 18);
   EXPECT_THROW(scale_exponents("NoSuchField", {}, m), std::logic_error);
 }
 

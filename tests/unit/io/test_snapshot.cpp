@@ -63,9 +63,13 @@ void check_round_trip(std::size_t n_gas, std::size_t n_dm, bool gas_first) {
     ++n_fields_checked;
     for (std::size_t k = 0; k < order.size(); ++k) {
       const ParticleType t = in.store.type[k];
-      const bool applies = info.scope == FieldScope::All ||
-                           (info.scope == FieldScope::GasOnly && t == ParticleType::Gas) ||
-                           (info.scope == FieldScope::SinkOnly && t == ParticleType::Sink);
+      // StarFormationRates: written by runs with star formation only.
+      const bool applies =
+          info.scope == FieldScope::All ||
+          (info.scope == FieldScope::GasOnly && t == ParticleType::Gas &&
+           (info.member != "sfr" || meta.star_formation)) ||
+          (info.scope == FieldScope::SinkOnly && t == ParticleType::Sink) ||
+          (info.scope == FieldScope::StarOnly && t == ParticleType::Star);
       using T = typename Vt::value_type;
       if constexpr (std::is_same_v<T, double>) {
         if (applies)
@@ -127,6 +131,54 @@ TEST(Snapshot, SinksArePartType3WithTheirFields) {
     EXPECT_EQ(in.store.spin[k], sink ? s.spin[i] : Vec<3>::Zero());
     EXPECT_EQ(in.store.mass[k], s.mass[i]);
   }
+}
+
+TEST(Snapshot, StarsArePartType4WithTheirFields) {
+  // Gas, collisionless and two stars: stars go to /PartType4 with
+  // StellarFormationTime and InitialMasses (bit-identical) and come back as
+  // stars, after the collisionless particles; the star-only fields are not
+  // written elsewhere, nor the gas's StarFormationRates without star
+  // formation. In a cosmological file the formation time is a number (the
+  // scale factor): no unit exponents.
+  TempDir dir;
+  auto s = random_store<3>(5, 4, 98);
+  s.type[5] = ParticleType::Star;
+  s.type[7] = ParticleType::Star;
+  const std::string path = dir.file("stars.h5");
+  write_snapshot(path, s, Box<3>::open(), SnapshotMeta{});
+  const FileSummary f = inspect(path);
+  EXPECT_EQ(f.count[4], 2u);
+  EXPECT_EQ(f.count[1], 2u);
+  {
+    h5::QuietErrors q;
+    h5::Handle file = h5::open_readonly(path);
+    EXPECT_FALSE(h5::exists(file.get(), "/PartType1/StellarFormationTime"));
+    EXPECT_FALSE(h5::exists(file.get(), "/PartType0/InitialMasses"));
+    EXPECT_FALSE(h5::exists(file.get(), "/PartType0/StarFormationRates"));
+    EXPECT_TRUE(h5::exists(file.get(), "/PartType4/InitialMasses"));
+  }
+  const auto in = read_particles<3>(path);
+  ASSERT_EQ(in.store.size(), 9u);
+  const std::size_t order[9] = {0, 1, 2, 3, 4, 6, 8, 5, 7};
+  for (std::size_t k = 0; k < 9; ++k) {
+    const std::size_t i = order[k];
+    EXPECT_EQ(in.store.type[k], s.type[i]);
+    EXPECT_EQ(in.store.id[k], s.id[i]);
+    const bool star = s.type[i] == ParticleType::Star;
+    EXPECT_TRUE(same_bits(in.store.formation_time[k], star ? s.formation_time[i] : 0.0));
+    EXPECT_TRUE(same_bits(in.store.initial_mass[k], star ? s.initial_mass[i] : 0.0));
+  }
+  SnapshotMeta cosmo;
+  cosmo.omega0 = 0.3;
+  cosmo.time = 0.5;
+  cosmo.star_formation = true;
+  write_snapshot(dir.file("cosmo.h5"), s, Box<3>::open(), cosmo);
+  h5::QuietErrors q;
+  h5::Handle file = h5::open_readonly(dir.file("cosmo.h5"));
+  h5::Handle d(H5Dopen2(file.get(), "/PartType4/StellarFormationTime", H5P_DEFAULT));
+  ASSERT_TRUE(d.valid());
+  EXPECT_EQ(h5::read_attr_doubles(d.get(), "U_t exponent")->at(0), 0.0);
+  EXPECT_TRUE(h5::exists(file.get(), "/PartType0/StarFormationRates"));
 }
 
 TEST(Snapshot, PeriodicBoxCubicAndNonCubic) {
