@@ -43,8 +43,9 @@ double SpringelHernquist::cold_fraction(double rho, double cooling) const {
   if (!(cooling > 0)) return 0;  // a hot phase that does not cool forms no clouds
   const double t_star = t0_ * std::sqrt(rho_th_ / rho);
   const double y = t_star * cooling / (beta_ * u_sn_ - (1 - beta_) * u_c_);
-  // x = 1 + 1/(2y) - sqrt(1/y + 1/(4y^2)) loses its digits for large and
-  // small y; this is the same root of y (1 - x)^2 = x without a difference.
+  // x = 1 + 1/(2y) - sqrt(1/y + 1/(4y^2)) loses its digits for small y
+  // (its terms cancel); this is the same root of y (1 - x)^2 = x without a
+  // difference.
   const double s = 1 + std::sqrt(1 + 4 * y);
   return 4 * y / (s * s);
 }

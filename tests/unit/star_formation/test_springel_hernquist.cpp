@@ -38,11 +38,11 @@ GasRates primordial_rates(bool uv, double z) {
 
 TEST(SpringelHernquist, ThresholdDensityIsTheirEquation23) {
   // SH03 eq. 23 written out with the KWH96 primordial cooling of gas
-  // without a UV background at u_h = u_SN / (1 + A_0) + u_c:
-  // measured n_H = 0.1290 cm^-3 (the model's to 1e-15 of it); SH03 quote
-  // rho_th = 0.13 cm^-3 (n_H) for the same fiducial parameters; bound 5 %
-  // on that figure. t_0^* = 2.0 Gyr instead of 2.1: 0.1355 (5.0 % off,
-  // fails the 1e-12 equality).
+  // without a UV background at u_h = u_SN / (1 + A_0) + u_c: measured
+  // rho_th = 2.8674e-25 g/cm^3, n_H = 0.1303 cm^-3, x_th = 0.9047 (the
+  // model's equal to round-off; bound 1e-12). The figure quoted for SH03's
+  // fiducial parameters is n_H = 0.13 cm^-3; bound 5 % on it. x_th with
+  // A_0 in place of A_0 + 1: 2.1e-3 off.
   StarFormationParams p;
   const GasRates no_uv = primordial_rates(false, 0.0);
   const SpringelHernquist model(p, kGamma, no_uv);
@@ -64,8 +64,8 @@ TEST(SpringelHernquist, EffectivePressureFollowsTheSelfRegulatedCloudFraction) {
   // constant Lambda) makes y = t_* c rho / (beta u_SN - (1 - beta) u_c)
   // explicit; x from SH03's formula 1 + 1/(2y) - sqrt(1/y + 1/(4y^2)) and
   // P_eff = (gamma - 1) rho ((1 - x) u_h + x u_c) at 1 .. 1e4 rho_th.
-  // Measured max |P / P_ref - 1| = 3e-16 (x from 0.88 to 0.9999); bound
-  // 1e-10. u_h without its + u_c: 2e-3; A's exponent -4/5 as -1: 0.7.
+  // Measured max |P / P_ref - 1| = 8e-15; bound 1e-10. A's exponent -4/5
+  // as -1: 1.6.
   StarFormationParams p;
   p.density_threshold = 0.1;
   const double rho_th = 0.1 * kMp / kX;
@@ -96,11 +96,11 @@ TEST(SpringelHernquist, EffectivePressureFollowsTheSelfRegulatedCloudFraction) {
 }
 
 TEST(SpringelHernquist, CloudFractionIsTheRootOfTheSelfRegulation) {
-  // x solves y (1 - x)^2 = x: measured max |y (1 - x)^2 / x - 1| = 6e-16
-  // for y = 1e-6 .. 1e6 (bound 1e-12). At y = 1e12, where SH03's form
-  // 1 + 1/(2y) - sqrt(1/y + 1/(4y^2)) keeps 4 digits of 1 - x, the code's
-  // 4y / (1 + sqrt(1 + 4y))^2 has 1 - x = 1e-6 - 5e-13 (the series
-  // 1/sqrt(y) - 1/(2y)) to 1e-10 of it (the double's resolution of x).
+  // x solves y (1 - x)^2 = x: measured max |y (1 - x)^2 / x - 1| = 1.2e-13
+  // for y = 1e-6 .. 1e6 (bound 1e-12; at y = 1e6 the double's resolution
+  // of 1 - x = 1e-3); SH03's form 1 + 1/(2y) - sqrt(1/y + 1/(4y^2)), whose
+  // terms cancel for small y: 9.6e-6. At y = 1e12 1 - x = 1e-6 - 5e-13
+  // (the series 1/sqrt(y) - 1/(2y)) to 1.6e-11 (bound 1e-9).
   StarFormationParams p;
   p.density_threshold = 1;
   const GasRates none{[](double, double) { return 0.0; }, [](double, double) { return 0.0; }};
