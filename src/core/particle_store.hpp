@@ -310,9 +310,10 @@ class ParticleStore {
                 {0, 0, 1},
                 FS::StarOnly},
       s.formation_time);
-    f(FieldInfo{"initial_mass", "InitialMasses", "Stellar mass at formation", {0, 1, 0},
-                FS::StarOnly},
-      s.initial_mass);
+    f(
+        FieldInfo{
+            "initial_mass", "InitialMasses", "Stellar mass at formation", {0, 1, 0}, FS::StarOnly},
+        s.initial_mass);
     f(FieldInfo{"sfr",
                 "StarFormationRates",
                 "Star-formation rate of the gas particle in Msun/yr (not code units)",

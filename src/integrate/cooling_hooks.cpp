@@ -6,7 +6,6 @@
 //! rho_c / a^3, the physical u and the cosmic time of the step.
 #include <cmath>
 #include <limits>
-#include <map>
 #include <string>
 
 #include "core/dims.hpp"
@@ -109,12 +108,12 @@ void Simulation<Dim>::cooling_timesteps(std::span<double> crit, bool starting_on
   }
 }
 
-#define VIRIAL_INSTANTIATE(Dim)                                               \
-  template void Simulation<Dim>::setup_cooling();                             \
-  template double Simulation<Dim>::physical_density(std::size_t) const;       \
-  template double Simulation<Dim>::physical_energy(std::size_t) const;        \
-  template void Simulation<Dim>::cool(std::span<const std::uint8_t>, double,  \
-                                      std::span<const std::uint8_t>);         \
+#define VIRIAL_INSTANTIATE(Dim)                                              \
+  template void Simulation<Dim>::setup_cooling();                            \
+  template double Simulation<Dim>::physical_density(std::size_t) const;      \
+  template double Simulation<Dim>::physical_energy(std::size_t) const;       \
+  template void Simulation<Dim>::cool(std::span<const std::uint8_t>, double, \
+                                      std::span<const std::uint8_t>);        \
   template void Simulation<Dim>::cooling_timesteps(std::span<double>, bool) const;
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE

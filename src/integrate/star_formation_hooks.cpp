@@ -31,7 +31,8 @@ void Simulation<Dim>::setup_star_formation() {
     throw InputError("star_formation.enabled = true needs a 3D IC file (this one has Dimension = " +
                      std::to_string(Dim) + ")");
   if (!params_.hydro.enabled)
-    throw InputError("star_formation.enabled = true needs hydro.enabled = true (stars form from gas)");
+    throw InputError(
+        "star_formation.enabled = true needs hydro.enabled = true (stars form from gas)");
   if (params_.sinks.enabled)
     throw InputError(
         "star_formation.enabled = true with sinks.enabled = true: a run forms either sinks or "
@@ -41,13 +42,14 @@ void Simulation<Dim>::setup_star_formation() {
     if (store_.type[i] == ParticleType::Gas) largest = std::max(largest, store_.id[i]);
   if (distributed()) largest = comm_->allreduce(largest, parallel::Op::Max);
   if (largest > sf::kLargestGasId)
-    throw InputError("star_formation.enabled = true needs ParticleIDs below 2^56 (the top 8 bits "
-                     "number the stars a gas particle forms), and the IC file has gas ID " +
-                     std::to_string(largest) + "; renumber the particles");
+    throw InputError(
+        "star_formation.enabled = true needs ParticleIDs below 2^56 (the top 8 bits "
+        "number the stars a gas particle forms), and the IC file has gas ID " +
+        std::to_string(largest) + "; renumber the particles");
   const double h = params_.cosmology.enabled ? params_.cosmology.h : 1.0;
-  star_formation_ = sf::make_star_formation_solver(
-      p, params_.hydro.gamma, cooling::CodeUnits(*params_.units, h), params_.units->mass_in_g / h,
-      cooling_.get());
+  star_formation_ =
+      sf::make_star_formation_solver(p, params_.hydro.gamma, cooling::CodeUnits(*params_.units, h),
+                                     params_.units->mass_in_g / h, cooling_.get());
 }
 
 template <int Dim>
@@ -92,8 +94,7 @@ std::vector<std::uint8_t> Simulation<Dim>::star_forming_gas(std::span<const std:
   for (std::int64_t k = 0; k < m; ++k) {
     const std::size_t i = todo[k];
     const double u = physical_energy(i);
-    const star_formation::StarFormingGas g =
-        star_formation_->evaluate(physical_density(i), u, z);
+    const star_formation::StarFormingGas g = star_formation_->evaluate(physical_density(i), u, z);
     sf_rate_[i] = g.specific_rate;
     store_.sfr[i] = star_formation_->solar_masses_per_year(g.specific_rate * store_.mass[i]);
     if (!g.multiphase) continue;
@@ -160,12 +161,12 @@ void Simulation<Dim>::form_stars(std::span<const std::uint8_t> active, double dt
     rebuild_tree();
 }
 
-#define VIRIAL_INSTANTIATE(Dim)                                                            \
-  template void Simulation<Dim>::setup_star_formation();                                   \
-  template std::vector<double> Simulation<Dim>::physical_steps(                            \
-      std::span<const std::uint8_t>, double, std::span<const std::size_t>) const;          \
-  template std::vector<std::uint8_t> Simulation<Dim>::star_forming_gas(                    \
-      std::span<const std::uint8_t>, double);                                              \
+#define VIRIAL_INSTANTIATE(Dim)                                                   \
+  template void Simulation<Dim>::setup_star_formation();                          \
+  template std::vector<double> Simulation<Dim>::physical_steps(                   \
+      std::span<const std::uint8_t>, double, std::span<const std::size_t>) const; \
+  template std::vector<std::uint8_t> Simulation<Dim>::star_forming_gas(           \
+      std::span<const std::uint8_t>, double);                                     \
   template void Simulation<Dim>::form_stars(std::span<const std::uint8_t>, double);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE

@@ -389,7 +389,9 @@ void read_gadget_rows(const std::string& path, const RowRange& rows,
         }
         s.id[i] = es_id == 4 ? get<std::uint32_t>(p, ids.offset + 4 * src)
                              : get<std::uint64_t>(p, ids.offset + 8 * src);
-        s.type[i] = t == 0 ? ParticleType::Gas : t == 4 ? ParticleType::Star : ParticleType::Collisionless;
+        s.type[i] = t == 0   ? ParticleType::Gas
+                    : t == 4 ? ParticleType::Star
+                             : ParticleType::Collisionless;
         s.mass[i] = p.mass[t] > 0 ? p.mass[t]
                                   : real_at(p, mb->offset + es_m * (first_mass_of[t] + row), es_m);
         if (t == 0) s.u[i] = real_at(p, ub->offset + es_u * row, es_u);

@@ -26,7 +26,7 @@ class Schmidt {
       : efficiency_(p.efficiency),
         t_max_(p.temperature_threshold),
         rho_th_(density_of_hydrogen_number(p.density_threshold > 0 ? p.density_threshold
-                                                                  : kSchmidtDefaultThreshold)) {}
+                                                                   : kSchmidtDefaultThreshold)) {}
 
   //! The physical threshold density [g/cm^3].
   double threshold_density() const { return rho_th_; }

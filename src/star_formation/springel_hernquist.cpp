@@ -30,8 +30,8 @@ SpringelHernquist::SpringelHernquist(const StarFormationParams& p, double gamma,
   const double u_h = u_sn_ / (1 + a0_) + u_c_;
   const double lambda0 = -no_uv.net_heating(rho_ref, u_h) / rho_ref;
   const double x_th = 1 + (a0_ + 1) * (u_c_ - u_4_) / u_sn_;
-  rho_th_ = x_th / ((1 - x_th) * (1 - x_th)) * (beta_ * u_sn_ - (1 - beta_) * u_c_) /
-            (t0_ * lambda0);
+  rho_th_ =
+      x_th / ((1 - x_th) * (1 - x_th)) * (beta_ * u_sn_ - (1 - beta_) * u_c_) / (t0_ * lambda0);
 }
 
 double SpringelHernquist::hot_energy(double rho) const {

@@ -16,11 +16,11 @@ struct StarFormationParams {
   std::string model = "springel-hernquist";
   // Springel & Hernquist (2003): their fiducial parameters (GADGET's
   // MaxSfrTimescale, TempSupernova, TempClouds, FactorSN, FactorEVP).
-  double t_star_gyr = 2.1;               //!< t_0^*, the star-formation time scale at threshold [Gyr]
-  double supernova_temperature = 1e8;    //!< T_SN [K]: u_SN, the supernova energy per unit mass
-  double cloud_temperature = 1000;       //!< T_c [K]: u_c of the cold clouds
-  double beta = 0.1;                     //!< mass fraction of massive stars (returned at once)
-  double evaporation_a0 = 1000;          //!< A_0 of the cloud evaporation A = A_0 (rho/rho_th)^-4/5
+  double t_star_gyr = 2.1;             //!< t_0^*, the star-formation time scale at threshold [Gyr]
+  double supernova_temperature = 1e8;  //!< T_SN [K]: u_SN, the supernova energy per unit mass
+  double cloud_temperature = 1000;     //!< T_c [K]: u_c of the cold clouds
+  double beta = 0.1;                   //!< mass fraction of massive stars (returned at once)
+  double evaporation_a0 = 1000;        //!< A_0 of the cloud evaporation A = A_0 (rho/rho_th)^-4/5
   //! n_H [cm^-3] above which gas forms stars; 0: springel-hernquist derives
   //! it (their eq. 23), schmidt takes Stinson et al. (2006)'s 0.1.
   double density_threshold = 0;

@@ -48,9 +48,9 @@ class Solver final : public StarFormationSolver {
         cooling_(cooling) {}
 
   StarFormingGas evaluate(double rho, double u, double z) const override {
-    StarFormingGas g = model_.evaluate(rho * units_.density_in_g_per_cm3,
-                                       u * units_.energy_in_erg_per_g,
-                                       rates_of(cooling_, units_, gamma_, z));
+    StarFormingGas g =
+        model_.evaluate(rho * units_.density_in_g_per_cm3, u * units_.energy_in_erg_per_g,
+                        rates_of(cooling_, units_, gamma_, z));
     g.specific_rate *= units_.time_in_s;
     g.relax_time /= units_.time_in_s;
     g.u_eff /= units_.energy_in_erg_per_g;

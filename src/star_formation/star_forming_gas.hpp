@@ -13,8 +13,8 @@ struct StarFormingGas {
   //! The effective multiphase model holds this gas: its specific energy
   //! relaxes to u_eff over relax_time, in place of the ordinary cooling.
   bool multiphase = false;
-  double u_eff = 0;       //!< [erg/g]
-  double relax_time = 0;  //!< [s]
+  double u_eff = 0;          //!< [erg/g]
+  double relax_time = 0;     //!< [s]
   double cold_fraction = 0;  //!< x = rho_c / rho of the multiphase model
 };
 

@@ -6,11 +6,11 @@
 // mass and momentum; the checks that refuse a run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <unordered_map>
-#include <algorithm>
 
 #include "cooling/cooling_solver.hpp"
 #include "core/errors.hpp"
@@ -111,14 +111,14 @@ TEST(StarFormationRun, UniformBoxFormsStarsAtTheModelsRateWithItsEffectivePressu
   const double A = 1000 * std::pow(rho / rho_th, -0.8);
   const double u_h = u_sn / (1 + A) + u_c;
   const double t_star = 2.1 * kGyr * std::sqrt(rho_th / rho);
-  const double lambda = -cool->net_heating(s.rho[i], u_h / kEnergyUnit, 0.0) * kEnergyUnit /
-                        kUnits.time_in_s();
+  const double lambda =
+      -cool->net_heating(s.rho[i], u_h / kEnergyUnit, 0.0) * kEnergyUnit / kUnits.time_in_s();
   const double y = t_star * lambda / (0.1 * u_sn - 0.9 * u_c);
   const double x = 1 + 1 / (2 * y) - std::sqrt(1 / y + 1 / (4 * y * y));
   const double rate = 0.9 * x / t_star * s.mass[i] * kUnits.mass_in_g * 3.15576e7 / 1.98841e33;
   const double P_eff = (kGamma - 1) * rho * ((1 - x) * u_h + x * u_c);
-  const double P = s.pressure[i] * kUnits.mass_in_g / kUnits.length_in_cm /
-                   std::pow(kUnits.time_in_s(), 2);
+  const double P =
+      s.pressure[i] * kUnits.mass_in_g / kUnits.length_in_cm / std::pow(kUnits.time_in_s(), 2);
   std::printf("n_H = %.4f, x = %.4f, t_* = %.3f Gyr, SFR / model - 1 = %.1e, P/P_eff - 1 = %.2e\n",
               kX * rho / kMp, x, t_star / kGyr, s.sfr[i] / rate - 1, P / P_eff - 1);
   EXPECT_NEAR(s.sfr[i] / rate, 1.0, 1e-9);
@@ -154,8 +154,8 @@ TEST(StarFormationRun, StellarMassIsTheIntegralOfTheRatesWithinPoissonNoise) {
     sim.step(dt);
     const auto& s = sim.store();
     for (std::size_t i = 0; i < s.size(); ++i) {
-      const bool born_whole = s.type[i] == ParticleType::Star &&
-                              s.formation_time[i] == sim.time() && s.sfr[i] > 0;
+      const bool born_whole =
+          s.type[i] == ParticleType::Star && s.formation_time[i] == sim.time() && s.sfr[i] > 0;
       if (s.type[i] != ParticleType::Gas && !born_whole) continue;
       const double m = m_draw.at(s.id[i]);
       const double rate = s.sfr[i] / msun_yr / m;  // rho_dot_* / rho per code time
@@ -172,10 +172,11 @@ TEST(StarFormationRun, StellarMassIsTheIntegralOfTheRatesWithinPoissonNoise) {
   double p_scale = 0;  // sum m |v|: the momenta that cancel
   for (std::size_t i = 0; i < sim.store().size(); ++i)
     p_scale += sim.store().mass[i] * sim.store().vel[i].norm();
-  std::printf("%zu stars: M_stars = %.6e, expected %.6e +- %.3e (%.2f sigma); |dM|/M = %.1e, "
-              "|p| / sum m |v| = %.1e\n",
-              n_stars, c.M_stars, expected, sigma, (c.M_stars - expected) / sigma,
-              std::abs(c.mass - M0) / M0, p_abs / p_scale);
+  std::printf(
+      "%zu stars: M_stars = %.6e, expected %.6e +- %.3e (%.2f sigma); |dM|/M = %.1e, "
+      "|p| / sum m |v| = %.1e\n",
+      n_stars, c.M_stars, expected, sigma, (c.M_stars - expected) / sigma,
+      std::abs(c.mass - M0) / M0, p_abs / p_scale);
   EXPECT_GT(n_stars, 100u);
   EXPECT_LT(std::abs(c.M_stars - expected), 4 * sigma);
   EXPECT_LT(std::abs(c.mass - M0) / M0, 1e-13);

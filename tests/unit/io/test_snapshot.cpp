@@ -64,12 +64,11 @@ void check_round_trip(std::size_t n_gas, std::size_t n_dm, bool gas_first) {
     for (std::size_t k = 0; k < order.size(); ++k) {
       const ParticleType t = in.store.type[k];
       // StarFormationRates: written by runs with star formation only.
-      const bool applies =
-          info.scope == FieldScope::All ||
-          (info.scope == FieldScope::GasOnly && t == ParticleType::Gas &&
-           (info.member != "sfr" || meta.star_formation)) ||
-          (info.scope == FieldScope::SinkOnly && t == ParticleType::Sink) ||
-          (info.scope == FieldScope::StarOnly && t == ParticleType::Star);
+      const bool applies = info.scope == FieldScope::All ||
+                           (info.scope == FieldScope::GasOnly && t == ParticleType::Gas &&
+                            (info.member != "sfr" || meta.star_formation)) ||
+                           (info.scope == FieldScope::SinkOnly && t == ParticleType::Sink) ||
+                           (info.scope == FieldScope::StarOnly && t == ParticleType::Star);
       using T = typename Vt::value_type;
       if constexpr (std::is_same_v<T, double>) {
         if (applies)

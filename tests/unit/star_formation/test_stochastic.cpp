@@ -14,8 +14,7 @@ namespace {
 
 TEST(Stochastic, ProbabilityMovesTheRatesMassOnAverage) {
   // p m_* = m (1 - exp(-s dt)) exactly (to round-off), capped at 1.
-  EXPECT_NEAR(conversion_probability(2.0, 1.0, 0.1, 0.5) * 1.0, 2.0 * (1 - std::exp(-0.05)),
-              1e-15);
+  EXPECT_NEAR(conversion_probability(2.0, 1.0, 0.1, 0.5) * 1.0, 2.0 * (1 - std::exp(-0.05)), 1e-15);
   EXPECT_EQ(conversion_probability(2.0, 1.0, 10.0, 10.0), 1.0);
   EXPECT_EQ(conversion_probability(2.0, 1.0, 0.0, 1.0), 0.0);
 }
