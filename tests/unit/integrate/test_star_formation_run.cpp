@@ -125,6 +125,43 @@ TEST(StarFormationRun, UniformBoxFormsStarsAtTheModelsRateWithItsEffectivePressu
   EXPECT_NEAR(P / P_eff, 1.0, 1e-4);
 }
 
+TEST(StarFormationRun, SchmidtBoxFormsStarsAtEfficiencyOverFreeFallTime) {
+  // The schmidt law without cooling (neutral gas at 1e4 K, below the
+  // 15000 K threshold) at n_H = 1: each gas particle's rate is eps_ff m /
+  // t_ff of its SPH density, t_ff = sqrt(3 pi / (32 G rho)) written out
+  // here (43 Myr). Measured after 10 steps, over the gas particles that
+  // have formed no star (497 of 512): max |rate / (eps_ff m / t_ff) - 1|
+  // = 4.4e-16 (bound 1e-12; t_ff without its 3 pi / 32: 0.46); at
+  // temperature_threshold = 5000 K no gas forms stars.
+  SimulationParams p = sf_params();
+  p.cooling.enabled = false;
+  p.star_formation.model = "schmidt";
+  Simulation<3> sim(p, box_of(1), kBox, 0.0);
+  sim.start();
+  for (int k = 0; k < 10; ++k) sim.step(std::min(sim.timestep(), 5.0));
+  const auto& s = sim.store();
+  double worst = 0;
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    // The gas that has formed no star: its rate is of the mass it has now.
+    if (s.type[i] != ParticleType::Gas || s.mass[i] != s.initial_mass[i]) continue;
+    ++checked;
+    const double rho = s.rho[i] * kRhoUnit;
+    const double t_ff = std::sqrt(3 * M_PI / (32 * 6.6743e-8 * rho));
+    const double rate = 0.05 * s.mass[i] * kUnits.mass_in_g / t_ff * 3.15576e7 / 1.98841e33;
+    worst = std::max(worst, std::abs(s.sfr[i] / rate - 1));
+  }
+  std::printf("schmidt: max |rate / (eps m / t_ff) - 1| = %.1e over %zu gas particles, %zu stars\n",
+              worst, checked, s.count(ParticleType::Star));
+  EXPECT_GT(checked, 400u);
+  EXPECT_LT(worst, 1e-12);
+  p.star_formation.temperature_threshold = 5000;
+  Simulation<3> hot(p, box_of(1), kBox, 0.0);
+  hot.start();
+  hot.step(std::min(hot.timestep(), 5.0));
+  for (std::size_t i = 0; i < hot.store().size(); ++i) EXPECT_EQ(hot.store().sfr[i], 0.0);
+}
+
 TEST(StarFormationRun, StellarMassIsTheIntegralOfTheRatesWithinPoissonNoise) {
   // 512 gas particles, 2 generations, t_0^* = 0.1 Gyr with n_H,th = 0.13
   // (t_* = 36 Myr), 20 time units (20 Myr, about 70 steps): each step's
