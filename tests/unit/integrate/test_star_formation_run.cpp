@@ -224,5 +224,83 @@ TEST(StarFormationRun, StellarMassIsTheIntegralOfTheRatesWithinPoissonNoise) {
   EXPECT_EQ(std::adjacent_find(ids.begin(), ids.end()), ids.end());
 }
 
+TEST(StarFormationRun, ComovingRunsFormStarsAtThePhysicalDensityAndRecordA) {
+  // A comoving run (flat LCDM 0.3 / 0.7, h = 0.7, kpc/h, 1e10 Msun/h,
+  // km/s) of the box at physical n_H = 1 from a = 0.5 to 0.501 (16 Myr) in
+  // the time bins, with t_0^* = 0.1 Gyr and n_H,th = 0.13: a gas
+  // particle's rate is SH03's at its physical density rho_c / a^3 (written
+  // out here with the same cooling at z), and the stars' formation times
+  // are scale factors within the run. Measured: rate / model - 1 = 0 at
+  // n_H = 0.8555 (bound 1e-9); 153 stars formed at a = 0.500062 .. 0.501.
+  // The comoving density in place of the physical one (8 times lower, below
+  // the threshold): no star forms.
+  const UnitSystem u{3.085678e21, 1.989e43, 1e5};
+  const double h = 0.7, a0 = 0.5, a1 = 0.501;
+  SimulationParams p;
+  p.cosmology.enabled = true;
+  p.cosmology.h = h;
+  p.hubble0 = u.hubble_100();
+  p.gravity.G = u.gravitational_constant();
+  p.gravity.softening = 0.01;
+  p.gravity.periodic_method = "ewald";
+  p.hydro.gamma = kGamma;
+  p.units = u;
+  p.cooling.enabled = true;
+  p.cooling.uv_background = false;
+  p.star_formation.enabled = true;
+  p.star_formation.t_star_gyr = 0.1;
+  p.star_formation.density_threshold = 0.13;
+  const cooling::CodeUnits cu(u, h);
+  // The box of box_of(1) in these units: 100 physical pc spacing at a0.
+  ParticleStore<3> s = box_of(1);
+  const double spacing = 0.1 * h / a0;  // comoving kpc/h
+  const double rho_c = a0 * a0 * a0 * kMp / kX / cu.density_in_g_per_cm3;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.pos[i] *= spacing / kSpacing;
+    s.mass[i] = rho_c * spacing * spacing * spacing;
+    s.u[i] *= kEnergyUnit / cu.energy_in_erg_per_g;
+  }
+  Simulation<3> sim(p, std::move(s), Box<3>::cubic(kSide * spacing), std::log(a0));
+  sim.start();
+  while (!sim.step_bins(std::log(a1)).synchronised) {
+  }
+  const auto& st = sim.store();
+  const double a = std::exp(sim.time());
+  // A gas particle that has formed no star (its rate is of the mass it has).
+  std::size_t i = 0;
+  while (i < st.size() && (st.type[i] != ParticleType::Gas || st.mass[i] != st.initial_mass[i]))
+    ++i;
+  ASSERT_LT(i, st.size()) << "no gas particle has been through a star-formation pass";
+  const auto cool = cooling::make_cooling_solver(p.cooling, kGamma, cu);
+  const double rho = st.rho[i] / (a * a * a) * cu.density_in_g_per_cm3;  // physical
+  const double rho_th = 0.13 * kMp / kX;
+  const double u_sn = kKb * 1e8 / ((kGamma - 1) * (4 / (3 + 5 * kX)) * kMp);
+  const double u_c = kKb * 1e3 / ((kGamma - 1) * (4 / (1 + 3 * kX)) * kMp);
+  const double A = 1000 * std::pow(rho / rho_th, -0.8);
+  const double u_h = u_sn / (1 + A) + u_c;
+  const double t_star = 0.1 * kGyr * std::sqrt(rho_th / rho);
+  const double lambda =
+      -cool->net_heating(rho / cu.density_in_g_per_cm3, u_h / cu.energy_in_erg_per_g, 1 / a - 1) *
+      cu.energy_in_erg_per_g / cu.time_in_s;
+  const double y = t_star * lambda / (0.1 * u_sn - 0.9 * u_c);
+  const double x = 1 + 1 / (2 * y) - std::sqrt(1 / y + 1 / (4 * y * y));
+  const double rate = 0.9 * x / t_star * st.mass[i] * (u.mass_in_g / h) * 3.15576e7 / 1.98841e33;
+  std::size_t n_stars = 0;
+  double first = 1, last = 0;
+  for (std::size_t k = 0; k < st.size(); ++k) {
+    if (st.type[k] != ParticleType::Star) continue;
+    ++n_stars;
+    first = std::min(first, st.formation_time[k]);
+    last = std::max(last, st.formation_time[k]);
+  }
+  std::printf(
+      "a = %.6f, n_H = %.4f: rate / model - 1 = %.1e; %zu stars formed at a = %.6f .. %.6f\n", a,
+      kX * rho / kMp, st.sfr[i] / rate - 1, n_stars, first, last);
+  EXPECT_NEAR(st.sfr[i] / rate, 1.0, 1e-9);
+  EXPECT_GT(n_stars, 10u);
+  EXPECT_GT(first, a0);
+  EXPECT_LE(last, a1 * (1 + 1e-12));
+}
+
 }  // namespace
 }  // namespace virial::integrate
