@@ -22,6 +22,9 @@ enum class FieldScope : std::uint8_t {
   GasOnly,   //!< only gas (allocated only when the store holds gas)
   SinkOnly,  //!< only sinks in files (PartType3); allocated for every particle, 0 for others
   StarOnly,  //!< only stars in files (PartType4); allocated for every particle
+  //! stars in files and, in snapshots of runs with star formation, gas too;
+  //! allocated for every particle
+  StarAndFormingGas,
 };
 
 //! Static description of one field of the store.
@@ -121,7 +124,8 @@ class ParticleStore {
   //! Stars: their mass at formation [M]. Gas in a run with star formation:
   //! its mass before it formed any star, which sets the mass of each of its
   //! stars, initial_mass / star_formation.generations (0 until the first
-  //! star-formation pass).
+  //! star-formation pass; in the snapshots of runs with star formation, so
+  //! that a run started from one continues the generations).
   std::vector<double> initial_mass;
   //! Gas: its star-formation rate [Msun/yr] at its last step (0 without star
   //! formation); a star that a whole gas particle became keeps the rate it
@@ -310,10 +314,12 @@ class ParticleStore {
                 {0, 0, 1},
                 FS::StarOnly},
       s.formation_time);
-    f(
-        FieldInfo{
-            "initial_mass", "InitialMasses", "Stellar mass at formation", {0, 1, 0}, FS::StarOnly},
-        s.initial_mass);
+    f(FieldInfo{"initial_mass",
+                "InitialMasses",
+                "Stars: mass at formation; gas: mass before its first star (0: none formed yet)",
+                {0, 1, 0},
+                FS::StarAndFormingGas},
+      s.initial_mass);
     f(FieldInfo{"sfr",
                 "StarFormationRates",
                 "Star-formation rate of the gas particle in Msun/yr (not code units)",

@@ -71,7 +71,8 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   if (params_.cosmology.enabled) setup_comoving();
   setup_cooling();
   // Star fields: zero for every particle that is not a star (gas keeps its
-  // initial mass, which sets the mass of its stars).
+  // initial mass, which sets the mass of its stars and, read back from a
+  // snapshot, the generation of its next one).
   if (store_.formation_time.size() != n) store_.formation_time.assign(n, 0.0);
   if (store_.initial_mass.size() != n) store_.initial_mass.assign(n, 0.0);
   if (store_.has_gas_fields() && store_.sfr.size() != n) store_.sfr.assign(n, 0.0);

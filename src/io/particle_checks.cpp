@@ -41,10 +41,12 @@ void validate_particles(const ParticleStore<Dim>& s, const std::string& what) {
     const bool gas_only = info.scope == FieldScope::GasOnly;
     const bool sink_only = info.scope == FieldScope::SinkOnly;
     const bool star_only = info.scope == FieldScope::StarOnly;
+    const bool star_or_gas = info.scope == FieldScope::StarAndFormingGas;
     auto applies = [&](std::size_t i) {
       return (!gas_only || s.type[i] == ParticleType::Gas) &&
              (!sink_only || s.type[i] == ParticleType::Sink) &&
-             (!star_only || s.type[i] == ParticleType::Star);
+             (!star_only || s.type[i] == ParticleType::Star) &&
+             (!star_or_gas || s.type[i] == ParticleType::Star || s.type[i] == ParticleType::Gas);
     };
     if constexpr (detail::is_vec_v<T>) {
       std::size_t bad = 0, first = 0;

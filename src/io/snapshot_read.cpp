@@ -411,6 +411,7 @@ void read_rows_into(const std::string& path, const OpenFile<Dim>& f, const RowRa
       if (info.scope == FieldScope::GasOnly && t != 0) return;
       if (info.scope == FieldScope::SinkOnly && !sinks) return;
       if (info.scope == FieldScope::StarOnly && !stars) return;
+      if (info.scope == FieldScope::StarAndFormingGas && !stars && t != 0) return;
       const std::string name(info.dataset);
       if (!h5::exists(grp.get(), name)) {
         if (info.member == "mass" && h.mass_table[t] > 0) {

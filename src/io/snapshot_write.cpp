@@ -160,6 +160,8 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
     if (info.scope == FieldScope::GasOnly && t != 0) return;
     if (info.scope == FieldScope::SinkOnly && t != 3) return;
     if (info.scope == FieldScope::StarOnly && t != 4) return;
+    if (info.scope == FieldScope::StarAndFormingGas && t != 4 && !(t == 0 && meta.star_formation))
+      return;
     if (info.member == "sfr" && !meta.star_formation) return;
     if (v.size() != store.size())
       throw std::runtime_error("store field " + std::string(info.member) + " has " +

@@ -102,6 +102,7 @@ void expect_same_particles(const Loaded<3>& got, const ParticleStore<3>& all) {
       // Star fields for stars only (PartType4); the gas's StarFormationRates
       // in runs with star formation only.
       if (info.scope == FieldScope::StarOnly && all.type[j] != ParticleType::Star) return;
+      if (info.scope == FieldScope::StarAndFormingGas && all.type[j] != ParticleType::Star) return;
       if (info.member == "sfr") return;
       s.for_each_field([&](const FieldInfo& i2, const auto& v) {
         if constexpr (std::is_same_v<decltype(ref), decltype(v)>)

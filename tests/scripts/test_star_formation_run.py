@@ -6,7 +6,8 @@ n_H = 1 cm^-3 (8 times the threshold) with primordial cooling forms star
 particles: statistics.txt ends with M_stars, the snapshots carry PartType4
 with StellarFormationTime and InitialMasses and the gas StarFormationRates
 (read by python/virial as .stars and .gas.star_formation_rates), gas plus
-stars keep the mass and the momentum of the box; a run stopped by SIGTERM
+stars keep the mass and the momentum of the box; a run started from the last
+snapshot continues the generations (IDs unique); a run stopped by SIGTERM
 and continued with `virial restart` ends bit-identical to the uninterrupted
 one (gas and stars); with mpirun, two processes form the same stars (the
 same IDs, masses and formation times: the draws hash the particle ID and
@@ -132,6 +133,21 @@ check(len(snap.stars) == n_stars and np.allclose(im, np.sort(stars["InitialMasse
 sfr = snap.gas.star_formation_rates
 check(str(getattr(sfr, "units", "")) == "g/s" and np.all(np.asarray(sfr) > 0),
       f"python/virial reads StarFormationRates in g/s ({getattr(sfr, 'units', None)})")
+
+# A run started from the last snapshot continues the generations: the gas's
+# InitialMasses come back, so no star is heavier than m_0 / 2 and no ID
+# repeats (without them a spawned star's ID repeats its gas's first star's).
+more = os.path.join(work, "more")
+r = virial("run", params, "--threads", "1", "--set", f"ic.file={path}", "--set",
+           "time.t_end=150.0", "--out", more)
+check(r.returncode == 0, "a run from the snapshot succeeds: " + r.stderr[-300:])
+g2, s2 = gas_of([os.path.join(more, "snapshot_0001.h5")]), stars_of(
+    [os.path.join(more, "snapshot_0001.h5")])
+ids = np.concatenate([g2["ParticleIDs"], s2["ParticleIDs"]])
+check(len(s2["ParticleIDs"]) > n_stars and len(np.unique(ids)) == len(ids)
+      and s2["Masses"].max() <= M0 / 512 / 2 * (1 + 1e-12),
+      f"continued from the snapshot: {len(s2['ParticleIDs'])} stars, IDs unique, none heavier "
+      "than m_0 / 2")
 
 cut = os.path.join(work, "cut")
 proc = subprocess.Popen([VIRIAL, "run", params, "--threads", "1", "--out", cut],

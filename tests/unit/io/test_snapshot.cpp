@@ -64,11 +64,14 @@ void check_round_trip(std::size_t n_gas, std::size_t n_dm, bool gas_first) {
     for (std::size_t k = 0; k < order.size(); ++k) {
       const ParticleType t = in.store.type[k];
       // StarFormationRates: written by runs with star formation only.
-      const bool applies = info.scope == FieldScope::All ||
-                           (info.scope == FieldScope::GasOnly && t == ParticleType::Gas &&
-                            (info.member != "sfr" || meta.star_formation)) ||
-                           (info.scope == FieldScope::SinkOnly && t == ParticleType::Sink) ||
-                           (info.scope == FieldScope::StarOnly && t == ParticleType::Star);
+      const bool applies =
+          info.scope == FieldScope::All ||
+          (info.scope == FieldScope::GasOnly && t == ParticleType::Gas &&
+           (info.member != "sfr" || meta.star_formation)) ||
+          (info.scope == FieldScope::SinkOnly && t == ParticleType::Sink) ||
+          (info.scope == FieldScope::StarOnly && t == ParticleType::Star) ||
+          (info.scope == FieldScope::StarAndFormingGas &&
+           (t == ParticleType::Star || (t == ParticleType::Gas && meta.star_formation)));
       using T = typename Vt::value_type;
       if constexpr (std::is_same_v<T, double>) {
         if (applies)
@@ -178,6 +181,8 @@ TEST(Snapshot, StarsArePartType4WithTheirFields) {
   ASSERT_TRUE(d.valid());
   EXPECT_EQ(h5::read_attr_doubles(d.get(), "U_t exponent")->at(0), 0.0);
   EXPECT_TRUE(h5::exists(file.get(), "/PartType0/StarFormationRates"));
+  EXPECT_TRUE(h5::exists(file.get(), "/PartType0/InitialMasses"));
+  EXPECT_FALSE(h5::exists(file.get(), "/PartType1/InitialMasses"));
 }
 
 TEST(Snapshot, PeriodicBoxCubicAndNonCubic) {
