@@ -66,6 +66,7 @@ void info(const std::string& path) {
                 << (t == 0   ? " (gas)"
                     : t == 1 ? " (collisionless)"
                     : t == 3 ? " (sinks, if AccretionRadius)"
+                    : t == 4 ? " (stars)"
                              : "")
                 << ": " << f.count[t]
                 << (f.mass_table[t] > 0 ? " [MassTable " + fmt(f.mass_table[t]) + "]" : "") << ";";
