@@ -80,8 +80,10 @@ struct Price08Conduction {
 
   //! alpha_u after a step dt of d alpha/dt = S - alpha / tau with S the
   //! source and tau = h / (kDecay v_sig), S held constant: alpha relaxes
-  //! exponentially towards S tau, stable for any dt; bounded to [0, alpha_max].
-  double advance(double alpha, double source_rate, double h, double v_sig, double dt) const {
+  //! exponentially towards S tau, stable for any dt; bounded to [0, ceiling],
+  //! ceiling <= alpha_max (the viscosity limiter of advance_conduction_switch).
+  double advance(double alpha, double source_rate, double h, double v_sig, double dt,
+                 double ceiling) const {
     const double decay_rate = v_sig > 0 ? kDecay * v_sig / h : 0.0;
     double next;
     if (decay_rate * dt > 1e-12) {
@@ -90,7 +92,7 @@ struct Price08Conduction {
     } else {
       next = alpha + source_rate * dt;
     }
-    return std::clamp(next, 0.0, alpha_max);
+    return std::clamp(next, 0.0, std::min(ceiling, alpha_max));
   }
 };
 

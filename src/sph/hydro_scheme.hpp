@@ -57,7 +57,7 @@ class HydroScheme final : public HydroSolver<K::dim> {
   }
   bool viscosity_evolves() const override { return V::evolves; }
   void advance_switches(ParticleStore<Dim>& s, std::span<const double> dt) const override {
-    if constexpr (C::enabled) advance_conduction_switch(s, conduction_, dt);
+    if constexpr (C::enabled) advance_conduction_switch(s, conduction_, viscosity_, dt);
   }
   bool has_switches() const override { return C::enabled; }
   bool evolves_entropy() const override { return E::evolves_entropy; }

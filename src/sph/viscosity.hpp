@@ -38,6 +38,11 @@ concept Viscosity = requires(const V& v, const HydroParams& p, double x) {
   { v.particle_switch(x, x, x, x, x) } -> std::same_as<double>;
   //! S(s_a, s_b), symmetric in its arguments bit for bit.
   { V::pair_switch(x, x) } -> std::same_as<double>;
+  //! How far the particle's viscosity is switched on, in [0, 1], from its
+  //! alpha_visc: the share of its ceiling a shock-detecting switch has
+  //! raised; 0 for the constant-alpha variants, which detect no shocks. The
+  //! conduction switch is held below alpha_u_max (1 - share) (docs/physics.md §25).
+  { v.shock_share(x) } -> std::same_as<double>;
 };
 
 //! Balsara (1995) factor |div v| / (|div v| + |curl v| + 1e-4 c / h) (0 if all vanish).
@@ -62,6 +67,7 @@ struct ConstantViscosity {
   static ConstantViscosity from(const HydroParams& p) { return {p.alpha}; }
   double particle_switch(double, double, double, double, double) const { return 1.0; }
   static double pair_switch(double, double) { return 1.0; }
+  double shock_share(double) const { return 0.0; }
   template <int Dim>
   void update(ParticleStore<Dim>& s, std::span<const std::uint8_t> active, std::span<const double>,
               double, bool, const ComovingViscosity&) const {
@@ -79,6 +85,7 @@ struct BalsaraViscosity {
     return balsara_factor(div_v, curl_v, c, h);
   }
   static double pair_switch(double fa, double fb) { return 0.5 * (fa + fb); }
+  double shock_share(double) const { return 0.0; }
   template <int Dim>
   void update(ParticleStore<Dim>& s, std::span<const std::uint8_t> active, std::span<const double>,
               double, bool, const ComovingViscosity&) const {
@@ -98,6 +105,9 @@ struct CullenDehnenViscosity {
   }
   double particle_switch(double, double, double, double, double alpha_i) const { return alpha_i; }
   static double pair_switch(double aa, double ab) { return 0.5 * (aa + ab); }
+  double shock_share(double alpha_i) const {
+    return std::clamp(alpha_i / constants.alpha_max, 0.0, 1.0);
+  }
   //! alpha_visc of the gas particles with active[i] != 0 (all when empty) at
   //! the physical time `time` [T] (cosmic time in comoving runs), from their
   //! div v, visc_limiter and h (this step's density pass), sound speed c[i]

@@ -159,17 +159,17 @@ TEST(Conduction, SwitchRelaxesTowardsSourceTimesDecayTime) {
   const Price08Conduction c{1.0};
   const double h = 0.1, v_sig = 2.0, tau = h / (0.1 * v_sig);  // 0.5
   // No source: decays as exp(-dt / tau).
-  EXPECT_NEAR(c.advance(0.8, 0.0, h, v_sig, 0.25), 0.8 * std::exp(-0.5), 1e-15);
+  EXPECT_NEAR(c.advance(0.8, 0.0, h, v_sig, 0.25, 1.0), 0.8 * std::exp(-0.5), 1e-15);
   // Source S: tends to S tau, from below and from above.
-  EXPECT_NEAR(c.advance(0.0, 1.0, h, v_sig, 100 * tau), 0.5, 1e-15);
-  EXPECT_NEAR(c.advance(0.9, 1.0, h, v_sig, 100 * tau), 0.5, 1e-15);
-  EXPECT_NEAR(c.advance(0.0, 1.0, h, v_sig, 0.1), 0.5 * (1 - std::exp(-0.2)), 1e-15);
+  EXPECT_NEAR(c.advance(0.0, 1.0, h, v_sig, 100 * tau, 1.0), 0.5, 1e-15);
+  EXPECT_NEAR(c.advance(0.9, 1.0, h, v_sig, 100 * tau, 1.0), 0.5, 1e-15);
+  EXPECT_NEAR(c.advance(0.0, 1.0, h, v_sig, 0.1, 1.0), 0.5 * (1 - std::exp(-0.2)), 1e-15);
   // Bounds.
-  EXPECT_EQ(c.advance(0.5, 100.0, h, v_sig, 10.0), 1.0);
-  EXPECT_EQ(Price08Conduction{0.3}.advance(0.0, 100.0, h, v_sig, 10.0), 0.3);
-  EXPECT_GE(c.advance(0.0, 0.0, h, v_sig, 10.0), 0.0);
+  EXPECT_EQ(c.advance(0.5, 100.0, h, v_sig, 10.0, 1.0), 1.0);
+  EXPECT_EQ(Price08Conduction{0.3}.advance(0.0, 100.0, h, v_sig, 10.0, 1.0), 0.3);
+  EXPECT_GE(c.advance(0.0, 0.0, h, v_sig, 10.0, 1.0), 0.0);
   // Without a signal velocity: the source integrates linearly.
-  EXPECT_NEAR(c.advance(0.1, 2.0, h, 0.0, 0.1), 0.3, 1e-15);
+  EXPECT_NEAR(c.advance(0.1, 2.0, h, 0.0, 0.1, 1.0), 0.3, 1e-15);
   // The store loop: only gas particles starting a step (dt > 0) change.
   ParticleStore<1> s;
   s.resize(3, true);
@@ -183,9 +183,45 @@ TEST(Conduction, SwitchRelaxesTowardsSourceTimesDecayTime) {
   s.type[2] = ParticleType::Collisionless;
   const double dt[3] = {0.1, 0.0, 0.1};
   make_hydro_solver<1>(conduction_params<1>())->advance_switches(s, dt);
-  EXPECT_EQ(s.alpha_cond[0], c.advance(0.2, 1.0, h, v_sig, 0.1));
+  EXPECT_EQ(s.alpha_cond[0], c.advance(0.2, 1.0, h, v_sig, 0.1, 1.0));
   EXPECT_EQ(s.alpha_cond[1], 0.2);
   EXPECT_EQ(s.alpha_cond[2], 0.2);
+}
+
+// The viscosity limiter (Borrow et al. 2022): with the Cullen-Dehnen switch
+// alpha_u stays below alpha_u_max (1 - alpha_visc / alpha_max), so a
+// particle in a shock, where viscosity heats, does not also conduct; the
+// constant-alpha variants detect no shock and leave alpha_u_max. Mutation:
+// a ceiling of alpha_u_max for every viscosity leaves the shocked particle at
+// the unlimited 0.5 and fails the first check.
+TEST(Conduction, SwitchStaysBelowTheShareTheViscosityLeaves) {
+  const double h = 0.1, v_sig = 2.0, tau = h / (0.1 * v_sig);
+  ParticleStore<1> s;
+  s.resize(3, true);
+  for (std::size_t i = 0; i < 3; ++i) {
+    s.type[i] = ParticleType::Gas;
+    s.alpha_cond[i] = 0.0;
+    s.alpha_cond_source[i] = 1.0;  // alone it relaxes to S tau = 0.5
+    s.h[i] = h;
+    s.v_sig[i] = v_sig;
+  }
+  s.alpha_visc = {0.8, 0.2, 1.0};  // of alpha_max = 1: ceilings 0.2, 0.8, 0
+  const double dt[3] = {100 * tau, 100 * tau, 100 * tau};
+  HydroParams p = conduction_params<1>();
+  p.viscosity = "cullen-dehnen";
+  make_hydro_solver<1>(p)->advance_switches(s, dt);
+  EXPECT_NEAR(s.alpha_cond[0], 0.2, 1e-12);
+  EXPECT_NEAR(s.alpha_cond[1], 0.5, 1e-12);
+  EXPECT_EQ(s.alpha_cond[2], 0.0);
+  for (const char* v : {"balsara", "constant"}) {
+    ParticleStore<1> t = s;
+    t.alpha_cond = {0.0, 0.0, 0.0};
+    t.alpha_visc = {0.8, 0.8, 0.8};
+    HydroParams q = conduction_params<1>();
+    q.viscosity = v;
+    make_hydro_solver<1>(q)->advance_switches(t, dt);
+    EXPECT_NEAR(t.alpha_cond[0], 0.5, 1e-12) << v;
+  }
 }
 
 TEST(Conduction, InertForGasWithoutEvolvedEntropy) {
