@@ -87,7 +87,9 @@ std::vector<std::uint64_t> integer_weights(const Communicator& comm,
   bits = std::min(bits, 52);
   const double unit = std::ldexp(1.0, bits);
   std::vector<std::uint64_t> q(n, static_cast<std::uint64_t>(unit));
-  if (weights.empty()) return q;
+  // Unweighted only when no process has weights: a process that holds no
+  // particles has none either way, and must still join the reduction below.
+  if (all_true(comm, weights.empty())) return q;
   wmax = comm.allreduce(wmax, Op::Max);  // exact: the same on every process
   for (std::size_t i = 0; i < n; ++i)
     q[i] = wmax > 0 ? static_cast<std::uint64_t>(std::llround(weights[i] / wmax * unit)) : 0;

@@ -99,6 +99,6 @@ struct Price08Conduction {
 static_assert(Conduction<NoConduction> && Conduction<Price08Conduction>);
 
 //! Every conduction variant (hydro.conduction), default first.
-using Conductions = TypeList<NoConduction, Price08Conduction>;
+using Conductions = TypeList<Price08Conduction, NoConduction>;
 
 }  // namespace virial::sph

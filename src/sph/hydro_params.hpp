@@ -15,10 +15,10 @@ struct HydroParams {
   static constexpr std::string_view section = "hydro";
   bool enabled = true;
   double gamma = 1.6666667;      //!< adiabatic index
-  std::string kernel = "cubic";  //!< one of sph::Kernels
+  std::string kernel = "quintic";  //!< one of sph::Kernels
   double n_ngb = 0;              //!< neighbour number of c_D h^D rho = N_ngb m; 0: per dimension
   double alpha = 0.8;            //!< artificial viscosity coefficient
-  std::string viscosity = "balsara";  //!< one of sph::Viscosities
+  std::string viscosity = "cullen-dehnen";  //!< one of sph::Viscosities
   double alpha_min = 0.0;             //!< cullen-dehnen: floor of the per-particle alpha
   double alpha_max = 1.0;             //!< cullen-dehnen: ceiling of the per-particle alpha
   double decay_ell = 0.05;            //!< cullen-dehnen: l of the decay time h / (2 l v_sig)
@@ -28,7 +28,7 @@ struct HydroParams {
   double rho_crit = 1e10;             //!< barotropic: density where the gas turns adiabatic
   double h_tolerance = 1e-5;          //!< relative tolerance of the h iteration
   int h_max_iterations = 50;          //!< Newton/bisection steps before giving up
-  std::string conduction = "none";    //!< one of sph::Conductions
+  std::string conduction = "price08";  //!< one of sph::Conductions
   double alpha_u_max = 1.0;           //!< upper bound of the conduction switch alpha_u
 
   //! The rows of [hydro].

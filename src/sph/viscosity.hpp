@@ -144,6 +144,6 @@ static_assert(Viscosity<ConstantViscosity> && Viscosity<BalsaraViscosity> &&
               Viscosity<CullenDehnenViscosity>);
 
 //! Every viscosity variant (hydro.viscosity), default first.
-using Viscosities = TypeList<BalsaraViscosity, ConstantViscosity, CullenDehnenViscosity>;
+using Viscosities = TypeList<CullenDehnenViscosity, BalsaraViscosity, ConstantViscosity>;
 
 }  // namespace virial::sph

@@ -231,6 +231,28 @@ TEST(Domain, BalanceReport) {
   EXPECT_DOUBLE_EQ(b.imbalance(), 2.0 * c.size() / (c.size() + 1));
 }
 
+// Weighted keys on every process but the last, which holds no particle (all
+// its gas accreted by a sink): every process takes the same reductions, and
+// the splitters are those of the keys that exist. Mutation: deciding
+// "unweighted" from the local, empty weights desynchronises the reductions
+// (MPI_ERR_TRUNCATE on two processes, as a sink run did before).
+TEST(Domain, WeightedKeysWithAnEmptyProcess) {
+  const auto& c = world();
+  if (c.size() < 2) GTEST_SKIP() << "needs two processes";
+  const bool empty = c.rank() == c.size() - 1;
+  std::vector<std::uint64_t> keys;
+  std::vector<double> w;
+  if (!empty)
+    for (std::uint64_t k = 0; k < 100; ++k) {
+      keys.push_back(1000 * k + static_cast<std::uint64_t>(c.rank()));
+      w.push_back(1.0 + static_cast<double>(k % 3));
+    }
+  const auto s = find_splitters<3>(c, keys, w);
+  ASSERT_EQ(s.size(), static_cast<std::size_t>(c.size()) + 1);
+  for (std::size_t r = 0; r + 1 < s.size(); ++r) EXPECT_LE(s[r], s[r + 1]);
+  EXPECT_GT(s[1], 0u);  // the weight is cut inside the keys, not at the start
+}
+
 TEST(Domain, BadWeightsThrowEverywhere) {
   const auto& c = world();
   std::vector<std::uint64_t> keys{1, 2, 3};

@@ -16,7 +16,9 @@
 namespace virial::validation {
 namespace {
 
-const char* const kCullenDehnen = " --set hydro.viscosity=cullen-dehnen";
+const char* const kCullenDehnen =
+    " --set hydro.kernel=cubic --set hydro.n_ngb=0 --set hydro.conduction=none"
+    " --set hydro.viscosity=cullen-dehnen";
 
 struct SodResult {
   double l1_rho = 0, l1_vel = 0, l1_p = 0;

@@ -11,6 +11,7 @@
 
 #include "evrard_reference.hpp"
 #include "io/snapshot.hpp"
+#include "hydro_schemes.hpp"
 #include "run_util.hpp"
 
 namespace virial::validation {
@@ -19,7 +20,7 @@ TEST(EvrardSmall, EnergyConservedAndCollapseTimedRight) {
   const std::string dir = fresh_dir("evrard_small");
   ASSERT_EQ(virial("ic evrard --n 5000 --seed 1 -o " + dir + "/ics.h5"), 0);
   ASSERT_EQ(virial("run " + source_path("examples/evrard/params.toml") + " --set ic.file=" + dir +
-                   "/ics.h5 --out " + dir + "/out"),
+                   "/ics.h5 --out " + dir + "/out " + hydro_set_options(classic_hydro())),
             0);
   auto s = read_statistics(dir + "/out/statistics.txt");
   const auto& t = s["time"];

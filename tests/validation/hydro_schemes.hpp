@@ -2,7 +2,7 @@
 //! The two SPH schemes the validation problems compare (docs/validation.md
 //! "Classic and modern SPH"): `classic_hydro` is GADGET-2's (cubic spline,
 //! 5/20/50 neighbours, Balsara-limited constant alpha = 0.8), `modern_hydro`
-//! the scheme the accuracy goals hold for. Each test takes its [hydro] from
+//! the default, the scheme the accuracy goals hold for. Each test takes its [hydro] from
 //! here, so both schemes are named in one place.
 #include <cstdlib>
 #include <sstream>
@@ -23,22 +23,20 @@ inline sph::HydroParams classic_hydro() {
   return p;
 }
 
-//! Modern SPH: Wendland C4 (Dehnen & Aly 2012) with 10 / 100 / 200
-//! neighbours in 1D / 2D / 3D, the Cullen & Dehnen (2010) viscosity switch
-//! and Price (2008) artificial conduction (docs/physics.md §6.1, §25).
-//! VIRIAL_MODERN_KERNEL=NAME (a hydro.kernel value) swaps the kernel for the
-//! kernel comparison of docs/validation.md, with that kernel's default
-//! neighbour number (hydro.n_ngb = 0); the tests' bounds hold for Wendland C4.
-inline sph::HydroParams modern_hydro(int dim) {
+//! Modern SPH, the default: the quintic spline with 8 / 50 / 110 neighbours
+//! in 1D / 2D / 3D (its default_neighbours), the Cullen & Dehnen (2010)
+//! viscosity switch and Price (2008) artificial conduction with the viscosity
+//! limiter (docs/physics.md §2, §6.1, §25). VIRIAL_MODERN_KERNEL=NAME (a
+//! hydro.kernel value) swaps the kernel for the kernel comparison of
+//! docs/validation.md, with that kernel's default neighbour number; the
+//! tests' bounds hold for the quintic spline.
+inline sph::HydroParams modern_hydro(int) {
   sph::HydroParams p;
-  p.kernel = "wendland-c4";
-  p.n_ngb = dim == 1 ? 10 : dim == 2 ? 100 : 200;
+  p.kernel = "quintic";
+  p.n_ngb = 0;  // 8, 50, 110
   p.viscosity = "cullen-dehnen";
   p.conduction = "price08";
-  if (const char* k = std::getenv("VIRIAL_MODERN_KERNEL"); k && *k) {
-    p.kernel = k;
-    p.n_ngb = 0;
-  }
+  if (const char* k = std::getenv("VIRIAL_MODERN_KERNEL"); k && *k) p.kernel = k;
   return p;
 }
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <vector>
 
+#include "hydro_schemes.hpp"
 #include "run_util.hpp"
 #include "sedov_blast.hpp"
 
@@ -18,7 +19,7 @@ TEST(Sedov, ShockRadiusFollowsSimilaritySolution) {
   const std::string dir = fresh_dir("sedov");
   ASSERT_EQ(virial("ic sedov --n 32768 --seed 1 -o " + dir + "/ics.h5"), 0);
   ASSERT_EQ(virial("run " + source_path("examples/sedov/params.toml") + " --set ic.file=" + dir +
-                   "/ics.h5 --out " + dir + "/out"),
+                   "/ics.h5 --out " + dir + "/out " + hydro_set_options(classic_hydro())),
             0);
   auto stats = read_statistics(dir + "/out/statistics.txt");
   const auto& e_tot = stats["E_tot"];
@@ -37,6 +38,48 @@ TEST(Sedov, ShockRadiusFollowsSimilaritySolution) {
     // Measured +2.6 % and +1.4 % (global steps: +2.6 % and +1.6 %; the lead
     // shrinks as R grows against the smoothing length, ~0.07 here).
     check_blast(snap, dir + "/profile_" + std::to_string(k) + ".csv");
+  }
+}
+
+// The default (modern) scheme on the same blast. Price (2008) conduction
+// spreads the shocked shell: its density peak is lower and wider, so the
+// half-height point on its outer flank (check_blast's radius) lies further out
+// while the peak itself sits closer to the similarity radius than the classic
+// scheme's. Measured (quintic spline, 110 neighbours, Cullen-Dehnen, price08
+// with the viscosity limiter): half-height +5.2 % / +4.0 %, peak bin (0.01
+// wide) -3.6 % / -2.9 % at t = 0.05 / 0.1, peak density 2.04 / 2.38
+// (classic +2.6 % / +1.4 %, -3.6 % / -5.1 %, 2.29 / 2.72; without the
+// limiter the half-height is +6.5 % / +5.2 %; at 64^3 without it +3.8 % /
+// +2.7 %, docs/validation.md). Bounds: half-height within 6 %, peak bin
+// within 5 %, peak density in [1.8, 4.4]. Mutation: the limiter removed
+// (+6.5 % at t = 0.05) fails the first.
+TEST(Sedov, DefaultSchemeShellFollowsTheSimilaritySolution) {
+  const std::string dir = fresh_dir("sedov_default");
+  ASSERT_EQ(virial("ic sedov --n 32768 --seed 1 -o " + dir + "/ics.h5"), 0);
+  ASSERT_EQ(virial("run " + source_path("examples/sedov/params.toml") + " --set ic.file=" + dir +
+                   "/ics.h5 --out " + dir + "/out " + hydro_set_options(modern_hydro(3))),
+            0);
+  auto stats = read_statistics(dir + "/out/statistics.txt");
+  const auto& e_tot = stats["E_tot"];
+  ASSERT_GT(e_tot.size(), 10u);
+  double max_err = 0;
+  for (double e : e_tot) max_err = std::max(max_err, std::abs(e / e_tot[0] - 1));
+  std::printf("default scheme: max |dE/E| = %.3e over %zu steps\n", max_err, e_tot.size() - 1);
+  // Measured 2.16e-3 (classic 1.17e-3): the pair terms of viscosity and
+  // conduction taken by the two particles over different steps of the time
+  // bins (docs/validation.md, "Evrard N = 5 040 with conduction"). Bound 3e-3.
+  EXPECT_LT(max_err, 3e-3);
+  for (int k : {1, 2}) {
+    const std::string snap = dir + "/out/snapshot_000" + std::to_string(k) + ".h5";
+    const Blast b = measure_blast(snap, dir + "/profile_" + std::to_string(k) + ".csv");
+    const double exact = 1.15167 * std::pow(b.time * b.time, 0.2);
+    std::printf("t = %.3f: half-height radius %+.1f %%, peak bin %+.1f %%, peak density %.2f\n",
+                b.time, 100 * (b.radius / exact - 1), 100 * (b.peak_radius / exact - 1),
+                b.peak_density);
+    EXPECT_NEAR(b.radius / exact, 1.0, 0.06);
+    EXPECT_NEAR(b.peak_radius / exact, 1.0, 0.05);
+    EXPECT_GT(b.peak_density, 1.8);
+    EXPECT_LT(b.peak_density, 4.4);
   }
 }
 

@@ -15,6 +15,7 @@ namespace virial::validation {
 
 struct Blast {
   double time, radius, peak_density;
+  double peak_radius;  //!< centre of the densest bin (the exact solution's density peaks at the shock)
 };
 
 //! Radially binned density about the box centre; the shock radius is where
@@ -53,7 +54,7 @@ inline Blast measure_blast(const std::string& snapshot, const std::string& profi
       break;
     }
   }
-  return {snap.meta.time, radius, rho[peak]};
+  return {snap.meta.time, radius, rho[peak], (peak + 0.5) * r_max / nbins};
 }
 
 //! Measures the blast of `snapshot` (profile into `profile_csv`) and checks

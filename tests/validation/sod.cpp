@@ -176,34 +176,33 @@ TEST(Sod, ThreeDimensionsConvergesToExactSolution) {
 
 TEST(Sod, ModernSchemeOneDimensionPressureFlatAcrossTheContact) {
   const SodErrors e = run_sod<1>(1800, "", modern_hydro(1), "modern");
-  // Measured 0.0035 / 0.0134 / 0.0038, worse than the classic scheme's
-  // 0.0024 / 0.0044 / 0.0026: Wendland C4 at 10 neighbours is 1.8 times
-  // wider than the cubic spline at 5 (the shock's share of L1(v) 0.0034 ->
-  // 0.0077), and the Cullen-Dehnen alpha, 0.4 at most in this shock, leaves
-  // the post-shock plateau ringing (the star region's share 0.0004 ->
-  // 0.0043; docs/validation.md "The modern scheme's regressions
+  // Measured 0.0025 / 0.0079 / 0.0028 (quintic spline, 8 neighbours),
+  // against the classic scheme's 0.0024 / 0.0044 / 0.0026: the
+  // Cullen-Dehnen alpha, 0.4 at most in this shock, leaves the post-shock
+  // plateau ringing (docs/validation.md "The modern scheme's regressions
   // separated"); bounds about 20 % above.
-  EXPECT_LT(e.l1.rho, 0.0042);
-  EXPECT_LT(e.l1.vel, 0.016);
-  EXPECT_LT(e.l1.pressure, 0.0046);
-  // Measured 0.053 (the conduction; classic 0.110); bound 0.06, which the
-  // classic scheme fails.
-  EXPECT_LT(e.blip, 0.06);
+  EXPECT_LT(e.l1.rho, 0.003);
+  EXPECT_LT(e.l1.vel, 0.0095);
+  EXPECT_LT(e.l1.pressure, 0.0034);
+  // Measured 0.0605 (the conduction; classic 0.110; 0.052 without the
+  // switch's viscosity limiter); bound 0.07, which the classic scheme fails.
+  EXPECT_LT(e.blip, 0.07);
 }
 
 TEST(Sod, ModernSchemeThreeDimensionsPressureFlatAcrossTheContact) {
   const SodErrors e = run_sod<3>(10000, "--glass", modern_hydro(3), "modern");
-  // The tube is 0.114 wide: 200 neighbours at rho = 0.125 would need h =
-  // 0.082, so the light gas has h capped at half the width (0.057, about 65
+  // The tube is 0.114 wide: 110 neighbours at rho = 0.125 would need h =
+  // 0.067, so the light gas has h capped at half the width (0.057, about 65
   // neighbours; docs/validation.md "Classic and modern SPH").
-  // Measured 0.0109 / 0.0366 / 0.0101 (classic 0.0110 / 0.0391 / 0.0122);
-  // bounds about 15 % above.
-  EXPECT_LT(e.l1.rho, 0.013);
-  EXPECT_LT(e.l1.vel, 0.042);
-  EXPECT_LT(e.l1.pressure, 0.012);
-  // Measured 0.102 (classic 0.240); bound 0.12, which the classic scheme fails.
-  EXPECT_LT(e.blip, 0.12);
-  // Measured 2.0e-5 (classic 1.3e-5); bound 3e-5. The capped particles'
+  // Measured 0.0104 / 0.0431 / 0.0100 (quintic spline, 110 neighbours;
+  // classic 0.0110 / 0.0391 / 0.0122; Wendland C4 at 200 0.0109 / 0.0366 /
+  // 0.0101); bounds about 15 % above.
+  EXPECT_LT(e.l1.rho, 0.012);
+  EXPECT_LT(e.l1.vel, 0.05);
+  EXPECT_LT(e.l1.pressure, 0.0115);
+  // Measured 0.125 (classic 0.240); bound 0.145, which the classic scheme fails.
+  EXPECT_LT(e.blip, 0.145);
+  // Measured 1.4e-5 (classic 1.3e-5); bound 3e-5. The capped particles'
   // grad-h factor taken from rho(h) instead of f = 1 gave 3.6e-4, growing
   // from the first steps (sph/density_pass.hpp).
   EXPECT_LT(e.energy_error, 3e-5);

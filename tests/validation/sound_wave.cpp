@@ -57,6 +57,7 @@ template <int Dim>
 void check_wave(int n_side, double n_ngb, double max_velocity_error) {
   integrate::SimulationParams p;
   p.gravity.enabled = false;
+  p.hydro = classic_hydro();  // the bounds below were measured with it
   p.hydro.gamma = kGamma;
   p.hydro.n_ngb = n_ngb;
   integrate::Simulation<Dim> sim(p, sound_wave<Dim>(n_side), Box<Dim>::cubic(1.0), 0.0);

@@ -41,7 +41,7 @@ TEST(Params, InterfaceKeysExistWithTheirDefaults) {
                                                               {"output.interval", "0.1"},
                                                               {"hydro.enabled", "true"},
                                                               {"hydro.gamma", "1.6666667"},
-                                                              {"hydro.kernel", "\"cubic\""},
+                                                              {"hydro.kernel", "\"quintic\""},
                                                               {"hydro.n_ngb", "0.0"},
                                                               {"hydro.alpha", "0.8"},
                                                               {"hydro.courant", "0.15"},

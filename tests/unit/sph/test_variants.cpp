@@ -23,7 +23,7 @@ std::string choices_of(std::string_view key) {
 TEST(Variants, RowsListTheTypeListNames) {
   EXPECT_EQ(choices_of("kernel"), "one of cubic, quintic, wendland-c2, wendland-c4, wendland-c6");
   EXPECT_EQ(choices_of("eos"), "one of adiabatic, isothermal, barotropic");
-  EXPECT_EQ(choices_of("viscosity"), "one of balsara, constant, cullen-dehnen");
+  EXPECT_EQ(choices_of("viscosity"), "one of cullen-dehnen, balsara, constant");
   HydroParams p;
   p.viscosity = "morris-monaghan";
   try {
@@ -56,8 +56,8 @@ TEST(Variants, FactoryResolvesEveryCombinationAndTheDimensionDefault) {
   HydroParams p;
   p.n_ngb = 33;
   EXPECT_EQ(make_hydro_solver<1>(p)->params().n_ngb, 33.0);
-  EXPECT_EQ(make_hydro_solver<1>(HydroParams{})->params().n_ngb, 5.0);
-  EXPECT_EQ(make_hydro_solver<3>(HydroParams{})->params().n_ngb, 50.0);
+  EXPECT_EQ(make_hydro_solver<1>(HydroParams{})->params().n_ngb, 8.0);  // the quintic spline
+  EXPECT_EQ(make_hydro_solver<3>(HydroParams{})->params().n_ngb, 110.0);
   p.n_ngb = 0.5;  // neither 0 (default) nor > 1
   EXPECT_THROW(make_hydro_solver<3>(p), InputError);
 }
