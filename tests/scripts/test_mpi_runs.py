@@ -243,6 +243,8 @@ check(a.shape == b.shape and np.allclose(a[:, :7], b[:, :7], rtol=0, atol=1e-12 
 # by default): on 2 processes the same sink (ID, mass, position, velocity,
 # spin) and statistics as on one, to round-off (measured: mass and
 # acceleration equal, position 1e-19, spin 3e-21; ~2.5 s wall on 2 processes).
+# The cubic spline with 50 neighbours: the default quintic spline with 110
+# smooths the 2000-particle sphere's centre below the threshold by t = 0.4.
 cold = os.path.join(work, "cold.h5")
 r = run(1, "ic", "evrard", "--n", "2000", "--seed", "5", "--u", "0.001", "-o", cold)
 check(r.returncode == 0, "virial ic evrard --u 0.001 writes a cold sphere")
@@ -250,6 +252,7 @@ sink_opts = ["--set", f"ic.file={cold}", "--set", "time.t_end=0.4", "--set",
              "output.interval=0.4", "--set", "hydro.eos=isothermal", "--set",
              "hydro.sound_speed=0.03", "--set", "sinks.enabled=true", "--set",
              "sinks.density_threshold=30", "--set", "sinks.accretion_radius=0.05",
+             "--set", "hydro.kernel=cubic", "--set", "hydro.viscosity=balsara",
              "--threads", "1"]
 for np_ in (1, 2):
     r = run(np_, "run", PARAMS, *sink_opts, "--out", os.path.join(work, f"sinks{np_}"))
