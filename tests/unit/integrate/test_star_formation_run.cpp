@@ -93,7 +93,9 @@ TEST(StarFormationRun, UniformBoxFormsStarsAtTheModelsRateWithItsEffectivePressu
   // stars hold 6 % of the mass), with the cooling solver's net heating of
   // the hot phase: x = 0.8389, t_* = 0.782 Gyr. Measured: rate / model - 1 =
   // 0 (bound 1e-9; the rate without its (1 - beta): 0.11); pressure / P_eff
-  // - 1 = -4.0e-6 (the relaxation time is 7 Myr; bound 1e-4; without the
+  // - 1 = -3.6e-4 at the default SPH (-4.0e-6 with the classic scheme: the
+  // switches' residual viscous and conductive heating of the lattice between
+  // relaxations; the relaxation time is 7 Myr; bound 1e-3; without the
   // relaxation, cooled gas: -0.94).
   SimulationParams p = sf_params();
   Simulation<3> sim(p, box_of(1), kBox, 0.0);
@@ -122,7 +124,7 @@ TEST(StarFormationRun, UniformBoxFormsStarsAtTheModelsRateWithItsEffectivePressu
   std::printf("n_H = %.4f, x = %.4f, t_* = %.3f Gyr, SFR / model - 1 = %.1e, P/P_eff - 1 = %.2e\n",
               kX * rho / kMp, x, t_star / kGyr, s.sfr[i] / rate - 1, P / P_eff - 1);
   EXPECT_NEAR(s.sfr[i] / rate, 1.0, 1e-9);
-  EXPECT_NEAR(P / P_eff, 1.0, 1e-4);
+  EXPECT_NEAR(P / P_eff, 1.0, 1e-3);
 }
 
 TEST(StarFormationRun, SchmidtBoxFormsStarsAtEfficiencyOverFreeFallTime) {
