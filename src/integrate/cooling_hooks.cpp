@@ -10,6 +10,7 @@
 
 #include "core/dims.hpp"
 #include "core/errors.hpp"
+#include "integrate/gas_module_checks.hpp"
 #include "integrate/simulation.hpp"
 
 namespace virial::integrate {
@@ -19,16 +20,9 @@ void Simulation<Dim>::setup_cooling() {
   const cooling::CoolingParams& c = params_.cooling;
   if (!c.enabled) return;
   c.validate();
-  if (!params_.units)
-    throw InputError(
-        "cooling.enabled = true needs physical units, and this run is in code units: give "
-        "[units] length_in_cm, mass_in_g and velocity_in_cm_per_s, or an IC file whose /Units "
-        "are physical (the cooling rates are in cgs)");
-  if (Dim != 3)
-    throw InputError("cooling.enabled = true needs a 3D IC file (this one has Dimension = " +
-                     std::to_string(Dim) + "): the rates need densities per cm^3");
-  if (!params_.hydro.enabled)
-    throw InputError("cooling.enabled = true needs hydro.enabled = true (it cools the gas)");
+  require_physical_3d_gas("cooling.enabled", params_.units.has_value(), Dim,
+                          params_.hydro.enabled, "the cooling rates are in cgs",
+                          ": the rates need densities per cm^3", "it cools the gas");
   // Asked of the equation of state also on a process without gas of its
   // own, so that every process decides alike.
   const auto made = hydro_ ? nullptr : sph::make_hydro_solver<Dim>(params_.hydro);

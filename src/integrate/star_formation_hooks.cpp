@@ -12,6 +12,7 @@
 #include "core/dims.hpp"
 #include "core/errors.hpp"
 #include "integrate/simulation.hpp"
+#include "integrate/gas_module_checks.hpp"
 #include "star_formation/stochastic.hpp"
 
 namespace virial::integrate {
@@ -22,17 +23,10 @@ void Simulation<Dim>::setup_star_formation() {
   const sf::StarFormationParams& p = params_.star_formation;
   if (!p.enabled) return;
   p.validate();
-  if (!params_.units)
-    throw InputError(
-        "star_formation.enabled = true needs physical units, and this run is in code units: give "
-        "[units] length_in_cm, mass_in_g and velocity_in_cm_per_s, or an IC file whose /Units "
-        "are physical (the thresholds are in cm^-3 and K, the rates in Gyr)");
-  if (Dim != 3)
-    throw InputError("star_formation.enabled = true needs a 3D IC file (this one has Dimension = " +
-                     std::to_string(Dim) + ")");
-  if (!params_.hydro.enabled)
-    throw InputError(
-        "star_formation.enabled = true needs hydro.enabled = true (stars form from gas)");
+  require_physical_3d_gas("star_formation.enabled", params_.units.has_value(), Dim,
+                          params_.hydro.enabled,
+                          "the thresholds are in cm^-3 and K, the rates in Gyr", "",
+                          "stars form from gas");
   if (params_.sinks.enabled)
     throw InputError(
         "star_formation.enabled = true with sinks.enabled = true: a run forms either sinks or "

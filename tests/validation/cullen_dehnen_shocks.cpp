@@ -110,16 +110,7 @@ TEST(CullenDehnenShocks, SodTubeMatchesTheExactSolutionAndAlphaRisesAheadOfTheSh
 
 TEST(CullenDehnenShocks, SedovBlastFollowsTheSimilaritySolution) {
   const std::string dir = fresh_dir("cullen_dehnen_sedov");
-  ASSERT_EQ(virial("ic sedov --n 32768 --seed 1 -o " + dir + "/ics.h5"), 0);
-  ASSERT_EQ(virial("run " + source_path("examples/sedov/params.toml") + " --set ic.file=" + dir +
-                   "/ics.h5 --out " + dir + "/out" + kCullenDehnen),
-            0);
-  auto stats = read_statistics(dir + "/out/statistics.txt");
-  const auto& e_tot = stats["E_tot"];
-  ASSERT_GT(e_tot.size(), 10u);
-  double max_err = 0;
-  for (double e : e_tot) max_err = std::max(max_err, std::abs(e / e_tot[0] - 1));
-  std::printf("cullen-dehnen Sedov: max |dE/E| = %.3e over %zu steps\n", max_err, e_tot.size() - 1);
+  const double max_err = run_sedov_blast(dir, kCullenDehnen, "cullen-dehnen Sedov");
   // The balsara run's bound (tests/validation/sedov.cpp, 2e-3; balsara
   // measured 9.5e-4 over 409 steps, cullen-dehnen 8.9e-4 over 411).
   EXPECT_LT(max_err, 2e-3);

@@ -17,17 +17,7 @@ namespace {
 
 TEST(Sedov, ShockRadiusFollowsSimilaritySolution) {
   const std::string dir = fresh_dir("sedov");
-  ASSERT_EQ(virial("ic sedov --n 32768 --seed 1 -o " + dir + "/ics.h5"), 0);
-  ASSERT_EQ(virial("run " + source_path("examples/sedov/params.toml") + " --set ic.file=" + dir +
-                   "/ics.h5 --out " + dir + "/out " + hydro_set_options(classic_hydro())),
-            0);
-  auto stats = read_statistics(dir + "/out/statistics.txt");
-  const auto& e_tot = stats["E_tot"];
-  ASSERT_GT(e_tot.size(), 10u);
-  double max_err = 0;
-  for (double e : e_tot) max_err = std::max(max_err, std::abs(e / e_tot[0] - 1));
-  std::printf("E_tot(0) = %.6f, max |dE/E| = %.3e over %zu steps\n", e_tot[0], max_err,
-              e_tot.size() - 1);
+  const double max_err = run_sedov_blast(dir, hydro_set_options(classic_hydro()), "classic");
   // Measured 1.17e-3 over 409 steps of the time bins (53.6 force
   // evaluations per particle), 7.0e-4 over 287 global steps. Bound 2e-3: the
   // viscous heating must return, to that accuracy, the kinetic energy the
@@ -55,17 +45,8 @@ TEST(Sedov, ShockRadiusFollowsSimilaritySolution) {
 // (+6.5 % at t = 0.05) fails the first.
 TEST(Sedov, DefaultSchemeShellFollowsTheSimilaritySolution) {
   const std::string dir = fresh_dir("sedov_default");
-  ASSERT_EQ(virial("ic sedov --n 32768 --seed 1 -o " + dir + "/ics.h5"), 0);
-  ASSERT_EQ(virial("run " + source_path("examples/sedov/params.toml") + " --set ic.file=" + dir +
-                   "/ics.h5 --out " + dir + "/out " + hydro_set_options(modern_hydro(3))),
-            0);
-  auto stats = read_statistics(dir + "/out/statistics.txt");
-  const auto& e_tot = stats["E_tot"];
-  ASSERT_GT(e_tot.size(), 10u);
-  double max_err = 0;
-  for (double e : e_tot) max_err = std::max(max_err, std::abs(e / e_tot[0] - 1));
-  std::printf("default scheme: max |dE/E| = %.3e over %zu steps\n", max_err, e_tot.size() - 1);
-  // Measured 2.16e-3 (classic 1.17e-3): the pair terms of viscosity and
+  const double max_err = run_sedov_blast(dir, hydro_set_options(modern_hydro(3)), "default scheme");
+  // Measured 2.16e-3 (classic 9.5e-4): the pair terms of viscosity and
   // conduction taken by the two particles over different steps of the time
   // bins (docs/validation.md, "Evrard N = 5 040 with conduction"). Bound 3e-3.
   EXPECT_LT(max_err, 3e-3);

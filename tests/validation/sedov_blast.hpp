@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/snapshot.hpp"
+#include "run_util.hpp"
 
 namespace virial::validation {
 
@@ -72,6 +73,27 @@ inline void check_blast(const std::string& snapshot, const std::string& profile_
   EXPECT_NEAR(b.radius / exact, 1.0, 0.05);
   EXPECT_GT(b.peak_density, 1.8) << "a blast with no density jump is not a shock";
   EXPECT_LT(b.peak_density, 4.4) << "above the strong-shock limit";
+}
+
+//! Runs examples/sedov/params.toml with `options` on the blast of `virial ic
+//! sedov --n 32768 --seed 1`, into dir/out, and returns the largest
+//! |E_tot / E_tot(0) - 1| of its statistics.txt (printed after `label`;
+//! -1 when the run did not start: a failure has been recorded).
+inline double run_sedov_blast(const std::string& dir, const std::string& options,
+                              const char* label) {
+  EXPECT_EQ(virial("ic sedov --n 32768 --seed 1 -o " + dir + "/ics.h5"), 0);
+  EXPECT_EQ(virial("run " + source_path("examples/sedov/params.toml") + " --set ic.file=" + dir +
+                   "/ics.h5 --out " + dir + "/out " + options),
+            0);
+  auto stats = read_statistics(dir + "/out/statistics.txt");
+  const auto& e_tot = stats["E_tot"];
+  EXPECT_GT(e_tot.size(), 10u);
+  if (e_tot.empty()) return -1;
+  double max_err = 0;
+  for (double e : e_tot) max_err = std::max(max_err, std::abs(e / e_tot[0] - 1));
+  std::printf("%s: E_tot(0) = %.6f, max |dE/E| = %.3e over %zu steps\n", label, e_tot[0], max_err,
+              e_tot.size() - 1);
+  return max_err;
 }
 
 }  // namespace virial::validation
