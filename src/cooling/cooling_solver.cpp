@@ -50,8 +50,8 @@ class Solver final : public CoolingSolver {
   }
 
   double net_heating(double rho, double u, double z) const override {
-    const double rate = f_.at(z).net_heating(rho * units_.density_in_g_per_cm3,
-                                             u * units_.energy_in_erg_per_g);
+    const double rate =
+        f_.at(z).net_heating(rho * units_.density_in_g_per_cm3, u * units_.energy_in_erg_per_g);
     return rate * units_.time_in_s / units_.energy_in_erg_per_g;
   }
 

@@ -51,9 +51,8 @@ StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmolog
         "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active%s%s%s%s\n",
         cosmological ? " a z" : "", sinks ? " mass n_sinks" : "", cooling ? " E_radiated" : "",
         star_formation ? " M_stars" : "");
-    std::fputs(
-        statistics_units_header(cosmological, sinks, units, cooling, star_formation).c_str(),
-        file_);
+    std::fputs(statistics_units_header(cosmological, sinks, units, cooling, star_formation).c_str(),
+               file_);
     std::fflush(file_);
   }
 }

@@ -20,9 +20,9 @@ void Simulation<Dim>::setup_cooling() {
   const cooling::CoolingParams& c = params_.cooling;
   if (!c.enabled) return;
   c.validate();
-  require_physical_3d_gas("cooling.enabled", params_.units.has_value(), Dim,
-                          params_.hydro.enabled, "the cooling rates are in cgs",
-                          ": the rates need densities per cm^3", "it cools the gas");
+  require_physical_3d_gas("cooling.enabled", params_.units.has_value(), Dim, params_.hydro.enabled,
+                          "the cooling rates are in cgs", ": the rates need densities per cm^3",
+                          "it cools the gas");
   // Asked of the equation of state also on a process without gas of its
   // own, so that every process decides alike.
   const auto made = hydro_ ? nullptr : sph::make_hydro_solver<Dim>(params_.hydro);

@@ -24,7 +24,8 @@ inline void require_physical_3d_gas(const std::string& key, bool has_units, int 
   if (dim != 3)
     throw InputError(key + " = true needs a 3D IC file (this one has Dimension = " +
                      std::to_string(dim) + ")" + why_3d);
-  if (!hydro_enabled) throw InputError(key + " = true needs hydro.enabled = true (" + why_hydro + ")");
+  if (!hydro_enabled)
+    throw InputError(key + " = true needs hydro.enabled = true (" + why_hydro + ")");
 }
 
 }  // namespace virial::integrate

@@ -11,8 +11,8 @@
 
 #include "core/dims.hpp"
 #include "core/errors.hpp"
-#include "integrate/simulation.hpp"
 #include "integrate/gas_module_checks.hpp"
+#include "integrate/simulation.hpp"
 #include "star_formation/stochastic.hpp"
 
 namespace virial::integrate {
@@ -23,10 +23,9 @@ void Simulation<Dim>::setup_star_formation() {
   const sf::StarFormationParams& p = params_.star_formation;
   if (!p.enabled) return;
   p.validate();
-  require_physical_3d_gas("star_formation.enabled", params_.units.has_value(), Dim,
-                          params_.hydro.enabled,
-                          "the thresholds are in cm^-3 and K, the rates in Gyr", "",
-                          "stars form from gas");
+  require_physical_3d_gas(
+      "star_formation.enabled", params_.units.has_value(), Dim, params_.hydro.enabled,
+      "the thresholds are in cm^-3 and K, the rates in Gyr", "", "stars form from gas");
   if (params_.sinks.enabled)
     throw InputError(
         "star_formation.enabled = true with sinks.enabled = true: a run forms either sinks or "

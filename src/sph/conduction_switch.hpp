@@ -17,8 +17,8 @@ namespace virial::sph {
 //! of alpha_visc leaves (Borrow et al. 2022's limiter, docs/physics.md §25).
 //! Other particles keep theirs. Per particle: independent of the thread count.
 template <int Dim, class V>
-void advance_conduction_switch(ParticleStore<Dim>& s, const Price08Conduction& c, const V& viscosity,
-                               std::span<const double> dt) {
+void advance_conduction_switch(ParticleStore<Dim>& s, const Price08Conduction& c,
+                               const V& viscosity, std::span<const double> dt) {
   const auto n = static_cast<std::ptrdiff_t>(s.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {

@@ -14,22 +14,22 @@ namespace virial::sph {
 struct HydroParams {
   static constexpr std::string_view section = "hydro";
   bool enabled = true;
-  double gamma = 1.6666667;      //!< adiabatic index
+  double gamma = 1.6666667;        //!< adiabatic index
   std::string kernel = "quintic";  //!< one of sph::Kernels
-  double n_ngb = 0;              //!< neighbour number of c_D h^D rho = N_ngb m; 0: per dimension
-  double alpha = 0.8;            //!< artificial viscosity coefficient
+  double n_ngb = 0;                //!< neighbour number of c_D h^D rho = N_ngb m; 0: per dimension
+  double alpha = 0.8;              //!< artificial viscosity coefficient
   std::string viscosity = "cullen-dehnen";  //!< one of sph::Viscosities
-  double alpha_min = 0.0;             //!< cullen-dehnen: floor of the per-particle alpha
-  double alpha_max = 1.0;             //!< cullen-dehnen: ceiling of the per-particle alpha
-  double decay_ell = 0.05;            //!< cullen-dehnen: l of the decay time h / (2 l v_sig)
-  double courant = 0.15;              //!< Courant factor (support-radius h)
-  std::string eos = "adiabatic";      //!< one of sph::EquationsOfState
-  double sound_speed = 1.0;           //!< isothermal / barotropic low-density sound speed [L/T]
-  double rho_crit = 1e10;             //!< barotropic: density where the gas turns adiabatic
-  double h_tolerance = 1e-5;          //!< relative tolerance of the h iteration
-  int h_max_iterations = 50;          //!< Newton/bisection steps before giving up
+  double alpha_min = 0.0;                   //!< cullen-dehnen: floor of the per-particle alpha
+  double alpha_max = 1.0;                   //!< cullen-dehnen: ceiling of the per-particle alpha
+  double decay_ell = 0.05;                  //!< cullen-dehnen: l of the decay time h / (2 l v_sig)
+  double courant = 0.15;                    //!< Courant factor (support-radius h)
+  std::string eos = "adiabatic";            //!< one of sph::EquationsOfState
+  double sound_speed = 1.0;            //!< isothermal / barotropic low-density sound speed [L/T]
+  double rho_crit = 1e10;              //!< barotropic: density where the gas turns adiabatic
+  double h_tolerance = 1e-5;           //!< relative tolerance of the h iteration
+  int h_max_iterations = 50;           //!< Newton/bisection steps before giving up
   std::string conduction = "price08";  //!< one of sph::Conductions
-  double alpha_u_max = 1.0;           //!< upper bound of the conduction switch alpha_u
+  double alpha_u_max = 1.0;            //!< upper bound of the conduction switch alpha_u
 
   //! The rows of [hydro].
   static std::span<const ParamRow<HydroParams>> rows();

@@ -59,11 +59,10 @@ ParticleStore<1> run_contact(const std::string& name, const std::string& extra) 
          << "[gravity]\nenabled = false\n[hydro]\ngamma = " << kGamma << "\n";
   }
   const sph::HydroParams c = classic_hydro();
-  EXPECT_EQ(
-      virial("run " + dir + "/params.toml --out " + dir + "/out --set hydro.kernel=" + c.kernel +
-             " --set hydro.viscosity=" + c.viscosity + " --set hydro.alpha=0.8 --set hydro.conduction=" +
-             c.conduction + " " + extra),
-      0);
+  EXPECT_EQ(virial("run " + dir + "/params.toml --out " + dir +
+                   "/out --set hydro.kernel=" + c.kernel + " --set hydro.viscosity=" + c.viscosity +
+                   " --set hydro.alpha=0.8 --set hydro.conduction=" + c.conduction + " " + extra),
+            0);
   auto snap = io::read_particles<1>(dir + "/out/snapshot_0001.h5");
   EXPECT_NEAR(snap.meta.time, 2.0, 1e-12);
   return std::move(snap.store);
@@ -108,9 +107,10 @@ struct SodResult {
 SodResult run_sod(const std::string& name, const std::string& extra) {
   const std::string dir = fresh_dir("conduction_sod_" + name);
   EXPECT_EQ(virial("ic sod --dim 1 --n 450 -o " + dir + "/ics.h5"), 0);
-  EXPECT_EQ(virial("run " + source_path("examples/sod/params.toml") + " --set ic.file=" + dir +
-                   "/ics.h5 --out " + dir + "/out " + hydro_set_options(classic_hydro()) + " " + extra),
-            0);
+  EXPECT_EQ(
+      virial("run " + source_path("examples/sod/params.toml") + " --set ic.file=" + dir +
+             "/ics.h5 --out " + dir + "/out " + hydro_set_options(classic_hydro()) + " " + extra),
+      0);
   const auto snap = io::read_particles<1>(dir + "/out/snapshot_0002.h5");
   const auto& s = snap.store;
   const double t = snap.meta.time;
