@@ -1,6 +1,7 @@
 //! A small isolated disc galaxy (`virial ic disk`, 40000 halo, 8000 stellar
 //! disc, 2000 gas particles) run with gravity and adiabatic SPH through
-//! examples/disk-galaxy/params.toml for 0.25 time units (244 Myr, 1.8
+//! examples/disk-galaxy/params.toml, without its cooling and star formation
+//! and with 50 neighbours, for 0.25 time units (244 Myr, 1.8
 //! rotations at R_d = 3.92 kpc): a disc in equilibrium stays a disc. The
 //! stellar layer's median |z| and the stellar and gas rotation curves at the
 //! end against the start (docs/physics.md §13.9). One core: ~40 s.
@@ -78,7 +79,8 @@ TEST(DiskGalaxy, StaysADisc) {
   ASSERT_EQ(
       virial("run " + source_path("examples/disk-galaxy/params.toml") + " --set ic.file=" + dir +
              "/ics.h5 --set time.t_end=0.25 --set output.interval=0.125 "
-             "--set gravity.softening=0.15 --threads 1 --out " +
+             "--set gravity.softening=0.15 --set hydro.n_ngb=50 --set cooling.enabled=false "
+             "--set star_formation.enabled=false --threads 1 --out " +
              dir + "/out"),
       0);
   const DiskFigures a = measure(dir + "/out/snapshot_0000.h5");
