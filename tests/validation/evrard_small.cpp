@@ -10,8 +10,8 @@
 #include <filesystem>
 
 #include "evrard_reference.hpp"
-#include "io/snapshot.hpp"
 #include "hydro_schemes.hpp"
+#include "io/snapshot.hpp"
 #include "run_util.hpp"
 
 namespace virial::validation {

@@ -16,7 +16,8 @@ namespace virial::validation {
 
 struct Blast {
   double time, radius, peak_density;
-  double peak_radius;  //!< centre of the densest bin (the exact solution's density peaks at the shock)
+  double
+      peak_radius;  //!< centre of the densest bin (the exact solution's density peaks at the shock)
 };
 
 //! Radially binned density about the box centre; the shock radius is where

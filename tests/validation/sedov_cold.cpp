@@ -41,8 +41,9 @@ TEST(SedovCold, TimeBinsKeepTheShockAndTheEnergyAtAFifthOfTheCost) {
   // P = (gamma - 1) rho u: u = 1e-8 in the ambient medium.
   ASSERT_EQ(virial("ic sedov --n 32768 --seed 1 --p-background 6.6666667e-9 -o " + dir + "/ics.h5"),
             0);
-  const std::string run = "run " + source_path("examples/sedov/params.toml") +
-                          " " + hydro_set_options(classic_hydro()) + " --set ic.file=" + dir + "/ics.h5 --out " + dir;
+  const std::string run = "run " + source_path("examples/sedov/params.toml") + " " +
+                          hydro_set_options(classic_hydro()) + " --set ic.file=" + dir +
+                          "/ics.h5 --out " + dir;
   ASSERT_EQ(virial(run + "/bins"), 0);
   const std::string half = " --set time.t_end=0.05 --set output.interval=0.05";
   ASSERT_EQ(virial(run + "/global --set time.block_steps=false" + half), 0);
