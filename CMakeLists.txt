@@ -140,8 +140,11 @@ target_sources(virial_cooling PRIVATE ${PROJECT_BINARY_DIR}/generated/uv_backgro
 # Star formation: the laws and the stochastic conversion (the multiphase
 # model asks the cooling function for its hot phase's rates).
 virial_module(star_formation src/star_formation virial_cooling)
+# Stellar feedback: the supernova energy of star particles (its gas
+# properties from core/ only).
+virial_module(feedback src/feedback virial_core)
 virial_module(integrate src/integrate virial_gravity virial_sph virial_cosmology virial_sinks
-              virial_cooling virial_star_formation virial_parallel)
+              virial_cooling virial_star_formation virial_feedback virial_parallel)
 virial_module(driver src/driver virial_integrate virial_io tomlplusplus::tomlplusplus)
 # Pictures (`virial render`): SPH projections and slices, PNG through Cairo.
 virial_module(render src/render virial_sph virial_io PkgConfig::CAIRO)

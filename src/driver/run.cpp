@@ -108,9 +108,10 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
   auto open_logs = [&] {
     if (!root) return;
     const UnitSystem units = p.units.system();
-    stats.emplace((fs::path(st.out_dir) / "statistics.txt").string(), appending, cosmo,
-                  p.sinks.enabled, p.units.given() ? &units : nullptr, sim.cooling() != nullptr,
-                  sim.star_formation() != nullptr);
+    stats.emplace((fs::path(st.out_dir) / "statistics.txt").string(), appending,
+                  StatisticsColumns{cosmo, p.sinks.enabled, sim.cooling() != nullptr,
+                                    sim.star_formation() != nullptr, sim.feedback() != nullptr},
+                  p.units.given() ? &units : nullptr);
     if (p.sinks.enabled)
       sink_log.emplace((fs::path(st.out_dir) / "sinks.txt").string(), appending, st.step,
                        p.units.given() ? std::optional(units) : std::nullopt);
@@ -205,6 +206,7 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     cs.sinks_formed = sim.sinks_formed();
     cs.sink_accretions = sim.sink_accretions();
     cs.E_radiated = sim.radiated();
+    cs.E_feedback = sim.feedback_energy();
     if (several) {  // one piece per process, restartable with as many
       const std::string piece = checkpoint_piece(st.out_dir, st.comm->rank(), st.comm->size());
       parallel::run_collectively(*st.comm,
@@ -214,16 +216,19 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     }
     last_checkpoint = omp_get_wtime();
   };
-  // |dE/E| is reported only where E_tot (+ E_radiated with cooling) is conserved: not in comoving
-  // coordinates (the Layzer-Irvine term is not integrated), not for
-  // isothermal or barotropic gas (the EOS radiates the work of compression)
-  // and not with sinks or star formation (accreted gas and new stars take
-  // the gas's internal energy along).
-  const bool energy_conserved = !cosmo && !p.sinks.enabled && !sim.star_formation() &&
-                                (!sim.hydro() || sim.hydro()->evolves_entropy());
+  // |dE/E| is reported only where E_tot + E_radiated - E_feedback is
+  // conserved (E_radiated: cooling's net loss and the thermal energy of the
+  // gas turned into stars; E_feedback: the supernova energy given to the
+  // gas): not in comoving coordinates (the Layzer-Irvine term is not
+  // integrated), not for isothermal or barotropic gas (the EOS radiates the
+  // work of compression) and not with sinks (accreted gas takes its internal
+  // energy along).
+  const bool energy_conserved =
+      !cosmo && !p.sinks.enabled && (!sim.hydro() || sim.hydro()->evolves_entropy());
   auto rel_error = [&](const Conserved& c) {
-    return st.E_tot0 != 0 ? std::abs(c.E_tot() + c.E_radiated - st.E_tot0) / std::abs(st.E_tot0)
-                          : 0.0;
+    return st.E_tot0 != 0
+               ? std::abs(c.E_tot() + c.E_radiated - c.E_feedback - st.E_tot0) / std::abs(st.E_tot0)
+               : 0.0;
   };
 
   // "t = ..." or, in cosmological runs (whose variable is ln a), "a = ..., z = ..." for the
@@ -439,6 +444,7 @@ int run_restart_dim(const std::string& dir, const parallel::Communicator& comm) 
       {cs.segment_open, {cs.segment_begin, cs.segment_end}, cs.tick_now, cs.pm_begin, cs.pm_end});
   sim.set_sink_counts(cs.sinks_formed, cs.sink_accretions);
   sim.set_radiated(cs.E_radiated);
+  sim.set_feedback_energy(cs.E_feedback);
   const double wall0 = omp_get_wtime();
   sim.resume();
   LoopState st;

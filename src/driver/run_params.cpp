@@ -89,6 +89,7 @@ void RunParams::validate() const {
   sinks.validate();
   cooling.validate();
   star_formation.validate();
+  feedback.validate();
 }
 
 std::vector<BoundParam> bind(RunParams& p) {

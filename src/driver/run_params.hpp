@@ -52,12 +52,13 @@ struct RunParams {
   sinks::SinkParams sinks;
   cooling::CoolingParams cooling;
   star_formation::StarFormationParams star_formation;
+  feedback::FeedbackParams feedback;
 
   //! Calls f(section) for every section, in file order.
   template <class F>
   void for_each_section(F&& f) {
     f(ic), f(units), f(time), f(output), f(hydro), f(gravity), f(tree), f(cosmology), f(sinks),
-        f(cooling), f(star_formation);
+        f(cooling), f(star_formation), f(feedback);
   }
   //! The keys the parameter file or a --set gave ("section.key"; not a row).
   std::vector<std::string> given;
@@ -71,7 +72,8 @@ struct RunParams {
             gravity,        tree,
             cosmology,      units.given() ? units.system().hubble_100() : 0,
             sinks,          cooling,
-            star_formation, units.given() ? std::optional(units.system()) : std::nullopt};
+            star_formation, feedback,
+            units.given() ? std::optional(units.system()) : std::nullopt};
   }
   //! Checks every row of every section once, and the cross-key rules.
   void validate() const;

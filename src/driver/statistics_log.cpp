@@ -8,13 +8,14 @@
 
 namespace virial::driver {
 
-std::string statistics_units_header(bool cosmological, bool sinks, const UnitSystem* units,
-                                    bool cooling, bool star_formation) {
+std::string statistics_units_header(const StatisticsColumns& columns, const UnitSystem* units) {
+  const bool cosmological = columns.cosmological;
   std::string line = "# units: - T T E E E E P P P J J J s -";
   if (cosmological) line += " - -";
-  if (sinks) line += " M -";
-  if (cooling) line += " E";
-  if (star_formation) line += " M";
+  if (columns.sinks) line += " M -";
+  if (columns.cooling) line += " E";
+  if (columns.star_formation) line += " M";
+  if (columns.feedback) line += " E";
   line += "; T time, E = M L^2/T^2, P = M L/T, J = M L^2/T";
   if (units) {
     const char* per_h = cosmological ? "/h" : "";
@@ -33,13 +34,9 @@ std::string statistics_units_header(bool cosmological, bool sinks, const UnitSys
   return line + "\n";
 }
 
-StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmological, bool sinks,
-                             const UnitSystem* units, bool cooling, bool star_formation)
-    : cosmological_(cosmological),
-      sinks_(sinks),
-      cooling_(cooling),
-      star_formation_(star_formation),
-      path_(path) {
+StatisticsLog::StatisticsLog(const std::string& path, bool append,
+                             const StatisticsColumns& columns, const UnitSystem* units)
+    : columns_(columns), path_(path) {
   file_ = std::fopen(path.c_str(), append ? "a" : "w");
   if (!file_) {
     throw RuntimeFailure("cannot open '" + path + "' for writing: " + std::strerror(errno) +
@@ -48,11 +45,11 @@ StatisticsLog::StatisticsLog(const std::string& path, bool append, bool cosmolog
   if (!append) {
     std::fprintf(
         file_,
-        "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active%s%s%s%s\n",
-        cosmological ? " a z" : "", sinks ? " mass n_sinks" : "", cooling ? " E_radiated" : "",
-        star_formation ? " M_stars" : "");
-    std::fputs(statistics_units_header(cosmological, sinks, units, cooling, star_formation).c_str(),
-               file_);
+        "# step time dt E_kin E_int E_pot E_tot p_x p_y p_z L_x L_y L_z wall n_active%s%s%s%s%s\n",
+        columns.cosmological ? " a z" : "", columns.sinks ? " mass n_sinks" : "",
+        columns.cooling ? " E_radiated" : "", columns.star_formation ? " M_stars" : "",
+        columns.feedback ? " E_feedback" : "");
+    std::fputs(statistics_units_header(columns, units).c_str(), file_);
     std::fflush(file_);
   }
 }
@@ -68,10 +65,12 @@ void StatisticsLog::write(std::uint64_t step, double time, double dt, const Cons
       "%llu %.17g %.17g %.17g %.17g %.17g %.17g %.10e %.10e %.10e %.10e %.10e %.10e %.3f %zu",
       static_cast<unsigned long long>(step), time, dt, c.E_kin, c.E_int, c.E_pot, c.E_tot(), c.p[0],
       c.p[1], c.p[2], c.L[0], c.L[1], c.L[2], wall, n_active);
-  if (n >= 0 && cosmological_) n = std::fprintf(file_, " %.17g %.17g", a, 1.0 / a - 1.0);
-  if (n >= 0 && sinks_) n = std::fprintf(file_, " %.17g %zu", c.mass, c.n_sinks);
-  if (n >= 0 && cooling_) n = std::fprintf(file_, " %.17g", c.E_radiated);
-  if (n >= 0 && star_formation_) n = std::fprintf(file_, " %.17g", c.M_stars);
+  if (n >= 0 && columns_.cosmological)
+    n = std::fprintf(file_, " %.17g %.17g", a, 1.0 / a - 1.0);
+  if (n >= 0 && columns_.sinks) n = std::fprintf(file_, " %.17g %zu", c.mass, c.n_sinks);
+  if (n >= 0 && columns_.cooling) n = std::fprintf(file_, " %.17g", c.E_radiated);
+  if (n >= 0 && columns_.star_formation) n = std::fprintf(file_, " %.17g", c.M_stars);
+  if (n >= 0 && columns_.feedback) n = std::fprintf(file_, " %.17g", c.E_feedback);
   if (n >= 0) n = std::fprintf(file_, "\n");
   if (n < 0 || std::fflush(file_) != 0) {
     throw RuntimeFailure("writing '" + path_ + "' failed: " + std::strerror(errno) +

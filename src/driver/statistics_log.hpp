@@ -17,26 +17,29 @@ using integrate::Conserved;
 //! mass n_sinks in runs with sinks (docs/interface.md). Two `#` header
 //! lines: the column names, and the unit of each column with the code units
 //! in cgs (statistics_units_header).
+//! The optional columns of a run, in their order after n_active.
+struct StatisticsColumns {
+  bool cosmological = false;    //!< a z (docs/interface.md "Cosmology")
+  bool sinks = false;           //!< mass n_sinks: the total mass, the number of sinks
+  bool cooling = false;         //!< E_radiated, the net energy radiated since the start
+  bool star_formation = false;  //!< M_stars, the mass in star particles
+  bool feedback = false;        //!< E_feedback, the energy feedback gave the gas
+};
+
 //! The second header line: one unit token per column (T time, E energy M
 //! L^2 / T^2, P momentum M L / T, J angular momentum M L^2 / T, M mass, s
 //! wall-clock seconds, - a number), then the code units in cgs when `units`
 //! is given (per h in cosmological runs) and, in cosmological runs, what
 //! time and the energies are there (docs/physics.md §22.3).
-std::string statistics_units_header(bool cosmological, bool sinks, const UnitSystem* units,
-                                    bool cooling = false, bool star_formation = false);
+std::string statistics_units_header(const StatisticsColumns& columns, const UnitSystem* units);
 
 class StatisticsLog {
  public:
   //! Opens (creating, or appending when `append`) the file; throws RuntimeFailure naming it.
-  //! `cosmological`: two more columns, a and z (docs/interface.md "Cosmology");
-  //! `sinks`: two more, the total mass and the number of sinks ("Sinks").
-  //! `units`: the run's [units] (null: code units without cgs factors).
-  //! `cooling`: one more, E_radiated, the net energy radiated since the start
-  //! (docs/interface.md "Cooling"); `star_formation`: one more after it,
-  //! M_stars, the mass in star particles.
-  StatisticsLog(const std::string& path, bool append, bool cosmological = false, bool sinks = false,
-                const UnitSystem* units = nullptr, bool cooling = false,
-                bool star_formation = false);
+  //! `columns`: the optional ones; `units`: the run's [units] (null: code
+  //! units without cgs factors).
+  StatisticsLog(const std::string& path, bool append, const StatisticsColumns& columns = {},
+                const UnitSystem* units = nullptr);
   ~StatisticsLog();
   StatisticsLog(const StatisticsLog&) = delete;
   StatisticsLog& operator=(const StatisticsLog&) = delete;
@@ -45,10 +48,7 @@ class StatisticsLog {
              std::size_t n_active, double a = 1);
 
  private:
-  bool cosmological_ = false;
-  bool sinks_ = false;
-  bool cooling_ = false;
-  bool star_formation_ = false;
+  StatisticsColumns columns_;
   std::FILE* file_ = nullptr;
   std::string path_;
 };

@@ -75,6 +75,7 @@ BinStep Simulation<Dim>::step_bins(double target) {
   cool(active_, 0.0, multiphase);
   form_stars(active_, 0.0);
   active_.resize(store_.size(), 0);  // stars spawned now end no step
+  stellar_feedback();
   sink_pass(active_);
   update_internal_energy();
   r.dt = time_ - t_before;
@@ -187,27 +188,33 @@ double Simulation<Dim>::assign_steps() {
       store_.ti_begin[i] = ti_now_;
       store_.ti_end[i] = ti_now_ + steps[i];
     } else if (limiter && is_gas && store_.dt_wake[i] > 0 && store_.dt_wake[i] < line_.span(len)) {
-      // Woken by a neighbour with a much shorter step: the step now ends at
-      // the first multiple after ti_now of the longest power-of-two step
-      // within dt_wake, and the opening kick is cut to half the shortened
-      // step (Durier & Dalla Vecchia 2012), so the two kicks still add up.
-      const Tick w = std::max<Tick>(1, choose_step(store_.dt_wake[i], tick, 0));
-      const Tick end = std::min(store_.ti_end[i], (ti_now_ / w + 1) * w);
-      const double cut = 0.5 * line_.span(store_.ti_end[i] - end);
-      if (coord_.comoving()) {  // the kick from the new mid-step to the old one, undone
-        const double mid_new =
-            line_.time(store_.ti_begin[i]) + 0.5 * line_.span(end - store_.ti_begin[i]);
-        const StepFactors f = coord_.factors(mid_new, mid_new + cut);
-        store_.vel_half[i] = kicked(i, store_.vel_half[i], {0, -f.kick_grav, -f.kick_hydro});
-        store_.entropy_half[i] -= store_.dentropy_dt[i] * f.kick_entropy;
-      } else {
-        store_.vel_half[i] -= store_.acc[i] * cut;
-        store_.entropy_half[i] -= store_.dentropy_dt[i] * cut;
-      }
-      store_.ti_end[i] = end;
+      shorten_step(i, store_.dt_wake[i]);  // woken by a neighbour with a much shorter step
     }
   }
   return 0.0;
+}
+
+template <int Dim>
+void Simulation<Dim>::shorten_step(std::size_t i, double within) {
+  // The step now ends at the first multiple after ti_now of the longest
+  // power-of-two step within `within`, and the opening kick is cut to half
+  // the shortened step (Durier & Dalla Vecchia 2012), so the two kicks
+  // still add up.
+  const Tick w = std::max<Tick>(1, choose_step(within, line_.tick(), 0));
+  const Tick end = std::min(store_.ti_end[i], (ti_now_ / w + 1) * w);
+  if (end == store_.ti_end[i]) return;
+  const double cut = 0.5 * line_.span(store_.ti_end[i] - end);
+  if (coord_.comoving()) {  // the kick from the new mid-step to the old one, undone
+    const double mid_new =
+        line_.time(store_.ti_begin[i]) + 0.5 * line_.span(end - store_.ti_begin[i]);
+    const StepFactors f = coord_.factors(mid_new, mid_new + cut);
+    store_.vel_half[i] = kicked(i, store_.vel_half[i], {0, -f.kick_grav, -f.kick_hydro});
+    store_.entropy_half[i] -= store_.dentropy_dt[i] * f.kick_entropy;
+  } else {
+    store_.vel_half[i] -= store_.acc[i] * cut;
+    store_.entropy_half[i] -= store_.dentropy_dt[i] * cut;
+  }
+  store_.ti_end[i] = end;
 }
 
 template <int Dim>
@@ -414,6 +421,7 @@ std::uint64_t Simulation<Dim>::refresh_neighbour_density(ParticleStore<Dim>& sto
   template double Simulation<Dim>::assign_steps();                                     \
   template void Simulation<Dim>::refuse_steps_below_tick(double, std::uint64_t) const; \
   template void Simulation<Dim>::wake_up(std::span<Tick>);                             \
+  template void Simulation<Dim>::shorten_step(std::size_t, double);                    \
   template void Simulation<Dim>::advance_switches(std::span<const Tick>);              \
   template void Simulation<Dim>::drift_bins(Tick);                                     \
   template void Simulation<Dim>::close_kicks();

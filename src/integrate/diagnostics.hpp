@@ -16,8 +16,12 @@ struct Conserved {
   double mass = 0;          //!< total mass (sinks included)
   std::size_t n_sinks = 0;  //!< sink particles
   //! Net energy radiated by cooling since the start (Simulation::radiated;
-  //! not a sum over particles): E_tot + E_radiated is conserved.
+  //! not a sum over particles), with the thermal energy of the gas that
+  //! turned into stars.
   double E_radiated = 0;
+  //! Energy that stellar feedback gave the gas since the start
+  //! (Simulation::feedback_energy): E_tot + E_radiated - E_feedback is conserved.
+  double E_feedback = 0;
   double M_stars = 0;  //!< total mass of the star particles
   //! E_kin + E_int + E_pot.
   double E_tot() const { return E_kin + E_int + E_pot; }

@@ -82,6 +82,7 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
     if (store_.type[i] != ParticleType::Gas) store_.initial_mass[i] = 0;
   }
   setup_star_formation();
+  setup_feedback();
 }
 
 template <int Dim>
@@ -110,6 +111,7 @@ void Simulation<Dim>::start() {
     if (distributed()) rho_max = comm_->allreduce(rho_max, parallel::Op::Max);  // alike everywhere
     params_.sinks.check_initial_density(rho_max);
   }
+  feedback_until_ = coord_.time(time_);
   started_ = true;
 }
 
@@ -132,6 +134,7 @@ void Simulation<Dim>::resume() {
   }
   std::swap(store_.pos, store_.pos_at_build);
   tree::refit(tree_, store_);
+  feedback_until_ = coord_.time(time_);
   started_ = true;
 }
 
@@ -180,6 +183,7 @@ void Simulation<Dim>::step(double dt) {
   const std::vector<std::uint8_t> multiphase = star_forming_gas({}, dt);
   cool({}, dt, multiphase);
   form_stars({}, dt);
+  stellar_feedback();
   sink_pass({});
   update_internal_energy();
 }
@@ -463,12 +467,14 @@ Conserved Simulation<Dim>::conserved() const {
     c.M_stars = v[11];
     if (coord_.comoving()) comoving_scale(c);
     c.E_radiated = radiated_;
+    c.E_feedback = feedback_energy_;
     return c;
   }
   Conserved c = block_steps() ? measure(store_, std::span<const double>(predicted_potentials()))
                               : measure(store_);
   if (block_steps() && coord_.comoving()) comoving_scale(c);
   c.E_radiated = radiated_;
+  c.E_feedback = feedback_energy_;
   return c;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cooling/cooling_solver.hpp"
+#include "feedback/feedback_solver.hpp"
 #include "core/box.hpp"
 #include "core/particle_store.hpp"
 #include "gravity/gravity_solver.hpp"
@@ -146,8 +147,16 @@ class Simulation {
   const star_formation::StarFormationSolver* star_formation() const {
     return star_formation_.get();
   }
+  //! Stellar feedback (null without it).
+  const feedback::FeedbackSolver* feedback() const { return feedback_.get(); }
+  //! Energy that feedback gave the gas since the start (over all processes,
+  //! alike on each) [code units]: E_tot + E_radiated - E_feedback is conserved.
+  double feedback_energy() const { return feedback_energy_; }
+  //! Restores it (a restart from a checkpoint).
+  void set_feedback_energy(double e) { feedback_energy_ = e; }
   //! Net energy radiated by cooling since the start (radiated minus heating
-  //! gained; over all processes, alike on each) [code units].
+  //! gained), and the thermal energy of the gas turned into stars (over all
+  //! processes, alike on each) [code units].
   double radiated() const { return radiated_; }
   //! Restores it (a restart from a checkpoint).
   void set_radiated(double e) { radiated_ = e; }
@@ -272,6 +281,21 @@ class Simulation {
   //! (star_formation/stochastic.hpp); appends the spawned stars to the
   //! store and rebuilds the tree when any formed. Collective.
   void form_stars(std::span<const std::uint8_t> active, double dt);
+  // Feedback (integrate/feedback_hooks.cpp).
+  void setup_feedback();
+  //! The supernovae of the stars whose age reached the delay since the last
+  //! call: their energy to their nearest gas (feedback/feedback_solver.hpp),
+  //! the heated particles in mid-step woken (shorten_step). Collective.
+  void stellar_feedback();
+  //! Gives gas particle i the specific energy du at fixed density (A, its
+  //! half-step value and P), and in the time bins ends a step in progress
+  //! early enough for its new sound speed.
+  void heat(std::size_t i, double du);
+  //! Ends gas particle i's step in progress (not one ending now) at the
+  //! first multiple after now of the longest power-of-two step within
+  //! `within` [the integration variable], its opening kick cut to match
+  //! (Durier & Dalla Vecchia 2012). No change when its step is that short.
+  void shorten_step(std::size_t i, double within);
   //! Lowers `crit` (in the integration variable) to timestep_fraction times
   //! the net cooling time of each gas particle (only those starting a step
   //! now when `starting_only`).
@@ -313,6 +337,11 @@ class Simulation {
   std::unique_ptr<gravity::GravitySolver> gravity_;
   std::unique_ptr<cooling::CoolingSolver> cooling_;
   std::unique_ptr<star_formation::StarFormationSolver> star_formation_;
+  std::unique_ptr<feedback::FeedbackSolver> feedback_;
+  double feedback_energy_ = 0;
+  //! The time (cosmic time in comoving runs) up to which every star's
+  //! supernovae have been handled.
+  double feedback_until_ = 0;
   //! Per particle: rho_dot_* / rho [1 / code time] of the last star_forming_gas pass.
   std::vector<double> sf_rate_;
   double radiated_ = 0;

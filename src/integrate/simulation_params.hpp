@@ -6,6 +6,7 @@
 #include "cooling/cooling_params.hpp"
 #include "core/units.hpp"
 #include "cosmology/cosmology_params.hpp"
+#include "feedback/feedback_params.hpp"
 #include "gravity/gravity_params.hpp"
 #include "integrate/time_params.hpp"
 #include "sinks/sink_params.hpp"
@@ -26,6 +27,7 @@ struct SimulationParams {
   sinks::SinkParams sinks;
   cooling::CoolingParams cooling;
   star_formation::StarFormationParams star_formation;
+  feedback::FeedbackParams feedback;
   //! The run's physical units ([units] or the IC file's /Units); none: code units.
   std::optional<UnitSystem> units;
 };

@@ -118,6 +118,7 @@ void Simulation<Dim>::form_stars(std::span<const std::uint8_t> active, double dt
   const double born = coord_.comoving() ? coord_.scale_factor(time_) : time_;
   const double generations = params_.star_formation.generations;
   std::uint64_t changed = 0;
+  double taken = 0;  // the thermal energy the stars take from the gas
   for (std::size_t k = 0; k < todo.size(); ++k) {
     const std::size_t i = todo[k];
     if (!(store_.initial_mass[i] > 0)) store_.initial_mass[i] = store_.mass[i];
@@ -141,11 +142,18 @@ void Simulation<Dim>::form_stars(std::span<const std::uint8_t> active, double dt
       store_.mass[i] -= m_star;
       store_.sfr[s] = 0;
     }
+    taken += store_.mass[s] * physical_energy(i);
     store_.type[s] = ParticleType::Star;
     store_.formation_time[s] = born;
     store_.initial_mass[s] = store_.mass[s];
   }
-  if (distributed()) changed = comm_->allreduce(changed, parallel::Op::Sum);
+  if (distributed()) {
+    changed = comm_->allreduce(changed, parallel::Op::Sum);
+    taken = comm_->allreduce(taken, parallel::Op::Sum);
+  }
+  // E_tot counts the gas's thermal energy only: the stars' share leaves it,
+  // booked with the energy radiated so that E_tot + E_radiated stays conserved.
+  radiated_ += taken;
   if (changed == 0) return;
   // The gas and the particle ranges of the tree changed.
   if (distributed())

@@ -26,12 +26,14 @@ using h5::Handle;
 // visc_limiter) and the conduction switch (alpha_cond and its source); 7:
 // the energy radiated by cooling (ERadiated; 0 for older formats, whose
 // runs had no cooling); 8: stars (type 4) and the store's formation_time,
-// initial_mass and sfr (0 for older formats, whose runs had no star formation).
+// initial_mass and sfr (0 for older formats, whose runs had no star formation);
+// 9: the energy of stellar feedback (EFeedback; 0 for older formats, whose
+// runs had none).
 // Formats 4 and 5 are read too: force_cost of format 4 is 0 (never measured:
 // unit cost until the next evaluation), and without the switches' state
 // their runs (balsara or constant viscosity, no conduction, the only ones
 // those versions had) continue as they were.
-constexpr std::int64_t kFormatVersion = 8;
+constexpr std::int64_t kFormatVersion = 9;
 constexpr std::int64_t kOldestReadable = 4;
 
 //! The store members that format 8 added (stars and star formation).
@@ -91,6 +93,7 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
   h5::write_attr(g, "SinksFormed", static_cast<std::int64_t>(st.sinks_formed));
   h5::write_attr(g, "SinkAccretions", static_cast<std::int64_t>(st.sink_accretions));
   h5::write_attr(g, "ERadiated", st.E_radiated);
+  h5::write_attr(g, "EFeedback", st.E_feedback);
   const std::vector<std::uint8_t> text(st.params_toml.begin(), st.params_toml.end());
   h5::write_dataset(file, "ParamsToml", H5T_STD_U8LE, H5T_NATIVE_UINT8, {text.size()}, text.data());
   Handle grp = h5::create_group(file, "Store");
@@ -171,6 +174,7 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
     st.sinks_formed = static_cast<std::uint64_t>(one_int("SinksFormed"));
     st.sink_accretions = static_cast<std::uint64_t>(one_int("SinkAccretions"));
     if (version >= 7) st.E_radiated = one_double("ERadiated");
+    if (version >= 9) st.E_feedback = one_double("EFeedback");
     auto ti = h5::dataset_info(file.get(), "ParamsToml");
     if (ti.dims.size() != 1) throw std::runtime_error("bad ParamsToml");
     std::vector<std::uint8_t> text(ti.dims[0]);

@@ -38,6 +38,9 @@ struct CheckpointState {
   //! Net energy radiated by cooling since the run began (statistics.txt's
   //! E_radiated) [code units].
   double E_radiated = 0;
+  //! Energy stellar feedback gave the gas since the run began (statistics.txt's
+  //! E_feedback) [code units].
+  double E_feedback = 0;
 };
 
 //! Writes DIR/restart/checkpoint.h5 atomically (creates DIR/restart/ if needed).

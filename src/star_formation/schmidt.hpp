@@ -21,6 +21,8 @@ class Schmidt {
  public:
   static constexpr std::string_view name = "schmidt";
   static constexpr bool needs_primordial_cooling = false;
+  //! Its stars return no energy by themselves: that is feedback's (src/feedback).
+  static constexpr bool holds_supernova_energy = false;
 
   Schmidt(const StarFormationParams& p, double /*gamma*/, const GasRates& /*no_uv*/)
       : efficiency_(p.efficiency),

@@ -34,6 +34,9 @@ class SpringelHernquist {
  public:
   static constexpr std::string_view name = "springel-hernquist";
   static constexpr bool needs_primordial_cooling = true;
+  //! The effective model returns the supernova energy of its massive stars
+  //! at once (beta u_SN per unit mass formed, SH03 eq. 6).
+  static constexpr bool holds_supernova_energy = true;
 
   //! The model of `p` for gas of adiabatic index gamma; `no_uv` gives the
   //! cooling of gas without a UV background, from which rho_th follows when

@@ -17,13 +17,16 @@ namespace virial::star_formation {
 //! and its verdict on gas of density rho and specific energy u;
 //! needs_primordial_cooling: the law asks the primordial cooling function;
 //! multiphase_at(rho): its multiphase model holds gas of density rho (which
-//! the cooling then neither updates nor limits the steps of).
+//! the cooling then neither updates nor limits the steps of);
+//! holds_supernova_energy: the law returns its stars' supernova energy
+//! itself (feedback would count it twice).
 template <class M>
 concept StarFormationModel =
     std::constructible_from<M, const StarFormationParams&, double, const GasRates&> &&
     requires(const M& m, double rho, double u, const GasRates& rates) {
   { M::name } -> std::convertible_to<std::string_view>;
   { M::needs_primordial_cooling } -> std::convertible_to<bool>;
+  { M::holds_supernova_energy } -> std::convertible_to<bool>;
   { m.threshold_density() } -> std::same_as<double>;
   { m.multiphase_at(rho) } -> std::same_as<bool>;
   { m.evaluate(rho, u, rates) } -> std::same_as<StarFormingGas>;

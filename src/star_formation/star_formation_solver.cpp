@@ -59,6 +59,7 @@ class Solver final : public StarFormationSolver {
   bool multiphase_at(double rho) const override {
     return model_.multiphase_at(rho * units_.density_in_g_per_cm3);
   }
+  bool holds_supernova_energy() const override { return M::holds_supernova_energy; }
   double threshold_density() const override {
     return model_.threshold_density() / units_.density_in_g_per_cm3;
   }

@@ -20,6 +20,8 @@ class StarFormationSolver {
   //! True when the law's multiphase model holds gas of physical density
   //! rho (code units): its energy is the model's, not the cooling's.
   virtual bool multiphase_at(double rho) const = 0;
+  //! True when the law returns its stars' supernova energy itself.
+  virtual bool holds_supernova_energy() const = 0;
   //! The physical threshold density [code units].
   virtual double threshold_density() const = 0;
   //! A mass rate in code units in Msun/yr.

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/hash.hpp"
+
 namespace virial::star_formation {
 
 //! The probability that gas of mass m forms a star of mass m_star over dt
@@ -21,20 +23,11 @@ inline double conversion_probability(double m, double m_star, double s, double d
   return p < 1 ? p : 1.0;
 }
 
-//! SplitMix64's finaliser (Steele, Lea & Flood 2014): a bijection of 64-bit
-//! words whose outputs pass BigCrush for consecutive inputs.
-constexpr std::uint64_t mix64(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
 //! A uniform number in [0, 1) for particle `id` at the step ending at `time`
 //! (the integration variable, as its bits).
 inline double uniform_draw(std::uint64_t id, double time) {
   const std::uint64_t h = mix64(mix64(id) ^ std::bit_cast<std::uint64_t>(time));
-  return static_cast<double>(h >> 11) * 0x1.0p-53;
+  return unit_interval(h);
 }
 
 //! Star IDs: a star that a gas particle spawns while it keeps some of its

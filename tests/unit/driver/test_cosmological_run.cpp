@@ -221,7 +221,7 @@ TEST(CosmologyConversions, SnapshotVelocitiesAreSqrtADxDt) {
 
 TEST(StatisticsHeader, OneUnitPerColumn) {
   // Newtonian, no [units]: 15 columns; with sinks two more (M, -).
-  const std::string plain = statistics_units_header(false, false, nullptr);
+  const std::string plain = statistics_units_header({}, nullptr);
   EXPECT_EQ(plain.rfind("# units: - T T E E E E P P P J J J s -;", 0), 0u) << plain;
   EXPECT_HAS(plain, "in code units");
   EXPECT_EQ(plain.find("cosmic"), std::string::npos);
@@ -229,7 +229,7 @@ TEST(StatisticsHeader, OneUnitPerColumn) {
   u.length_in_cm = 1e16;
   u.mass_in_g = 1.989e33;
   u.velocity_in_cm_per_s = 1e5;
-  const std::string sinks = statistics_units_header(false, true, &u);
+  const std::string sinks = statistics_units_header({.sinks = true}, &u);
   EXPECT_EQ(sinks.rfind("# units: - T T E E E E P P P J J J s - M -;", 0), 0u) << sinks;
   EXPECT_HAS(sinks, "L = 1e+16 cm, M = 1.989e+33 g, T = 1e+11 s");
 }
