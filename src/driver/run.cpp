@@ -217,14 +217,15 @@ int run_loop(Simulation<Dim>& sim, const RunParams& p, LoopState& st, bool appen
     last_checkpoint = omp_get_wtime();
   };
   // |dE/E| is reported only where E_tot + E_radiated - E_feedback is
-  // conserved (E_radiated: cooling's net loss and the thermal energy of the
-  // gas turned into stars; E_feedback: the supernova energy given to the
-  // gas): not in comoving coordinates (the Layzer-Irvine term is not
-  // integrated), not for isothermal or barotropic gas (the EOS radiates the
-  // work of compression) and not with sinks (accreted gas takes its internal
-  // energy along).
-  const bool energy_conserved =
-      !cosmo && !p.sinks.enabled && (!sim.hydro() || sim.hydro()->evolves_entropy());
+  // conserved (E_radiated: cooling's net loss; E_feedback: the supernova
+  // energy given to the gas): not in comoving coordinates (the
+  // Layzer-Irvine term is not integrated), not for isothermal or barotropic
+  // gas (the EOS radiates the work of compression) and not with sinks or
+  // star formation (accreted gas and new stars take mass from the gas, and
+  // the SPH density of the gas around them, with its energy at fixed
+  // entropy, changes with it).
+  const bool energy_conserved = !cosmo && !p.sinks.enabled && !sim.star_formation() &&
+                                (!sim.hydro() || sim.hydro()->evolves_entropy());
   auto rel_error = [&](const Conserved& c) {
     return st.E_tot0 != 0
                ? std::abs(c.E_tot() + c.E_radiated - c.E_feedback - st.E_tot0) / std::abs(st.E_tot0)

@@ -55,7 +55,7 @@ TEST(ThermalStochastic, AStarHeatsAbout1Point3ParticlesPerGasMass) {
 TEST(ThermalStochastic, ExpectedEnergyIsTheSupernovaeAndAtMostAllIsHeated) {
   // Over 2e5 pairs of one star (the draws of one star with gas IDs 1..2e5)
   // at p = 0.1: the heated fraction 0.1 within 4 sigma (sigma = 6.7e-4;
-  // measured 0.1001); each heating gives exactly Delta u. Where p would be
+  // measured 0.0996); each heating gives exactly Delta u. Where p would be
   // 2.5 every neighbour takes E / M (the energy then exact).
   const FeedbackParams p;
   const auto s = make_feedback_solver(p, kGamma, kUnits);

@@ -170,7 +170,7 @@ TEST(StarFormationRun, StellarMassIsTheIntegralOfTheRatesWithinPoissonNoise) {
   // expected new stellar mass is sum p_i m_moved,i over the gas at the draw
   // (the rates the run reports, of the gas and of the particles that just
   // became stars whole), its variance sum m_moved^2 p (1 - p). Measured:
-  // 183 stars, M_stars = 2.975e6 Msun against 3.205e6 +- 0.228e6 (-1.0
+  // 189 stars, M_stars = 3.073e6 Msun against 3.219e6 +- 0.228e6 (-0.64
   // sigma; bound 4 sigma; p without its m / m_*: -6.8 sigma). Mass and
   // momentum to round-off: |dM| / M = 2.6e-15 (bound 1e-13), |p| / sum m |v|
   // = 1.6e-16 (bound 1e-12; the stars' next kick without the last SPH
