@@ -29,3 +29,47 @@ def gas_of(paths):
     fields = {k: np.concatenate(v) for k, v in fields.items()}
     order = np.argsort(fields["ParticleIDs"])
     return {k: v[order] for k, v in fields.items()}
+
+
+def stars_of(paths):
+    """PartType4 of the files of one snapshot (a set's pieces), in ID order; {} without stars."""
+    import h5py
+    import numpy as np
+
+    parts = {}
+    for p in paths:
+        with h5py.File(p, "r") as f:
+            if "PartType4" not in f:
+                continue
+            for name, d in f["PartType4"].items():
+                parts.setdefault(name, []).append(d[...])
+    if not parts:
+        return {}
+    out = {k: np.concatenate(v) for k, v in parts.items()}
+    order = np.argsort(out["ParticleIDs"])
+    return {k: v[order] for k, v in out.items()}
+
+
+def interrupt_and_restart(virial, params, out, rows, final):
+    """Starts `virial run params --threads 1 --out out`, stops it with SIGTERM
+    once statistics.txt has `rows` rows, and continues it with `virial
+    restart`. Returns the stopped run's exit status, whether it stopped
+    before writing the snapshot `final`, and the restart's CompletedProcess."""
+    import signal
+    import subprocess
+    import time
+
+    proc = subprocess.Popen([virial, "run", params, "--threads", "1", "--out", out],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    stats = os.path.join(out, "statistics.txt")
+    deadline = time.time() + 300
+    while time.time() < deadline and proc.poll() is None:
+        if os.path.exists(stats) and sum(1 for ln in open(stats) if ln[:1] != "#") >= rows:
+            break
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGTERM)
+    proc.communicate(timeout=300)
+    early = not os.path.exists(os.path.join(out, final))
+    restart = subprocess.run([virial, "restart", out, "--threads", "1"], capture_output=True,
+                             text=True, env=ENV)
+    return proc.returncode, early, restart

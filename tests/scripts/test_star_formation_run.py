@@ -18,16 +18,14 @@ usage: test_star_formation_run.py VIRIAL_BINARY SOURCE_DIR
 import glob
 import os
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
-import time
 
 import h5py
 import numpy as np
 
-from script_support import ENV, check, failures, gas_of
+from script_support import ENV, check, failures, gas_of, interrupt_and_restart, stars_of
 
 VIRIAL, SRC = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(SRC, "python"))
@@ -39,22 +37,6 @@ MP, KB, X = 1.67262192e-24, 1.380649e-16, 0.76
 
 def virial(*args):
     return subprocess.run([VIRIAL, *args], capture_output=True, text=True, env=ENV)
-
-
-def stars_of(paths):
-    """PartType4's datasets of a snapshot (one file or the pieces of a set), by ID."""
-    parts = {}
-    for p in paths:
-        with h5py.File(p, "r") as f:
-            if "PartType4" not in f:
-                continue
-            for name, d in f["PartType4"].items():
-                parts.setdefault(name, []).append(d[...])
-    if not parts:
-        return {}
-    out = {k: np.concatenate(v) for k, v in parts.items()}
-    order = np.argsort(out["ParticleIDs"])
-    return {k: v[order] for k, v in out.items()}
 
 
 work = tempfile.mkdtemp(prefix="virial-starform-")
@@ -150,19 +132,8 @@ check(len(s2["ParticleIDs"]) > n_stars and len(np.unique(ids)) == len(ids)
       "than m_0 / 2")
 
 cut = os.path.join(work, "cut")
-proc = subprocess.Popen([VIRIAL, "run", params, "--threads", "1", "--out", cut],
-                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
-stats = os.path.join(cut, "statistics.txt")
-deadline = time.time() + 300
-while time.time() < deadline and proc.poll() is None:
-    if os.path.exists(stats) and sum(1 for ln in open(stats) if ln[:1] != "#") >= 30:
-        break
-    time.sleep(0.01)
-proc.send_signal(signal.SIGTERM)
-proc.communicate(timeout=300)
-check(proc.returncode == 3 and not os.path.exists(os.path.join(cut, final)),
-      f"SIGTERM stops the run mid-way with a checkpoint (status {proc.returncode})")
-r = virial("restart", cut, "--threads", "1")
+status, early, r = interrupt_and_restart(VIRIAL, params, cut, 30, final)
+check(status == 3 and early, f"SIGTERM stops the run mid-way with a checkpoint (status {status})")
 check(r.returncode == 0, "virial restart continues the run: " + r.stderr[-300:])
 b, sb = gas_of([os.path.join(cut, final)]), stars_of([os.path.join(cut, final)])
 differ = [k for k in gas if not np.array_equal(gas[k], b[k])]

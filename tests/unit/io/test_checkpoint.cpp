@@ -192,7 +192,7 @@ TEST(Checkpoint, MissingOrWrongDimensionIsInputError) {
 
 // Format 4 (before force_cost, the decomposition's measured costs) still
 // restarts, with every cost 0 (never measured: unit weights until the next
-// force evaluation); formats before 4 and after 7 are refused.
+// force evaluation); formats before 4 and after the current 9 are refused.
 TEST(Checkpoint, FormatFourRestartsWithoutCosts) {
   TempDir dir;
   const auto s = test::random_store<3>(6, 4, 3);
@@ -220,7 +220,7 @@ TEST(Checkpoint, FormatFourRestartsWithoutCosts) {
   // Only format 4 may lack the costs: a format-5 file without them is damaged.
   set_version(5, false);
   EXPECT_THROW(read_checkpoint(dir.str(), r, b), InputError);
-  for (const std::int64_t v : {3, 9}) {
+  for (const std::int64_t v : {3, 10}) {
     set_version(v, false);
     try {
       read_checkpoint(dir.str(), r, b);
@@ -252,6 +252,30 @@ TEST(Checkpoint, TheRadiatedEnergyRoundTripsAndFormatSixHasNone) {
     h5::write_attr(hdr.get(), "FormatVersion", std::int64_t{6});
   }
   EXPECT_EQ(read_checkpoint(dir.str(), r, b).E_radiated, 0.0);
+}
+
+TEST(Checkpoint, TheFeedbackEnergyRoundTripsAndFormatEightHasNone) {
+  // Format 9 carries the energy stellar feedback gave the gas
+  // (statistics.txt's E_feedback); format 8 predates feedback: 0.
+  // Mutation: not writing or not reading EFeedback fails the first
+  // expectation.
+  TempDir dir;
+  CheckpointState st = state(1.0, 1);
+  st.E_feedback = 0.7 + 0.1;  // an inexact double, bit for bit
+  write_checkpoint(dir.str(), test::random_store<3>(6, 4, 7), Box<3>::open(), st);
+  ParticleStore<3> r;
+  Box<3> b;
+  EXPECT_EQ(read_checkpoint(dir.str(), r, b).E_feedback, 0.7 + 0.1);
+  {
+    h5::QuietErrors q;
+    const std::string path = dir.file("restart/checkpoint.h5");
+    h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    h5::Handle hdr(H5Gopen2(f.get(), "Header", H5P_DEFAULT));
+    ASSERT_GE(H5Adelete(hdr.get(), "EFeedback"), 0);
+    ASSERT_GE(H5Adelete(hdr.get(), "FormatVersion"), 0);
+    h5::write_attr(hdr.get(), "FormatVersion", std::int64_t{8});
+  }
+  EXPECT_EQ(read_checkpoint(dir.str(), r, b).E_feedback, 0.0);
 }
 
 TEST(Checkpoint, StarsRoundTripAndFormatSevenRestartsWithoutThem) {
