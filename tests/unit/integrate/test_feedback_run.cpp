@@ -10,11 +10,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "core/errors.hpp"
+#include "cosmology/background.hpp"
 #include "integrate/simulation.hpp"
 
 namespace virial::integrate {
@@ -70,6 +72,18 @@ ParticleStore<3> lattice_with_stars(int stars, double delay) {
   return s;
 }
 
+//! The IDs of the n gas particles of `s` nearest to x (brute force).
+std::vector<std::uint64_t> nearest_gas(const ParticleStore<3>& s, const Box<3>& box,
+                                       const Vec<3>& x, int n) {
+  std::vector<std::pair<double, std::uint64_t>> d;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.type[i] == ParticleType::Gas) d.push_back({box.separation(x, s.pos[i]).norm(), s.id[i]});
+  std::sort(d.begin(), d.end());
+  std::vector<std::uint64_t> ids;
+  for (int q = 0; q < n; ++q) ids.push_back(d[q].second);
+  return ids;
+}
+
 SimulationParams feedback_params() {
   SimulationParams p;
   p.gravity.enabled = false;
@@ -113,14 +127,8 @@ TEST(FeedbackRun, EachSupernovaHeatsSomeOfItsNearestGasByDeltaT) {
   const auto& s = sim.store();
   // The 48 nearest gas of each star, by brute force.
   std::vector<std::vector<std::uint64_t>> nearest(kStars);
-  for (int k = 0; k < kStars; ++k) {
-    const Vec<3> x = ic.pos[ic.size() - kStars + k];
-    std::vector<std::pair<double, std::uint64_t>> d;
-    for (std::size_t i = 0; i < ic.size() - kStars; ++i)
-      d.push_back({kBox.separation(x, ic.pos[i]).norm(), ic.id[i]});
-    std::sort(d.begin(), d.end());
-    for (int q = 0; q < 48; ++q) nearest[k].push_back(d[q].second);
-  }
+  for (int k = 0; k < kStars; ++k)
+    nearest[k] = nearest_gas(ic, kBox, ic.pos[ic.size() - kStars + k], 48);
   int heated = 0, outside = 0;
   double worst = 0, given = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -208,6 +216,89 @@ TEST(FeedbackRun, BlastsKeepTheTotalEnergyAndWakeTheHeatedGas) {
   EXPECT_GT(mid_step, 0u);
   EXPECT_LT(worst_rest, 1.0);
   EXPECT_LT(worst, 4e-2);
+}
+
+TEST(FeedbackRun, ComovingRunsTimeTheDelayInCosmicTimeAndHeatPhysically) {
+  // The lattice in a comoving run (flat LCDM 0.3 / 0.7, h = 0.7, kpc/h,
+  // 1e10 Msun/h, km/s) at physical n_H = 1 from a = 0.5 to 0.501 (16 Myr of
+  // cosmic time) in the time bins, with two stars of 5 gas masses whose
+  // formation times are scale factors: one 22 Myr of cosmic time before
+  // a = 0.5 (its supernovae go off within the run), one 10 Myr before (at
+  // 20 Myr, after it). Measured: fired at the first step end 0.43 Myr after
+  // the delay; 5 heated, all among the first star's 48 nearest (the
+  // second's: none), each (physical u) by Delta u of 10^7.5 K to 1.5e-6 and
+  // sum m du = E_feedback to 7.9e-7 (bounds 1e-4: the baseline is the
+  // coldest gas's u, which the time bins' expansion spreads by ~1 % of the
+  // cold u = 1.5e-4 Delta u; neutral gas's mu: a factor 2); with the
+  // formation time read as a cosmic time none is heated.
+  const UnitSystem u{3.085678e21, 1.989e43, 1e5};
+  const double h = 0.7, a0 = 0.5, a1 = 0.501;
+  SimulationParams p = feedback_params();
+  p.cosmology.enabled = true;
+  p.cosmology.h = h;
+  p.hubble0 = u.hubble_100();
+  p.gravity.enabled = true;  // comoving runs need it; the lattice feels none
+  p.gravity.G = u.gravitational_constant();
+  p.gravity.softening = 0.01;
+  p.gravity.periodic_method = "ewald";
+  p.units = u;
+  const cosmology::Background bg(p.cosmology, p.hubble0);
+  const double myr = 3.15576e13 / (u.time_in_s() / h);  // code time per Myr
+  auto a_at = [&](double t) {  // bisection of the cosmic time
+    double lo = 0.1, hi = 1.0;
+    for (int k = 0; k < 200; ++k) (bg.cosmic_time(0.5 * (lo + hi)) < t ? lo : hi) = 0.5 * (lo + hi);
+    return 0.5 * (lo + hi);
+  };
+  const double t0 = bg.cosmic_time(a0);
+  ParticleStore<3> s = lattice_with_stars(2, 0.0);
+  const std::size_t star = s.size() - 2;
+  s.formation_time[star] = a_at(t0 - 22 * myr);
+  s.formation_time[star + 1] = a_at(t0 - 10 * myr);
+  // The lattice's 50 physical pc spacing at a0, in comoving kpc/h.
+  const double spacing = 0.05 * h / a0;
+  const double m_code_in_msun = u.mass_in_g / h / 1.98841e33;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.pos[i] *= spacing / kSpacing;
+    s.mass[i] /= m_code_in_msun;
+    s.initial_mass[i] /= m_code_in_msun;
+    s.u[i] *= kEnergyUnit / (u.velocity_in_cm_per_s * u.velocity_in_cm_per_s);
+  }
+  const Box<3> box = Box<3>::cubic(kSide * spacing);
+  const double du = kHeating * kEnergyUnit / (u.velocity_in_cm_per_s * u.velocity_in_cm_per_s);
+  const std::vector<std::uint64_t> near = nearest_gas(s, box, s.pos[star], 48);
+  Simulation<3> sim(p, s, box, std::log(a0));
+  sim.start();
+  // To the step end where the first supernova goes off (the second's is
+  // after the run's end).
+  while (sim.feedback_energy() == 0 && !sim.step_bins(std::log(a1)).synchronised) {
+  }
+  const double t_fired = bg.cosmic_time(std::exp(sim.time()));
+  const auto& st = sim.store();
+  // The unheated gas has followed the expansion since a0 (u ~ a^-2): its u
+  // now is the baseline.
+  double u_cold = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < st.size(); ++i)
+    if (st.type[i] == ParticleType::Gas) u_cold = std::min(u_cold, st.u[i]);
+  int heated = 0, outside = 0;
+  double worst = 0, given = 0;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    if (st.type[i] != ParticleType::Gas || st.u[i] - u_cold < 0.5 * du) continue;
+    ++heated;
+    given += st.mass[i] * (st.u[i] - u_cold);
+    worst = std::max(worst, std::abs((st.u[i] - u_cold) / du - 1));
+    outside += std::find(near.begin(), near.end(), st.id[i]) == near.end();
+  }
+  std::printf("comoving: fired %.3f Myr after the delay; %d heated (%d beyond the first star's "
+              "48 nearest), max |du / Delta u - 1| = %.1e, sum m du / E_feedback - 1 = %.1e\n",
+              (t_fired - t0 - 8 * myr) / myr, heated, outside, worst,
+              given / sim.feedback_energy() - 1);
+  // The step end after the delay: within the run's steps (~0.5 Myr here).
+  EXPECT_GE(t_fired, t0 + 8 * myr * (1 - 1e-9));
+  EXPECT_LT(t_fired, t0 + 9 * myr);
+  EXPECT_GT(heated, 0);
+  EXPECT_EQ(outside, 0);
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_NEAR(given / sim.feedback_energy(), 1.0, 1e-4);
 }
 
 TEST(FeedbackRun, RefusesWhatItCannotDo) {
