@@ -1,6 +1,7 @@
 //! `virial render SNAPSHOT... -o IMAGE.png`: column density, mass-weighted
-//! projections and slices of the gas of snapshots as PNG pictures (and HDF5
-//! maps), one per snapshot with a numbered output pattern.
+//! projections and slices of the gas of snapshots, or their projected stellar
+//! mass, as PNG pictures (and HDF5 maps), one per snapshot with a numbered
+//! output pattern.
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -19,6 +20,7 @@
 #include "render/naming.hpp"
 #include "render/picture_file.hpp"
 #include "render/render.hpp"
+#include "render/star_input.hpp"
 #include "sph/kernels.hpp"
 
 namespace virial::app {
@@ -103,7 +105,9 @@ void run_render(const RenderArgs& a) {
       return std::chrono::duration<double>(Clock::now() - t0).count();
     };
     const auto t_read = Clock::now();
-    const auto gas = render::read_gas(snap, a.quantity, a.kernel, a.mu);
+    const bool stellar = a.quantity == render::kStellarMass;
+    const auto gas = stellar ? render::read_stars(snap, a.kernel)
+                             : render::read_gas(snap, a.quantity, a.kernel, a.mu);
     const double read_s = seconds(t_read);
     const auto t_render = Clock::now();
     auto& tables = kernels[gas.kernel];
@@ -122,7 +126,11 @@ void run_render(const RenderArgs& a) {
     const render::ShownUnits units = render::shown_units(gas, pic);
     const render::Picture shown = render::as_shown(pic, units);
     std::vector<render::Marker> marks;
-    if (!a.no_sinks) marks = render::markers(pic, gas.box, render::read_point_particles(snap));
+    if (!a.no_sinks) {
+      render::PointParticles points = render::read_point_particles(snap);
+      if (stellar) points.stars.clear();  // the map itself shows them
+      marks = render::markers(pic, gas.box, points);
+    }
     const double render_s = seconds(t_render);
     const auto t_write = Clock::now();
     render::ColourScale scale =
@@ -152,7 +160,8 @@ void add_render_command(CLI::App& root) {
   auto* cmd = root.add_subcommand(
       "render",
       "Draw gas of SPH snapshots as PNG pictures: column density (default), mass-weighted "
-      "projections or slices of density, temperature or any PartType0 field, with a colour "
+      "projections or slices of density, temperature or any PartType0 field, or the projected "
+      "mass of the stars (--quantity stellar-mass), with a colour "
       "bar, axis labels and a title. Each particle's kernel is integrated exactly along the "
       "line of sight and over every pixel it touches (SPLASH's way, Price 2007)");
   cmd->add_option("SNAPSHOT", a->snapshots, "snapshot file(s) (HDF5 written by `virial run`)")
@@ -162,9 +171,13 @@ void add_render_command(CLI::App& root) {
                   "(replaced by 0, 1, 2, ... in the order given), e.g. frames/%04d.png")
       ->required();
   cmd->add_option("--quantity", a->quantity,
-                  "column-density (projection only), density, temperature ((gamma - 1) u in code "
-                  "units; K with physical /Units), or a scalar PartType0 dataset name; "
-                  "projections of fields are mass-weighted along the line of sight")
+                  "column-density (projection only), stellar-mass (projected mass of the stars, "
+                  "PartType4, each smoothed over its " +
+                      std::to_string(render::kStarNeighbours) +
+                      " nearest stars; projection only; Msun pc^-2 with physical /Units), "
+                      "density, temperature ((gamma - 1) u in code units; K with physical "
+                      "/Units), or a scalar PartType0 dataset name; projections of fields are "
+                      "mass-weighted along the line of sight")
       ->capture_default_str();
   cmd->add_flag("--slice", a->slice,
                 "interpolate in the plane through the centre instead of projecting");
@@ -192,7 +205,7 @@ void add_render_command(CLI::App& root) {
                   "snapshots");
   cmd->add_flag("--no-sinks", a->no_sinks,
                 "do not mark sinks (PartType3, circles of their accretion radius) and stars "
-                "(PartType4, dots) on the map");
+                "(PartType4, dots; not drawn on stellar-mass maps) on the map");
   cmd->add_option("--cmap", a->cmap, "colour map: viridis, magma or inferno")
       ->capture_default_str();
   std::string kernel_names;  // from the kernel type list, as hydro.kernel's row

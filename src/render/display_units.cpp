@@ -7,6 +7,7 @@
 
 #include "io/hdf5_util.hpp"
 #include "render/naming.hpp"
+#include "render/star_input.hpp"
 
 namespace virial::render {
 namespace {
@@ -96,6 +97,15 @@ ShownUnits shown_units(const GasInput& g, const Picture& pic) {
     s.length_unit = name;
   }
   Dimensions d;
+  if (pic.quantity == kStellarMass) {
+    // Stellar surface densities in Msun pc^-2, the unit of observed discs and
+    // of the Kennicutt (1998) relation (Msun = 1.989e33 g, as gadget_units).
+    constexpr double kMsunInGrams = 1.989e33, kParsecInCm = 3.085678e18;
+    s.physical = true;
+    s.value_factor = physical({-2, 1, 0}) * kParsecInCm * kParsecInCm / kMsunInGrams;
+    s.value_unit = std::string("Msun pc^-2") + (g.cosmological ? ", physical" : "");
+    return s;
+  }
   if (pic.quantity == "column-density") {
     d = {-2, 1, 0};
     s.value_factor = physical(d);

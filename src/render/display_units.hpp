@@ -1,6 +1,7 @@
 #pragma once
 //! The units a `virial render` picture is shown in: with physical /Units the
-//! colour bar in cgs (g cm^-2, g cm^-3, K, or a field's own cgs unit) and the
+//! colour bar in cgs (g cm^-2, g cm^-3, K, or a field's own cgs unit; stellar
+//! mass surface densities in Msun pc^-2) and the
 //! axes in cm, km, AU, pc, kpc or Mpc chosen by the window's width; in
 //! cosmological snapshots physical cgs values on comoving axes in the
 //! snapshot's length unit per h (GADGET's convention); code units without
@@ -23,7 +24,8 @@ struct ShownUnits {
 };
 
 //! The units of `pic` rendered from `g`. Column density and density are
-//! converted with /Units (and a^-2 h, a^-3 h^2 in cosmological snapshots,
+//! converted with /Units to cgs, stellar mass surface density to Msun pc^-2
+//! (and a^-2 h, a^-3 h^2 in cosmological snapshots,
 //! a = header Time, h = HubbleParam); temperatures are in K already
 //! (read_gas); another field with the dataset attribute "Conversion factor to
 //! physical CGS (including cosmological corrections)" and "L^l M^m t^t" units

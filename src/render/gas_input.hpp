@@ -13,13 +13,15 @@
 
 namespace virial::render {
 
-//! Gas of one snapshot, ready to render.
+//! SPH particles of one snapshot, ready to render: its gas (read_gas), or
+//! its stars with smoothing lengths from their neighbours (read_stars).
 struct GasInput {
   std::string path;               //!< the snapshot file
+  std::string particles = "gas";  //!< what they are, for messages: "gas" or "stars"
   std::vector<Vec<3>> pos;        //!< positions [L] (wrapped into [0, L) when periodic)
   std::vector<double> mass;       //!< masses [M]
   std::vector<double> h;          //!< smoothing lengths = support radii [L], > 0
-  std::vector<double> rho;        //!< SPH densities [M/L^3], > 0
+  std::vector<double> rho;        //!< SPH densities [M/L^3], > 0 (empty for stars)
   std::vector<double> field;      //!< the shown field per particle (empty for density quantities)
   Box<3> box;                     //!< periodic box or open boundaries
   double time = 0;                //!< header Time (the scale factor in cosmological runs)

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
 #include "core/errors.hpp"
 #include "render/deposit.hpp"
+#include "render/star_input.hpp"
 
 namespace virial::render {
 namespace {
@@ -71,8 +73,17 @@ Picture render(const GasInput& g, const View& view, const KernelTables& kernel) 
   const auto ax = image_axes(view.axis);
   const int los = view.axis;
   const std::string& q = view.quantity;
+  const bool stellar = q == kStellarMass;
   if (view.slice && q == "column-density")
     bad(g, "--quantity column-density is a projection; with --slice use --quantity density");
+  if (view.slice && stellar)
+    bad(g,
+        "--quantity stellar-mass is a projection (stars carry no density to slice); drop "
+        "--slice, or use --depth for a thin slab");
+  // The caller's choice of reader, not the user's: stars carry no densities.
+  if (stellar != (g.particles == "stars"))
+    throw std::invalid_argument("render: --quantity " + q + " of the " + g.particles + " of '" +
+                                g.path + "' (stellar-mass takes read_stars, the rest read_gas)");
   if (view.pixels < 1 || view.pixels > 20000)
     bad(g, "--pixels " + std::to_string(view.pixels) + " is out of range; give 1 to 20000");
   if (view.depth && !(*view.depth > 0)) bad(g, "--depth " + fmt(*view.depth) + " must be positive");
@@ -110,13 +121,13 @@ Picture render(const GasInput& g, const View& view, const KernelTables& kernel) 
   } else {
     for (int a : ax)
       if (c[a] + 0.5 * width <= lo[a] || c[a] - 0.5 * width >= hi[a])
-        bad(g, "the window (" + center_text + ", --width " + fmt(width) + ") holds no gas: along " +
-                   axis_name(a) + " the particles span [" + fmt(lo[a]) + ", " + fmt(hi[a]) +
-                   "]; move the centre or widen the window");
+        bad(g, "the window (" + center_text + ", --width " + fmt(width) + ") holds no " +
+                   g.particles + ": along " + axis_name(a) + " the particles span [" + fmt(lo[a]) +
+                   ", " + fmt(hi[a]) + "]; move the centre or widen the window");
     if ((view.slice || view.depth) && (c[los] >= hi[los] || c[los] <= lo[los]))
       bad(g, "the plane " + std::string(axis_name(los)) + " = " + fmt(c[los]) + " of " +
-                 center_text + " misses the gas, which spans [" + fmt(lo[los]) + ", " +
-                 fmt(hi[los]) + "]");
+                 center_text + " misses the " + g.particles + ", which spans [" + fmt(lo[los]) +
+                 ", " + fmt(hi[los]) + "]");
   }
 
   Grid grid;
@@ -128,7 +139,7 @@ Picture render(const GasInput& g, const View& view, const KernelTables& kernel) 
   grid.period_y = g.box.periodic ? g.box.size[ax[1]] : 0.0;
 
   // Weights: one channel (column density, density slice) or two (a mean).
-  const bool density_sum = q == "column-density" || (view.slice && q == "density");
+  const bool density_sum = q == "column-density" || stellar || (view.slice && q == "density");
   Splats p;
   const std::size_t n = g.pos.size();
   p.x.reserve(n);
@@ -179,6 +190,9 @@ Picture render(const GasInput& g, const View& view, const KernelTables& kernel) 
   const std::string how = view.slice ? "" : "mass-weighted ";
   if (q == "column-density") {
     pic.name = "column density";
+    pic.label = pic.name + " [" + unit_text({-2, 1, 0}, g.units) + "]";
+  } else if (stellar) {
+    pic.name = "stellar mass surface density";
     pic.label = pic.name + " [" + unit_text({-2, 1, 0}, g.units) + "]";
   } else if (q == "density") {
     pic.name = how + "density";

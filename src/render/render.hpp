@@ -1,6 +1,7 @@
 #pragma once
 //! `virial render`: column density, mass-weighted projections and slices of
-//! SPH gas on a square pixel grid (Price 2007, PASA 24, 159).
+//! SPH gas, and the projected mass of stars, on a square pixel grid (Price
+//! 2007, PASA 24, 159).
 #include <array>
 #include <optional>
 #include <string>
@@ -13,9 +14,10 @@ namespace virial::render {
 
 //! Where to look and what to show (the command's options).
 struct View {
-  std::string quantity = "column-density";  //!< column-density | density | temperature | FIELD
-  bool slice = false;                       //!< slice through the centre instead of a projection
-  int axis = 2;                             //!< line of sight: 0 = x, 1 = y, 2 = z
+  //! column-density | stellar-mass | density | temperature | FIELD
+  std::string quantity = "column-density";
+  bool slice = false;  //!< slice through the centre instead of a projection
+  int axis = 2;        //!< line of sight: 0 = x, 1 = y, 2 = z
   std::optional<std::array<double, 3>> center;  //!< window centre [L]; default: box / particles
   std::optional<double> width;                  //!< window side [L]; default: box / particles
   std::optional<double> depth;  //!< slab thickness along the line of sight [L]; none = all
@@ -44,13 +46,15 @@ struct Picture {
 };
 
 //! Renders `gas` as `view` asks. Projections: pixel averages of the column
-//! density (or of the mass-weighted line-of-sight mean of the field) over the
+//! density (stellar-mass: of the stars' mass, `gas` from read_stars; else of
+//! the mass-weighted line-of-sight mean of the field) over the
 //! whole line of sight (periodic images wrapped) or the slab |dz| < depth / 2;
 //! slices: the SPH interpolant at pixel centres in the plane through the
 //! centre (density: sum m W; other fields normalised by sum (m / rho) W).
 //! Throws InputError for a window outside the box or away from every
-//! particle, a non-positive width, depth or pixel count, and column-density
-//! with --slice.
+//! particle, a non-positive width, depth or pixel count, column-density or
+//! stellar-mass with --slice, and stellar-mass of gas or another quantity of
+//! stars.
 Picture render(const GasInput& gas, const View& view, const KernelTables& kernel);
 
 }  // namespace virial::render
