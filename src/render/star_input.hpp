@@ -12,8 +12,8 @@ namespace virial::render {
 inline constexpr const char* kStellarMass = "stellar-mass";
 
 //! Stars per smoothing sphere: each star's support radius is the distance to
-//! its kStarNeighbours-th nearest star counting itself (pynbody's and
-//! Py-SPHViewer's default of 32 neighbours; docs/render.md).
+//! its kStarNeighbours-th nearest star counting itself (Py-SPHViewer's and
+//! yt's 32 neighbours for particles without smoothing lengths; docs/render.md).
 inline constexpr int kStarNeighbours = 32;
 
 //! The stars of the HDF5 snapshot `path` (one file or every piece of a set,
