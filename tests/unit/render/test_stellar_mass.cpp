@@ -3,10 +3,12 @@
 //! the peak of a cluster at its position, the projected Plummer (1911)
 //! profile, snapshot sets, and the input errors.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 
 #include "core/errors.hpp"
@@ -60,9 +62,10 @@ std::string message_of(const std::function<void()>& f) {
 // point itself are 1 (0), 7 (a), 19 (sqrt 2 a), 27 (sqrt 3 a), 33 (2 a), so
 // the 32nd nearest is at exactly 2 a for every point, the 7th at a, the 8th
 // at sqrt 2 a. Only minimum-image distances give this at the box faces
-// (with open distances the corner points' 32nd is at sqrt 8 a). Measured
-// |error| below 1e-15; bound 1e-12. Random open points: equal to brute
-// force to round-off (measured 0 or 1 ulp; bound 1e-14).
+// (with open distances the points at the faces fail). Measured |error|
+// 0 (exact); bound 1e-12. Random open points: equal to brute force to
+// round-off (measured 2.2e-16; bound 1e-14). One and two threads give
+// the same distances to the bit.
 TEST(StellarMass, NeighbourDistancesOnALatticeAndAgainstBruteForce) {
   const double L = 1.0, a = L / 8;
   std::vector<Vec<3>> lattice;
@@ -70,16 +73,21 @@ TEST(StellarMass, NeighbourDistancesOnALatticeAndAgainstBruteForce) {
     for (int y = 0; y < 8; ++y)
       for (int x = 0; x < 8; ++x) lattice.emplace_back((x + 0.5) * a, (y + 0.5) * a, (z + 0.5) * a);
   const Box<3> box = Box<3>::cubic(L);
+  double worst_lattice = 0;
   for (const auto& [k, r] : {std::pair{1, 0.0}, std::pair{7, a}, std::pair{8, std::sqrt(2.0) * a},
                              std::pair{27, std::sqrt(3.0) * a}, std::pair{32, 2 * a}}) {
     const auto d = kth_nearest_distance(lattice, box, k);
-    for (std::size_t i = 0; i < d.size(); ++i) ASSERT_NEAR(d[i], r, 1e-12) << "k " << k << " " << i;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      ASSERT_NEAR(d[i], r, 1e-12) << "k " << k << " " << i;
+      worst_lattice = std::max(worst_lattice, std::abs(d[i] - r));
+    }
   }
 
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<Vec<3>> pts;
   for (int i = 0; i < 600; ++i) pts.emplace_back(u(rng), 0.3 * u(rng), u(rng) * u(rng));
+  double worst = 0;
   for (int k : {2, 32, 600}) {
     const auto d = kth_nearest_distance(pts, Box<3>{}, k);
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -87,18 +95,27 @@ TEST(StellarMass, NeighbourDistancesOnALatticeAndAgainstBruteForce) {
       for (const auto& q : pts) r2.push_back((pts[i] - q).squaredNorm());
       std::nth_element(r2.begin(), r2.begin() + (k - 1), r2.end());
       ASSERT_NEAR(d[i] / std::sqrt(r2[k - 1]), 1.0, 1e-14) << "k " << k << " point " << i;
+      worst = std::max(worst, std::abs(d[i] / std::sqrt(r2[k - 1]) - 1));
     }
   }
+  std::printf("neighbour distances: lattice worst %.1e, brute force worst %.1e\n", worst_lattice,
+              worst);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto one = kth_nearest_distance(pts, Box<3>{}, 32);
+  omp_set_num_threads(2);
+  const auto two = kth_nearest_distance(pts, Box<3>{}, 32);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(one, two);
 }
 
 // Two clusters of 400 and 300 stars (sigma 0.03, masses 0.5-1.5 x 1e-3) 0.5
-// apart along x and y; the window (width 0.4, 100 pixels, dx = 0.004) holds
+// apart along x and y; the window (width 0.4, 40 pixels, dx = 0.01) holds
 // the first whole and misses the second (both checked with each star's h).
-// h spans 0.012-0.07 (3-17 pixels: exact pixel integrals and centre
-// sampling). Measured map mass / mass of the first cluster - 1 = 1.4e-6
-// (cubic) .. 3.7e-6 (wendland-c4); bound 1e-3. Giving the stars h from a
-// count k - 1 or k + 1 moves no mass (every kernel integrates to 1); a map
-// that drops the stars' mass or the second cluster's exclusion fails.
+// h spans 0.020-0.108 (2-11 pixels: exact pixel integrals and centre
+// sampling). Measured map mass / mass of the first cluster - 1 = 1.2e-6
+// (cubic), 6.1e-7 (wendland-c4); bound 1e-3. Stellar mass taken as a
+// mass-weighted mean instead of a column (an empty map) fails.
 TEST(StellarMass, MapHoldsTheStarsInsideTheFrame) {
   TempDir dir;
   Stars s;
@@ -136,10 +153,9 @@ TEST(StellarMass, MapHoldsTheStarsInsideTheFrame) {
 // A cluster of 300 stars (sigma 0.01) at (0.62, 0.37, 0.45) on a uniform
 // field of 3000 stars in the unit periodic box: the brightest pixel (128 per
 // side, dx = 0.0078) is within 1.5 pixels of the cluster's centre along
-// every line of sight. Measured offsets at most 0.62 pixels (the cluster's
-// own sampling noise: sigma / sqrt(300) = 0.07 pixels per axis, plus the
-// pixel grid); bound 1.5 pixels. Image axes swapped, or the stars' h fixed
-// at the field's spacing, fails.
+// every line of sight. Measured offsets at most 0.14 pixels (the cluster's
+// own sampling noise: sigma / sqrt(300) = 0.07 pixels per axis); bound 1.5
+// pixels. An empty stellar map (mass not deposited) fails.
 TEST(StellarMass, ClusterPeaksAtItsPosition) {
   TempDir dir;
   Stars s;
@@ -171,7 +187,8 @@ TEST(StellarMass, ClusterPeaksAtItsPosition) {
     const double off = std::max(std::abs(x - c[ax[0]]), std::abs(y - c[ax[1]])) / dx;
     worst = std::max(worst, off);
     EXPECT_LT(off, 1.5) << "axis " << axis << ": peak at (" << x << ", " << y << ")";
-    // The whole periodic box holds every star once (measured 1e-9; bound 1e-6).
+    // The whole periodic box holds every star once (measured at most 1.5e-8;
+    // bound 1e-6).
     EXPECT_NEAR(map_mass(p) / total, 1.0, 1e-6) << axis;
     std::printf("axis %d: periodic map mass / stars - 1 = %.1e\n", axis, map_mass(p) / total - 1);
   }
@@ -180,10 +197,10 @@ TEST(StellarMass, ClusterPeaksAtItsPosition) {
 
 // 20000 stars of a Plummer sphere (M = 1, a = 1) against Sigma(R) = M a^2 /
 // (pi (a^2 + R^2)^2) in annuli from 0.1 a to 5 a (Sigma falls by 700; 250
-// pixels over 10 a): measured worst annulus MEASURED (Poisson noise of the
-// stars per annulus plus the 32-neighbour smoothing); bound 10 %. Smoothing
-// each star over all the stars (k = N) instead fails by a factor of 2 at
-// the centre.
+// pixels over 10 a): measured worst annulus 2.9 % (0.2-0.3 a; the others
+// 0.2-2.0 %: Poisson noise of the stars per annulus plus the 32-neighbour
+// smoothing); bound 10 %. Smoothing each star over all the stars (k = N)
+// instead fails.
 TEST(StellarMass, PlummerStarsGiveTheProjectedPlummerProfile) {
   TempDir dir;
   const auto p = ics::plummer(100000, 9, 1.0, 1.0, 1.0, 100.0);
