@@ -170,14 +170,15 @@ void add_render_command(CLI::App& root) {
                   "output PNG; with several snapshots a pattern with one %d, %4d or %04d "
                   "(replaced by 0, 1, 2, ... in the order given), e.g. frames/%04d.png")
       ->required();
-  cmd->add_option("--quantity", a->quantity,
-                  "column-density (projection only), stellar-mass (projected mass of the stars, "
-                  "PartType4, each smoothed over its " +
-                      std::to_string(render::kStarNeighbours) +
-                      " nearest stars; projection only; Msun pc^-2 with physical /Units), "
-                      "density, temperature ((gamma - 1) u in code units; K with physical "
-                      "/Units), or a scalar PartType0 dataset name; projections of fields are "
-                      "mass-weighted along the line of sight")
+  cmd->add_option(
+         "--quantity", a->quantity,
+         "column-density (projection only), stellar-mass (projected mass of the stars, "
+         "PartType4, each spread over the distance to its " +
+             std::to_string(render::kStarNeighbours) +
+             "th nearest star counting itself; projection only; Msun pc^-2 with physical /Units), "
+             "density, temperature ((gamma - 1) u in code units; K with physical "
+             "/Units), or a scalar PartType0 dataset name; projections of fields are "
+             "mass-weighted along the line of sight")
       ->capture_default_str();
   cmd->add_flag("--slice", a->slice,
                 "interpolate in the plane through the centre instead of projecting");
@@ -187,9 +188,12 @@ void add_render_command(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--center", a->center,
                   "window centre X,Y,Z (write --center=X,Y,Z for negative values); default: the "
-                  "box centre, or the centre of the gas for open boundaries");
-  cmd->add_option("--width", a->width,
-                  "window side [length]; default: the box side, or the extent of the gas (x +- h)");
+                  "box centre, or the centre of the gas (stars for stellar-mass) for open "
+                  "boundaries");
+  cmd->add_option(
+      "--width", a->width,
+      "window side [length]; default: the box side, or the extent of the gas (stars for "
+      "stellar-mass) (x +- h)");
   cmd->add_option("--depth", a->depth,
                   "projections: only particles within a slab of this thickness around the centre "
                   "(default: the whole line of sight, periodic images wrapped)");
