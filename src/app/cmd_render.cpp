@@ -173,9 +173,9 @@ void add_render_command(CLI::App& root) {
   cmd->add_option(
          "--quantity", a->quantity,
          "column-density (projection only), stellar-mass (projected mass of the stars, "
-         "PartType4, each spread over the distance to its " +
+         "PartType4, each star's kernel reaching its " +
              std::to_string(render::kStarNeighbours) +
-             "th nearest star counting itself; projection only; Msun pc^-2 with physical /Units), "
+             " nearest stars, itself included; projection only; Msun pc^-2 with physical /Units), "
              "density, temperature ((gamma - 1) u in code units; K with physical "
              "/Units), or a scalar PartType0 dataset name; projections of fields are "
              "mass-weighted along the line of sight")
