@@ -96,7 +96,7 @@ void Simulation<Dim>::cooling_timesteps(std::span<double> crit, bool starting_on
     if (store_.type[i] != ParticleType::Gas) continue;
     if (starting_only && store_.ti_end[i] != ti_now_) continue;
     // Multiphase gas follows the star-formation model's energy equation.
-    if (star_formation_ && star_formation_->multiphase_at(physical_density(i))) continue;
+    if (star_formation_ && star_formation_->multiphase_at(physical_density(i), z)) continue;
     const double t_cool = cooling_->cooling_time(physical_density(i), physical_energy(i), z);
     if (std::isfinite(t_cool)) crit[i] = std::min(crit[i], coord_.variable_step(f * t_cool, time_));
   }

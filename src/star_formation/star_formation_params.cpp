@@ -47,6 +47,11 @@ const std::array kRows{
   param_row<&P::temperature_threshold>("temperature_threshold", greater_than(0),
       "schmidt: only gas at or below this temperature [K] forms stars (Stinson et al. 2006: "
       "15000)"),
+  param_row<&P::overdensity_threshold>("overdensity_threshold", at_least(0),
+      "comoving runs: gas forms stars only where its density is also above this multiple of "
+      "the mean baryon density Omega_b rho_crit (1 + z)^3, so that the gas of the early "
+      "universe, above density_threshold before it collapses, does not (GADGET's "
+      "CritOverDensity: 57.7); Newtonian runs ignore it"),
   param_row<&P::generations>("generations", closed(1, 255),
       "star particles one gas particle forms, each of its initial mass / generations (GADGET's "
       "GENERATIONS); the last takes the rest of the particle"),

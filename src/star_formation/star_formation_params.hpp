@@ -27,6 +27,10 @@ struct StarFormationParams {
   // The Schmidt law (Stinson et al. 2006).
   double efficiency = 0.05;              //!< eps_ff: stars formed per free-fall time (their c_*)
   double temperature_threshold = 15000;  //!< [K]: only gas as cold as this forms stars
+  //! Comoving runs: gas forms stars only above this multiple of the mean
+  //! baryon density (GADGET's CritOverDensity), so that the dense but
+  //! unbound gas of the early universe does not.
+  double overdensity_threshold = 57.7;
   //! Star particles per gas particle: each of mass m_gas,0 / generations
   //! (GADGET's GENERATIONS), the last one takes what is left.
   int generations = 2;

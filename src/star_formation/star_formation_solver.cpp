@@ -39,8 +39,10 @@ template <StarFormationModel M>
 class Solver final : public StarFormationSolver {
  public:
   Solver(const StarFormationParams& p, double gamma, const cooling::CodeUnits& units,
-         double mass_in_g, const cooling::CoolingSolver* cooling, const GasRates& no_uv)
+         double mass_in_g, const cooling::CoolingSolver* cooling, const GasRates& no_uv,
+         double mean_baryon_density)
       : params_(p),
+        mean_baryon_density_(mean_baryon_density),
         model_(p, gamma, no_uv),
         units_(units),
         mass_in_g_(mass_in_g),
@@ -48,6 +50,7 @@ class Solver final : public StarFormationSolver {
         cooling_(cooling) {}
 
   StarFormingGas evaluate(double rho, double u, double z) const override {
+    if (!overdense(rho, z)) return {};
     StarFormingGas g =
         model_.evaluate(rho * units_.density_in_g_per_cm3, u * units_.energy_in_erg_per_g,
                         rates_of(cooling_, units_, gamma_, z));
@@ -56,8 +59,8 @@ class Solver final : public StarFormationSolver {
     g.u_eff /= units_.energy_in_erg_per_g;
     return g;
   }
-  bool multiphase_at(double rho) const override {
-    return model_.multiphase_at(rho * units_.density_in_g_per_cm3);
+  bool multiphase_at(double rho, double z) const override {
+    return overdense(rho, z) && model_.multiphase_at(rho * units_.density_in_g_per_cm3);
   }
   bool holds_supernova_energy() const override { return M::holds_supernova_energy; }
   double threshold_density() const override {
@@ -69,7 +72,13 @@ class Solver final : public StarFormationSolver {
   const StarFormationParams& params() const override { return params_; }
 
  private:
+  //! Above the overdensity threshold (always in Newtonian runs).
+  bool overdense(double rho, double z) const {
+    const double zp1 = 1 + z;
+    return rho >= params_.overdensity_threshold * mean_baryon_density_ * zp1 * zp1 * zp1;
+  }
   StarFormationParams params_;
+  double mean_baryon_density_;
   M model_;
   cooling::CodeUnits units_;
   double mass_in_g_, gamma_;
@@ -80,7 +89,7 @@ class Solver final : public StarFormationSolver {
 
 std::unique_ptr<StarFormationSolver> make_star_formation_solver(
     const StarFormationParams& params, double gamma, const cooling::CodeUnits& units,
-    double mass_in_g, const cooling::CoolingSolver* cooling) {
+    double mass_in_g, const cooling::CoolingSolver* cooling, double mean_baryon_density) {
   params.validate();
   // The threshold of the multiphase model comes from collisional cooling
   // only: the run's cooling function without its UV background, at z = 0.
@@ -101,7 +110,8 @@ std::unique_ptr<StarFormationSolver> make_star_formation_solver(
                            "\"primordial\" (its cloud fraction and threshold come from the "
                            "cooling of the hot phase); turn that cooling on, or use "
                            "star_formation.model = \"schmidt\"");
-        return std::make_unique<Solver<M>>(params, gamma, units, mass_in_g, cooling, no_uv_rates);
+        return std::make_unique<Solver<M>>(params, gamma, units, mass_in_g, cooling, no_uv_rates,
+                                           mean_baryon_density);
       });
 }
 

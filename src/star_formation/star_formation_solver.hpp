@@ -15,11 +15,13 @@ class StarFormationSolver {
   virtual ~StarFormationSolver() = default;
   //! The verdict on gas at physical density rho and specific energy u (code
   //! units) at redshift z: specific_rate per code time, u_eff in code units,
-  //! relax_time in code time.
+  //! relax_time in code time. Gas below the overdensity threshold of
+  //! comoving runs forms no stars (and is not multiphase).
   virtual StarFormingGas evaluate(double rho, double u, double z) const = 0;
   //! True when the law's multiphase model holds gas of physical density
-  //! rho (code units): its energy is the model's, not the cooling's.
-  virtual bool multiphase_at(double rho) const = 0;
+  //! rho (code units) at redshift z: its energy is the model's, not the
+  //! cooling's.
+  virtual bool multiphase_at(double rho, double z) const = 0;
   //! True when the law returns its stars' supernova energy itself.
   virtual bool holds_supernova_energy() const = 0;
   //! The physical threshold density [code units].
@@ -31,12 +33,14 @@ class StarFormationSolver {
 
 //! The solver of params.model for gas of adiabatic index gamma in `units`
 //! (code masses of mass_in_g grams); `cooling` (null: none) gives the net
-//! heating and temperature of the gas. Throws InputError naming
+//! heating and temperature of the gas; `mean_baryon_density`: comoving
+//! runs' Omega_b rho_crit today in code units (0: Newtonian, no
+//! overdensity threshold). Throws InputError naming
 //! star_formation.model when it is unknown, and naming it and
 //! cooling.enabled when the law needs primordial cooling and `cooling` is
 //! none or another function.
 std::unique_ptr<StarFormationSolver> make_star_formation_solver(
     const StarFormationParams& params, double gamma, const cooling::CodeUnits& units,
-    double mass_in_g, const cooling::CoolingSolver* cooling);
+    double mass_in_g, const cooling::CoolingSolver* cooling, double mean_baryon_density = 0);
 
 }  // namespace virial::star_formation

@@ -226,6 +226,41 @@ TEST(StarFormationRun, StellarMassIsTheIntegralOfTheRatesWithinPoissonNoise) {
   EXPECT_EQ(std::adjacent_find(ids.begin(), ids.end()), ids.end());
 }
 
+//! The comoving box of the star-formation tests (flat LCDM 0.3 / 0.7, h =
+//! 0.7, kpc/h, 1e10 Msun/h, km/s): box_of(1) at physical n_H = 1 and a0 =
+//! 0.5, 100 physical pc apart, with t_0^* = 0.1 Gyr and n_H,th = 0.13.
+struct ComovingBox {
+  static constexpr double h = 0.7, a0 = 0.5, a1 = 0.501;
+  const UnitSystem u{3.085678e21, 1.989e43, 1e5};
+  SimulationParams p;
+  ParticleStore<3> s;
+  double spacing = 0.1 * h / a0;  // comoving kpc/h
+  ComovingBox() {
+    p.cosmology.enabled = true;
+    p.cosmology.h = h;
+    p.hubble0 = u.hubble_100();
+    p.gravity.G = u.gravitational_constant();
+    p.gravity.softening = 0.01;
+    p.gravity.periodic_method = "ewald";
+    p.hydro.gamma = kGamma;
+    p.units = u;
+    p.cooling.enabled = true;
+    p.cooling.uv_background = false;
+    p.star_formation.enabled = true;
+    p.star_formation.t_star_gyr = 0.1;
+    p.star_formation.density_threshold = 0.13;
+    const cooling::CodeUnits cu(u, h);
+    s = box_of(1);
+    const double rho_c = a0 * a0 * a0 * kMp / kX / cu.density_in_g_per_cm3;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      s.pos[i] *= spacing / kSpacing;
+      s.mass[i] = rho_c * spacing * spacing * spacing;
+      s.u[i] *= kEnergyUnit / cu.energy_in_erg_per_g;
+    }
+  }
+  Box<3> box() const { return Box<3>::cubic(kSide * spacing); }
+};
+
 TEST(StarFormationRun, ComovingRunsFormStarsAtThePhysicalDensityAndRecordA) {
   // A comoving run (flat LCDM 0.3 / 0.7, h = 0.7, kpc/h, 1e10 Msun/h,
   // km/s) of the box at physical n_H = 1 from a = 0.5 to 0.501 (16 Myr) in
@@ -236,33 +271,12 @@ TEST(StarFormationRun, ComovingRunsFormStarsAtThePhysicalDensityAndRecordA) {
   // n_H = 0.8555 (bound 1e-9); 153 stars formed at a = 0.500062 .. 0.501.
   // The comoving density in place of the physical one (8 times lower, below
   // the threshold): no star forms.
-  const UnitSystem u{3.085678e21, 1.989e43, 1e5};
-  const double h = 0.7, a0 = 0.5, a1 = 0.501;
-  SimulationParams p;
-  p.cosmology.enabled = true;
-  p.cosmology.h = h;
-  p.hubble0 = u.hubble_100();
-  p.gravity.G = u.gravitational_constant();
-  p.gravity.softening = 0.01;
-  p.gravity.periodic_method = "ewald";
-  p.hydro.gamma = kGamma;
-  p.units = u;
-  p.cooling.enabled = true;
-  p.cooling.uv_background = false;
-  p.star_formation.enabled = true;
-  p.star_formation.t_star_gyr = 0.1;
-  p.star_formation.density_threshold = 0.13;
+  ComovingBox c;
+  const UnitSystem& u = c.u;
+  const double h = c.h, a0 = c.a0, a1 = c.a1;
+  const SimulationParams& p = c.p;
   const cooling::CodeUnits cu(u, h);
-  // The box of box_of(1) in these units: 100 physical pc spacing at a0.
-  ParticleStore<3> s = box_of(1);
-  const double spacing = 0.1 * h / a0;  // comoving kpc/h
-  const double rho_c = a0 * a0 * a0 * kMp / kX / cu.density_in_g_per_cm3;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    s.pos[i] *= spacing / kSpacing;
-    s.mass[i] = rho_c * spacing * spacing * spacing;
-    s.u[i] *= kEnergyUnit / cu.energy_in_erg_per_g;
-  }
-  Simulation<3> sim(p, std::move(s), Box<3>::cubic(kSide * spacing), std::log(a0));
+  Simulation<3> sim(p, c.s, c.box(), std::log(a0));
   sim.start();
   while (!sim.step_bins(std::log(a1)).synchronised) {
   }
@@ -302,6 +316,36 @@ TEST(StarFormationRun, ComovingRunsFormStarsAtThePhysicalDensityAndRecordA) {
   EXPECT_GT(n_stars, 10u);
   EXPECT_GT(first, a0);
   EXPECT_LE(last, a1 * (1 + 1e-12));
+}
+
+TEST(StarFormationRun, ComovingGasBelowTheOverdensityThresholdFormsNoStars) {
+  // The comoving box with Omega_b = 0.045: the mean baryon density at a =
+  // 0.5 is n_H = 1.5e-6, so the box at n_H = 1 is 6.6e5 times the mean
+  // (written out: Omega_b 3 H0^2 / (8 pi G) (1 + z)^3). With
+  // overdensity_threshold at half that the gas forms stars (its rate
+  // nonzero); at twice that none, and its rate is 0. Mutation: the
+  // comoving mean without its (1 + z)^3 (8 times lower) lets the second
+  // form stars.
+  const double G_cgs = 6.6743e-8;
+  ComovingBox c;
+  c.p.cosmology.omega_b = 0.045;
+  const double H0 = 100 * c.h * 1e5 / 3.085678e24;  // 1/s
+  const double rho_mean = 0.045 * 3 * H0 * H0 / (8 * M_PI * G_cgs) / std::pow(c.a0, 3);
+  const double delta = kMp / kX / rho_mean;  // the box's overdensity
+  std::printf("mean baryons n_H = %.3e, overdensity %.3e\n", kX * rho_mean / kMp, delta);
+  for (const double f : {0.5, 2.0}) {
+    c.p.star_formation.overdensity_threshold = f * delta;
+    Simulation<3> sim(c.p, c.s, c.box(), std::log(c.a0));
+    sim.start();
+    for (int k = 0; k < 5; ++k) sim.step_bins(std::log(c.a1));
+    double sfr = 0;
+    for (std::size_t i = 0; i < sim.store().size(); ++i) sfr += sim.store().sfr[i];
+    std::printf("threshold %.1f x overdensity: total SFR %.3e Msun/yr\n", f, sfr);
+    if (f < 1)
+      EXPECT_GT(sfr, 0.0);
+    else
+      EXPECT_EQ(sfr, 0.0);
+  }
 }
 
 }  // namespace
