@@ -68,11 +68,16 @@ struct RunParams {
   void resolve_units();
   //! The sections the physics reads.
   integrate::SimulationParams simulation() const {
-    return {time,           hydro,
-            gravity,        tree,
-            cosmology,      units.given() ? units.system().hubble_100() : 0,
-            sinks,          cooling,
-            star_formation, feedback,
+    return {time,
+            hydro,
+            gravity,
+            tree,
+            cosmology,
+            units.given() ? units.system().hubble_100() : 0,
+            sinks,
+            cooling,
+            star_formation,
+            feedback,
             units.given() ? std::optional(units.system()) : std::nullopt};
   }
   //! Checks every row of every section once, and the cross-key rules.

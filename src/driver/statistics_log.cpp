@@ -34,8 +34,8 @@ std::string statistics_units_header(const StatisticsColumns& columns, const Unit
   return line + "\n";
 }
 
-StatisticsLog::StatisticsLog(const std::string& path, bool append,
-                             const StatisticsColumns& columns, const UnitSystem* units)
+StatisticsLog::StatisticsLog(const std::string& path, bool append, const StatisticsColumns& columns,
+                             const UnitSystem* units)
     : columns_(columns), path_(path) {
   file_ = std::fopen(path.c_str(), append ? "a" : "w");
   if (!file_) {
@@ -65,8 +65,7 @@ void StatisticsLog::write(std::uint64_t step, double time, double dt, const Cons
       "%llu %.17g %.17g %.17g %.17g %.17g %.17g %.10e %.10e %.10e %.10e %.10e %.10e %.3f %zu",
       static_cast<unsigned long long>(step), time, dt, c.E_kin, c.E_int, c.E_pot, c.E_tot(), c.p[0],
       c.p[1], c.p[2], c.L[0], c.L[1], c.L[2], wall, n_active);
-  if (n >= 0 && columns_.cosmological)
-    n = std::fprintf(file_, " %.17g %.17g", a, 1.0 / a - 1.0);
+  if (n >= 0 && columns_.cosmological) n = std::fprintf(file_, " %.17g %.17g", a, 1.0 / a - 1.0);
   if (n >= 0 && columns_.sinks) n = std::fprintf(file_, " %.17g %zu", c.mass, c.n_sinks);
   if (n >= 0 && columns_.cooling) n = std::fprintf(file_, " %.17g", c.E_radiated);
   if (n >= 0 && columns_.star_formation) n = std::fprintf(file_, " %.17g", c.M_stars);

@@ -17,7 +17,7 @@ namespace virial::feedback {
 //! value's building block, the probability of a heating.
 template <class M>
 concept FeedbackModel = std::constructible_from<M, const FeedbackParams&, double, double> &&
-                        requires(const M& m, double e, double mass, double draw) {
+    requires(const M& m, double e, double mass, double draw) {
   { M::name } -> std::convertible_to<std::string_view>;
   { m.heating_energy() } -> std::same_as<double>;
   { m.probability(e, mass) } -> std::same_as<double>;

@@ -55,9 +55,9 @@ void Simulation<Dim>::setup_feedback() {
   const feedback::FeedbackParams& p = params_.feedback;
   if (!p.enabled) return;
   p.validate();
-  require_physical_3d_gas("feedback.enabled", params_.units.has_value(), Dim,
-                          params_.hydro.enabled, "the supernova energy is in erg, the delay in Myr",
-                          "", "it heats the gas around the stars");
+  require_physical_3d_gas("feedback.enabled", params_.units.has_value(), Dim, params_.hydro.enabled,
+                          "the supernova energy is in erg, the delay in Myr", "",
+                          "it heats the gas around the stars");
   if (hydro_ && !hydro_->evolves_entropy())
     throw InputError("feedback.enabled = true needs gas that evolves its entropy (hydro.eos = \"" +
                      params_.hydro.eos +
@@ -128,8 +128,8 @@ void Simulation<Dim>::stellar_feedback() {
     if (!(e.radius > 0)) e.radius = h_mean;
   const auto want = std::min<std::uint64_t>(feedback_->neighbours(), n_gas);
   // A periodic box limits the search to under half its smallest side.
-  const double r_max = box_.periodic ? 0.499 * box_.size.minCoeff()
-                                     : std::numeric_limits<double>::infinity();
+  const double r_max =
+      box_.periodic ? 0.499 * box_.size.minCoeff() : std::numeric_limits<double>::infinity();
 
   auto position = [&](const Supernova& e) {
     Vec<Dim> x;
@@ -211,8 +211,8 @@ void Simulation<Dim>::stellar_feedback() {
     for (std::size_t q = 0; q < cand[k].size(); ++q) {
       if (dist[k][q] > cut[k]) continue;
       const std::uint32_t j = cand[k][q];
-      du[j] += feedback_->received(events[k].energy, neighbour_mass[k], events[k].star_id,
-                                   store_.id[j]);
+      du[j] +=
+          feedback_->received(events[k].energy, neighbour_mass[k], events[k].star_id, store_.id[j]);
     }
   }
   double given = 0;
@@ -243,9 +243,9 @@ void Simulation<Dim>::heat(std::size_t i, double du) {
   }
 }
 
-#define VIRIAL_INSTANTIATE(Dim)                             \
-  template void Simulation<Dim>::setup_feedback();          \
-  template void Simulation<Dim>::stellar_feedback();        \
+#define VIRIAL_INSTANTIATE(Dim)                      \
+  template void Simulation<Dim>::setup_feedback();   \
+  template void Simulation<Dim>::stellar_feedback(); \
   template void Simulation<Dim>::heat(std::size_t, double);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "cooling/cooling_solver.hpp"
-#include "feedback/feedback_solver.hpp"
 #include "core/box.hpp"
 #include "core/particle_store.hpp"
+#include "feedback/feedback_solver.hpp"
 #include "gravity/gravity_solver.hpp"
 #include "integrate/diagnostics.hpp"
 #include "integrate/simulation_params.hpp"

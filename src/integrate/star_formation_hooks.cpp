@@ -42,12 +42,12 @@ void Simulation<Dim>::setup_star_formation() {
   const double h = params_.cosmology.enabled ? params_.cosmology.h : 1.0;
   // Comoving runs: the mean baryon density today, for the overdensity threshold.
   const double mean_baryons =
-      coord_.comoving() ? params_.cosmology.omega_b *
-                              coord_.background().critical_density(params_.gravity.G)
-                        : 0.0;
-  star_formation_ = sf::make_star_formation_solver(
-      p, params_.hydro.gamma, cooling::CodeUnits(*params_.units, h), params_.units->mass_in_g / h,
-      cooling_.get(), mean_baryons);
+      coord_.comoving()
+          ? params_.cosmology.omega_b * coord_.background().critical_density(params_.gravity.G)
+          : 0.0;
+  star_formation_ =
+      sf::make_star_formation_solver(p, params_.hydro.gamma, cooling::CodeUnits(*params_.units, h),
+                                     params_.units->mass_in_g / h, cooling_.get(), mean_baryons);
 }
 
 template <int Dim>

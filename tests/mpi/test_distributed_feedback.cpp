@@ -21,15 +21,15 @@ TEST(DistributedFeedback, HeatingMatchesOneProcess) {
   constexpr int side = 12, stars = 8;
   constexpr double spacing = 50, kMp = 1.67262192e-24, kKb = 1.380649e-16;
   const UnitSystem units{3.085678e18, 1.98841e33, 1e5};
-  const double m = kMp / 0.76 / (units.mass_in_g / std::pow(units.length_in_cm, 3)) *
-                   spacing * spacing * spacing;
+  const double m = kMp / 0.76 / (units.mass_in_g / std::pow(units.length_in_cm, 3)) * spacing *
+                   spacing * spacing;
   ParticleStore<3> ic = zeroed_store<3>(side * side * side + stars, true);
   const double delay = 30 * 3.15576e13 / units.time_in_s();
   for (std::size_t i = 0; i < ic.size(); ++i) {
     ic.id[i] = i + 1;
     if (i < side * side * side) {
-      ic.pos[i] = (Vec<3>(i % side, i / side % side, i / (side * side)) + Vec<3>::Constant(0.5)) *
-                  spacing;
+      ic.pos[i] =
+          (Vec<3>(i % side, i / side % side, i / (side * side)) + Vec<3>::Constant(0.5)) * spacing;
       ic.type[i] = ParticleType::Gas;
       ic.mass[i] = m;
       ic.u[i] = kKb * 1e4 / (2.0 / 3 * 1.22 * kMp) / 1e10;
@@ -37,8 +37,8 @@ TEST(DistributedFeedback, HeatingMatchesOneProcess) {
     }
     // Stars of 5 gas masses spread over the box, near the cuts between processes.
     const std::size_t k = i - side * side * side;
-    ic.pos[i] = Vec<3>(0.3 + 0.5 * (k % 2), 0.27 + 0.5 * (k / 2 % 2), 0.49 + 0.02 * k) *
-                (side * spacing);
+    ic.pos[i] =
+        Vec<3>(0.3 + 0.5 * (k % 2), 0.27 + 0.5 * (k / 2 % 2), 0.49 + 0.02 * k) * (side * spacing);
     ic.type[i] = ParticleType::Star;
     ic.mass[i] = ic.initial_mass[i] = 5 * m;
     ic.formation_time[i] = -delay + 0.01;

@@ -33,16 +33,15 @@ double at_time(const std::map<std::string, std::vector<double>>& stats, const st
 TEST(DiskFeedback, SupernovaeSuppressStarFormationWithTheirWholeEnergy) {
   const std::string dir = fresh_dir("disk_feedback");
   ASSERT_EQ(
-      virial("ic disk --n-halo 5000 --n-disk 2500 --n-gas 1250 --seed 1 -o " + dir + "/ics.h5"),
-      0);
+      virial("ic disk --n-halo 5000 --n-disk 2500 --n-gas 1250 --seed 1 -o " + dir + "/ics.h5"), 0);
   // The cooling's step limit is off: the update is sub-cycled, and heated gas
   // cooling through 1e5 K would take steps of 200 yr.
-  const std::string common = "run " + source_path("examples/disk-galaxy/params.toml") +
-                             " --set ic.file=" + dir +
-                             "/ics.h5 --set time.t_end=0.125 --set output.interval=0.125 "
-                             "--set gravity.softening=0.2 --set star_formation.model=\\\"schmidt\\\" "
-                             "--set cooling.timestep_fraction=0 --threads 1 --out " +
-                             dir;
+  const std::string common =
+      "run " + source_path("examples/disk-galaxy/params.toml") + " --set ic.file=" + dir +
+      "/ics.h5 --set time.t_end=0.125 --set output.interval=0.125 "
+      "--set gravity.softening=0.2 --set star_formation.model=\\\"schmidt\\\" "
+      "--set cooling.timestep_fraction=0 --threads 1 --out " +
+      dir;
   ASSERT_EQ(virial(common + "/none"), 0);
   ASSERT_EQ(virial(common + "/feedback --set feedback.enabled=true"), 0);
   const auto none = read_statistics(dir + "/none/statistics.txt");
@@ -63,12 +62,14 @@ TEST(DiskFeedback, SupernovaeSuppressStarFormationWithTheirWholeEnergy) {
   double m_gas = 0;
   for (std::size_t i = 0; i < ic.store.size(); ++i)
     if (ic.store.type[i] == ParticleType::Gas) m_gas = ic.store.mass[i];
-  const double du = 1.380649e-16 * 3.16228e7 / (2.0 / 3 * (4 / (3 + 5 * 0.76)) * 1.67262192e-24) / 1e10;
+  const double du =
+      1.380649e-16 * 3.16228e7 / (2.0 / 3 * (4 / (3 + 5 * 0.76)) * 1.67262192e-24) / 1e10;
   const double sigma = std::sqrt(expected * m_gas * du);
-  std::printf("SFR over 73-122 Myr: %.3e with feedback, %.3e without (ratio %.3f); E_feedback "
-              "%.4e against %.4e +- %.2e (%.2f sigma, %.0f heatings)\n",
-              rate(fb) / 0.05 * 1e-9 / 0.978, rate(none) / 0.05 * 1e-9 / 0.978, ratio, given,
-              expected, sigma, (given - expected) / sigma, expected / (m_gas * du));
+  std::printf(
+      "SFR over 73-122 Myr: %.3e with feedback, %.3e without (ratio %.3f); E_feedback "
+      "%.4e against %.4e +- %.2e (%.2f sigma, %.0f heatings)\n",
+      rate(fb) / 0.05 * 1e-9 / 0.978, rate(none) / 0.05 * 1e-9 / 0.978, ratio, given, expected,
+      sigma, (given - expected) / sigma, expected / (m_gas * du));
   // Measured: 2.10 Msun/yr with feedback against 5.29 without, ratio 0.397
   // (at full resolution 0.30). Bound: below 0.6 (feedback that does
   // nothing: 1).

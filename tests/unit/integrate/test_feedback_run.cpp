@@ -146,10 +146,11 @@ TEST(FeedbackRun, EachSupernovaHeatsSomeOfItsNearestGasByDeltaT) {
   const double expected = kStars * 5 * sim.feedback()->energy(1.0) / kHeating;
   const double sigma = std::sqrt(expected * (1 - expected / (48.0 * kStars)));
   const double dE = sim.conserved().E_tot() - E0;
-  std::printf("heated %d (expected %.1f +- %.1f), max |du / Delta u - 1| = %.1e, outside %d, "
-              "sum m du / E_feedback - 1 = %.1e, dE_tot / E_feedback - 1 = %.1e\n",
-              heated, expected, sigma, worst, outside, given / sim.feedback_energy() - 1,
-              dE / sim.feedback_energy() - 1);
+  std::printf(
+      "heated %d (expected %.1f +- %.1f), max |du / Delta u - 1| = %.1e, outside %d, "
+      "sum m du / E_feedback - 1 = %.1e, dE_tot / E_feedback - 1 = %.1e\n",
+      heated, expected, sigma, worst, outside, given / sim.feedback_energy() - 1,
+      dE / sim.feedback_energy() - 1);
   EXPECT_NEAR(heated, expected, 4 * sigma);
   EXPECT_LT(worst, 1e-9);
   EXPECT_EQ(outside, 0);
@@ -185,7 +186,8 @@ TEST(FeedbackRun, BlastsKeepTheTotalEnergyAndWakeTheHeatedGas) {
   int events = 0;
   while (sim.time() < 3.0) {
     std::unordered_map<std::uint64_t, double> u_before;
-    for (std::size_t i = 0; i < sim.store().size(); ++i) u_before[sim.store().id[i]] = sim.store().u[i];
+    for (std::size_t i = 0; i < sim.store().size(); ++i)
+      u_before[sim.store().id[i]] = sim.store().u[i];
     const double fb_before = sim.feedback_energy();
     const BinStep r = sim.step_bins(3.0);
     ASSERT_EQ(r.too_short, 0.0);
@@ -208,10 +210,11 @@ TEST(FeedbackRun, BlastsKeepTheTotalEnergyAndWakeTheHeatedGas) {
       worst = std::max(worst, std::abs(c.E_tot() - E0 - c.E_feedback) / c.E_feedback);
     }
   }
-  std::printf("%llu steps, %d events, %llu heated in mid-step, rest / (C h / c_new) <= %.3f, "
-              "max |E_tot - E0 - E_feedback| / E_feedback = %.2e\n",
-              static_cast<unsigned long long>(steps), events,
-              static_cast<unsigned long long>(mid_step), worst_rest, worst);
+  std::printf(
+      "%llu steps, %d events, %llu heated in mid-step, rest / (C h / c_new) <= %.3f, "
+      "max |E_tot - E0 - E_feedback| / E_feedback = %.2e\n",
+      static_cast<unsigned long long>(steps), events, static_cast<unsigned long long>(mid_step),
+      worst_rest, worst);
   EXPECT_EQ(events, 2);
   EXPECT_GT(mid_step, 0u);
   EXPECT_LT(worst_rest, 1.0);
@@ -244,7 +247,7 @@ TEST(FeedbackRun, ComovingRunsTimeTheDelayInCosmicTimeAndHeatPhysically) {
   p.units = u;
   const cosmology::Background bg(p.cosmology, p.hubble0);
   const double myr = 3.15576e13 / (u.time_in_s() / h);  // code time per Myr
-  auto a_at = [&](double t) {  // bisection of the cosmic time
+  auto a_at = [&](double t) {                           // bisection of the cosmic time
     double lo = 0.1, hi = 1.0;
     for (int k = 0; k < 200; ++k) (bg.cosmic_time(0.5 * (lo + hi)) < t ? lo : hi) = 0.5 * (lo + hi);
     return 0.5 * (lo + hi);
@@ -288,10 +291,10 @@ TEST(FeedbackRun, ComovingRunsTimeTheDelayInCosmicTimeAndHeatPhysically) {
     worst = std::max(worst, std::abs((st.u[i] - u_cold) / du - 1));
     outside += std::find(near.begin(), near.end(), st.id[i]) == near.end();
   }
-  std::printf("comoving: fired %.3f Myr after the delay; %d heated (%d beyond the first star's "
-              "48 nearest), max |du / Delta u - 1| = %.1e, sum m du / E_feedback - 1 = %.1e\n",
-              (t_fired - t0 - 8 * myr) / myr, heated, outside, worst,
-              given / sim.feedback_energy() - 1);
+  std::printf(
+      "comoving: fired %.3f Myr after the delay; %d heated (%d beyond the first star's "
+      "48 nearest), max |du / Delta u - 1| = %.1e, sum m du / E_feedback - 1 = %.1e\n",
+      (t_fired - t0 - 8 * myr) / myr, heated, outside, worst, given / sim.feedback_energy() - 1);
   // The step end after the delay: within the run's steps (~0.5 Myr here).
   EXPECT_GE(t_fired, t0 + 8 * myr * (1 - 1e-9));
   EXPECT_LT(t_fired, t0 + 9 * myr);
