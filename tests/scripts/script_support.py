@@ -73,3 +73,23 @@ def interrupt_and_restart(virial, params, out, rows, final):
     restart = subprocess.run([virial, "restart", out, "--threads", "1"], capture_output=True,
                              text=True, env=ENV)
     return proc.returncode, early, restart
+
+
+# The star-forming box of the star-formation and feedback scripts: pc, Msun
+# and km/s (cgs values of the units and constants).
+MSUN, PC, KMS = 1.989e33, 3.085678e18, 1e5
+MP, KB, X = 1.67262192e-24, 1.380649e-16, 0.76
+
+
+def star_forming_box(virial, path):
+    """Writes with `virial ic uniform` 8^3 gas particles 100 pc apart at
+    n_H = 1 cm^-3 and 1e4 K (neutral gas, mu = 1.22), at rest, in a periodic
+    box of 800 pc; returns the density [Msun / pc^3] and the CompletedProcess."""
+    import subprocess
+
+    rho = 1.0 * MP / X / (MSUN / PC ** 3)
+    u = KB * 1e4 / (2.0 / 3.0 * 1.22 * MP) / KMS ** 2
+    r = subprocess.run([virial, "ic", "uniform", "--dim", "3", "--n", "512", "--box", "800",
+                        "--rho", repr(rho), "--u", repr(u), "-o", path], capture_output=True,
+                       text=True, env=ENV)
+    return rho, r

@@ -21,11 +21,10 @@ import tempfile
 
 import numpy as np
 
-from script_support import ENV, check, failures, gas_of, interrupt_and_restart, stars_of
+from script_support import (ENV, KB, KMS, MP, MSUN, PC, X, check, failures, gas_of,
+                            interrupt_and_restart, star_forming_box, stars_of)
 
 VIRIAL, SRC = sys.argv[1], sys.argv[2]
-MSUN, PC, KMS = 1.989e33, 3.085678e18, 1e5
-MP, KB, X = 1.67262192e-24, 1.380649e-16, 0.76
 
 
 def virial(*args):
@@ -41,12 +40,7 @@ def statistics(out):
 
 work = tempfile.mkdtemp(prefix="virial-feedback-")
 ics = os.path.join(work, "ics.h5")
-# 8^3 particles 100 pc apart, n_H = 1 cm^-3 (rho in Msun / pc^3), at 1e4 K
-# for neutral gas (mu = 1.22), at rest.
-rho = 1.0 * MP / X / (MSUN / PC ** 3)
-u = KB * 1e4 / (2.0 / 3.0 * 1.22 * MP) / KMS ** 2
-r = virial("ic", "uniform", "--dim", "3", "--n", "512", "--box", "800", "--rho", repr(rho),
-           "--u", repr(u), "-o", ics)
+rho, r = star_forming_box(VIRIAL, ics)
 check(r.returncode == 0, "virial ic uniform writes the box: " + r.stderr[-200:])
 params = os.path.join(work, "params.toml")
 

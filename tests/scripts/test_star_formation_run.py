@@ -25,14 +25,13 @@ import tempfile
 import h5py
 import numpy as np
 
-from script_support import ENV, check, failures, gas_of, interrupt_and_restart, stars_of
+from script_support import (ENV, KMS, MSUN, PC, check, failures, gas_of, interrupt_and_restart,
+                            star_forming_box, stars_of)
 
 VIRIAL, SRC = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(SRC, "python"))
 import virial as vpy  # noqa: E402
 
-MSUN, PC, KMS = 1.989e33, 3.085678e18, 1e5
-MP, KB, X = 1.67262192e-24, 1.380649e-16, 0.76
 
 
 def virial(*args):
@@ -41,12 +40,7 @@ def virial(*args):
 
 work = tempfile.mkdtemp(prefix="virial-starform-")
 ics = os.path.join(work, "ics.h5")
-# 8^3 particles 100 pc apart, n_H = 1 cm^-3 (rho in Msun / pc^3), at 1e4 K
-# for neutral gas (mu = 1.22), at rest.
-rho = 1.0 * MP / X / (MSUN / PC ** 3)
-u = KB * 1e4 / (2.0 / 3.0 * 1.22 * MP) / KMS ** 2
-r = virial("ic", "uniform", "--dim", "3", "--n", "512", "--box", "800", "--rho", repr(rho),
-           "--u", repr(u), "-o", ics)
+rho, r = star_forming_box(VIRIAL, ics)
 check(r.returncode == 0, "virial ic uniform writes the box: " + r.stderr[-200:])
 params = os.path.join(work, "params.toml")
 

@@ -17,6 +17,7 @@
 
 #include "core/errors.hpp"
 #include "cosmology/background.hpp"
+#include "input_error.hpp"
 #include "integrate/simulation.hpp"
 
 namespace virial::integrate {
@@ -93,14 +94,7 @@ SimulationParams feedback_params() {
   return p;
 }
 
-std::string error_of(auto&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::input_error_of;
 
 double delay_of() {
   return 30 * 3.15576e13 / kUnits.time_in_s();
@@ -308,22 +302,22 @@ TEST(FeedbackRun, RefusesWhatItCannotDo) {
   const ParticleStore<3> ic = lattice_with_stars(1, delay_of());
   SimulationParams p = feedback_params();
   p.units.reset();
-  std::string m = error_of([&] { Simulation<3> sim(p, ic, kBox, 0.0); });
+  std::string m = input_error_of([&] { Simulation<3> sim(p, ic, kBox, 0.0); });
   EXPECT_NE(m.find("feedback.enabled"), std::string::npos) << m;
   EXPECT_NE(m.find("physical units"), std::string::npos) << m;
   p = feedback_params();
   p.time.limiter = false;
-  m = error_of([&] { Simulation<3> sim(p, ic, kBox, 0.0); });
+  m = input_error_of([&] { Simulation<3> sim(p, ic, kBox, 0.0); });
   EXPECT_NE(m.find("time.limiter"), std::string::npos) << m;
   p = feedback_params();
   p.cooling.enabled = true;
   p.cooling.uv_background = false;
   p.star_formation.enabled = true;  // springel-hernquist: its P_eff holds the energy
-  m = error_of([&] { Simulation<3> sim(p, ic, kBox, 0.0); });
+  m = input_error_of([&] { Simulation<3> sim(p, ic, kBox, 0.0); });
   EXPECT_NE(m.find("star_formation.model"), std::string::npos) << m;
   EXPECT_NE(m.find("schmidt"), std::string::npos) << m;
   p.star_formation.model = "schmidt";
-  EXPECT_EQ(error_of([&] { Simulation<3> sim(p, ic, kBox, 0.0); }), "");
+  EXPECT_EQ(input_error_of([&] { Simulation<3> sim(p, ic, kBox, 0.0); }), "");
 }
 
 }  // namespace

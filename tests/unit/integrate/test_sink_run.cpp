@@ -11,6 +11,7 @@
 
 #include "cold_ball.hpp"
 #include "core/errors.hpp"
+#include "input_error.hpp"
 #include "integrate/simulation.hpp"
 
 namespace virial::integrate {
@@ -33,24 +34,17 @@ SimulationParams sink_params(double threshold, double r_acc) {
   return p;
 }
 
-std::string error_of(auto&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::input_error_of;
 
 TEST(SinkRun, AccretionRadiusBelowSofteningNamesTheKey) {
   const std::string m =
-      error_of([] { Simulation<3> sim(sink_params(10, 0.01), ball(), Box<3>::open(), 0.0); });
+      input_error_of([] { Simulation<3> sim(sink_params(10, 0.01), ball(), Box<3>::open(), 0.0); });
   EXPECT_NE(m.find("sinks.accretion_radius"), std::string::npos) << m;
 }
 
 TEST(SinkRun, ThresholdBelowTheInitialDensityNamesTheKey) {
   // The ball's density is 3 / (4 pi) = 0.24.
-  const std::string m = error_of([] {
+  const std::string m = input_error_of([] {
     Simulation<3> sim(sink_params(0.1, 0.1), ball(), Box<3>::open(), 0.0);
     sim.start();
   });

@@ -14,6 +14,7 @@
 
 #include "cooling/cooling_solver.hpp"
 #include "core/errors.hpp"
+#include "input_error.hpp"
 #include "integrate/simulation.hpp"
 
 namespace virial::integrate {
@@ -62,28 +63,21 @@ SimulationParams sf_params() {
   return p;
 }
 
-std::string error_of(auto&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::input_error_of;
 
 const Box<3> kBox = Box<3>::cubic(kSide * kSpacing);
 
 TEST(StarFormationRun, SpringelHernquistWithoutCoolingNamesTheKeys) {
   SimulationParams p = sf_params();
   p.cooling.enabled = false;
-  const std::string m = error_of([&] { Simulation<3> sim(p, box_of(1), kBox, 0.0); });
+  const std::string m = input_error_of([&] { Simulation<3> sim(p, box_of(1), kBox, 0.0); });
   EXPECT_NE(m.find("cooling.enabled"), std::string::npos) << m;
   EXPECT_NE(m.find("star_formation.model"), std::string::npos) << m;
   p = sf_params();
   p.units.reset();
   p.cooling.enabled = false;
   p.star_formation.model = "schmidt";
-  const std::string u = error_of([&] { Simulation<3> sim(p, box_of(1), kBox, 0.0); });
+  const std::string u = input_error_of([&] { Simulation<3> sim(p, box_of(1), kBox, 0.0); });
   EXPECT_NE(u.find("physical units"), std::string::npos) << u;
 }
 
