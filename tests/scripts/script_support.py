@@ -93,3 +93,13 @@ def star_forming_box(virial, path):
                         "--rho", repr(rho), "--u", repr(u), "-o", path], capture_output=True,
                        text=True, env=ENV)
     return rho, r
+
+
+def differing(gas, stars, gas2, stars2):
+    """The datasets of PartType0 and PartType4 (dicts of gas_of and
+    stars_of) that are not bit-identical between two snapshots."""
+    import numpy as np
+
+    out = [k for k in gas if k not in gas2 or not np.array_equal(gas[k], gas2[k])]
+    return out + ["PartType4/" + k for k in stars
+                  if k not in stars2 or not np.array_equal(stars[k], stars2[k])]

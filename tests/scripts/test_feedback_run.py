@@ -21,8 +21,8 @@ import tempfile
 
 import numpy as np
 
-from script_support import (ENV, KB, KMS, MP, MSUN, PC, X, check, failures, gas_of,
-                            interrupt_and_restart, star_forming_box, stars_of)
+from script_support import (ENV, KB, KMS, MP, MSUN, PC, X, check, differing, failures,
+                            gas_of, interrupt_and_restart, star_forming_box, stars_of)
 
 VIRIAL, SRC = sys.argv[1], sys.argv[2]
 
@@ -83,9 +83,8 @@ cut = os.path.join(work, "cut")
 status, early, r = interrupt_and_restart(VIRIAL, params, cut, 40, final)
 check(status == 3 and early, f"SIGTERM stops the run mid-way with a checkpoint (status {status})")
 check(r.returncode == 0, "virial restart continues the run: " + r.stderr[-300:])
-b, sb = gas_of([os.path.join(cut, final)]), stars_of([os.path.join(cut, final)])
-differ = [k for k in gas if not np.array_equal(gas[k], b[k])]
-differ += ["PartType4/" + k for k in stars if k not in sb or not np.array_equal(stars[k], sb[k])]
+differ = differing(gas, stars, gas_of([os.path.join(cut, final)]),
+                   stars_of([os.path.join(cut, final)]))
 _, _, cut_rows = statistics(cut)
 check(not differ and cut_rows[-1, -1] == E_fb,
       f"restart with feedback: gas, stars and E_feedback bit-identical (differ: {differ})")

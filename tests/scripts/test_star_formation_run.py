@@ -25,8 +25,8 @@ import tempfile
 import h5py
 import numpy as np
 
-from script_support import (ENV, KMS, MSUN, PC, check, failures, gas_of, interrupt_and_restart,
-                            star_forming_box, stars_of)
+from script_support import (ENV, KMS, MSUN, PC, check, differing, failures, gas_of,
+                            interrupt_and_restart, star_forming_box, stars_of)
 
 VIRIAL, SRC = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(SRC, "python"))
@@ -129,9 +129,8 @@ cut = os.path.join(work, "cut")
 status, early, r = interrupt_and_restart(VIRIAL, params, cut, 30, final)
 check(status == 3 and early, f"SIGTERM stops the run mid-way with a checkpoint (status {status})")
 check(r.returncode == 0, "virial restart continues the run: " + r.stderr[-300:])
-b, sb = gas_of([os.path.join(cut, final)]), stars_of([os.path.join(cut, final)])
-differ = [k for k in gas if not np.array_equal(gas[k], b[k])]
-differ += ["PartType4/" + k for k in stars if k not in sb or not np.array_equal(stars[k], sb[k])]
+differ = differing(gas, stars, gas_of([os.path.join(cut, final)]),
+                   stars_of([os.path.join(cut, final)]))
 check(not differ, f"restart with star formation: gas and stars bit-identical (differ: {differ})")
 
 if shutil.which("mpirun"):

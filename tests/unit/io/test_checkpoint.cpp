@@ -231,51 +231,37 @@ TEST(Checkpoint, FormatFourRestartsWithoutCosts) {
   }
 }
 
-TEST(Checkpoint, TheRadiatedEnergyRoundTripsAndFormatSixHasNone) {
-  // Format 7 carries the energy radiated by cooling (statistics.txt's
-  // E_radiated); format 6 predates cooling: 0. Mutation: not writing or not
-  // reading ERadiated fails the first expectation.
-  TempDir dir;
-  CheckpointState st = state(1.0, 1);
-  st.E_radiated = 0.1 + 0.2;  // an inexact double, bit for bit
-  write_checkpoint(dir.str(), test::random_store<3>(6, 4, 7), Box<3>::open(), st);
-  ParticleStore<3> r;
-  Box<3> b;
-  EXPECT_EQ(read_checkpoint(dir.str(), r, b).E_radiated, 0.1 + 0.2);
-  {
-    h5::QuietErrors q;
-    const std::string path = dir.file("restart/checkpoint.h5");
-    h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
-    h5::Handle hdr(H5Gopen2(f.get(), "Header", H5P_DEFAULT));
-    ASSERT_GE(H5Adelete(hdr.get(), "ERadiated"), 0);
-    ASSERT_GE(H5Adelete(hdr.get(), "FormatVersion"), 0);
-    h5::write_attr(hdr.get(), "FormatVersion", std::int64_t{6});
-  }
-  EXPECT_EQ(read_checkpoint(dir.str(), r, b).E_radiated, 0.0);
+//! Deletes the header attribute `name` of the checkpoint in `dir` and
+//! labels the file format `version`: a file of a format before `name`.
+void as_older_format(const TempDir& dir, const char* name, std::int64_t version) {
+  h5::QuietErrors q;
+  const std::string path = dir.file("restart/checkpoint.h5");
+  h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+  h5::Handle hdr(H5Gopen2(f.get(), "Header", H5P_DEFAULT));
+  ASSERT_GE(H5Adelete(hdr.get(), name), 0);
+  ASSERT_GE(H5Adelete(hdr.get(), "FormatVersion"), 0);
+  h5::write_attr(hdr.get(), "FormatVersion", version);
 }
 
-TEST(Checkpoint, TheFeedbackEnergyRoundTripsAndFormatEightHasNone) {
-  // Format 9 carries the energy stellar feedback gave the gas
-  // (statistics.txt's E_feedback); format 8 predates feedback: 0.
-  // Mutation: not writing or not reading EFeedback fails the first
-  // expectation.
+TEST(Checkpoint, TheEnergyAccountsRoundTripAndOlderFormatsHaveNone) {
+  // Format 7 carries the energy radiated by cooling (statistics.txt's
+  // E_radiated), format 9 the energy stellar feedback gave the gas
+  // (E_feedback); formats 6 and 8 predate them: 0. Mutation: not writing
+  // or not reading ERadiated or EFeedback fails the first expectations.
   TempDir dir;
   CheckpointState st = state(1.0, 1);
-  st.E_feedback = 0.7 + 0.1;  // an inexact double, bit for bit
+  st.E_radiated = 0.1 + 0.2;  // inexact doubles, bit for bit
+  st.E_feedback = 0.7 + 0.1;
   write_checkpoint(dir.str(), test::random_store<3>(6, 4, 7), Box<3>::open(), st);
   ParticleStore<3> r;
   Box<3> b;
-  EXPECT_EQ(read_checkpoint(dir.str(), r, b).E_feedback, 0.7 + 0.1);
-  {
-    h5::QuietErrors q;
-    const std::string path = dir.file("restart/checkpoint.h5");
-    h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
-    h5::Handle hdr(H5Gopen2(f.get(), "Header", H5P_DEFAULT));
-    ASSERT_GE(H5Adelete(hdr.get(), "EFeedback"), 0);
-    ASSERT_GE(H5Adelete(hdr.get(), "FormatVersion"), 0);
-    h5::write_attr(hdr.get(), "FormatVersion", std::int64_t{8});
-  }
+  const CheckpointState back = read_checkpoint(dir.str(), r, b);
+  EXPECT_EQ(back.E_radiated, 0.1 + 0.2);
+  EXPECT_EQ(back.E_feedback, 0.7 + 0.1);
+  as_older_format(dir, "EFeedback", 8);
   EXPECT_EQ(read_checkpoint(dir.str(), r, b).E_feedback, 0.0);
+  as_older_format(dir, "ERadiated", 6);
+  EXPECT_EQ(read_checkpoint(dir.str(), r, b).E_radiated, 0.0);
 }
 
 TEST(Checkpoint, StarsRoundTripAndFormatSevenRestartsWithoutThem) {
