@@ -24,6 +24,7 @@
 
 #include "app/commands.hpp"
 #include "app/galaxy_snapshot.hpp"
+#include "app/ic_options.hpp"
 #include "core/errors.hpp"
 #include "core/gadget_units.hpp"
 #include "core/units.hpp"
@@ -43,197 +44,14 @@
 namespace virial::app {
 namespace {
 
-// --- the options structs of the problems (ics/ has the gas problems' own) ---
-
-struct UniformCli : ics::UniformOptions {
-  int dim = 3;  //!< spatial dimension (selects the generator's Dim)
-};
-struct SodCli : ics::SodOptions {
-  int dim = 3;  //!< spatial dimension: 1 or 3
-};
-//! ics::plummer takes its parameters as arguments; these are their defaults.
-struct PlummerCli {
-  std::size_t n = 10000;
-  std::uint64_t seed = 1;
-  double G = 1.0;          //!< gravitational constant
-  double mass = 1.0;       //!< total mass M [M]
-  double scale = 1.0;      //!< scale radius a [L]
-  double r_max = 100.0;    //!< truncation radius [a]
-  double softening = 0.0;  //!< stored in the header when > 0
-};
-
-// --- the option table ---
-
-//! What an option sets in one problem: a member of that problem's options
-//! struct O (monostate: the problem does not take the option).
-template <class O>
-using Member = std::variant<std::monostate, double O::*, bool O::*, int O::*, std::string O::*,
-                            std::optional<double> O::*>;
-
-//! The value type T of a pointer to member T O::*.
-template <class M>
-struct MemberValue;
-template <class O, class T>
-struct MemberValue<T O::*> {
-  using type = T;
-};
-
-//! The member an option sets in each problem.
-struct Sets {
-  Member<UniformCli> uniform = {};
-  Member<SodCli> sod = {};
-  Member<ics::SedovOptions> sedov = {};
-  Member<ics::EvrardOptions> evrard = {};
-  Member<PlummerCli> plummer = {};
-  Member<ics::cosmo::CosmoOptions> cosmo = {};
-  Member<ics::TurbulentSphereOptions> turbulent = {};
-  Member<ics::BossBodenheimerOptions> bb = {};
-  Member<ics::GreshoOptions> gresho = {};
-  Member<ics::KelvinHelmholtzOptions> kh = {};
-  Member<ics::DiskGalaxyOptions> disk = {};
-};
-
-//! One option: declared once for every problem that takes it. Its default in
-//! a problem is the member's value in that problem's default-constructed
-//! options struct; `zero_means` words a default of 0 (e.g. "none").
-struct Option {
-  std::string_view name;     //!< e.g. "--box"
-  std::string_view meaning;  //!< one line for --help
-  Sets sets;
-  std::string_view zero_means = {};
-};
-
-//! Every option of `virial ic` except PROBLEM, -o, --n and --seed, which all
-//! problems take.
-const std::vector<Option>& options() {
-  using U = UniformCli;
-  using S = SodCli;
-  using X = ics::SedovOptions;
-  using E = ics::EvrardOptions;
-  using P = PlummerCli;
-  using C = ics::cosmo::CosmoOptions;
-  using T = ics::TurbulentSphereOptions;
-  using B = ics::BossBodenheimerOptions;
-  using G = ics::GreshoOptions;
-  using K = ics::KelvinHelmholtzOptions;
-  using D = ics::DiskGalaxyOptions;
-  static const std::vector<Option> table = {
-      {"--dim", "dimension 1, 2 or 3 (sod: 1 or 3)", {.uniform = &U::dim, .sod = &S::dim}},
-      {"--glass",
-       "relaxed glass, not a lattice",
-       {.uniform = &U::glass,
-        .sod = &S::glass,
-        .sedov = &X::glass,
-        .evrard = &E::glass,
-        .cosmo = &C::glass,
-        .turbulent = &T::glass,
-        .bb = &B::glass}},
-      {"--box",
-       "box side L (cosmo: Mpc/h)",
-       {.uniform = &U::box, .sedov = &X::box, .cosmo = &C::box},
-       "required"},
-      {"--rho", "density", {.uniform = &U::rho, .sedov = &X::rho}},
-      {"--u",
-       "specific internal energy (evrard, turbulent-sphere: in G M / R)",
-       {.uniform = &U::u, .evrard = &E::u, .turbulent = &T::u}},
-      {"--energy", "blast energy E", {.sedov = &X::energy}},
-      {"--p-background", "background pressure", {.sedov = &X::p_background}},
-      {"--gamma",
-       "adiabatic index",
-       {.uniform = &U::gamma,
-        .sod = &S::gamma,
-        .sedov = &X::gamma,
-        .evrard = &E::gamma,
-        .turbulent = &T::gamma,
-        .bb = &B::gamma,
-        .gresho = &G::gamma,
-        .kh = &K::gamma,
-        .disk = &D::gamma}},
-      {"--n-ngb",
-       "neighbour number for h",
-       {.uniform = &U::n_ngb,
-        .sod = &S::n_ngb,
-        .sedov = &X::n_ngb,
-        .evrard = &E::n_ngb,
-        .turbulent = &T::n_ngb,
-        .bb = &B::n_ngb,
-        .gresho = &G::n_ngb,
-        .kh = &K::n_ngb,
-        .disk = &D::n_ngb},
-       "5, 20, 50 in 1D, 2D, 3D"},
-      {"--width", "3D: target tube width", {.sod = &S::width}},
-      {"--softening",
-       "softening stored in the header",
-       {.evrard = &E::softening,
-        .plummer = &P::softening,
-        .turbulent = &T::softening,
-        .bb = &B::softening,
-        .disk = &D::softening},
-       "none"},
-      {"--G", "gravitational constant", {.plummer = &P::G}},
-      {"--mass", "total mass M", {.plummer = &P::mass, .turbulent = &T::mass}},
-      {"--radius", "sphere radius R", {.turbulent = &T::radius}},
-      {"--power-index",
-       "n of the velocity power spectrum |v_k|^2 ~ k^-n",
-       {.turbulent = &T::power_index}},
-      {"--virial-ratio",
-       "2 E_kin / |E_pot| (thermal not counted)",
-       {.turbulent = &T::virial_ratio}},
-      {"--mode",
-       "velocity field: mixed | solenoidal (div v = 0) | compressive (curl v = 0)",
-       {.turbulent = &T::mode}},
-      {"--amplitude", "m = 2 perturbation A: rho0 (1 + A cos 2 phi)", {.bb = &B::amplitude}},
-      {"--scale", "scale radius a", {.plummer = &P::scale}},
-      {"--r-max", "truncation radius in units of a", {.plummer = &P::r_max}},
-      {"--grid",
-       "cosmo: N^3 particles per type, FFT grid N^3; turbulent-sphere: FFT grid N^3 over [-R,R)^3",
-       {.cosmo = &C::grid, .turbulent = &T::grid},
-       "required"},
-      {"--z-start", "starting redshift", {.cosmo = &C::z_start}},
-      {"--omega-m", "Omega_m (dark matter + baryons)", {.cosmo = &C::omega_m}},
-      {"--omega-lambda", "Omega_Lambda", {.cosmo = &C::omega_lambda}},
-      {"--omega-b", "Omega_b (> 0: gas particles too)", {.cosmo = &C::omega_b}},
-      {"--h", "Hubble parameter h = H0 / (100 km/s/Mpc)", {.cosmo = &C::h, .disk = &D::hubble}},
-      {"--sigma8",
-       "sigma8 at z = 0",
-       {.cosmo = &C::sigma8},
-       "0.8; with --power the table as given"},
-      {"--n-s", "spectral index (Eisenstein & Hu spectrum only)", {.cosmo = &C::n_s}},
-      {"--power",
-       "P(k) table: k [h/Mpc], P [(Mpc/h)^3] at z = 0",
-       {.cosmo = &C::power},
-       "Eisenstein & Hu 1998"},
-      {"--lpt", "1: Zel'dovich, 2: second-order LPT", {.cosmo = &C::lpt}},
-      {"--n-halo", "halo particles (PartType1)", {.disk = &D::n_halo}, "a share of --n"},
-      {"--n-disk", "stellar disc particles (PartType2)", {.disk = &D::n_disk}, "a share of --n"},
-      {"--n-gas", "gas disc particles (PartType0)", {.disk = &D::n_gas}, "a share of --n"},
-      {"--n-bulge", "bulge particles (PartType3)", {.disk = &D::n_bulge}, "a share of --n"},
-      {"--v200", "circular velocity at R200 [km/s]", {.disk = &D::v200}},
-      {"--concentration", "NFW concentration c = R200 / r_s", {.disk = &D::concentration}},
-      {"--spin", "halo spin parameter lambda (sets R_d)", {.disk = &D::spin}},
-      {"--disk-fraction", "m_d: disc (stars + gas) mass / M200", {.disk = &D::disk_fraction}},
-      {"--bulge-fraction", "m_b: bulge mass / M200", {.disk = &D::bulge_fraction}, "0: no bulge"},
-      {"--gas-fraction", "f_gas: gas mass / disc mass", {.disk = &D::gas_fraction}},
-      {"--disk-spin-fraction",
-       "j_d: disc / halo angular momentum",
-       {.disk = &D::disk_spin_fraction},
-       "m_d"},
-      {"--scale-length",
-       "disc scale length R_d [kpc]",
-       {.disk = &D::scale_length},
-       "from --spin (Mo, Mao & White 1998)"},
-      {"--disk-height", "z0 / R_d of the stellar sech^2(z / z0)", {.disk = &D::disk_height}},
-      {"--bulge-scale", "bulge Hernquist scale b / R_d", {.disk = &D::bulge_scale}},
-      {"--radial-dispersion",
-       "f = sigma_R^2 / sigma_z^2 of the stellar disc",
-       {.disk = &D::radial_dispersion}},
-      {"--temperature", "gas temperature [K] (isothermal)", {.disk = &D::temperature}},
-      {"--mu", "mean molecular weight of the gas (neutral primordial)", {.disk = &D::mu}},
-      {"--halo-cut", "halo and bulge truncation radius [R200]", {.disk = &D::halo_cut}},
-      {"--disk-cut", "disc truncation radius [R_d]", {.disk = &D::disk_cut}},
-  };
-  return table;
-}
+using ic::Member;
+using ic::MemberValue;
+using ic::Option;
+using ic::options;
+using ic::PlummerCli;
+using ic::Sets;
+using ic::SodCli;
+using ic::UniformCli;
 
 //! Where CLI11 stores an option's value; one slot per option name.
 struct Slot {
