@@ -2,7 +2,8 @@
 //! of the generators in ics/ (docs/interface.md §3). Prints the actual particle count and a
 //! one-line description of the layout.
 //!
-//! Every option is declared once, in options(): its name, its meaning and,
+//! Every option is declared once, in ic::options() (app/ic_options.cpp): its
+//! name, its meaning and,
 //! for each problem that takes it, the member of that problem's options
 //! struct it sets (whose default value is the option's default there). The
 //! CLI11 registration, the --help lines, the per-problem help with defaults
