@@ -5,9 +5,10 @@
 //! Every option is declared once, in ic::options() (app/ic_options.cpp): its
 //! name, its meaning and, for each problem that takes it, the member of that
 //! problem's options struct it sets (whose default value is the option's
-//! default there). The CLI11 registration, the --help lines, the per-problem help with defaults
-//! and the "does not apply" check are generated from that table; problems()
-//! adds each problem's description and generator.
+//! default there). The CLI11 registration, the --help lines, the
+//! per-problem help with defaults and the "does not apply" check are
+//! generated from that table; problems() adds each problem's description
+//! and generator.
 #include <cstdint>
 #include <functional>
 #include <iostream>
