@@ -61,18 +61,22 @@ Annuli measure(const std::string& path, int count) {
   return a;
 }
 
-TEST(DiskStarFormation, FollowsTheKennicuttLaw) {
-  const std::string dir = fresh_dir("disk_star_formation");
-  ASSERT_EQ(
+//! The disc galaxy run to t_end (one snapshot there), its annuli measured.
+Annuli run_disc(const std::string& name, double t_end) {
+  const std::string dir = fresh_dir(name);
+  EXPECT_EQ(
       virial("ic disk --n-halo 10000 --n-disk 5000 --n-gas 2500 --seed 1 -o " + dir + "/ics.h5"),
       0);
-  ASSERT_EQ(
-      virial("run " + source_path("examples/disk-galaxy/params.toml") + " --set ic.file=" + dir +
-             "/ics.h5 --set time.t_end=0.1 --set output.interval=0.1 "
-             "--set gravity.softening=0.2 --threads 1 --out " +
-             dir + "/out"),
-      0);
-  const Annuli a = measure(dir + "/out/snapshot_0001.h5", 4);
+  const std::string t = std::to_string(t_end);
+  EXPECT_EQ(virial("run " + source_path("examples/disk-galaxy/params.toml") + " --set ic.file=" +
+                   dir + "/ics.h5 --set time.t_end=" + t + " --set output.interval=" + t +
+                   " --set gravity.softening=0.2 --threads 1 --out " + dir + "/out"),
+            0);
+  return measure(dir + "/out/snapshot_0001.h5", 4);
+}
+
+TEST(DiskStarFormation, FollowsTheKennicuttLaw) {
+  const Annuli a = run_disc("disk_star_formation", 0.1);
   std::printf("total SFR %.3f Msun/yr\n", a.total_sfr);
   for (int k = 0; k < 4; ++k) {
     const double ks = 2.5e-4 * std::pow(a.sigma_gas[k], 1.4);
@@ -89,6 +93,24 @@ TEST(DiskStarFormation, FollowsTheKennicuttLaw) {
   // A Milky-Way-like disc forms a few Msun / yr: measured 2.06.
   EXPECT_GT(a.total_sfr, 0.5);
   EXPECT_LT(a.total_sfr, 10.0);
+}
+
+// The same disc over half a gigayear (t = 0.5114, 92 s on one core;
+// scripts/validate-long-tests runs it): measured 1.05, 0.87, 0.82, 0.66 of
+// Kennicutt's rate in [0, 2) .. [6, 8) kpc (Sigma_gas 42.9, 16.7, 9.8, 6.6
+// Msun/pc^2: the gas flows inwards and is used up), 1.74 Msun/yr; with
+// snapshots every 0.1 (other time-bin segments) 1.06, 0.86, 0.81, 0.57.
+// Bounds: a factor 2 either way.
+TEST(DiskStarFormation, DISABLED_FollowsTheKennicuttLawOverHalfAGigayear) {
+  const Annuli a = run_disc("disk_star_formation_long", 0.5114);
+  std::printf("total SFR %.3f Msun/yr\n", a.total_sfr);
+  for (int k = 0; k < 4; ++k) {
+    const double ks = 2.5e-4 * std::pow(a.sigma_gas[k], 1.4);
+    std::printf("R in [%d, %d) kpc: Sigma_gas %.2f Msun/pc^2, Sigma_SFR %.3e (/ Kennicutt %.2f)\n",
+                2 * k, 2 * k + 2, a.sigma_gas[k], a.sigma_sfr[k], a.sigma_sfr[k] / ks);
+    EXPECT_GT(a.sigma_sfr[k] / ks, 0.5) << "annulus " << k;
+    EXPECT_LT(a.sigma_sfr[k] / ks, 2.0) << "annulus " << k;
+  }
 }
 
 }  // namespace
