@@ -2,14 +2,12 @@
 //! (feedback/feedback_solver.hpp).
 #include "feedback/feedback_solver.hpp"
 
+#include "core/astronomical_units.hpp"
 #include "core/hash.hpp"
 #include "feedback/feedback_model.hpp"
 
 namespace virial::feedback {
 namespace {
-
-constexpr double kSecondsPerMyr = 3.15576e13;  // Julian years
-constexpr double kSolarMass_cgs = 1.98841e33;  // IAU 2015 nominal G M_sun over CODATA 2018 G
 
 template <FeedbackModel M>
 class Solver final : public FeedbackSolver {

@@ -234,7 +234,6 @@ void Simulation<Dim>::heat(std::size_t i, double du) {
   const double dA = du * gm1 / std::pow(physical_density(i), gm1);
   store_.entropy[i] += dA;
   if (!store_.entropy_half.empty()) store_.entropy_half[i] += dA;
-  if (u > 0) store_.pressure[i] *= (u + du) / u;  // the Courant criterion's sound speed
   // A step in progress ends within its length times c_old / c_new: the
   // criterion that set it, at the new sound speed.
   if (block_steps() && store_.ti_end[i] != ti_now_ && u > 0) {

@@ -287,9 +287,9 @@ class Simulation {
   //! call: their energy to their nearest gas (feedback/feedback_solver.hpp),
   //! the heated particles in mid-step woken (shorten_step). Collective.
   void stellar_feedback();
-  //! Gives gas particle i the specific energy du at fixed density (A, its
-  //! half-step value and P), and in the time bins ends a step in progress
-  //! early enough for its new sound speed.
+  //! Gives gas particle i the specific energy du at fixed density (A and its
+  //! half-step value; P and u follow in update_internal_energy), and in the
+  //! time bins ends a step in progress early enough for its new sound speed.
   void heat(std::size_t i, double du);
   //! Ends gas particle i's step in progress (not one ending now) at the
   //! first multiple after now of the longest power-of-two step within
