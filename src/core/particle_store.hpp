@@ -2,12 +2,16 @@
 //! The particle store: one contiguous array per field (struct of arrays),
 //! every field declared once, with its snapshot name and units, in
 //! `for_each_field`. Snapshot I/O, reordering and resizing are generated from
-//! that one list.
+//! that one list. Fields come in groups (FieldGroup) that are allocated only
+//! while the run uses them, so that a particle costs the memory of the
+//! physics the run has (docs/notes/memory.md).
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <span>
 #include <stdexcept>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "core/dims.hpp"
@@ -20,12 +24,70 @@ namespace virial {
 enum class FieldScope : std::uint8_t {
   All,       //!< every particle type
   GasOnly,   //!< only gas (allocated only when the store holds gas)
-  SinkOnly,  //!< only sinks in files (PartType3); allocated for every particle, 0 for others
-  StarOnly,  //!< only stars in files (PartType4); allocated for every particle
+  //! only sinks in files (PartType3); allocated for every particle (0 for
+  //! others) in stores with sinks or runs that may form them (FieldGroup::Sinks)
+  SinkOnly,
+  //! only stars in files (PartType4); allocated for every particle in stores
+  //! with stars or runs that may form them (FieldGroup::Stars)
+  StarOnly,
   //! stars in files and, in snapshots of runs with star formation, gas too;
-  //! allocated for every particle
+  //! allocated as StarOnly
   StarAndFormingGas,
 };
+
+//! When a field is allocated: the fields of a group have size() entries while
+//! the store holds the group and none otherwise.
+enum class FieldGroup : std::uint8_t {
+  Common,     //!< every store: positions, velocities, gravity, the time bins
+  Gas,        //!< stores with gas (FieldScope::GasOnly)
+  LongRange,  //!< TreePM runs: the mesh's field between PM steps
+  Sinks,      //!< runs with sink particles (FieldScope::SinkOnly)
+  Stars,      //!< runs with stars or star formation (FieldScope::StarOnly, StarAndFormingGas)
+};
+
+//! A set of field groups; Common is always in it.
+class FieldGroups {
+ public:
+  constexpr FieldGroups() = default;
+  constexpr FieldGroups(std::initializer_list<FieldGroup> groups) {
+    for (auto g : groups) bits_ |= bit(g);
+  }
+  constexpr bool has(FieldGroup g) const { return (bits_ & bit(g)) != 0; }
+  constexpr FieldGroups with(FieldGroup g, bool on = true) const {
+    FieldGroups r = *this;
+    r.bits_ = on ? (bits_ | bit(g)) : (bits_ & ~bit(g));
+    r.bits_ |= bit(FieldGroup::Common);
+    return r;
+  }
+  constexpr FieldGroups operator|(FieldGroups o) const {
+    FieldGroups r;
+    r.bits_ = bits_ | o.bits_;
+    return r;
+  }
+  constexpr bool operator==(const FieldGroups&) const = default;
+  //! The set as bits (for reductions over processes) and back.
+  constexpr std::uint64_t bits() const { return bits_; }
+  static constexpr FieldGroups from_bits(std::uint64_t b) {
+    FieldGroups r;
+    r.bits_ = static_cast<std::uint8_t>(b) | bit(FieldGroup::Common);
+    return r;
+  }
+
+ private:
+  static constexpr std::uint8_t bit(FieldGroup g) {
+    return static_cast<std::uint8_t>(1u << static_cast<unsigned>(g));
+  }
+  std::uint8_t bits_ = bit(FieldGroup::Common);
+};
+
+//! The zero of a field's element (Eigen's default constructor leaves it unset).
+template <class T>
+T zero_value() {
+  if constexpr (requires { T::Zero(); })
+    return T::Zero();
+  else
+    return T{};
+}
 
 //! Static description of one field of the store.
 struct FieldInfo {
@@ -40,6 +102,24 @@ struct FieldInfo {
   //! dims {2 - D, 1, -2} + gamma {D, -1, 0}, i.e. L^(D gamma + 2 - D)
   //! M^(1 - gamma) t^-2 (in 3D L^(3 gamma - 1) M^(1 - gamma) t^-2).
   Dimensions per_gamma = {};
+  //! The group of a field of scope All (the other scopes imply theirs).
+  FieldGroup common_group = FieldGroup::Common;
+
+  //! The group whose presence allocates the field.
+  constexpr FieldGroup group() const {
+    switch (scope) {
+      case FieldScope::GasOnly:
+        return FieldGroup::Gas;
+      case FieldScope::SinkOnly:
+        return FieldGroup::Sinks;
+      case FieldScope::StarOnly:
+      case FieldScope::StarAndFormingGas:
+        return FieldGroup::Stars;
+      case FieldScope::All:
+        break;
+    }
+    return common_group;
+  }
 
   //! The field's dimensions for a gas of adiabatic index gamma.
   Dimensions dims_at(double gamma) const {
@@ -49,8 +129,9 @@ struct FieldInfo {
 };
 
 //! Struct of arrays of particle data in Dim dimensions. Holds fields only,
-//! never parameters. Gas-only fields have size() entries when the store holds
-//! any gas, and are empty otherwise (gravity-only runs stay lean).
+//! never parameters. The fields of a group (FieldGroup) have size() entries
+//! while the store holds the group and are empty otherwise: gravity-only runs
+//! carry no gas fields, runs without sinks no sink fields, and so on.
 template <int Dim>
 class ParticleStore {
  public:
@@ -78,7 +159,8 @@ class ParticleStore {
   std::vector<std::uint64_t> ti_begin, ti_end;
   //! TreePM with individual steps (GADGET-2's PM step): the long-range
   //! acceleration [L/T^2] and potential [L^2/T^2] from the last mesh solve,
-  //! and the displacement since then [L] (zero in other runs).
+  //! and the displacement since then [L] (FieldGroup::LongRange: empty in
+  //! runs whose gravity has no long-range part).
   std::vector<V> acc_long;
   std::vector<double> potential_long;
   std::vector<V> drift_since_pm;
@@ -146,7 +228,12 @@ class ParticleStore {
   //! Number of particles of all types.
   std::size_t size() const { return pos.size(); }
   //! True when gas-only fields are allocated.
-  bool has_gas_fields() const { return gas_fields_; }
+  bool has_gas_fields() const { return groups_.has(FieldGroup::Gas); }
+  //! The groups whose fields are allocated.
+  FieldGroups groups() const { return groups_; }
+  //! True when the fields of group g (of field f) are allocated.
+  bool holds(FieldGroup g) const { return groups_.has(g); }
+  bool holds(const FieldInfo& f) const { return groups_.has(f.group()); }
   //! Number of particles of type t.
   std::size_t count(ParticleType t) const {
     std::size_t n = 0;
@@ -154,13 +241,36 @@ class ParticleStore {
     return n;
   }
 
-  //! Resizes every field to n particles; gas-only fields to n when with_gas.
-  void resize(std::size_t n, bool with_gas) {
-    gas_fields_ = with_gas;
+  //! Resizes the store to n particles holding `groups`: their fields get n
+  //! entries (new entries unset), every other field none.
+  void resize(std::size_t n, FieldGroups groups) {
+    groups_ = groups;
     for_each_field([&](const FieldInfo& info, auto& v) {
-      v.resize(info.scope == FieldScope::GasOnly && !with_gas ? 0 : n);
+      if (holds(info))
+        v.resize(n);
+      else
+        clear_and_release(v);
     });
   }
+  //! Resizes to n particles, with or without the gas fields; the other groups stay.
+  void resize(std::size_t n, bool with_gas) { resize(n, groups_.with(FieldGroup::Gas, with_gas)); }
+
+  //! Makes the store hold exactly `groups`: the fields of groups it gains are
+  //! size() zeros, those of groups it loses are released; the rest keep their values.
+  void set_groups(FieldGroups groups) {
+    const std::size_t n = size();
+    const FieldGroups before = groups_;
+    groups_ = groups;
+    for_each_field([&](const FieldInfo& info, auto& v) {
+      using T = typename std::decay_t<decltype(v)>::value_type;
+      if (!holds(info))
+        clear_and_release(v);
+      else if (!before.has(info.group()))
+        v.assign(n, zero_value<T>());
+    });
+  }
+  //! Adds group g (its fields zero) or drops it.
+  void hold(FieldGroup g, bool on = true) { set_groups(groups_.with(g, on)); }
 
   //! Reorders every field so that new index k holds old index order[k].
   void permute(std::span<const std::uint32_t> order) {
@@ -182,7 +292,12 @@ class ParticleStore {
   }
 
  private:
-  bool gas_fields_ = false;
+  FieldGroups groups_;
+
+  template <class Vec>
+  static void clear_and_release(Vec& v) {
+    Vec().swap(v);
+  }
 
   template <class Self, class F>
   static void for_each_field_impl(Self& s, F& f) {
@@ -219,10 +334,33 @@ class ParticleStore {
       s.ti_begin);
     f(FieldInfo{"ti_end", "", "End of the current step (integer timeline)", {0, 0, 0}, FS::All},
       s.ti_end);
-    f(FieldInfo{"acc_long", "", "Long-range (mesh) acceleration", {1, 0, -2}, FS::All}, s.acc_long);
-    f(FieldInfo{"potential_long", "", "Long-range (mesh) potential", {2, 0, -2}, FS::All},
+    constexpr FieldGroup long_range = FieldGroup::LongRange;
+    f(FieldInfo{"acc_long",
+                "",
+                "Long-range (mesh) acceleration",
+                {1, 0, -2},
+                FS::All,
+                false,
+                {},
+                long_range},
+      s.acc_long);
+    f(FieldInfo{"potential_long",
+                "",
+                "Long-range (mesh) potential",
+                {2, 0, -2},
+                FS::All,
+                false,
+                {},
+                long_range},
       s.potential_long);
-    f(FieldInfo{"drift_since_pm", "", "Displacement since the last mesh solve", {1, 0, 0}, FS::All},
+    f(FieldInfo{"drift_since_pm",
+                "",
+                "Displacement since the last mesh solve",
+                {1, 0, 0},
+                FS::All,
+                false,
+                {},
+                long_range},
       s.drift_since_pm);
     f(FieldInfo{"force_cost", "", "Interactions of the last force evaluation", {0, 0, 0}, FS::All},
       s.force_cost);

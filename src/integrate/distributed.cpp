@@ -28,14 +28,12 @@ void Simulation<Dim>::distribute(const parallel::Communicator& comm) {
   if constexpr (Dim == 3) {
     if (gravity_) gravity_->share_mesh(parallel::mesh_processes(*comm_), global_count());
   }
-  // The gas fields must travel alike from every process.
-  const bool gas =
-      comm_->allreduce(std::uint64_t{store_.has_gas_fields() ? 1u : 0u}, parallel::Op::Max) != 0;
-  if (gas != store_.has_gas_fields() || (gas && !hydro_ && params_.hydro.enabled)) {
-    ParticleStore<Dim> grown;
-    grown.resize(0, gas);
-    parallel::append_store(grown, store_);
-    store_ = std::move(grown);
+  // The fields must travel alike from every process: each holds every field
+  // group that any process holds (gas, sinks, stars, the long-range field).
+  const FieldGroups groups = parallel::groups_on_any_process(*comm_, store_.groups());
+  const bool gas = groups.has(FieldGroup::Gas);
+  if (groups != store_.groups() || (gas && !hydro_ && params_.hydro.enabled)) {
+    store_.set_groups(groups);
     if (params_.hydro.enabled && !hydro_) {
       hydro_ = sph::make_hydro_solver<Dim>(params_.hydro);
       params_.hydro = hydro_->params();

@@ -49,9 +49,6 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   if (store_.potential_step.size() != n) store_.potential_step.assign(n, 0.0);
   if (store_.ti_begin.size() != n) store_.ti_begin.assign(n, 0);
   if (store_.ti_end.size() != n) store_.ti_end.assign(n, 0);
-  if (store_.acc_long.size() != n) store_.acc_long.assign(n, Vec<Dim>::Zero());
-  if (store_.potential_long.size() != n) store_.potential_long.assign(n, 0.0);
-  if (store_.drift_since_pm.size() != n) store_.drift_since_pm.assign(n, Vec<Dim>::Zero());
   if (store_.force_cost.size() != n) store_.force_cost.assign(n, 0.0);
   if (store_.has_gas_fields() && store_.entropy_half.size() != n)
     store_.entropy_half = store_.entropy;
@@ -59,11 +56,10 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   if (store_.has_gas_fields() && store_.dt_neighbours.size() != n)
     store_.dt_neighbours.assign(n, inf);
   if (store_.has_gas_fields() && store_.dt_wake.size() != n) store_.dt_wake.assign(n, inf);
+  hold_field_groups();
   // Sink fields: zero for every other particle (a store made by hand may
   // leave them unset).
-  if (store_.accretion_radius.size() != n) store_.accretion_radius.assign(n, 0.0);
-  if (store_.spin.size() != n) store_.spin.assign(n, Vec<Dim>::Zero());
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n && store_.holds(FieldGroup::Sinks); ++i) {
     if (store_.type[i] == ParticleType::Sink) continue;
     store_.accretion_radius[i] = 0;
     store_.spin[i].setZero();
@@ -73,16 +69,29 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   // Star fields: zero for every particle that is not a star (gas keeps its
   // initial mass, which sets the mass of its stars and, read back from a
   // snapshot, the generation of its next one).
-  if (store_.formation_time.size() != n) store_.formation_time.assign(n, 0.0);
-  if (store_.initial_mass.size() != n) store_.initial_mass.assign(n, 0.0);
   if (store_.has_gas_fields() && store_.sfr.size() != n) store_.sfr.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n && store_.holds(FieldGroup::Stars); ++i) {
     if (store_.type[i] == ParticleType::Star) continue;
     store_.formation_time[i] = 0;
     if (store_.type[i] != ParticleType::Gas) store_.initial_mass[i] = 0;
   }
   setup_star_formation();
   setup_feedback();
+}
+
+template <int Dim>
+void Simulation<Dim>::hold_field_groups() {
+  // What the run's physics reads and writes; what the store brought and the
+  // run does not use is released (a snapshot's InitialMasses in a run
+  // without star formation, say).
+  const bool long_range = gravity_ && gravity_->splits_long_range();
+  const bool sinks = params_.sinks.enabled || store_.count(ParticleType::Sink) > 0;
+  const bool stars = params_.star_formation.enabled || params_.feedback.enabled ||
+                     store_.count(ParticleType::Star) > 0;
+  store_.set_groups(store_.groups()
+                        .with(FieldGroup::LongRange, long_range)
+                        .with(FieldGroup::Sinks, sinks)
+                        .with(FieldGroup::Stars, stars));
 }
 
 template <int Dim>

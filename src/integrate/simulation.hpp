@@ -330,6 +330,8 @@ class Simulation {
   //! particle's velocity that the PM step's kicks owe it at ti.
   double long_range_kick(Tick ti) const;
   void long_range_forces();
+  //! Makes the store hold the field groups the run's physics uses (and no others).
+  void hold_field_groups();
 
   SimulationParams params_;
   // The physics bundle: null where that physics is off (or has no gas).

@@ -28,12 +28,13 @@ using h5::Handle;
 // runs had no cooling); 8: stars (type 4) and the store's formation_time,
 // initial_mass and sfr (0 for older formats, whose runs had no star formation);
 // 9: the energy of stellar feedback (EFeedback; 0 for older formats, whose
-// runs had none).
+// runs had none); 10: the fields of groups the run did not hold
+// (ParticleStore's FieldGroup: sinks, stars, the long-range field) have no rows.
 // Formats 4 and 5 are read too: force_cost of format 4 is 0 (never measured:
 // unit cost until the next evaluation), and without the switches' state
 // their runs (balsara or constant viscosity, no conduction, the only ones
 // those versions had) continue as they were.
-constexpr std::int64_t kFormatVersion = 9;
+constexpr std::int64_t kFormatVersion = 10;
 constexpr std::int64_t kOldestReadable = 4;
 
 //! The store members that format 8 added (stars and star formation).
@@ -181,12 +182,23 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
     if (!text.empty()) h5::read_dataset(file.get(), "ParamsToml", H5T_NATIVE_UINT8, text.data());
     st.params_toml.assign(text.begin(), text.end());
     ParticleStore<Dim> s;
-    s.resize(static_cast<std::size_t>(n), gas);
     Handle grp(H5Gopen2(file.get(), "Store", H5P_DEFAULT));
     if (!grp.valid()) throw std::runtime_error("no /Store");
+    // The field groups the run held: those whose fields have a row per particle.
+    FieldGroups groups = FieldGroups{}.with(FieldGroup::Gas, gas);
+    s.for_each_field([&](const FieldInfo& info, const auto&) {
+      const FieldGroup g = info.group();
+      if (g == FieldGroup::Common || g == FieldGroup::Gas || n == 0) return;
+      const std::string name(info.member);
+      if (!h5::exists(grp.get(), name)) return;
+      auto di = h5::dataset_info(grp.get(), name);
+      if (!di.dims.empty() && di.dims[0] == static_cast<hsize_t>(n)) groups = groups.with(g);
+    });
+    s.resize(static_cast<std::size_t>(n), groups);
     s.for_each_field([&](const FieldInfo& info, auto& v) {
       using T = detail::elem_t<decltype(v)>;
       const std::string name(info.member);
+      if (!s.holds(info)) return;  // a group the run did not hold (its dataset has no rows)
       if (!h5::exists(grp.get(), name)) {
         if (version < 5 && info.member == "force_cost") return;      // resized: 0, never measured
         if (version < 6 && is_viscosity_state(info.member)) return;  // 0: not read by their runs

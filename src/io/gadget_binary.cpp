@@ -407,7 +407,7 @@ Loaded<Dim> read_gadget_binary(const std::string& path) {
   std::array<std::size_t, 6> at{};
   std::size_t total = 0;
   for (int t = 0; t < 6; ++t) at[t] = total, total += f.count[t];
-  out.store.resize(total, f.count[0] > 0);
+  out.store.resize(total, detail::groups_for_counts(f.count));
   detail::zero_fields(out.store);
   read_gadget_rows(path, rows, at, out);
   validate_particles(out.store, "GADGET binary file '" + path + "'");

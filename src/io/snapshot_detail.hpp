@@ -1,5 +1,6 @@
 #pragma once
 //! Internal functions shared by the snapshot writer, reader and checkpoints.
+#include <array>
 #include <string>
 #include <type_traits>
 
@@ -34,6 +35,18 @@ std::string units_text(const Dimensions& d);
 }  // namespace virial::io::detail
 
 namespace virial::io::detail {
+
+//! The field groups a store read from a file with count[t] particles of type
+//! t needs: gas fields with gas, sink fields with PartType3 (sinks when they
+//! have AccretionRadius), star fields with stars, and with gas, which may carry
+//! InitialMasses (a run releases what its physics does not use).
+template <class Count>
+FieldGroups groups_for_counts(const std::array<Count, 6>& count) {
+  return FieldGroups{}
+      .with(FieldGroup::Gas, count[0] > 0)
+      .with(FieldGroup::Sinks, count[3] > 0)
+      .with(FieldGroup::Stars, count[4] > 0 || count[0] > 0);
+}
 
 //! Sets every entry of every field to zero (Eigen vectors start uninitialised).
 template <int Dim>

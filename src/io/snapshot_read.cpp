@@ -407,7 +407,7 @@ void read_rows_into(const std::string& path, const OpenFile<Dim>& f, const RowRa
                                : ParticleType::Collisionless;
     for (std::size_t k = 0; k < n; ++k) s.type[offset + k] = ptype;
     s.for_each_field([&](const FieldInfo& info, auto& v) {
-      if (info.dataset.empty()) return;
+      if (info.dataset.empty() || !s.holds(info)) return;
       if (info.scope == FieldScope::GasOnly && t != 0) return;
       if (info.scope == FieldScope::SinkOnly && !sinks) return;
       if (info.scope == FieldScope::StarOnly && !stars) return;
@@ -441,7 +441,7 @@ Loaded<Dim> read_hdf5(const std::string& path) {
   std::size_t total = 0;
   for (int t = 0; t < 6; ++t) at[t] = total, total += f.h.count[t];
   auto& s = out.store;
-  s.resize(total, f.h.count[0] > 0);
+  s.resize(total, detail::groups_for_counts(f.h.count));
   detail::zero_fields(s);
   read_rows_into(path, f, rows, at, s);
   validate_particles(s, "file " + quoted(path));
@@ -518,7 +518,7 @@ Loaded<Dim> read_particle_parts(const std::vector<FilePart>& parts) {
   std::size_t total = 0;
   for (int t = 0; t < 6; ++t) at[t] = total, total += per_type[t];
   auto& s = out.store;
-  s.resize(total, per_type[0] > 0);
+  s.resize(total, detail::groups_for_counts(per_type));
   detail::zero_fields(s);
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const FilePart& p = parts[k];

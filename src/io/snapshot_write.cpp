@@ -163,6 +163,10 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
     if (info.scope == FieldScope::StarAndFormingGas && t != 4 && !(t == 0 && meta.star_formation))
       return;
     if (info.member == "sfr" && !meta.star_formation) return;
+    if (!store.holds(info))
+      throw std::runtime_error("the store holds no " + std::string(info.member) +
+                               " for the particles of " + detail::type_group(t) +
+                               " (its field group was not allocated)");
     if (v.size() != store.size())
       throw std::runtime_error("store field " + std::string(info.member) + " has " +
                                std::to_string(v.size()) + " entries for " +

@@ -23,10 +23,20 @@ using elem_t = typename std::decay_t<V>::value_type;
 // every process).
 template <int Dim>
 bool carried(const ParticleStore<Dim>& s, const FieldInfo& info) {
-  return info.scope != FieldScope::GasOnly || s.has_gas_fields();
+  return s.holds(info);
 }
 
 }  // namespace
+
+FieldGroups groups_on_any_process(const Communicator& comm, FieldGroups local) {
+  constexpr int kBits = 8;
+  std::uint64_t held[kBits];
+  for (int b = 0; b < kBits; ++b) held[b] = (local.bits() >> b) & 1u;
+  comm.allreduce(std::span<std::uint64_t>(held, kBits), Op::Max);
+  std::uint64_t bits = 0;
+  for (int b = 0; b < kBits; ++b) bits |= held[b] << b;
+  return FieldGroups::from_bits(bits);
+}
 
 template <int Dim>
 std::size_t bytes_per_particle(const ParticleStore<Dim>& store) {
@@ -82,7 +92,7 @@ ParticleStore<Dim> send_copies(const Communicator& comm, const ParticleStore<Dim
     for (std::size_t r = 0; r < P; ++r) (*from)[r] = rec ? recv_bytes[r] / rec : 0;
   }
   ParticleStore<Dim> out;
-  out.resize(m, store.has_gas_fields());
+  out.resize(m, store.groups());
   field_off = 0;
   out.for_each_field([&](const FieldInfo& info, auto& v) {
     if (!carried(out, info)) return;
@@ -111,20 +121,9 @@ std::size_t exchange_particles(const Communicator& comm, ParticleStore<Dim>& sto
   });
   if (!all_true(comm, ok))
     throw std::invalid_argument("exchange_particles: a destination or field size is wrong");
-  // The record layout must be the same everywhere: gas fields when any process has them.
-  const bool gas = comm.allreduce(std::uint64_t{store.has_gas_fields()}, Op::Max) > 0;
-  if (gas && !store.has_gas_fields()) {
-    store.resize(n, true);
-    store.for_each_field([&](const FieldInfo& info, auto& v) {
-      if (info.scope != FieldScope::GasOnly) return;
-      using T = elem_t<decltype(v)>;
-      if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
-        std::fill(v.begin(), v.end(), T{});
-      } else {
-        for (auto& x : v) x = T::Zero();
-      }
-    });
-  }
+  // The record layout must be the same everywhere: every field group that
+  // any process holds (the gained groups' fields are zeros).
+  store.set_groups(groups_on_any_process(comm, store.groups()));
   // Only the leaving particles travel; those that stay keep their place
   // among the arrivals (by source rank: after the lower ranks').
   std::vector<std::uint32_t> leave, stay;

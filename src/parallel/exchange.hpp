@@ -12,11 +12,15 @@
 
 namespace virial::parallel {
 
+//! The field groups that any process holds (`local` on this one). Collective.
+FieldGroups groups_on_any_process(const Communicator& comm, FieldGroups local);
+
 //! Sends particle i to process dest[i] (0 .. P-1), all fields at once; the
 //! store then holds what this process received, ordered by source rank and,
-//! within one source, in the source's store order. Gas fields are present
-//! afterwards when any process had them (zero for particles from processes
-//! without). Returns the number of particles that left this process. Collective.
+//! within one source, in the source's store order. A field group (gas, sinks,
+//! ...) is held afterwards when any process held it (zero for particles from
+//! processes without). Returns the number of particles that left this process.
+//! Collective.
 template <int Dim>
 std::size_t exchange_particles(const Communicator& comm, ParticleStore<Dim>& store,
                                std::span<const int> dest);
@@ -24,7 +28,7 @@ std::size_t exchange_particles(const Communicator& comm, ParticleStore<Dim>& sto
 //! Sends a copy of particle idx[k] to process dest[k], for every k (a particle
 //! may go to several processes); returns what this process received, every
 //! field, ordered by source rank and within a source by list order. The
-//! store is unchanged. All stores must agree on having gas fields. `from`
+//! store is unchanged. All stores must hold the same field groups. `from`
 //! (optional) gets the number received from each process. Collective.
 template <int Dim>
 ParticleStore<Dim> send_copies(const Communicator& comm, const ParticleStore<Dim>& store,

@@ -13,29 +13,13 @@
 
 namespace virial::parallel {
 
-//! Zero of a field's element (Eigen's default constructor leaves it unset).
-template <class T>
-T zero_value() {
-  if constexpr (requires { T::Zero(); })
-    return T::Zero();
-  else
-    return T{};
-}
-
-//! Appends every particle of `b` to `a`. Gas fields: a field that one side
-//! lacks is filled with zeros (a store without gas fields gets them when `b`
-//! has them).
+//! Appends every particle of `b` to `a`. A field group that one side lacks
+//! is filled with zeros (a store without gas fields gets them when `b` has
+//! them).
 template <int Dim>
 void append_store(ParticleStore<Dim>& a, const ParticleStore<Dim>& b) {
   const std::size_t na = a.size(), nb = b.size();
-  const bool gas = a.has_gas_fields() || b.has_gas_fields();
-  if (gas && !a.has_gas_fields()) {
-    a.resize(na, true);  // keeps the common fields; the new gas fields get zeros
-    a.for_each_field([&](const FieldInfo& info, auto& v) {
-      if (info.scope == FieldScope::GasOnly)
-        std::fill(v.begin(), v.end(), zero_value<typename std::decay_t<decltype(v)>::value_type>());
-    });
-  }
+  a.set_groups(a.groups() | b.groups());  // the gained groups' fields: zeros
   std::vector<const void*> fields;
   b.for_each_field([&](const FieldInfo&, const auto& v) { fields.push_back(&v); });
   std::size_t k = 0;
@@ -43,7 +27,7 @@ void append_store(ParticleStore<Dim>& a, const ParticleStore<Dim>& b) {
     using Vt = std::decay_t<decltype(v)>;
     const Vt& w = *static_cast<const Vt*>(fields[k++]);
     // Not carried (the size test alone cannot tell when `a` is empty).
-    if (info.scope == FieldScope::GasOnly && !gas) return;
+    if (!a.holds(info)) return;
     if (v.size() != na) return;  // a field this store does not carry
     if (w.size() == nb)
       v.insert(v.end(), w.begin(), w.end());
@@ -53,7 +37,7 @@ void append_store(ParticleStore<Dim>& a, const ParticleStore<Dim>& b) {
 }
 
 //! Overwrites row rows[i] of `dst` with particle i of `src`, every field
-//! (both with the same gas fields).
+//! (both with the same field groups).
 template <int Dim>
 void copy_rows(ParticleStore<Dim>& dst, std::span<const std::uint32_t> rows,
                const ParticleStore<Dim>& src) {
@@ -73,7 +57,7 @@ void copy_rows(ParticleStore<Dim>& dst, std::span<const std::uint32_t> rows,
 template <int Dim>
 ParticleStore<Dim> select_rows(const ParticleStore<Dim>& s, std::span<const std::uint32_t> idx) {
   ParticleStore<Dim> out;
-  out.resize(0, s.has_gas_fields());
+  out.resize(0, s.groups());
   std::vector<const void*> fields;
   s.for_each_field([&](const FieldInfo&, const auto& v) { fields.push_back(&v); });
   std::size_t k = 0;

@@ -41,12 +41,20 @@ inline integrate::SimulationParams evrard_params(bool bins, int leaf_size, bool 
   return p;
 }
 
+//! Every field group (sinks, stars, the long-range field), gas when `gas`:
+//! hand-made sets may fill any field (a Simulation drops what its run does
+//! not use).
+inline FieldGroups every_group(bool gas) {
+  return FieldGroups{FieldGroup::LongRange, FieldGroup::Sinks, FieldGroup::Stars}.with(
+      FieldGroup::Gas, gas);
+}
+
 //! n particles with every field zero (gas fields when `gas`): the start of
 //! a hand-made set.
 template <int Dim>
 ParticleStore<Dim> zeroed_store(std::size_t n, bool gas) {
   ParticleStore<Dim> s;
-  s.resize(n, gas);
+  s.resize(n, every_group(gas));
   s.for_each_field([](const FieldInfo&, auto& v) {
     std::fill(v.begin(), v.end(), zero_value<typename std::decay_t<decltype(v)>::value_type>());
   });
@@ -61,7 +69,7 @@ template <int Dim>
 ParticleStore<Dim> global_set(std::size_t n, unsigned seed, bool with_gas = true,
                               bool cluster = true) {
   ParticleStore<Dim> s;
-  s.resize(n, with_gas);
+  s.resize(n, every_group(with_gas));
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   s.for_each_field([&](const FieldInfo&, auto& v) {
@@ -98,7 +106,7 @@ ParticleStore<Dim> share_of(const ParticleStore<Dim>& all, const Communicator& c
     if (static_cast<int>(i % comm.size()) == comm.rank())
       keep.push_back(static_cast<std::uint32_t>(i));
   ParticleStore<Dim> s;
-  s.resize(keep.size(), all.has_gas_fields());
+  s.resize(keep.size(), all.groups());
   const auto* src = &all;
   std::size_t f = 0;
   s.for_each_field([&](const FieldInfo&, auto& v) {
@@ -147,7 +155,7 @@ namespace virial::parallel::test {
 template <int Dim>
 void append(ParticleStore<Dim>& a, const ParticleStore<Dim>& b) {
   const std::size_t na = a.size();
-  a.resize(na + b.size(), a.has_gas_fields());
+  a.resize(na + b.size(), a.groups());
   std::size_t f = 0;
   a.for_each_field([&](const FieldInfo&, auto& v) {
     std::size_t g = 0;

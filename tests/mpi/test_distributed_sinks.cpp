@@ -214,7 +214,7 @@ TEST(DistributedSinks, NewSinkAccretesAnotherProcessesGasBeyondItsCandidatesRadi
   const Communicator& comm = world();
   const int last = comm.size() - 1;
   ParticleStore<3> all;
-  all.resize(0, true);
+  all.resize(0, FieldGroups{FieldGroup::Gas, FieldGroup::Sinks});
   put_gas(all, 1, Vec<3>(0, 0, 0), 1, 10);
   put_gas(all, 2, Vec<3>(0.25, 0.05, 0), 1, 5);
   put_gas(all, 3, Vec<3>(0.25, -0.05, 0), 1, 5);
@@ -224,7 +224,7 @@ TEST(DistributedSinks, NewSinkAccretesAnotherProcessesGasBeyondItsCandidatesRadi
   put_gas(all, 7, Vec<3>(-3, 3, 3), 0.5, 0.5);
   const int owner[] = {0, 0, 0, 0, last, last, comm.size() > 2 ? 1 : 0};
   ParticleStore<3> mine;
-  mine.resize(0, true);
+  mine.resize(0, FieldGroups{FieldGroup::Gas, FieldGroup::Sinks});
   for (std::size_t i = 0; i < all.size(); ++i)
     if (owner[i] == comm.rank())
       append_store(mine,

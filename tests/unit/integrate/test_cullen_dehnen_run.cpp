@@ -39,7 +39,7 @@ void run_bins(Simulation<1>& sim, int steps) {
 //! Every for_each_field member of `from` (what a checkpoint holds, io/checkpoint.hpp).
 ParticleStore<1> field_copy(const ParticleStore<1>& from) {
   ParticleStore<1> to;
-  to.resize(from.size(), from.has_gas_fields());
+  to.resize(from.size(), from.groups());
   std::vector<const void*> src;
   from.for_each_field([&](const FieldInfo&, const auto& v) { src.push_back(&v); });
   std::size_t k = 0;

@@ -41,7 +41,7 @@ const double kHeating = kKb * 3.16228e7 / ((kGamma - 1) * (4 / (3 + 5 * kX)) * k
 ParticleStore<3> lattice_with_stars(int stars, double delay) {
   ParticleStore<3> s;
   const int n_gas = kSide * kSide * kSide;
-  s.resize(n_gas + stars, true);
+  s.resize(n_gas + stars, FieldGroups{FieldGroup::Gas, FieldGroup::Stars});
   const double rho = kMp / kX / kRhoUnit;
   const double m = rho * kSpacing * kSpacing * kSpacing;
   const double u = kKb * 1e4 / ((kGamma - 1) * 1.22 * kMp) / kEnergyUnit;
@@ -65,8 +65,6 @@ ParticleStore<3> lattice_with_stars(int stars, double delay) {
     s.id[i] = 100000 + k;
     s.type[i] = ParticleType::Star;
     s.u[i] = 0;
-    s.formation_time.resize(s.size(), 0.0);
-    s.initial_mass.resize(s.size(), 0.0);
     s.formation_time[i] = -delay + 0.01;
     s.initial_mass[i] = 5 * m;
   }

@@ -55,7 +55,9 @@ ParticleStore<Dim> random_store(std::size_t n_gas, std::size_t n_dm, unsigned se
                                 bool gas_first = true) {
   ParticleStore<Dim> s;
   const std::size_t n = n_gas + n_dm;
-  s.resize(n, n_gas > 0);
+  // Every field group but the gas one without gas: random data everywhere.
+  s.resize(n, FieldGroups{FieldGroup::LongRange, FieldGroup::Sinks, FieldGroup::Stars}.with(
+                  FieldGroup::Gas, n_gas > 0));
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> U(0.01, 1.0);
   s.for_each_field([&](const FieldInfo&, auto& v) {

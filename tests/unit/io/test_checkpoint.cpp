@@ -220,7 +220,7 @@ TEST(Checkpoint, FormatFourRestartsWithoutCosts) {
   // Only format 4 may lack the costs: a format-5 file without them is damaged.
   set_version(5, false);
   EXPECT_THROW(read_checkpoint(dir.str(), r, b), InputError);
-  for (const std::int64_t v : {3, 10}) {
+  for (const std::int64_t v : {3, 11}) {
     set_version(v, false);
     try {
       read_checkpoint(dir.str(), r, b);
@@ -297,12 +297,43 @@ TEST(Checkpoint, StarsRoundTripAndFormatSevenRestartsWithoutThem) {
     h5::write_attr(hdr.get(), "FormatVersion", std::int64_t{7});
   }
   read_checkpoint(dir.str(), r, b);
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    EXPECT_EQ(r.formation_time[i], 0.0);
-    EXPECT_EQ(r.initial_mass[i], 0.0);
-    EXPECT_EQ(r.sfr[i], 0.0);
-  }
+  // Without the star fields the store holds no star group (a run with star
+  // formation gains it as zeros); sfr, a gas field, reads as 0.
+  EXPECT_FALSE(r.holds(FieldGroup::Stars));
+  EXPECT_TRUE(r.formation_time.empty());
+  for (std::size_t i = 0; i < r.size(); ++i) EXPECT_EQ(r.sfr[i], 0.0);
   EXPECT_EQ(r.mass, s.mass);
+}
+
+TEST(Checkpoint, FieldGroupsTheRunDidNotHoldHaveNoRows) {
+  // Format 10: a store without sinks, stars or the long-range field writes
+  // those fields with no rows and reads back without them; the groups it
+  // held come back with their values. Mutation: resizing every group on
+  // read (or writing rows for unheld groups) fails the holds() checks; a
+  // star group with one of its fields deleted must still be damaged.
+  TempDir dir;
+  auto s = test::random_store<3>(6, 4, 11);
+  s.set_groups(FieldGroups{FieldGroup::Gas, FieldGroup::Sinks});
+  write_checkpoint(dir.str(), s, Box<3>::open(), state(1.0, 1));
+  ParticleStore<3> r;
+  Box<3> b;
+  read_checkpoint(dir.str(), r, b);
+  EXPECT_EQ(r.groups(), s.groups());
+  EXPECT_TRUE(r.acc_long.empty());
+  EXPECT_TRUE(r.initial_mass.empty());
+  EXPECT_EQ(r.accretion_radius, s.accretion_radius);
+  EXPECT_EQ(r.spin, s.spin);
+  EXPECT_EQ(r.pos, s.pos);
+
+  TempDir dir2;  // one checkpoint only: no previous one to fall back to
+  auto t = test::random_store<3>(6, 4, 12);  // every group held
+  write_checkpoint(dir2.str(), t, Box<3>::open(), state(1.0, 1));
+  {
+    h5::QuietErrors q;
+    h5::Handle f(H5Fopen(dir2.file("restart/checkpoint.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    ASSERT_GE(H5Ldelete(f.get(), "Store/initial_mass", H5P_DEFAULT), 0);
+  }
+  EXPECT_THROW(read_checkpoint(dir2.str(), r, b), InputError);
 }
 
 TEST(Checkpoint, FormatFiveRestartsWithoutTheConductionSwitch) {

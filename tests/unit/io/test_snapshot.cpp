@@ -60,6 +60,15 @@ void check_round_trip(std::size_t n_gas, std::size_t n_dm, bool gas_first) {
     });
     ASSERT_NE(got, nullptr);
     if (info.dataset.empty() || orig.empty()) return;
+    // A store read from a file holds the groups its particle types need:
+    // sink fields with PartType3, star fields with stars or gas.
+    if (!in.store.holds(info)) {
+      EXPECT_TRUE(got->empty()) << info.member;
+      EXPECT_TRUE(info.group() == FieldGroup::Sinks ||
+                  (info.group() == FieldGroup::Stars && n_gas == 0))
+          << info.member;
+      return;
+    }
     ++n_fields_checked;
     for (std::size_t k = 0; k < order.size(); ++k) {
       const ParticleType t = in.store.type[k];

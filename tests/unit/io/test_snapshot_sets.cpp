@@ -26,7 +26,7 @@ ParticleStore<3> rows_of(const ParticleStore<3>& s, const std::vector<std::uint3
     if (std::find(keep.begin(), keep.end(), i) == keep.end()) order.push_back(i);
   ParticleStore<3> out = s;
   out.permute(order);
-  out.resize(keep.size(), s.has_gas_fields());
+  out.resize(keep.size(), s.groups());
   return out;
 }
 

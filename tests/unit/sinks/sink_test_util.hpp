@@ -30,7 +30,7 @@ inline Totals totals(const ParticleStore<3>& s) {
 //! n gas particles (fields allocated, zeroed) with IDs 1..n.
 inline ParticleStore<3> gas_store(std::size_t n) {
   ParticleStore<3> s;
-  s.resize(n, true);
+  s.resize(n, FieldGroups{FieldGroup::Gas, FieldGroup::Sinks});
   for (std::size_t i = 0; i < n; ++i) {
     s.pos[i].setZero();
     s.vel[i].setZero();
