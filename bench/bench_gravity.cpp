@@ -1,13 +1,19 @@
 // Gravity benchmarks: tree build, refit and the tree walk on Plummer spheres
 // (N = 1e4, 1e5, 1e6), and, with --accuracy-table N, the table of median and
-// 99th-percentile relative acceleration errors against direct summation.
+// 99th-percentile relative acceleration errors against direct summation, and
+// with --sampled-accuracy N the same against direct sums at a random sample
+// of targets (for N where the whole direct sum is too dear), with the walk's
+// interaction counts and CPU time per setting.
 //   bench_gravity [--benchmark_filter=...]
 //   bench_gravity --accuracy-table 100000 [--softening EPS]
+//   bench_gravity --sampled-accuracy 1000000 [--targets 2000] [--softening EPS] [--leaf-size 16]
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
+#include <random>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -183,17 +189,86 @@ int accuracy_table(std::size_t n, double eps) {
   return 0;
 }
 
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+//! Sampled accuracy: Plummer sphere of n particles (seed 1); the errors of
+//! `nt` random distinct targets (seed 7) against their direct sums; per
+//! setting the interactions per particle and the walk's wall and CPU time.
+//! The relative criterion takes a_old from the theta 0.5 walk (as a run's
+//! previous step would give it).
+int sampled_accuracy(std::size_t n, double eps, std::size_t nt, int leaf_size) {
+  ParticleStore<3> s = ics::plummer(n, 1);
+  auto tree = tree::build(s, Box<3>::open(), tree::TreeParams{leaf_size, 0});
+  nt = std::min(nt, n);
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = i;
+  std::mt19937_64 rng(7);
+  std::vector<std::size_t> targets;
+  std::sample(all.begin(), all.end(), std::back_inserter(targets), nt, rng);
+  gravity::GravityParams p;
+  p.softening = eps;
+  auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Vec<3>> ref = gravity::direct_gravity_at(s, p, targets);
+  std::printf("# Plummer N = %zu, eps = %g, leaf_size %d, threads %d, %zu sampled targets "
+              "(direct %.2f s)\n",
+              n, eps, leaf_size, omp_get_max_threads(), nt, seconds_since(t0));
+  std::printf("%-16s %-10s %-10s %-9s %-9s %-8s %-8s\n", "setting", "median", "p99", "pp/part",
+              "pn/part", "walk_s", "cpu_s");
+  auto row = [&](const char* name, auto&& opening) {
+    t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
+    const auto st = gravity::tree_gravity(s, tree, p, opening);
+    const double cpu = cpu_seconds() - c0, dt = seconds_since(t0);
+    std::vector<Vec<3>> a(nt);
+    for (std::size_t k = 0; k < nt; ++k) a[k] = s.acc_grav[targets[k]];
+    const Err e = errors(a, ref);
+    std::printf("%-16s %-10.3e %-10.3e %-9.1f %-9.1f %-8.3f %-8.3f\n", name, e.median, e.p99,
+                static_cast<double>(st.particle_interactions) / n,
+                static_cast<double>(st.node_interactions) / n, dt, cpu);
+  };
+  char name[32];
+  for (double theta : {0.4, 0.5, 0.55, 0.6}) {
+    p.theta = theta;
+    std::snprintf(name, sizeof name, "theta %g", theta);
+    row(name, gravity::GeometricOpening::from(p));
+  }
+  p.theta = 0.5;
+  gravity::tree_gravity(s, tree, p, gravity::GeometricOpening::from(p));
+  const std::vector<Vec<3>> a_old = s.acc_grav;
+  for (bool quad : {true, false}) {
+    p.quadrupole = quad;
+    for (double alpha : {0.001, 0.0025, 0.004, 0.005, 0.006, 0.0075, 0.01}) {
+      if (!quad && alpha > 0.0025) break;
+      p.relative_tolerance = alpha;
+      s.acc_grav = a_old;
+      std::snprintf(name, sizeof name, "alpha %g%s", alpha, quad ? "" : " mono");
+      row(name, gravity::RelativeOpening::from(p));
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  auto option = [&](const char* key, double fallback) {
+    for (int j = 1; j + 1 < argc; ++j)
+      if (std::strcmp(argv[j], key) == 0) return std::stod(argv[j + 1]);
+    return fallback;
+  };
   for (int k = 1; k < argc; ++k) {
-    if (std::strcmp(argv[k], "--accuracy-table") == 0 && k + 1 < argc) {
-      const auto n = static_cast<std::size_t>(std::stod(argv[k + 1]));
-      double eps = 0.0;
-      for (int j = 1; j + 1 < argc; ++j)
-        if (std::strcmp(argv[j], "--softening") == 0) eps = std::stod(argv[j + 1]);
-      return accuracy_table(n, eps);
-    }
+    if (std::strcmp(argv[k], "--accuracy-table") == 0 && k + 1 < argc)
+      return accuracy_table(static_cast<std::size_t>(std::stod(argv[k + 1])),
+                            option("--softening", 0.0));
+    if (std::strcmp(argv[k], "--sampled-accuracy") == 0 && k + 1 < argc)
+      return sampled_accuracy(static_cast<std::size_t>(std::stod(argv[k + 1])),
+                              option("--softening", 0.0),
+                              static_cast<std::size_t>(option("--targets", 2000)),
+                              static_cast<int>(option("--leaf-size", 16)));
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

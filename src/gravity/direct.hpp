@@ -1,6 +1,9 @@
 #pragma once
 //! Direct O(N^2) summation of softened gravity (the reference for the tree;
 //! `virial forces --direct`). Softening: GADGET-2 spline, softening.hpp.
+#include <span>
+#include <vector>
+
 #include "core/particle_store.hpp"
 #include "gravity/gravity_params.hpp"
 
@@ -14,5 +17,13 @@ namespace virial::gravity {
 //! zero separation are skipped (they would be infinite). OpenMP over i;
 //! results do not depend on the thread count. Gravity is 3D only.
 void direct_gravity(ParticleStore<3>& store, const GravityParams& params);
+
+//! The accelerations [L/T^2] direct_gravity would set at the particles
+//! `targets` (indices into `store`), the same sums in the same order, for
+//! those only: the reference of sampled accuracy measurements on large N
+//! (bench_gravity --sampled-accuracy). Throws RuntimeFailure on an index
+//! beyond the store.
+std::vector<Vec<3>> direct_gravity_at(const ParticleStore<3>& store, const GravityParams& params,
+                                      std::span<const std::size_t> targets);
 
 }  // namespace virial::gravity

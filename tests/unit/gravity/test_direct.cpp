@@ -139,3 +139,21 @@ TEST(DirectGravity, DegenerateInputs) {
   p.softening = -1;
   EXPECT_THROW(gravity::direct_gravity(s, p), InputError);
 }
+
+// The sampled reference of bench_gravity --sampled-accuracy: the same sums in
+// the same order as the full direct sum at the chosen particles, so equal to
+// the last bit (a changed summation order or a dropped pair term fails it).
+TEST(DirectGravity, AtTargetsIsTheFullSumAtThoseParticles) {
+  ParticleStore<3> s = random_store(300, 11);
+  gravity::GravityParams p;
+  p.softening = 0.05;
+  p.G = 1.3;
+  const std::vector<std::size_t> targets = {0, 17, 299, 150, 17};
+  const std::vector<Vec<3>> at = gravity::direct_gravity_at(s, p, targets);
+  gravity::direct_gravity(s, p);
+  ASSERT_EQ(at.size(), targets.size());
+  for (std::size_t k = 0; k < targets.size(); ++k)
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(at[k][d], s.acc_grav[targets[k]][d]) << k;
+  const std::vector<std::size_t> beyond = {300};
+  EXPECT_THROW(gravity::direct_gravity_at(s, p, beyond), RuntimeFailure);
+}
