@@ -12,10 +12,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
-#include <random>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -213,9 +213,10 @@ int sampled_accuracy(std::size_t n, double eps, std::size_t nt, int leaf_size) {
   p.softening = eps;
   auto t0 = std::chrono::steady_clock::now();
   const std::vector<Vec<3>> ref = gravity::direct_gravity_at(s, p, targets);
-  std::printf("# Plummer N = %zu, eps = %g, leaf_size %d, threads %d, %zu sampled targets "
-              "(direct %.2f s)\n",
-              n, eps, leaf_size, omp_get_max_threads(), nt, seconds_since(t0));
+  std::printf(
+      "# Plummer N = %zu, eps = %g, leaf_size %d, threads %d, %zu sampled targets "
+      "(direct %.2f s)\n",
+      n, eps, leaf_size, omp_get_max_threads(), nt, seconds_since(t0));
   std::printf("%-16s %-10s %-10s %-9s %-9s %-8s %-8s\n", "setting", "median", "p99", "pp/part",
               "pn/part", "walk_s", "cpu_s");
   auto row = [&](const char* name, auto&& opening) {

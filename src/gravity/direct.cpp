@@ -15,8 +15,7 @@ namespace {
 //! The particles' coordinates and masses as contiguous arrays (the inner loop streams).
 struct Sources {
   std::vector<double> x, y, z, m;
-  explicit Sources(const ParticleStore<3>& s)
-      : x(s.size()), y(s.size()), z(s.size()), m(s.size()) {
+  explicit Sources(const ParticleStore<3>& s) : x(s.size()), y(s.size()), z(s.size()), m(s.size()) {
     for (std::size_t j = 0; j < s.size(); ++j) {
       x[j] = s.pos[j][0];
       y[j] = s.pos[j][1];
