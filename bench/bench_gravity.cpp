@@ -122,6 +122,7 @@ BENCHMARK(BM_TreeWalk)
 BENCHMARK(BM_TreeWalkRelative)
     ->Args({100000, 25})
     ->Args({1000000, 25})
+    ->Args({1000000, 50})
     ->MeasureProcessCPUTime()
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
