@@ -26,6 +26,19 @@ struct CodeUnits {
         time_in_s(u.time_in_s() / h) {}
 };
 
+//! The cooling at one redshift, its rates chosen once (the tables of the
+//! background's rows, its rates at z) for a loop over a step's particles;
+//! its answers are CoolingSolver's at that z. Safe to use from several
+//! threads at once.
+class CoolingAtRedshift {
+ public:
+  virtual ~CoolingAtRedshift() = default;
+  //! CoolingSolver::cooled at this redshift.
+  virtual double cooled(double rho, double u, double dt, double dlnrho_dt = 0) const = 0;
+  //! CoolingSolver::cooling_time at this redshift.
+  virtual double cooling_time(double rho, double u) const = 0;
+};
+
 class CoolingSolver {
  public:
   virtual ~CoolingSolver() = default;
@@ -44,6 +57,8 @@ class CoolingSolver {
   //! redshift z [code units] (star formation's multiphase model asks it of
   //! its hot phase).
   virtual double net_heating(double rho, double u, double z) const = 0;
+  //! The cooling at redshift z for many particles (one look-up of the rates).
+  virtual std::unique_ptr<const CoolingAtRedshift> at(double z) const = 0;
   //! Temperature and ionisation state of gas at rho and u (code units).
   virtual GasState state(double rho, double u, double z) const = 0;
   //! The parameters.

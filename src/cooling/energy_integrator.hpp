@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 namespace virial::cooling {
 
@@ -25,6 +26,37 @@ inline constexpr double kHeunFraction = 0.01;
 inline constexpr double kHeunTolerance = 1e-5;
 //! Sub-steps before the backward-Euler finish.
 inline constexpr int kMaxSubsteps = 2000;
+
+//! A floor known exactly (the Floor of integrate_energy: `raise` lifts u to
+//! it, `holds` says u is at or below it, `value` is the floor itself).
+struct FixedFloor {
+  double energy;
+  double raise(double u) const { return std::max(u, energy); }
+  bool holds(double u) const { return u <= energy; }
+  double value() const { return energy; }
+};
+
+//! A floor below a known upper bound whose value costs a solve (an
+//! ionisation equilibrium at the floor temperature): computed on the first
+//! question about an energy at or below the bound, so that gas well above
+//! the floor never pays for it. The answers are FixedFloor's.
+template <class Solve>
+class BoundedFloor {
+ public:
+  BoundedFloor(double upper_bound, Solve solve) : bound_(upper_bound), solve_(std::move(solve)) {}
+  double raise(double u) const { return u > bound_ ? u : std::max(u, value()); }
+  bool holds(double u) const { return u > bound_ ? false : u <= value(); }
+  double value() const {
+    if (!known_) energy_ = solve_(), known_ = true;
+    return energy_;
+  }
+
+ private:
+  double bound_;
+  Solve solve_;
+  mutable double energy_ = 0;
+  mutable bool known_ = false;
+};
 
 struct EnergyStep {
   double u = 0;           //!< the energy at the end of the step
@@ -47,21 +79,22 @@ double backward_euler(Rate&& f, double u, double dt, double u_floor) {
 }
 
 //! u after time dt >= 0 of du/dt = f(t, u) (t from the step's start; or
-//! f(u)), starting at u0 >= u_floor > 0.
-template <class Rate>
-EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
-                            double tolerance = kEnergyTolerance, int max_substeps = kMaxSubsteps) {
+//! f(u)), starting at u0 >= floor > 0 (a FixedFloor, a BoundedFloor).
+template <class Rate, class Floor>
+EnergyStep integrate_energy_above(Rate&& f, double u0, double dt, const Floor& floor,
+                                  double tolerance = kEnergyTolerance,
+                                  int max_substeps = kMaxSubsteps) {
   // The rate seen by the stages: u never below the floor.
   auto rate = [&](double t, double u) {
     if constexpr (std::is_invocable_v<Rate&, double, double>)
-      return f(t, std::max(u, u_floor));
+      return f(t, floor.raise(u));
     else
-      return f(std::max(u, u_floor));
+      return f(floor.raise(u));
   };
-  EnergyStep r{std::max(u0, u_floor), 0, false};
+  EnergyStep r{floor.raise(u0), 0, false};
   double left = dt;
   double k1 = rate(0.0, r.u);
-  if (r.u <= u_floor && k1 <= 0) return r;  // held at the floor: one evaluation
+  if (k1 <= 0 && floor.holds(r.u)) return r;  // held at the floor: one evaluation
   // A step of at most 1 % of the cooling time: one Heun step (two
   // evaluations) when the rate changes by at most 1 % over it and the step
   // differs from the Euler step by at most 1e-5 u (its own error, about dt
@@ -72,7 +105,7 @@ EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
     const double k2 = rate(dt, r.u + dt * k1);
     if (std::abs(k2 - k1) <= kHeunFraction * std::abs(k1) &&
         0.5 * dt * std::abs(k2 - k1) <= kHeunTolerance * r.u) {
-      r.u = std::max(u_floor, r.u + 0.5 * dt * (k1 + k2));
+      r.u = floor.raise(r.u + 0.5 * dt * (k1 + k2));
       r.substeps = 1;
       return r;
     }
@@ -82,7 +115,7 @@ EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
   while (left > 0) {
     if (r.substeps >= max_substeps) {
       const double t1 = dt;
-      r.u = backward_euler([&](double u) { return rate(t1, u); }, r.u, left, u_floor);
+      r.u = backward_euler([&](double u) { return rate(t1, u); }, r.u, left, floor.value());
       r.implicit = true;
       return r;
     }
@@ -98,8 +131,8 @@ EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
         rate(t + h, u + h * (9017.0 / 3168 * k1 - 355.0 / 33 * k2 + 46732.0 / 5247 * k3 +
                              49.0 / 176 * k4 - 5103.0 / 18656 * k5));
     const double u_new =
-        std::max(u_floor, u + h * (35.0 / 384 * k1 + 500.0 / 1113 * k3 + 125.0 / 192 * k4 -
-                                   2187.0 / 6784 * k5 + 11.0 / 84 * k6));
+        floor.raise(u + h * (35.0 / 384 * k1 + 500.0 / 1113 * k3 + 125.0 / 192 * k4 -
+                             2187.0 / 6784 * k5 + 11.0 / 84 * k6));
     const double k7 = rate(t + h, u_new);
     const double err = std::abs(h * (71.0 / 57600 * k1 - 71.0 / 16695 * k3 + 71.0 / 1920 * k4 -
                                      17253.0 / 339200 * k5 + 22.0 / 525 * k6 - 1.0 / 40 * k7));
@@ -110,12 +143,20 @@ EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
       ++r.substeps;
       k1 = k7;
       // At the floor with the gas still cooling: it stays there.
-      if (u_new <= u_floor && k7 <= 0) return r;
+      if (k7 <= 0 && floor.holds(u_new)) return r;
     }
     const double grow = err > 0 ? 0.9 * std::pow(scale / err, 0.2) : 5.0;
     h *= std::clamp(grow, 0.2, 5.0);
   }
   return r;
+}
+
+//! integrate_energy_above with the floor u_floor.
+template <class Rate>
+EnergyStep integrate_energy(Rate&& f, double u0, double dt, double u_floor,
+                            double tolerance = kEnergyTolerance, int max_substeps = kMaxSubsteps) {
+  return integrate_energy_above(std::forward<Rate>(f), u0, dt, FixedFloor{u_floor}, tolerance,
+                                max_substeps);
 }
 
 }  // namespace virial::cooling

@@ -10,6 +10,7 @@
 //! (cooling/primordial_exact.hpp).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string_view>
@@ -33,15 +34,27 @@ class Primordial {
   //! where they have the gas, else the direct evaluation's.
   class AtRedshift {
    public:
+    //! `floor_energy`: the energy at `floor_temperature` when it does not
+    //! depend on the density (no photo-ionisation), else NaN.
     AtRedshift(const PrimordialExact& exact, std::shared_ptr<const PrimordialTable> lower,
-               std::shared_ptr<const PrimordialTable> upper, double weight)
-        : exact_(exact), lower_(std::move(lower)), upper_(std::move(upper)), weight_(weight) {}
+               std::shared_ptr<const PrimordialTable> upper, double weight,
+               double floor_temperature, double floor_energy)
+        : exact_(exact),
+          lower_(std::move(lower)),
+          upper_(std::move(upper)),
+          weight_(weight),
+          floor_temperature_(floor_temperature),
+          floor_energy_(floor_energy) {}
     double temperature(double rho, double u) const {
       PrimordialTable::Gas g;
       return lookup(hydrogen_number_density(rho), u, g) ? g.T : exact_.temperature(rho, u);
     }
-    //! The floor's energy: one equilibrium, exact.
-    double energy(double rho, double T) const { return exact_.energy(rho, T); }
+    //! The energy of T: one equilibrium, exact. Without photo-ionisation the
+    //! equilibrium depends on T alone, so the floor's is computed once.
+    double energy(double rho, double T) const {
+      if (T == floor_temperature_ && !std::isnan(floor_energy_)) return floor_energy_;
+      return exact_.energy(rho, T);
+    }
     double net_heating(double rho, double u) const {
       const double n_H = hydrogen_number_density(rho);
       PrimordialTable::Gas g;
@@ -80,12 +93,16 @@ class Primordial {
     PrimordialExact exact_;
     std::shared_ptr<const PrimordialTable> lower_, upper_;
     double weight_;
+    double floor_temperature_, floor_energy_;
   };
 
   Primordial(const CoolingParams& p, double gamma)
       : gamma_(gamma),
         uv_(p.uv_background),
         metallicity_(p.metallicity),
+        floor_temperature_(p.temperature_floor),
+        floor_energy_(PrimordialExact{gamma, p.metallicity, 0.0, PhotoRates{}}.energy(
+            1.0, p.temperature_floor)),
         tables_(std::make_shared<Tables>()) {}
 
   //! The direct evaluation at redshift z (the tables' reference).
@@ -100,13 +117,14 @@ class Primordial {
     const UVBackground& uvb = UVBackground::published();
     const double x = std::log10(1.0 + std::max(z, 0.0));
     if (!uv_ || x > uvb.row_log10_1pz(uvb.rows() - 1))
-      return {exact_at(z), table_of_row(-1), nullptr, 0.0};
+      return {exact_at(z), table_of_row(-1), nullptr, 0.0, floor_temperature_, floor_energy_};
     std::size_t k = 0;
     while (k + 2 < uvb.rows() && uvb.row_log10_1pz(k + 1) <= x) ++k;
     const double x0 = uvb.row_log10_1pz(k), x1 = uvb.row_log10_1pz(k + 1);
     const double w = std::clamp((x - x0) / (x1 - x0), 0.0, 1.0);
     const int row = static_cast<int>(k);
-    return {exact_at(z), table_of_row(row), w > 0 ? table_of_row(row + 1) : nullptr, w};
+    return {exact_at(z), table_of_row(row),  w > 0 ? table_of_row(row + 1) : nullptr,
+            w,           floor_temperature_, std::numeric_limits<double>::quiet_NaN()};
   }
 
  private:
@@ -136,6 +154,8 @@ class Primordial {
   double gamma_;
   bool uv_;
   double metallicity_;
+  //! The floor and its energy without a radiation field (any density).
+  double floor_temperature_, floor_energy_;
   //! Shared by copies; guarded by its lock (at is called from every thread).
   std::shared_ptr<Tables> tables_;
 };

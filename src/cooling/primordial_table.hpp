@@ -20,10 +20,12 @@ namespace virial::cooling {
 class PrimordialTable {
  public:
   //! Node spacing [dex] in n_H and in u, and the density range [cm^-3]; the
-  //! energy range is that of 10 K neutral to 1e9 K ionised gas.
+  //! energy range is that of 8 K neutral to 1e9 K ionised gas: below the
+  //! default floor of 10 K, so that gas held there interpolates too (a
+  //! look-up needs a node below its cell).
   static constexpr double kDensityStep = 0.1, kEnergyStep = 0.01;
   static constexpr double kLogDensityMin = -8, kLogDensityMax = 4;
-  static constexpr double kTemperatureMin = 10, kTemperatureMax = 1e9;
+  static constexpr double kTemperatureMin = 8, kTemperatureMax = 1e9;
 
   //! The interpolated gas at one (n_H, u).
   struct Gas {

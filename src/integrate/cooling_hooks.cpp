@@ -68,12 +68,14 @@ void Simulation<Dim>::cool(std::span<const std::uint8_t> active, double dt,
   const double dlnrho_dt = coord_.comoving() ? -3 * coord_.background().hubble(a) : 0.0;
   std::vector<double> lost(todo.size(), 0.0);
   const auto m = static_cast<std::int64_t>(todo.size());
+  // The rates at z once (a process without such gas builds no tables).
+  const auto rates = m > 0 ? cooling_->at(z) : nullptr;
   // Dense gas takes more sub-steps: dynamic chunks balance the threads.
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::int64_t k = 0; k < m; ++k) {
     const std::size_t i = todo[k];
     const double u = physical_energy(i);
-    const double u_new = cooling_->cooled(physical_density(i), u, steps[k], z, dlnrho_dt);
+    const double u_new = rates->cooled(physical_density(i), u, steps[k], dlnrho_dt);
     // At fixed density, A scales with u.
     store_.entropy[i] *= u_new / u;
     lost[k] = store_.mass[i] * (u - u_new);
@@ -91,13 +93,14 @@ void Simulation<Dim>::cooling_timesteps(std::span<double> crit, bool starting_on
   const double a = coord_.scale_factor(time_);
   const double z = coord_.comoving() ? 1.0 / a - 1.0 : 0.0;
   const auto n = static_cast<std::int64_t>(store_.size());
+  const auto rates = cooling_->at(z);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (store_.type[i] != ParticleType::Gas) continue;
     if (starting_only && store_.ti_end[i] != ti_now_) continue;
     // Multiphase gas follows the star-formation model's energy equation.
     if (star_formation_ && star_formation_->multiphase_at(physical_density(i), z)) continue;
-    const double t_cool = cooling_->cooling_time(physical_density(i), physical_energy(i), z);
+    const double t_cool = rates->cooling_time(physical_density(i), physical_energy(i));
     if (std::isfinite(t_cool)) crit[i] = std::min(crit[i], coord_.variable_step(f * t_cool, time_));
   }
 }

@@ -69,5 +69,27 @@ TEST(EnergyIntegrator, HeatingFromBelowTheFloorStartsAtTheFloor) {
   EXPECT_NEAR(integrate_energy(f, 0.1, 2.0, 1.0).u, 3.0, 1e-12);
 }
 
+TEST(EnergyIntegrator, ABoundedFloorIsSolvedOnlyForGasThatReachesItsBound) {
+  // The floor 0.5 below the bound 0.6: gas cooling from 10 at du/dt = -2
+  // over 3 (to 4) never asks for it (measured: 0 solves, the FixedFloor's
+  // u bit for bit); over 30 it reaches the floor: one solve, and the
+  // FixedFloor's answer exactly.
+  auto f = [](double) { return -2.0; };
+  int solves = 0;
+  auto floor = [&] {
+    ++solves;
+    return 0.5;
+  };
+  const BoundedFloor short_step(0.6, floor);
+  EXPECT_EQ(integrate_energy_above(f, 10.0, 3.0, short_step).u,
+            integrate_energy(f, 10.0, 3.0, 0.5).u);
+  EXPECT_EQ(solves, 0);
+  const BoundedFloor long_step(0.6, floor);
+  const EnergyStep r = integrate_energy_above(f, 10.0, 30.0, long_step);
+  EXPECT_EQ(r.u, 0.5);
+  EXPECT_EQ(solves, 1);
+  EXPECT_EQ(r.substeps, integrate_energy(f, 10.0, 30.0, 0.5).substeps);
+}
+
 }  // namespace
 }  // namespace virial::cooling

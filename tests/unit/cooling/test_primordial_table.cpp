@@ -100,14 +100,16 @@ Worst compare(bool uv, double z, int n) {
 }
 
 TEST(PrimordialTable, AgreesWithTheDirectEvaluationBetweenNodes) {
-  // 20000 random points in n_H = 1e-8 .. 1e4 cm^-3, 10 K .. 1e9 K each:
+  // 20000 random points in n_H = 1e-8 .. 1e4 cm^-3, 8 K .. 1e9 K each:
   // without the background (z = 3), with it between two of its rows
   // (z = 3, 0.37), at its lowest row (z = 0) and above its start (z = 7).
-  // Measured max |d(du/dt)| / (|Lambda| + Gamma + |Compton|) = 2.4e-4 (z =
-  // 0.37, n_H = 0.46, T = 1.45e4 K; 3.4e-5 .. 1.3e-4 at the other z),
-  // |T / T_ref - 1| = 2.1e-5, n_e / n_H 2.0e-4, n_HI / n_H 1.7e-4 (relative,
+  // Measured max |d(du/dt)| / (|Lambda| + Gamma + |Compton|) = 2.3e-4 (z =
+  // 0.37, n_H = 0.57, T = 1.46e4 K; 3.4e-5 .. 1.5e-4 at the other z),
+  // |T / T_ref - 1| = 2.1e-5, n_e / n_H 1.4e-4, n_HI / n_H 1.8e-4 (relative,
   // or absolute against 1e-6); bounds 1e-3, 1e-4, 1e-3, 1e-3. Bilinear in
   // the same nodes: 3.8e-3 in the rate; off by one cell in u: above 0.1.
+  // Down to 1 K the photo-ionised gas of the background's rows misses the
+  // rate bound (2.1e-3 at 1 K, n_H = 6e-6): the table starts at 8 K.
   struct Case {
     bool uv;
     double z;
