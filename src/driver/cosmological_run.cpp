@@ -113,7 +113,17 @@ double prepare_cosmological_ic(const RunParams& p, const RunClock& clock, io::Lo
 
 template <int Dim>
 ParticleStore<Dim> snapshot_store(const ParticleStore<Dim>& s, double a, double gamma_c) {
-  ParticleStore<Dim> out = s;
+  // Only the fields that snapshots hold (and the types): the rest of the
+  // store is not copied, which keeps an output's memory well under the run's.
+  ParticleStore<Dim> out;
+  out.resize(0, s.groups());
+  std::vector<const void*> fields;
+  s.for_each_field([&](const FieldInfo&, const auto& v) { fields.push_back(&v); });
+  std::size_t k = 0;
+  out.for_each_field([&](const FieldInfo& info, auto& v) {
+    const auto& w = *static_cast<const std::decay_t<decltype(v)>*>(fields[k++]);
+    if (!info.dataset.empty() || info.member == "type") v = w;
+  });
   const double f = 1.0 / std::pow(a, 1.5);
   for (auto& v : out.vel) v *= f;
   const double grav = 1.0 / (a * a), hydro = std::pow(a, 2 - 3 * gamma_c);

@@ -55,7 +55,8 @@ std::string adopt_ic_softening(RunParams& p, double header_softening);
 //! The store in snapshot conventions at scale factor a (GADGET-2's):
 //! velocities sqrt(a) dx/dt, and the physical peculiar acceleration g / a^2 +
 //! f_sph a^(2 - 3 gamma_c) for gas whose equation of state has the comoving
-//! index gamma_c (docs/physics.md §22).
+//! index gamma_c (docs/physics.md §22). Holds the snapshot fields and the
+//! types only (the other fields are empty).
 template <int Dim>
 ParticleStore<Dim> snapshot_store(const ParticleStore<Dim>& s, double a, double gamma_c);
 

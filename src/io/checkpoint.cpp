@@ -103,11 +103,11 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
     using T = detail::elem_t<decltype(v)>;
     const std::string name(info.member);
     if constexpr (detail::is_vec_v<T>) {
-      std::vector<double> buf(Dim * v.size());
-      for (std::size_t i = 0; i < v.size(); ++i)
-        for (int d = 0; d < Dim; ++d) buf[Dim * i + d] = v[i][d];
+      // A vector of Vec<Dim> is Dim doubles per particle, contiguous: written
+      // in place, without a copy of the field.
+      static_assert(sizeof(T) == Dim * sizeof(double));
       h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
-                        {v.size(), static_cast<hsize_t>(Dim)}, buf.data());
+                        {v.size(), static_cast<hsize_t>(Dim)}, v.empty() ? nullptr : v[0].data());
     } else if constexpr (std::is_same_v<T, double>) {
       h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {v.size()}, v.data());
     } else if constexpr (std::is_same_v<T, std::uint64_t>) {

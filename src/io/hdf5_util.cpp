@@ -242,25 +242,35 @@ std::optional<std::string> read_attr_string(hid_t loc, const std::string& name) 
   return buf;
 }
 
-Handle write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
-                     const std::vector<hsize_t>& dims, const void* data, int gzip_level) {
+namespace {
+
+//! Rows per chunk of a compressed dataset of this shape (0: not chunked).
+hsize_t chunk_rows(const std::vector<hsize_t>& dims, int gzip_level) {
+  hsize_t n = 1;
+  for (auto d : dims) n *= d;
+  if (gzip_level <= 0 || n == 0) return 0;  // a chunk cannot be empty: empty datasets stay contiguous
+  const hsize_t row = n / dims[0];
+  return std::min(dims[0], std::max<hsize_t>(1, kChunkElements / row));
+}
+
+//! Creates the dataset of write_dataset (compact attributes; chunked through
+//! shuffle and deflate when gzip_level > 0).
+Handle create_dataset(hid_t loc, const std::string& name, hid_t file_type,
+                      const std::vector<hsize_t>& dims, int gzip_level) {
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
   if (!space.valid()) throw std::runtime_error("cannot create dataspace for " + name);
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
   if (!dcpl.valid() || H5Pset_attr_phase_change(dcpl.get(), kMaxCompact, kMinDense) < 0)
     throw std::runtime_error("cannot set up dataset " + name);
-  hsize_t n = 1;
-  for (auto d : dims) n *= d;
   if (gzip_level < 0 || gzip_level > 9)
     throw std::invalid_argument("write_dataset: gzip level " + std::to_string(gzip_level) + " of " +
                                 name + " is not 0..9");
-  if (gzip_level > 0 && n > 0) {  // a chunk cannot be empty: empty datasets stay contiguous
+  if (const hsize_t rows = chunk_rows(dims, gzip_level); rows > 0) {
     if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0 || H5Zfilter_avail(H5Z_FILTER_SHUFFLE) <= 0)
       throw std::runtime_error("this HDF5 library has no deflate (gzip) or shuffle filter for " +
                                name + "; set output.compression = \"none\"");
     std::vector<hsize_t> chunk(dims);
-    const hsize_t row = n / dims[0];
-    chunk[0] = std::min(dims[0], std::max<hsize_t>(1, kChunkElements / row));
+    chunk[0] = rows;
     if (H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
         H5Pset_shuffle(dcpl.get()) < 0 ||
         H5Pset_deflate(dcpl.get(), static_cast<unsigned>(gzip_level)) < 0)
@@ -269,9 +279,51 @@ Handle write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t 
   Handle dset(
       H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
   if (!dset.valid()) throw std::runtime_error("cannot create dataset " + name);
+  return dset;
+}
+
+}  // namespace
+
+Handle write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
+                     const std::vector<hsize_t>& dims, const void* data, int gzip_level) {
+  Handle dset = create_dataset(loc, name, file_type, dims, gzip_level);
+  hsize_t n = 1;
+  for (auto d : dims) n *= d;
   if (n > 0)
     check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
           "cannot write dataset " + name);
+  return dset;
+}
+
+Handle write_dataset_rows(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
+                          std::size_t elem_size, const std::vector<hsize_t>& dims,
+                          const RowFiller& fill, int gzip_level) {
+  Handle dset = create_dataset(loc, name, file_type, dims, gzip_level);
+  hsize_t n = 1;
+  for (auto d : dims) n *= d;
+  if (n == 0) return dset;
+  const hsize_t row = n / dims[0];
+  // Whole chunks per block, so that no chunk is filtered twice.
+  hsize_t block = std::max<hsize_t>(1, kWriteBlockElements / row);
+  if (const hsize_t c = chunk_rows(dims, gzip_level); c > 0) block = std::max(c, block / c * c);
+  block = std::min(block, dims[0]);
+  std::vector<unsigned char> buf(block * row * elem_size);
+  Handle file_space(H5Dget_space(dset.get()));
+  if (!file_space.valid()) throw std::runtime_error("cannot write dataset " + name);
+  for (hsize_t first = 0; first < dims[0]; first += block) {
+    const hsize_t rows = std::min(block, dims[0] - first);
+    fill(first, rows, buf.data());
+    std::vector<hsize_t> start(dims.size(), 0), count(dims);
+    start[0] = first;
+    count[0] = rows;
+    Handle mem_space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
+    if (!mem_space.valid() || H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(),
+                                                  nullptr, count.data(), nullptr) < 0)
+      throw std::runtime_error("cannot select rows of dataset " + name);
+    check(H5Dwrite(dset.get(), mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT,
+                   buf.data()),
+          "cannot write dataset " + name);
+  }
   return dset;
 }
 

@@ -114,6 +114,22 @@ std::optional<std::string> read_attr_string(hid_t loc, const std::string& name);
 Handle write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
                      const std::vector<hsize_t>& dims, const void* data, int gzip_level = 0);
 
+//! Fills `rows` rows from row `first` on into `buf` (row-major, memory type
+//! of the dataset).
+using RowFiller = std::function<void(hsize_t first, hsize_t rows, void* buf)>;
+
+//! As write_dataset, with the data made block by block of whole rows by
+//! `fill` (kWriteBlockElements values at a time, whole chunks when
+//! compressed): the same file as write_dataset of the whole array, with a
+//! buffer of one block instead of a copy of the field. `elem_size` is the
+//! size of one value of mem_type.
+Handle write_dataset_rows(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
+                          std::size_t elem_size, const std::vector<hsize_t>& dims,
+                          const RowFiller& fill, int gzip_level = 0);
+
+//! Values made and written at a time by write_dataset_rows: 2^18 (2 MiB of doubles).
+inline constexpr hsize_t kWriteBlockElements = hsize_t{1} << 18;
+
 //! Values per chunk of a compressed dataset: 2^16 (512 KiB of doubles), under
 //! HDF5's default 1 MiB chunk cache, so reading a range of rows decompresses
 //! each chunk once; large enough that the filters see long runs of one field.

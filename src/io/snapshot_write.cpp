@@ -173,22 +173,26 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
                                std::to_string(store.size()) + " particles");
     const std::string name(info.dataset);
     Handle dset;
+    // Block by block (h5::write_dataset_rows): no copy of the whole field.
     if constexpr (detail::is_vec_v<T>) {
-      std::vector<double> buf(3 * n, 0.0);
-      for (hsize_t k = 0; k < n; ++k)
-        for (int d = 0; d < Dim; ++d) buf[3 * k + d] = v[idx[k]][d];
-      dset = h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3},
-                               buf.data(), meta.gzip_level);
-    } else if constexpr (std::is_same_v<T, double>) {
-      std::vector<double> buf(n);
-      for (hsize_t k = 0; k < n; ++k) buf[k] = v[idx[k]];
-      dset = h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, buf.data(),
-                               meta.gzip_level);
-    } else if constexpr (std::is_same_v<T, std::uint64_t>) {
-      std::vector<std::uint64_t> buf(n);
-      for (hsize_t k = 0; k < n; ++k) buf[k] = v[idx[k]];
-      dset = h5::write_dataset(grp.get(), name, H5T_STD_U64LE, H5T_NATIVE_UINT64, {n}, buf.data(),
-                               meta.gzip_level);
+      dset = h5::write_dataset_rows(
+          grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, sizeof(double), {n, 3},
+          [&](hsize_t first, hsize_t rows, void* out) {
+            auto* buf = static_cast<double*>(out);
+            for (hsize_t k = 0; k < rows; ++k)
+              for (int d = 0; d < 3; ++d) buf[3 * k + d] = d < Dim ? v[idx[first + k]][d] : 0.0;
+          },
+          meta.gzip_level);
+    } else if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::uint64_t>) {
+      const bool is_double = std::is_same_v<T, double>;
+      dset = h5::write_dataset_rows(
+          grp.get(), name, is_double ? H5T_IEEE_F64LE : H5T_STD_U64LE,
+          is_double ? H5T_NATIVE_DOUBLE : H5T_NATIVE_UINT64, sizeof(T), {n},
+          [&](hsize_t first, hsize_t rows, void* out) {
+            auto* buf = static_cast<T*>(out);
+            for (hsize_t k = 0; k < rows; ++k) buf[k] = v[idx[first + k]];
+          },
+          meta.gzip_level);
     } else {
       throw std::runtime_error("field " + name + " has a type snapshots cannot store");
     }
@@ -231,6 +235,7 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
   for (int t : {0, 1, 3, 4}) {
     const auto want = static_cast<ParticleType>(t);
     std::vector<std::size_t> idx;
+    idx.reserve(store.count(want));
     for (std::size_t i = 0; i < store.size(); ++i)
       if (store.type[i] == want) idx.push_back(i);
     if (idx.empty()) continue;
