@@ -22,8 +22,8 @@ namespace virial {
 
 //! Which particles carry a field.
 enum class FieldScope : std::uint8_t {
-  All,       //!< every particle type
-  GasOnly,   //!< only gas (allocated only when the store holds gas)
+  All,      //!< every particle type
+  GasOnly,  //!< only gas (allocated only when the store holds gas)
   //! only sinks in files (PartType3); allocated for every particle (0 for
   //! others) in stores with sinks or runs that may form them (FieldGroup::Sinks)
   SinkOnly,

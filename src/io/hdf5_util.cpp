@@ -248,7 +248,8 @@ namespace {
 hsize_t chunk_rows(const std::vector<hsize_t>& dims, int gzip_level) {
   hsize_t n = 1;
   for (auto d : dims) n *= d;
-  if (gzip_level <= 0 || n == 0) return 0;  // a chunk cannot be empty: empty datasets stay contiguous
+  if (gzip_level <= 0 || n == 0)
+    return 0;  // a chunk cannot be empty: empty datasets stay contiguous
   const hsize_t row = n / dims[0];
   return std::min(dims[0], std::max<hsize_t>(1, kChunkElements / row));
 }
@@ -320,9 +321,9 @@ Handle write_dataset_rows(hid_t loc, const std::string& name, hid_t file_type, h
     if (!mem_space.valid() || H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(),
                                                   nullptr, count.data(), nullptr) < 0)
       throw std::runtime_error("cannot select rows of dataset " + name);
-    check(H5Dwrite(dset.get(), mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT,
-                   buf.data()),
-          "cannot write dataset " + name);
+    check(
+        H5Dwrite(dset.get(), mem_type, mem_space.get(), file_space.get(), H5P_DEFAULT, buf.data()),
+        "cannot write dataset " + name);
   }
   return dset;
 }

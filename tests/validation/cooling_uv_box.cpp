@@ -79,6 +79,18 @@ MeanDensityGas run_to_redshift_3(const std::string& name, int grid, double box_m
   return g;
 }
 
+//! Prints the box's temperatures near the mean density and checks that their
+//! median lies in the photo-heated range of the test below.
+void expect_forest_temperature(MeanDensityGas uv, const char* label) {
+  const double median = uv.quantile(0.5);
+  std::printf(
+      "UV background, %s: %zu gas particles within 2 of the mean density, median T = %.4g K "
+      "(10-90 %%: %.3g - %.3g K)\n",
+      label, uv.temperatures.size(), median, uv.quantile(0.1), uv.quantile(0.9));
+  EXPECT_GT(median, 8e3);
+  EXPECT_LT(median, 2.5e4);
+}
+
 TEST(CoolingUVBox, MeanDensityGasIsPhotoHeatedToTheForestTemperatureAtRedshift3) {
   // 2 x 16^3 in 64 Mpc/h (the cluster example's box at half its
   // resolution: 32^3 takes 3 min, the DISABLED_ test below; 16^3 in 32
@@ -92,14 +104,7 @@ TEST(CoolingUVBox, MeanDensityGasIsPhotoHeatedToTheForestTemperatureAtRedshift3)
   // (margin a factor 100). With photo-heating switched off
   // (photo_heating_rate = 0, photo-ionisation kept) the background's run
   // gives 10 K and fails.
-  MeanDensityGas uv = run_to_redshift_3("cooling_uv_box", 16, 64, true);
-  const double median = uv.quantile(0.5);
-  std::printf(
-      "UV background: %zu gas particles within 2 of the mean density, median T = %.4g K "
-      "(10-90 %%: %.3g - %.3g K)\n",
-      uv.temperatures.size(), median, uv.quantile(0.1), uv.quantile(0.9));
-  EXPECT_GT(median, 8e3);
-  EXPECT_LT(median, 2.5e4);
+  expect_forest_temperature(run_to_redshift_3("cooling_uv_box", 16, 64, true), "2 x 16^3");
   MeanDensityGas dark = run_to_redshift_3("cooling_uv_box_off", 16, 64, false);
   const double median_dark = dark.quantile(0.5);
   std::printf("no background: median T = %.4g K\n", median_dark);
@@ -111,14 +116,7 @@ TEST(CoolingUVBox, DISABLED_ClusterExampleResolution32CubedAtRedshift3) {
   // (scripts/validate-long-tests: 198 s on a loaded core). Measured: median
   // T = 1.066e4 K (10-90 %: 8.2e3 - 1.43e4 K; 24 821 particles); the bounds
   // above (the median is 1.33 times the lower one).
-  MeanDensityGas uv = run_to_redshift_3("cooling_uv_box_32", 32, 64, true);
-  const double median = uv.quantile(0.5);
-  std::printf(
-      "UV background, 2 x 32^3: %zu gas particles near the mean density, median T = %.4g "
-      "K (10-90 %%: %.3g - %.3g K)\n",
-      uv.temperatures.size(), median, uv.quantile(0.1), uv.quantile(0.9));
-  EXPECT_GT(median, 8e3);
-  EXPECT_LT(median, 2.5e4);
+  expect_forest_temperature(run_to_redshift_3("cooling_uv_box_32", 32, 64, true), "2 x 32^3");
 }
 
 }  // namespace

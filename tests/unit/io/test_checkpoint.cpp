@@ -325,7 +325,7 @@ TEST(Checkpoint, FieldGroupsTheRunDidNotHoldHaveNoRows) {
   EXPECT_EQ(r.spin, s.spin);
   EXPECT_EQ(r.pos, s.pos);
 
-  TempDir dir2;  // one checkpoint only: no previous one to fall back to
+  TempDir dir2;                              // one checkpoint only: no previous one to fall back to
   auto t = test::random_store<3>(6, 4, 12);  // every group held
   write_checkpoint(dir2.str(), t, Box<3>::open(), state(1.0, 1));
   {
