@@ -80,6 +80,7 @@ template <int Dim>
 typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
                                                             std::span<const std::uint8_t> active) {
   ScopedTimer t(dist_times_.halo);
+  ScopedSent sent(comm_->traffic(), dist_times_.halo_sent);
   auto is_target = [&](std::size_t i) { return active.empty() || active[i] != 0; };
   auto step_of = [&](std::size_t i) { return line_.span(store_.ti_end[i] - store_.ti_begin[i]); };
   Halo h;
@@ -180,6 +181,7 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
 template <int Dim>
 void Simulation<Dim>::refresh_ghosts(Halo& h) {
   ScopedTimer t(dist_times_.halo);
+  ScopedSent sent(comm_->traffic(), dist_times_.halo_sent);
   using parallel::GhostUpdate, parallel::kGhostFields, parallel::kGhostFieldCount,
       parallel::kGhostUpdatedFrom;
   // The owners' targets among the ghosts, in route order (the receivers'
@@ -195,6 +197,7 @@ void Simulation<Dim>::refresh_ghosts(Halo& h) {
     ++count[static_cast<std::size_t>(h.routes.dest[k])];
   }
   const std::vector<GhostUpdate> got = comm_->alltoallv<GhostUpdate>(send, count);
+  dist_times_.ghost_updates += got.size();
   ParticleStore<Dim>& w = h.store;
   std::size_t u = 0;
   for (std::size_t g = 0; g < h.ghost_row.size(); ++g) {
@@ -222,6 +225,7 @@ template <int Dim>
 std::vector<std::uint8_t> Simulation<Dim>::markable_gas(double margin,
                                                         std::span<const std::uint8_t> active) {
   ScopedTimer t(dist_times_.halo);
+  ScopedSent sent(comm_->traffic(), dist_times_.halo_sent);
   // The gas within (1 + margin) max(h_j, h_max(box)) of the active
   // particles' boxes, here (local) and on the other processes (the routes):
   // everything their density pass can mark, r_ij < h_i, while no h_i grows
@@ -398,6 +402,7 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
 template <int Dim>
 std::vector<std::uint8_t> Simulation<Dim>::owners_marks(const Halo& h,
                                                         std::span<const std::uint8_t> marks) {
+  ScopedSent sent(comm_->traffic(), dist_times_.halo_sent);
   std::vector<std::uint8_t> mine(store_.size(), 0);
   for (std::size_t k = 0; k < h.store.size(); ++k)
     if (h.local[k] && marks[k]) mine[h.at[k]] = 1;
@@ -413,6 +418,7 @@ std::vector<std::uint8_t> Simulation<Dim>::owners_marks(const Halo& h,
 template <int Dim>
 void Simulation<Dim>::return_wake_ups(const Halo& h) {
   ScopedTimer t(dist_times_.halo);
+  ScopedSent sent(comm_->traffic(), dist_times_.halo_sent);
   // Locals: the pass's values (infinity: not woken), as one process's fill.
   for (std::size_t i = 0; i < store_.size(); ++i)
     if (store_.type[i] == ParticleType::Gas)

@@ -379,6 +379,7 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
             mesh ? gravity::kMaxNodeOverSplit * gravity_->split_scale(store_.size())
                  : std::numeric_limits<double>::infinity();
         parallel::LetStats let;
+        ScopedSent sent(comm_->traffic(), dist_times_.let_sent);
         parallel::let_gravity(
             *comm_, domain_, store_, tree_, params_.tree.leaf_size, params_.gravity, first, active,
             ti_now_, box_.periodic ? box_.size[0] : 0.0,
@@ -387,7 +388,8 @@ void Simulation<Dim>::compute_forces(bool first, std::span<const std::uint8_t> a
             },
             open_above, &let);
         dist_times_.let += let.seconds - let.walk_seconds;
-        dist_times_.imported += let.imported_nodes + let.imported_particles;
+        dist_times_.imported_nodes += let.imported_nodes;
+        dist_times_.imported_particles += let.imported_particles;
         if (mesh && !pm_split_) {
           gravity_->long_range(store_);
           for (std::int64_t i = 0; i < n; ++i) {

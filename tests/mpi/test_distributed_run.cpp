@@ -11,6 +11,8 @@
 #include "integrate/simulation.hpp"
 #include "mpi_test_util.hpp"
 #include "parallel/domain.hpp"
+#include "parallel/halo.hpp"
+#include "parallel/let_nodes.hpp"
 #include "parallel/store_ops.hpp"
 #include "parallel/unique_ids.hpp"
 
@@ -133,6 +135,51 @@ TEST(DistributedRun, EvrardGlobalStepsMatchOneProcess) {
 
 TEST(DistributedRun, EvrardTimeBinsMatchOneProcess) {
   evrard_against_one_process(true, 12);
+}
+
+// The run summary's split of the bytes sent (driver/distributed_summary):
+// every ghost, ghost update, LET node and LET particle received was sent by
+// another process inside the halo's or the LET's scope, so the sums over
+// the processes of each part's bytes hold at least those records, and the
+// parts fit in the total. Measured, Evrard 2000, 3 bin steps, on 2 (3)
+// processes: halos 1.72e6 (3.67e6) B sent against 1.65e6 (3.52e6) B of
+// ghost records and updates, 4 % more (the boxes and marks); the LET 9.44e5
+// (2.23e6) B against 7.94e5 (1.65e6) B of nodes and particles (the
+// summaries and requests); 2.66e6 of 3.05e6 (5.90e6 of 6.41e6) B in all.
+// Without the halo's count in with_ghosts the halos give 4.45e5 B, without
+// the LET's 0 B.
+TEST(DistributedRun, SentBytesSplitHoldsTheHaloAndLetRecords) {
+  const Communicator& comm = world();
+  if (comm.size() == 1) GTEST_SKIP() << "no messages on one process";
+  ics::EvrardOptions o;
+  o.n = 2000;
+  const auto ic = ics::evrard(o);
+  integrate::Simulation<3> sim(evrard_params(true, 16, false), share_of(ic.store, comm), ic.box,
+                               0.0);
+  sim.distribute(comm);
+  sim.start();
+  for (int step = 0; step < 3 && sim.time() < 0.1; ++step) sim.step_bins(0.1);
+  const integrate::DistributedTimes& d = sim.distributed_times();
+  double v[7] = {static_cast<double>(d.halo_sent.bytes),
+                 static_cast<double>(d.let_sent.bytes),
+                 static_cast<double>(comm.traffic().bytes_sent),
+                 static_cast<double>(d.ghosts * sizeof(GhostRecord<3>) +
+                                     d.ghost_updates * sizeof(GhostUpdate)),
+                 static_cast<double>(d.imported_nodes * sizeof(let_nodes::NodeRec) +
+                                     d.imported_particles * sizeof(let_nodes::ParticleRec)),
+                 static_cast<double>(d.halo_sent.messages),
+                 static_cast<double>(d.let_sent.messages)};
+  comm.allreduce(std::span<double>(v, 7), Op::Sum);
+  if (comm.is_root())
+    std::printf(
+        "  sent: halos %.3g B in %.0f messages (records %.3g B), LET %.3g B in %.0f "
+        "(records %.3g B), all %.3g B\n",
+        v[0], v[5], v[3], v[1], v[6], v[4], v[2]);
+  EXPECT_GT(v[3], 0);
+  EXPECT_GT(v[4], 0);
+  EXPECT_GE(v[0], v[3]);
+  EXPECT_GE(v[1], v[4]);
+  EXPECT_LE(v[0] + v[1], v[2]);
 }
 
 // Leaves of 4: walk groups shared by processes then hold domain cells with
