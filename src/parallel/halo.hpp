@@ -83,7 +83,7 @@ inline constexpr std::array<std::vector<double> ParticleStore<Dim>::*, kGhostFie
 
 //! A gas particle of another process as it travels: pos, vel, the
 //! kGhostFields in their order, the limiter's step length; 152 B in 3D
-//! against the ~369 B of a whole record.
+//! against the 377 B of a whole gas record (docs/notes/memory.md).
 template <int Dim>
 struct GhostRecord {
   double pos[Dim], vel[Dim];
