@@ -147,7 +147,7 @@ TEST(SinkCollapse, SinkInAKeplerianDiscKeepsTheAngularMomentum) {
   // 0.01; time bins; two orbits at r = 0.6.
   const std::size_t n = 3000;
   ParticleStore<3> s;
-  s.resize(n + 1, true);
+  s.resize(n + 1, FieldGroups{FieldGroup::Gas, FieldGroup::Sinks});
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(0, 1);
   const double m_disc = 0.01;
@@ -160,6 +160,7 @@ TEST(SinkCollapse, SinkInAKeplerianDiscKeepsTheAngularMomentum) {
       s.pos[i].setZero();
       s.mass[i] = 1;
       s.accretion_radius[i] = 0.1;
+      s.spin[i].setZero();
       continue;
     }
     const double r = 0.2 + 0.8 * U(rng), phi = 2 * kPi * U(rng), z = 0.01 * (2 * U(rng) - 1);
