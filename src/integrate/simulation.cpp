@@ -59,10 +59,12 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   hold_field_groups();
   // Sink fields: zero for every other particle (a store made by hand may
   // leave them unset).
-  for (std::size_t i = 0; i < n && store_.holds(FieldGroup::Sinks); ++i) {
-    if (store_.type[i] == ParticleType::Sink) continue;
-    store_.accretion_radius[i] = 0;
-    store_.spin[i].setZero();
+  if (store_.holds(FieldGroup::Sinks)) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (store_.type[i] == ParticleType::Sink) continue;
+      store_.accretion_radius[i] = 0;
+      store_.spin[i].setZero();
+    }
   }
   if (params_.cosmology.enabled) setup_comoving();
   setup_cooling();
@@ -70,10 +72,12 @@ Simulation<Dim>::Simulation(SimulationParams params, ParticleStore<Dim> store, B
   // initial mass, which sets the mass of its stars and, read back from a
   // snapshot, the generation of its next one).
   if (store_.has_gas_fields() && store_.sfr.size() != n) store_.sfr.assign(n, 0.0);
-  for (std::size_t i = 0; i < n && store_.holds(FieldGroup::Stars); ++i) {
-    if (store_.type[i] == ParticleType::Star) continue;
-    store_.formation_time[i] = 0;
-    if (store_.type[i] != ParticleType::Gas) store_.initial_mass[i] = 0;
+  if (store_.holds(FieldGroup::Stars)) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (store_.type[i] == ParticleType::Star) continue;
+      store_.formation_time[i] = 0;
+      if (store_.type[i] != ParticleType::Gas) store_.initial_mass[i] = 0;
+    }
   }
   setup_star_formation();
   setup_feedback();
