@@ -1,12 +1,13 @@
 #include "ics/alfven_wave.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
 #include "core/errors.hpp"
-#include "ics/lattice.hpp"
+#include "ics/lattice_box.hpp"
 
 namespace virial::ics {
 namespace {
@@ -23,43 +24,39 @@ AlfvenWaveState alfven_wave_exact(const AlfvenWaveOptions& opt, double x, double
   return s;
 }
 
-int alfven_wave_spacings(const AlfvenWaveOptions& opt) {
-  const double per_layer = static_cast<double>(opt.width) * opt.width;
+int alfven_wave_spacings(const AlfvenWaveOptions& opt, int dim) {
+  const double per_layer = std::pow(static_cast<double>(opt.width), dim - 1);
   return std::max(4, static_cast<int>(std::lround(static_cast<double>(opt.n) / per_layer)));
 }
 
-InitialConditions<3> alfven_wave(const AlfvenWaveOptions& opt) {
+template <int Dim>
+InitialConditions<Dim> alfven_wave(const AlfvenWaveOptions& opt) {
   if (opt.width < 1) throw InputError("alfven-wave: the width must be at least 1 spacing");
   if (!(opt.gamma > 1)) throw InputError("alfven-wave: --gamma must be > 1");
-  if (!(opt.pressure > 0)) throw InputError("alfven-wave: --pressure must be > 0");
   if (!(opt.n_ngb >= 0)) throw InputError("alfven-wave: --n-ngb must be >= 0 (0 = default)");
-  const double n_ngb = opt.n_ngb > 0 ? opt.n_ngb : sph::default_n_ngb(3);
-  const int nx = alfven_wave_spacings(opt);
+  if (!(opt.pressure > 0)) throw InputError("alfven-wave: --pressure must be > 0");
+  const int nx = alfven_wave_spacings(opt, Dim);
   const double a = 1.0 / nx;
-  InitialConditions<3> ic;
-  ic.box = Box<3>{true, Vec<3>(1.0, opt.width * a, opt.width * a)};
-  ic.gamma = opt.gamma;
-  const std::vector<Vec<3>> pos = cubic_lattice<3>(Vec<3>::Zero(), {nx, opt.width, opt.width}, a);
-  ic.store = make_gas_store<3>(pos.size());
-  auto& s = ic.store;
-  s.hold(FieldGroup::Magnetic);
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const AlfvenWaveState w = alfven_wave_exact(opt, pos[i][0], 0);
-    s.pos[i] = pos[i];
-    s.vel[i] = w.v;
-    s.b_field[i] = w.b;
-    s.mass[i] = kRho * a * a * a;
-    s.rho[i] = kRho;
-    s.u[i] = opt.pressure / ((opt.gamma - 1) * kRho);
-  }
-  finish_gas_fields(s, opt.gamma, n_ngb);
+  Vec<Dim> size = Vec<Dim>::Constant(opt.width * a);
+  std::array<int, Dim> counts;
+  counts.fill(opt.width);
+  size[0] = 1.0, counts[0] = nx;
+  InitialConditions<Dim> ic = magnetised_lattice_box<Dim>(
+      size, counts, a, kRho, opt.pressure, opt.gamma, opt.n_ngb,
+      [&](const Vec<Dim>& x) { return alfven_wave_exact(opt, x[0], 0).v; },
+      [&](const Vec<Dim>& x) { return alfven_wave_exact(opt, x[0], 0).b; });
   std::ostringstream d;
-  d << "alfven-wave 3D, gamma " << opt.gamma
+  d << "alfven-wave " << Dim << "D, gamma " << opt.gamma
     << ": circularly polarised, rho = 1, P = " << opt.pressure << ", B_par = " << opt.b_parallel
-    << ", amplitude " << opt.amplitude << ", wavelength 1 along x; cubic lattice " << nx << " x "
-    << opt.width << " x " << opt.width << ", spacing " << a;
+    << ", amplitude " << opt.amplitude << ", wavelength 1 along x; cubic lattice " << nx;
+  for (int k = 1; k < Dim; ++k) d << " x " << opt.width;
+  d << ", spacing " << a;
   ic.description = d.str();
   return ic;
 }
+
+template InitialConditions<1> alfven_wave<1>(const AlfvenWaveOptions&);
+template InitialConditions<2> alfven_wave<2>(const AlfvenWaveOptions&);
+template InitialConditions<3> alfven_wave<3>(const AlfvenWaveOptions&);
 
 }  // namespace virial::ics

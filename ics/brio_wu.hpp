@@ -12,8 +12,8 @@
 //! right state along x) and at x = 0.5 after 0.5 / 1.79 = 0.28 (left state):
 //! compare with the standard solution at its time t = 0.1 (x0 = 0.5 of the
 //! unit domain is x = 1 here, after x + 0.5).
-//! 3D only: the 1D store carries B_x alone, and 2D lattices cannot make the
-//! density ratio 8 with equal masses.
+//! 1D (1.5D MHD: B_y and v_y out of the line) or 3D; 2D lattices cannot
+//! make the density ratio 8 with equal masses (two_state_tube refuses it).
 #include <cstddef>
 #include <cstdint>
 
@@ -27,8 +27,8 @@ struct BrioWuOptions {
   // spline, 110 neighbours) stays below half the width (Sod's 0.1 caps it).
   std::size_t n = 25000;   //!< total count; the nearest the layout allows is used
   double gamma = 2;        //!< adiabatic index (u = P / ((gamma - 1) rho))
-  double width = 0.125;    //!< target tube width w [L] (adjusted to the lattices)
-  double n_ngb = 0;        //!< neighbours for h; 0 = default_n_ngb(3)
+  double width = 0.125;    //!< target tube width w [L] (adjusted to the lattices; 3D)
+  double n_ngb = 0;        //!< neighbours for h; 0 = default_n_ngb(Dim)
   bool glass = false;      //!< glasses instead of lattices
   std::uint64_t seed = 1;  //!< seed of the glasses
 };
@@ -38,8 +38,9 @@ inline constexpr double kBrioWuRhoLeft = 1.0, kBrioWuPLeft = 1.0, kBrioWuByLeft 
 inline constexpr double kBrioWuRhoRight = 0.125, kBrioWuPRight = 0.1, kBrioWuByRight = -1.0;
 inline constexpr double kBrioWuBx = 0.75;
 
-//! The Brio-Wu tube (store holds FieldGroup::Magnetic, B = (0.75, B_y, 0));
-//! IDs 1..N, left particles first.
-InitialConditions<3> brio_wu(const BrioWuOptions& opt);
+//! The Brio-Wu tube (store holds FieldGroup::Magnetic, B = (0.75, B_y, 0),
+//! and in 1D OutOfPlane, at rest); IDs 1..N, left particles first.
+template <int Dim>
+InitialConditions<Dim> brio_wu(const BrioWuOptions& opt);
 
 }  // namespace virial::ics

@@ -35,16 +35,10 @@ InitialConditions<Dim> field_loop(const FieldLoopOptions& opt) {
     std::array<int, Dim> counts{};
     size[0] = 2.0, size[1] = 1.0, counts[0] = 2 * k, counts[1] = k;
     if constexpr (Dim == 3) size[2] = static_cast<double>(layers) / k, counts[2] = layers;
-    const auto advection = [](const Vec<Dim>&) {
-      Vec<Dim> v = Vec<Dim>::Zero();
-      v[0] = kFieldLoopVx, v[1] = kFieldLoopVy;
-      return v;
-    };
+    const auto advection = [](const Vec<Dim>&) { return Vec3(kFieldLoopVx, kFieldLoopVy, 0); };
     const auto loop = [](const Vec<Dim>& x) {
       const Vec<2> b = field_loop_b(Vec<2>(x[0], x[1]));
-      Vec<Dim> out = Vec<Dim>::Zero();
-      out[0] = b[0], out[1] = b[1];
-      return out;
+      return Vec3(b[0], b[1], 0);
     };
     InitialConditions<Dim> ic = magnetised_lattice_box<Dim>(size, counts, a, kRho, kPressure,
                                                             opt.gamma, opt.n_ngb, advection, loop);

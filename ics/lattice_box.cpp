@@ -23,8 +23,8 @@ template <int Dim>
 InitialConditions<Dim> magnetised_lattice_box(
     const Vec<Dim>& size, const std::array<int, Dim>& counts, double spacing, double rho,
     double pressure, double gamma, double n_ngb,
-    const std::function<Vec<Dim>(const Vec<Dim>&)>& velocity,
-    const std::function<Vec<Dim>(const Vec<Dim>&)>& field) {
+    const std::function<Vec3(const Vec<Dim>&)>& velocity,
+    const std::function<Vec3(const Vec<Dim>&)>& field) {
   InitialConditions<Dim> ic;
   ic.box = Box<Dim>{true, size};
   ic.gamma = gamma;
@@ -32,9 +32,13 @@ InitialConditions<Dim> magnetised_lattice_box(
   ic.store = make_gas_store<Dim>(pos.size());
   auto& s = ic.store;
   s.hold(FieldGroup::Magnetic);
+  if constexpr (Dim < 3) s.hold(FieldGroup::OutOfPlane);
   for (std::size_t i = 0; i < s.size(); ++i) {
     s.pos[i] = pos[i];
-    s.vel[i] = velocity(pos[i]);
+    const Vec3 v = velocity(pos[i]);
+    s.vel[i] = from_vec3<Dim>(v);
+    if constexpr (Dim < 3)
+      for (int d = Dim; d < 3; ++d) s.vel_out[i][d] = v[d];
     s.b_field[i] = field(pos[i]);
     s.mass[i] = rho * std::pow(spacing, Dim);
     s.rho[i] = rho;
@@ -47,7 +51,7 @@ InitialConditions<Dim> magnetised_lattice_box(
 #define VIRIAL_INSTANTIATE(D)                                                           \
   template InitialConditions<D> magnetised_lattice_box<D>(                              \
       const Vec<D>&, const std::array<int, D>&, double, double, double, double, double, \
-      const std::function<Vec<D>(const Vec<D>&)>&, const std::function<Vec<D>(const Vec<D>&)>&);
+      const std::function<Vec3(const Vec<D>&)>&, const std::function<Vec3(const Vec<D>&)>&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

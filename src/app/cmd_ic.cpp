@@ -49,6 +49,7 @@
 namespace virial::app {
 namespace {
 
+using ic::AlfvenWaveCli;
 using ic::BrioWuCli;
 using ic::FieldLoopCli;
 using ic::Member;
@@ -216,12 +217,14 @@ void generate_sod(const SodCli& o, const std::string& out) {
 }
 
 void generate_brio_wu(const BrioWuCli& o, const std::string& out) {
-  if (o.dim != 3)
-    throw InputError("ic brio-wu: --dim " + std::to_string(o.dim) +
-                     " is not supported (allowed: 3): a 1D store carries B_x only, while B_y "
-                     "flips across the tube, and a 2D lattice cannot make the density ratio 8 "
-                     "with equal masses (8 is not k^2); drop --dim");
-  write<3>(out, o.n, ics::brio_wu(o));
+  // Dim 2 reaches the tube, which refuses it with the reason.
+  write_in_dim(o.dim, "brio-wu", "1, 3", o.n, out,
+               [&](auto d) { return ics::brio_wu<decltype(d)::value>(o); });
+}
+
+void generate_alfven_wave(const AlfvenWaveCli& o, const std::string& out) {
+  write_in_dim(o.dim, "alfven-wave", "1, 2, 3", o.n, out,
+               [&](auto d) { return ics::alfven_wave<decltype(d)::value>(o); });
 }
 
 void generate_field_loop(const FieldLoopCli& o, const std::string& out) {
@@ -289,7 +292,6 @@ const std::vector<Problem>& problems() {
   using G = ics::GreshoOptions;
   using K = ics::KelvinHelmholtzOptions;
   using O = ics::OrszagTangOptions;
-  using A = ics::AlfvenWaveOptions;
   static const std::vector<Problem> list = {
       make_problem<E>("evrard", &Sets::evrard, generate_3d<E, ics::evrard>, R"(
 Evrard collapse: M = R = G = 1, rho = 1/(2 pi r), v = 0 (u in G M / R); lattice
@@ -360,18 +362,20 @@ from --spin (Mo, Mao & White 1998) unless --scale-length. Velocities: Jeans
 equations in the total potential (halo, bulge: isotropic Gaussian; stellar
 disc: epicyclic sigma_phi, sigma_R^2 = f sigma_z^2; gas: v_c^2 + pressure
 gradient). Counts not given by --n-* share --n with equal particle masses.)"),
-      make_problem<A>("alfven-wave", &Sets::alfven_wave, generate_3d<A, ics::alfven_wave>, R"(
-Circularly polarised Alfven wave (Toth 2000), 3D, code units (mu_0 = 1): rho =
-1, P = 0.1, gamma 5/3, B = (1, 0.1 sin 2 pi x, 0.1 cos 2 pi x), v = -(0, B_y,
+      make_problem<AlfvenWaveCli>("alfven-wave", &Sets::alfven_wave, generate_alfven_wave, R"(
+Circularly polarised Alfven wave (Toth 2000), code units (mu_0 = 1): rho = 1,
+P = 0.1, gamma 5/3, B = (1, 0.1 sin 2 pi x, 0.1 cos 2 pi x), v = -(0, B_y,
 B_z), an exact non-linear wave travelling along +x at v_A = 1 (period 1);
-periodic box [0,1) x [0,8a)^2, cubic lattice of spacing a, 8 x 8 per layer
-(--n / 64 spacings per wavelength, at least 4).)"),
+periodic box [0,1) x [0,8a)^(Dim-1), cubic lattice of spacing a, --width^(Dim-1)
+per layer (--n / 8^(Dim-1) spacings per wavelength, at least 4). --dim 1 or 2:
+the components out of the run's dimensions are evolved (1.5D / 2.5D MHD).)"),
       make_problem<BrioWuCli>("brio-wu", &Sets::brio_wu, generate_brio_wu, R"(
-Brio & Wu (1988) MHD shock tube, 3D, code units (mu_0 = 1), gamma 2, at rest,
+Brio & Wu (1988) MHD shock tube, code units (mu_0 = 1), gamma 2, at rest,
 B_x = 0.75: (rho, P, B_y) = (1, 1, 1) for x in [0,1), (0.125, 0.1, -1) for x
-in [1,2); the tube of sod (periodic length 2, lattices a and 2a or glasses, w
-near --width); B_y flips at x = 1 and at the wrapped x = 0 = 2 (a periodic
-field). Compare at t = 0.1 (the two problems' fast waves meet at t = 0.136).)"),
+in [1,2); the tube of sod (periodic length 2, lattices a and 8a in 1D, a and
+2a in 3D, or glasses; 3D width near --width); B_y flips at x = 1 and at the
+wrapped x = 0 = 2 (a periodic field). --dim 1: 1.5D MHD (B_y, v_y out of the
+line). Compare at t = 0.1 (the two problems' fast waves meet at t = 0.136).)"),
       make_problem<O>("orszag-tang", &Sets::orszag_tang, generate_2d<O, ics::orszag_tang>, R"(
 Orszag-Tang vortex, 2D, code units (mu_0 = 1; Stone et al. 2008): periodic unit
 box, rho = 25/(36 pi), P = 5/(12 pi), v = (-sin 2 pi y, sin 2 pi x), B = B0

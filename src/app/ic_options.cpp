@@ -17,12 +17,16 @@ const std::vector<Option>& options() {
   using D = ics::DiskGalaxyOptions;
   using W = BrioWuCli;
   using O = ics::OrszagTangOptions;
-  using A = ics::AlfvenWaveOptions;
+  using A = AlfvenWaveCli;
   using L = FieldLoopCli;
   static const std::vector<Option> table = {
       {"--dim",
-       "dimension 1, 2 or 3 (sod: 1 or 3; brio-wu: 3; field-loop: 2 or 3)",
-       {.uniform = &U::dim, .sod = &S::dim, .brio_wu = &W::dim, .field_loop = &L::dim}},
+       "dimension 1, 2 or 3 (sod, brio-wu: 1 or 3; field-loop: 2 or 3)",
+       {.uniform = &U::dim,
+        .sod = &S::dim,
+        .alfven_wave = &A::dim,
+        .brio_wu = &W::dim,
+        .field_loop = &L::dim}},
       {"--glass",
        "relaxed glass, not a lattice",
        {.uniform = &U::glass,

@@ -37,7 +37,10 @@ struct FieldLoopCli : ics::FieldLoopOptions {
   int dim = 2;  //!< spatial dimension: 2, or 3 for the slab
 };
 struct BrioWuCli : ics::BrioWuOptions {
-  int dim = 3;  //!< spatial dimension: 3 (others are refused with the reason)
+  int dim = 3;  //!< spatial dimension: 1 or 3 (2 is refused with the reason)
+};
+struct AlfvenWaveCli : ics::AlfvenWaveOptions {
+  int dim = 3;  //!< spatial dimension: 1, 2 or 3
 };
 //! ics::plummer takes its parameters as arguments; these are their defaults.
 struct PlummerCli {
@@ -79,7 +82,7 @@ struct Sets {
   Member<ics::GreshoOptions> gresho = {};
   Member<ics::KelvinHelmholtzOptions> kh = {};
   Member<ics::DiskGalaxyOptions> disk = {};
-  Member<ics::AlfvenWaveOptions> alfven_wave = {};
+  Member<AlfvenWaveCli> alfven_wave = {};
   Member<BrioWuCli> brio_wu = {};
   Member<ics::OrszagTangOptions> orszag_tang = {};
   Member<FieldLoopCli> field_loop = {};

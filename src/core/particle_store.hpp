@@ -44,6 +44,10 @@ enum class FieldGroup : std::uint8_t {
   Sinks,      //!< runs with sink particles (FieldScope::SinkOnly)
   Stars,      //!< runs with stars or star formation (FieldScope::StarOnly, StarAndFormingGas)
   Magnetic,   //!< runs with magnetic fields ([mhd]): gas-only fields of src/mhd
+  //! 1D and 2D runs with magnetic fields: the gas's velocity components out
+  //! of the run's dimensions, which the field's tension accelerates (1.5D /
+  //! 2.5D MHD, docs/physics.md §30.1)
+  OutOfPlane,
 };
 
 //! A set of field groups; Common is always in it.
@@ -218,13 +222,21 @@ class ParticleStore {
   // --- magnetic fields (src/mhd; gas, FieldGroup::Magnetic) ---
   //! Magnetic flux density B in the code's magnetic units: P_mag = |B|^2 /
   //! (2 mu_0) with mu_0 = 1 in code units and 4 pi with [units] (B in Gauss),
-  //! its rate of change, and its value after the opening half-kick.
-  std::vector<V> b_field, db_dt, b_half;
+  //! its rate of change, and its value after the opening half-kick. Three
+  //! components in every dimension: in 1D and 2D the components out of the
+  //! run's dimensions are evolved too (1.5D / 2.5D MHD).
+  std::vector<Vec3> b_field, db_dt, b_half;
   //! The divergence-cleaning scalar psi / c_h (Tricco, Price & Bate 2016;
   //! in units of B), its rate and its half-kick value.
   std::vector<double> psi, dpsi_dt, psi_half;
   //! div B of the last force pass, in the difference form [B/L].
   std::vector<double> div_b;
+  // --- velocities out of the plane (gas of 1D / 2D MHD runs, FieldGroup::OutOfPlane) ---
+  //! The velocity components d >= Dim (those below Dim are zero: vel holds
+  //! them) [L/T], their acceleration by the magnetic stress [L/T^2], and
+  //! their value after the opening half-kick. Snapshots carry them in the
+  //! columns d >= Dim of Velocities.
+  std::vector<Vec3> vel_out, acc_out, vel_out_half;
 
   //! Calls f(info, field_vector) for every field, in declaration order. This is
   //! the one list of fields; everything generic over fields goes through it.
@@ -497,6 +509,17 @@ class ParticleStore {
     magnetic_field("psi_half", "", "psi / c_h after the opening half-kick", dims_b, s.psi_half);
     magnetic_field("div_b", "MagneticDivergences", "div B of the last force pass",
                    {dims_b.length - 1, dims_b.mass, dims_b.time}, s.div_b);
+    auto out_of_plane = [&](std::string_view member, std::string_view description,
+                            Dimensions dims, auto& v) {
+      f(FieldInfo{member, "", description, dims, FS::GasOnly, false, {}, FieldGroup::OutOfPlane},
+        v);
+    };
+    out_of_plane("vel_out", "Velocity components out of the run's dimensions", {1, 0, -1},
+                 s.vel_out);
+    out_of_plane("acc_out", "Magnetic acceleration out of the run's dimensions", {1, 0, -2},
+                 s.acc_out);
+    out_of_plane("vel_out_half", "vel_out after the opening half-kick", {1, 0, -1},
+                 s.vel_out_half);
   }
 };
 

@@ -217,6 +217,7 @@ void Simulation<Dim>::shorten_step(std::size_t i, double within) {
     if (magnetic()) {
       store_.b_half[i] -= store_.db_dt[i] * cut;
       store_.psi_half[i] -= store_.dpsi_dt[i] * cut;
+      if constexpr (Dim < 3) store_.vel_out_half[i] -= store_.acc_out[i] * cut;
     }
   }
   store_.ti_end[i] = end;

@@ -16,10 +16,13 @@ template <int Dim>
 Conserved measure(const ParticleStore<Dim>& s, std::span<const double> potential) {
   Conserved c;
   const bool gas = s.has_gas_fields();
+  // 1D / 2D MHD: the velocities out of the plane carry momentum and energy too.
+  const bool out_of_plane = s.holds(FieldGroup::OutOfPlane);
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double m = s.mass[i];
     const Vec3 x = to_vec3<Dim>(s.pos[i]);
-    const Vec3 v = to_vec3<Dim>(s.vel[i]);
+    const Vec3 v = out_of_plane ? Vec3(to_vec3<Dim>(s.vel[i]) + s.vel_out[i])
+                                : to_vec3<Dim>(s.vel[i]);
     c.E_kin += 0.5 * m * v.squaredNorm();
     c.mass += m;
     c.n_sinks += s.type[i] == ParticleType::Sink;

@@ -144,6 +144,7 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
   std::vector<MagneticGhost> field_got;
   if (magnetic()) {
     w.hold(FieldGroup::Magnetic);
+    if constexpr (Dim < 3) w.hold(FieldGroup::OutOfPlane);
     std::vector<MagneticGhost> field_send(h.routes.idx.size());
     for (std::size_t k = 0; k < field_send.size(); ++k)
       field_send[k] = magnetic_ghost(h.routes.idx[k]);
@@ -152,8 +153,10 @@ typename Simulation<Dim>::Halo Simulation<Dim>::with_ghosts(double margin,
     if (field_got.size() != ng) throw RuntimeFailure("distributed SPH: magnetic ghosts lost");
   }
   auto put_field = [&](std::size_t k, const MagneticGhost& m) {
-    for (int d = 0; d < Dim; ++d) w.b_field[k][d] = m.b[d];
+    for (int d = 0; d < 3; ++d) w.b_field[k][d] = m.b[d];
     w.psi[k] = m.psi;
+    if constexpr (Dim < 3)
+      for (int d = 0; d < 3; ++d) w.vel_out[k][d] = m.v_out[d];
   };
   h.local.assign(n, 0);
   h.at.assign(n, 0);
@@ -415,6 +418,7 @@ void Simulation<Dim>::distributed_hydro(bool first, std::span<const std::uint8_t
       store_.db_dt[i] = w.db_dt[k];
       store_.dpsi_dt[i] = w.dpsi_dt[k];
       store_.div_b[i] = w.div_b[k];
+      if constexpr (Dim < 3) store_.acc_out[i] = w.acc_out[k];
     }
     if (limit) {
       store_.dt_neighbours[i] = w.dt_neighbours[k];

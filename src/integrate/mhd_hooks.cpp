@@ -29,7 +29,6 @@ void Simulation<Dim>::setup_mhd() {
   m.validate();
   if (!params_.hydro.enabled)
     throw InputError("mhd.enabled = true needs hydro.enabled = true (the gas carries the field)");
-  if (Dim == 1) throw InputError(std::string(mhd::kOneDimensionRefusal));
   if (params_.cosmology.enabled)
     throw InputError(
         "mhd.enabled = true with cosmology.enabled = true is not supported yet: the comoving "

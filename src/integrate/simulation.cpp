@@ -101,7 +101,8 @@ void Simulation<Dim>::hold_field_groups() {
                         .with(FieldGroup::LongRange, long_range)
                         .with(FieldGroup::Sinks, sinks)
                         .with(FieldGroup::Stars, stars)
-                        .with(FieldGroup::Magnetic, magnetic));
+                        .with(FieldGroup::Magnetic, magnetic)
+                        .with(FieldGroup::OutOfPlane, magnetic && Dim < 3));
 }
 
 template <int Dim>
@@ -246,10 +247,7 @@ void Simulation<Dim>::predict(double dt_half) {
   ScopedTimer t(times_.integrate);
   store_.vel_half = store_.vel;
   store_.entropy_half = store_.entropy;
-  if (magnetic()) {
-    store_.b_half = store_.b_field;
-    store_.psi_half = store_.psi;
-  }
+  if (magnetic()) keep_field_half_step();
   const auto n = static_cast<std::int64_t>(store_.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {

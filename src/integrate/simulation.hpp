@@ -6,6 +6,7 @@
 //! and gravity solvers, their variants resolved once at construction); the
 //! steps read like the algorithm. It knows nothing of files: the run loop
 //! around it is driver/.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -227,14 +228,18 @@ class Simulation {
   //! The work store for the targets `active` (all gas when empty), ghosts
   //! for h up to (1 + margin) times the current.
   Halo with_ghosts(double margin, std::span<const std::uint8_t> active);
-  //! What a ghost carries of the field ([mhd]): B and psi / c_h.
+  //! What a ghost carries of the field ([mhd]): B, psi / c_h and, in 1D and
+  //! 2D, the velocity out of the plane.
   struct MagneticGhost {
-    double b[Dim];
+    double b[3];
     double psi;
+    std::array<double, Dim < 3 ? 3 : 0> v_out;  //!< the velocity out of a 1D / 2D run's plane
   };
   MagneticGhost magnetic_ghost(std::size_t i) const {
     MagneticGhost m{};
-    for (int d = 0; d < Dim; ++d) m.b[d] = store_.b_field[i][d];
+    for (int d = 0; d < 3; ++d) m.b[d] = store_.b_field[i][d];
+    if constexpr (Dim < 3)
+      for (int d = 0; d < 3; ++d) m.v_out[d] = store_.vel_out[i][d];
     m.psi = store_.psi[i];
     return m;
   }
@@ -353,20 +358,31 @@ class Simulation {
   // by the same kicks and predictions.
   //! Checks that the run can evolve a field (InputError naming what can't).
   void setup_mhd();
+  // In 1D and 2D the velocity out of the plane (vel_out) rides with B: the
+  // field's tension is its only force.
   //! Gas particle i: b_half = b + db_dt dt (the opening kick).
   void open_field_kick(std::size_t i, double dt) {
     store_.b_half[i] = store_.b_field[i] + store_.db_dt[i] * dt;
     store_.psi_half[i] = store_.psi[i] + store_.dpsi_dt[i] * dt;
+    if constexpr (Dim < 3) store_.vel_out_half[i] = store_.vel_out[i] + store_.acc_out[i] * dt;
   }
   //! Gas particle i: b = b_half + db_dt dt (the closing kick, or a prediction).
   void close_field_kick(std::size_t i, double dt) {
     store_.b_field[i] = store_.b_half[i] + store_.db_dt[i] * dt;
     store_.psi[i] = store_.psi_half[i] + store_.dpsi_dt[i] * dt;
+    if constexpr (Dim < 3) store_.vel_out[i] = store_.vel_out_half[i] + store_.acc_out[i] * dt;
   }
   //! Gas particle i: b += db_dt dt (the global step's opening kick).
   void kick_field(std::size_t i, double dt) {
     store_.b_field[i] += store_.db_dt[i] * dt;
     store_.psi[i] += store_.dpsi_dt[i] * dt;
+    if constexpr (Dim < 3) store_.vel_out[i] += store_.acc_out[i] * dt;
+  }
+  //! The field's half-step values from the current ones (the global step's prediction).
+  void keep_field_half_step() {
+    store_.b_half = store_.b_field;
+    store_.psi_half = store_.psi;
+    if constexpr (Dim < 3) store_.vel_out_half = store_.vel_out;
   }
   //! mu_0 of the run's units: 1 in code units, 4 pi with physical units (Gauss).
   double mu0_ = 1;

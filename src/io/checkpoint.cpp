@@ -29,12 +29,16 @@ using h5::Handle;
 // initial_mass and sfr (0 for older formats, whose runs had no star formation);
 // 9: the energy of stellar feedback (EFeedback; 0 for older formats, whose
 // runs had none); 10: the fields of groups the run did not hold
-// (ParticleStore's FieldGroup: sinks, stars, the long-range field) have no rows.
+// (ParticleStore's FieldGroup: sinks, stars, the long-range field) have no rows;
+// 11: B (b_field, db_dt, b_half) has three components in every dimension,
+// and 1D / 2D MHD runs hold the velocities out of their plane (vel_out,
+// acc_out, vel_out_half; format 10's 2D field had two columns, read as B_z = 0,
+// v_z = 0).
 // Formats 4 and 5 are read too: force_cost of format 4 is 0 (never measured:
 // unit cost until the next evaluation), and without the switches' state
 // their runs (balsara or constant viscosity, no conduction, the only ones
 // those versions had) continue as they were.
-constexpr std::int64_t kFormatVersion = 10;
+constexpr std::int64_t kFormatVersion = 11;
 constexpr std::int64_t kOldestReadable = 4;
 
 //! The store members that format 8 added (stars and star formation).
@@ -103,11 +107,12 @@ void write_all(hid_t file, const ParticleStore<Dim>& store, const Box<Dim>& box,
     using T = detail::elem_t<decltype(v)>;
     const std::string name(info.member);
     if constexpr (detail::is_vec_v<T>) {
-      // A vector of Vec<Dim> is Dim doubles per particle, contiguous: written
-      // in place, without a copy of the field.
-      static_assert(sizeof(T) == Dim * sizeof(double));
+      // A vector of Vec<Dim> (or of Vec3: B, vel_out) is its rows of doubles
+      // per particle, contiguous: written in place, without a copy of the field.
+      constexpr int rows = T::RowsAtCompileTime;
+      static_assert(sizeof(T) == rows * sizeof(double));
       h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
-                        {v.size(), static_cast<hsize_t>(Dim)}, v.empty() ? nullptr : v[0].data());
+                        {v.size(), static_cast<hsize_t>(rows)}, v.empty() ? nullptr : v[0].data());
     } else if constexpr (std::is_same_v<T, double>) {
       h5::write_dataset(grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {v.size()}, v.data());
     } else if constexpr (std::is_same_v<T, std::uint64_t>) {
@@ -209,17 +214,23 @@ CheckpointState read_file(const std::string& path, ParticleStore<Dim>& store, Bo
         fail("has no field " + name + " (written by an older virial? restart from a snapshot)");
       }
       auto di = h5::dataset_info(grp.get(), name);
-      const bool ok =
-          !di.dims.empty() && di.dims[0] == v.size() &&
-          (detail::is_vec_v<T> ? di.dims.size() == 2 && di.dims[1] == Dim : di.dims.size() == 1);
+      hsize_t rows = 1;
+      if constexpr (detail::is_vec_v<T>) rows = T::RowsAtCompileTime;
+      const bool vector_ok =
+          di.dims.size() == 2 && (di.dims[1] == rows || (version < 11 && di.dims[1] == Dim));
+      const bool ok = !di.dims.empty() && di.dims[0] == v.size() &&
+                      (detail::is_vec_v<T> ? vector_ok : di.dims.size() == 1);
       if (!ok)
         fail("field " + name + " has the wrong shape for " + std::to_string(n) + " particles");
       if (v.empty()) return;
       if constexpr (detail::is_vec_v<T>) {
-        std::vector<double> buf(Dim * v.size());
+        const hsize_t cols = di.dims[1];
+        std::vector<double> buf(cols * v.size());
         h5::read_dataset(grp.get(), name, H5T_NATIVE_DOUBLE, buf.data());
-        for (std::size_t i = 0; i < v.size(); ++i)
-          for (int d = 0; d < Dim; ++d) v[i][d] = buf[Dim * i + d];
+        for (std::size_t i = 0; i < v.size(); ++i) {
+          v[i].setZero();
+          for (hsize_t d = 0; d < cols; ++d) v[i][d] = buf[cols * i + d];
+        }
       } else {
         h5::read_dataset(grp.get(), name, mem_type<T>(), v.data());
       }

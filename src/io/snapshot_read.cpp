@@ -198,10 +198,13 @@ using h5::Handle;
 using namespace read_detail;
 
 // Reads rows [first, first + n) of one field of particle type t (n_file rows
-// in the file) into entries [offset, offset + n) of v.
+// in the file) into entries [offset, offset + n) of v; the columns d >= Dim
+// of a vector field into `beyond` when given (the gas velocities out of a
+// 1D / 2D MHD run's dimensions, ParticleStore::vel_out).
 template <int Dim, class Vecs>
 void read_field(hid_t grp, const std::string& path, int t, const FieldInfo& info, Vecs& v,
-                std::size_t offset, std::size_t first, std::size_t n, std::size_t n_file) {
+                std::size_t offset, std::size_t first, std::size_t n, std::size_t n_file,
+                std::vector<Vec3>* beyond) {
   using T = detail::elem_t<Vecs>;
   const std::string name(info.dataset);
   const std::string where = "/" + detail::type_group(t) + "/" + name;
@@ -236,18 +239,14 @@ void read_field(hid_t grp, const std::string& path, int t, const FieldInfo& info
       const std::size_t cols = di.dims[1];
       std::vector<double> buf(cols * n);
       if (n > 0) read(H5T_NATIVE_DOUBLE, buf.data());
+      // Vec<Dim> fields take Dim columns, the three-component ones (B) all
+      // the file has; the rest stay zero.
+      const std::size_t taken = std::min<std::size_t>(cols, T::RowsAtCompileTime);
       for (std::size_t k = 0; k < n; ++k)
-        for (int d = 0; d < Dim; ++d) v[offset + k][d] = buf[cols * k + d];
-      // A field out of the plane would act on velocities the run does not have.
-      if (info.member == "b_field")
+        for (std::size_t d = 0; d < taken; ++d) v[offset + k][d] = buf[cols * k + d];
+      if (beyond)
         for (std::size_t k = 0; k < n; ++k)
-          for (std::size_t d = Dim; d < cols; ++d)
-            if (buf[cols * k + d] != 0)
-              fail(path, where + " row " + std::to_string(first + k) + " has a component " +
-                             std::to_string(d) + " of " + std::to_string(buf[cols * k + d]) +
-                             " out of the run's " + std::to_string(Dim) + " dimensions: a " +
-                             std::to_string(Dim) +
-                             "D run evolves only the field in its plane (make the ICs 3D)");
+          for (std::size_t d = Dim; d < cols; ++d) (*beyond)[offset + k][d] = buf[cols * k + d];
     } else {
       const bool ok_shape = (di.dims.size() == 1 && di.dims[0] == n_file) ||
                             (di.dims.size() == 2 && di.dims[0] == n_file && di.dims[1] == 1);
@@ -439,7 +438,10 @@ void read_rows_into(const std::string& path, const OpenFile<Dim>& f, const RowRa
                               : ")"));
         return;
       }
-      read_field<Dim>(grp.get(), path, t, info, v, offset, first, n, n_file);
+      const bool out_of_plane =
+          t == 0 && info.member == "vel" && s.holds(FieldGroup::OutOfPlane);
+      read_field<Dim>(grp.get(), path, t, info, v, offset, first, n, n_file,
+                      out_of_plane ? &s.vel_out : nullptr);
     });
   }
 }
@@ -454,7 +456,9 @@ Loaded<Dim> read_hdf5(const std::string& path) {
   std::size_t total = 0;
   for (int t = 0; t < 6; ++t) at[t] = total, total += f.h.count[t];
   auto& s = out.store;
-  s.resize(total, detail::groups_for_counts(f.h.count).with(FieldGroup::Magnetic, f.magnetic));
+  s.resize(total, detail::groups_for_counts(f.h.count)
+                      .with(FieldGroup::Magnetic, f.magnetic)
+                      .with(FieldGroup::OutOfPlane, f.magnetic && Dim < 3));
   detail::zero_fields(s);
   read_rows_into(path, f, rows, at, s);
   validate_particles(s, "file " + quoted(path));
@@ -533,7 +537,9 @@ Loaded<Dim> read_particle_parts(const std::vector<FilePart>& parts) {
   std::size_t total = 0;
   for (int t = 0; t < 6; ++t) at[t] = total, total += per_type[t];
   auto& s = out.store;
-  s.resize(total, detail::groups_for_counts(per_type).with(FieldGroup::Magnetic, magnetic));
+  s.resize(total, detail::groups_for_counts(per_type)
+                      .with(FieldGroup::Magnetic, magnetic)
+                      .with(FieldGroup::OutOfPlane, magnetic && Dim < 3));
   detail::zero_fields(s);
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const FilePart& p = parts[k];

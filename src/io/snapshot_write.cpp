@@ -181,12 +181,20 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
     Handle dset;
     // Block by block (h5::write_dataset_rows): no copy of the whole field.
     if constexpr (detail::is_vec_v<T>) {
+      // Three columns in every dimension (GADGET's layout); the columns out
+      // of a 1D / 2D run's dimensions are zero, except the gas velocities of
+      // MHD runs, which evolve them (ParticleStore::vel_out).
+      constexpr int rows_of_t = T::RowsAtCompileTime;
+      const bool out_of_plane = info.member == "vel" && store.holds(FieldGroup::OutOfPlane);
       dset = h5::write_dataset_rows(
           grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, sizeof(double), {n, 3},
           [&](hsize_t first, hsize_t rows, void* out) {
             auto* buf = static_cast<double*>(out);
-            for (hsize_t k = 0; k < rows; ++k)
-              for (int d = 0; d < 3; ++d) buf[3 * k + d] = d < Dim ? v[idx[first + k]][d] : 0.0;
+            for (hsize_t k = 0; k < rows; ++k) {
+              const std::size_t i = idx[first + k];
+              for (int d = 0; d < 3; ++d)
+                buf[3 * k + d] = d < rows_of_t ? v[i][d] : out_of_plane ? store.vel_out[i][d] : 0.0;
+            }
           },
           meta.gzip_level);
     } else if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::uint64_t>) {

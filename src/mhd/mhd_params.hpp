@@ -29,10 +29,5 @@ struct MhdParams {
   void validate() const;
 };
 
-//! Why [mhd] refuses a 1D run: the code's vectors have one component there,
-//! so the transverse v and B of a 1D MHD problem have no place.
-inline constexpr std::string_view kOneDimensionRefusal =
-    "mhd.enabled = true needs a 2D or 3D run: in 1D the field has only its component along the "
-    "line, which ideal MHD keeps constant (run shock tubes as 3D tubes)";
 
 }  // namespace virial::mhd

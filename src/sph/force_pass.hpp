@@ -49,7 +49,7 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
   s.force_cost.resize(n, 0.0);
   std::vector<HydroState> state(n);
   // MHD: each particle's field state and fast speed (empty without a field).
-  std::vector<mhd::MagneticState<Dim>> magnetic(M::enabled ? n : 0);
+  std::vector<mhd::MagneticState> magnetic(M::enabled ? n : 0);
   std::vector<double> v_fast(M::enabled ? n : 0);
   const std::ptrdiff_t ns = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
@@ -110,7 +110,7 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
               double vsig = a.c;
               // Conduction: du_a/dt and lap u_a (sph/conduction.hpp).
               [[maybe_unused]] double du_cond = 0.0, lap_u = 0.0;
-              [[maybe_unused]] mhd::MagneticSums<Dim> field_sums;
+              [[maybe_unused]] mhd::MagneticSums field_sums;
               // The pairs among the (gas-only) candidates, branch-free: about a
               // third pass, unpredictably.
               pair.resize(cand.size());
@@ -147,19 +147,28 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
                                                  pt.dw_b, a.rho, state[j].rho);
                   lap_u += C::laplacian_term(mj, state[j].rho, du_ab, pt.dw_a, r);
                 }
-                if constexpr (M::enabled)
-                  M::add_pair(field_sums, magnetic[i], magnetic[j], Vec<Dim>(dx * rinv), dv, w,
-                              pt.dw_a, pt.dw_b, mj);
+                if constexpr (M::enabled) {
+                  // Three components: in 1D / 2D v_ab also carries the
+                  // velocities out of the plane, which rhat has none of.
+                  Vec3 dv3 = to_vec3<Dim>(dv);
+                  if constexpr (Dim < 3) dv3 += s.vel_out[i] - s.vel_out[j];
+                  M::add_pair(field_sums, magnetic[i], magnetic[j], to_vec3<Dim>(dx * rinv), dv3,
+                              w, pt.dw_a, pt.dw_b, mj);
+                }
               }
               if (limiter)
                 detail_forces::limit_pairs(*limiter, i,
                                            std::span<const std::uint32_t>(pair.data(), np));
               [[maybe_unused]] double du_field = 0.0;
               if constexpr (M::enabled) {
-                const mhd::MagneticRates<Dim> fr =
+                const mhd::MagneticRates fr =
                     field.finish(field_sums, magnetic[i], a.rho, s.pressure[i], s.grad_h[i], a.h,
                                  s.div_v[i], s.psi[i], v_fast[i]);
-                acc += fr.acc;
+                acc += from_vec3<Dim>(fr.acc);
+                if constexpr (Dim < 3) {  // the tension out of the plane (1.5D / 2.5D)
+                  s.acc_out[i] = fr.acc;
+                  for (int d = 0; d < Dim; ++d) s.acc_out[i][d] = 0;
+                }
                 s.db_dt[i] = fr.db_dt;
                 s.dpsi_dt[i] = fr.dpsi_dt;
                 s.div_b[i] = fr.div_b;

@@ -74,7 +74,9 @@ inline constexpr double kPairCost = 75.0;
 //! as given, predicted), the acceleration carries the magnetic stress and
 //! its correction, the signal speeds the fast magnetosonic speed, dentropy_dt
 //! the resistive heating, and every target gets store.db_dt, dpsi_dt and
-//! div_b (docs/physics.md §30).
+//! div_b (docs/physics.md §30); in 1D and 2D the pairs' velocities carry
+//! store.vel_out and every target gets store.acc_out, the field's
+//! acceleration out of the plane.
 //! Instantiated for every kernel, viscosity, conduction and field variant.
 template <Kernel K, Viscosity V, Conduction C = NoConduction, class M = mhd::NoMagneticField>
 void compute_hydro_forces(ParticleStore<K::dim>& store, const tree::Octree<K::dim>& tree,

@@ -135,11 +135,7 @@ std::unique_ptr<HydroSolver<Dim>> make_hydro_solver(const HydroParams& given) {
 template <int Dim>
 std::unique_ptr<HydroSolver<Dim>> make_magnetic_hydro_solver(const HydroParams& given,
                                                              const mhd::IdealMhd& field) {
-  if constexpr (Dim == 1) {
-    throw InputError(std::string(mhd::kOneDimensionRefusal));
-  } else {
-    return detail::select_hydro_scheme<Dim>(detail::resolved_hydro_params<Dim>(given), field);
-  }
+  return detail::select_hydro_scheme<Dim>(detail::resolved_hydro_params<Dim>(given), field);
 }
 
 }  // namespace virial::sph

@@ -6,8 +6,5 @@ namespace virial::sph {
 
 template class HydroSolver<1>;
 template std::unique_ptr<HydroSolver<1>> make_hydro_solver<1>(const HydroParams&);
-// 1D has no magnetic scheme: this one refuses the run.
-template std::unique_ptr<HydroSolver<1>> make_magnetic_hydro_solver<1>(const HydroParams&,
-                                                                       const mhd::IdealMhd&);
 
 }  // namespace virial::sph

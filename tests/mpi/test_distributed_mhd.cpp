@@ -20,7 +20,7 @@ TEST(DistributedMhd, AlfvenWaveMatchesOneProcessBitForBit) {
   const Communicator& comm = world();
   ics::AlfvenWaveOptions o;
   o.n = 16 * 8 * 8;  // 16 spacings per wavelength
-  const auto ic = ics::alfven_wave(o);
+  const auto ic = ics::alfven_wave<3>(o);
   integrate::SimulationParams p;
   p.gravity.enabled = false;
   p.hydro.gamma = ic.gamma;

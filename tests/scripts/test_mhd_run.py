@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Runs with [mhd] (docs/physics.md §30) through the command line: the
-input errors (a 1D file; a field in the ICs of a run without [mhd]); the
+input error of a field in the ICs of a run without [mhd], and a 1D run; the
 circularly polarised Alfven wave of `virial ic alfven-wave` run for half a
 period: statistics.txt ends with E_mag and keeps E_tot (which holds it),
 the snapshots carry MagneticFluxDensities and DivergenceCleaningField (read
@@ -46,9 +46,7 @@ r = virial("ic", "uniform", "--dim", "1", "--n", "64", "--box", "1", "-o", line)
 check(r.returncode == 0, "virial ic uniform --dim 1: " + r.stderr[-200:])
 write_params(line)
 r = virial("run", params, "--out", os.path.join(work, "oned"))
-msg = r.stdout + r.stderr
-check(r.returncode == 2 and "mhd.enabled" in msg and "2D or 3D" in msg,
-      f"[mhd] in 1D: exit 2 naming mhd.enabled ({msg.strip()[-200:]})")
+check(r.returncode == 0, f"[mhd] in 1D (1.5D MHD) runs: {r.stderr.strip()[-200:]}")
 
 ics = os.path.join(work, "wave.h5")
 r = virial("ic", "alfven-wave", "--n", "1024", "-o", ics)  # 16 spacings per wavelength

@@ -44,7 +44,7 @@ ics::InitialConditions<2> blob(int side) {
     s.pos[i] = pos[i];
     const Vec<2> centre(1.0, 1.0);  // (0.5, 0.5) of [-0.5, 1.5]^2, shifted to [0, 2)
     const double r = (pos[i] - centre).norm() / r0;
-    s.b_field[i] = Vec<2>(r < 1 ? 0.5 * kB0 * (std::pow(r, 8) - 2 * std::pow(r, 4) + 1) : 0, 0);
+    s.b_field[i] = Vec3(r < 1 ? 0.5 * kB0 * (std::pow(r, 8) - 2 * std::pow(r, 4) + 1) : 0, 0, 0);
     s.vel[i] = Vec<2>(1, 1);
     s.mass[i] = kRho * kL * kL / static_cast<double>(pos.size());
     s.rho[i] = kRho;

@@ -10,6 +10,7 @@
 
 #include "../cli_fixture.hpp"
 #include "core/units.hpp"
+#include "ics/alfven_wave.hpp"
 #include "io/snapshot.hpp"
 
 using namespace virial;
@@ -89,6 +90,25 @@ TEST_F(MhdIcCli, MagnetisedTestProblems) {
     EXPECT_EQ(bw.store.b_field[i], Vec<3>(0.75, bw.store.pos[i][0] < 1 ? 1.0 : -1.0, 0.0));
   EXPECT_DOUBLE_EQ(bw.meta.gamma, 2.0);
 
+  // 1.5D: B_y and v_y off the line, in the file's third columns.
+  ASSERT_EQ(run("brio-wu --dim 1 --n 900 -o " + path("bw1.h5"), out), 0) << out;
+  EXPECT_EQ(io::inspect(path("bw1.h5")).dimension, 1);
+  const auto bw1 = io::read_particles<1>(path("bw1.h5"));
+  ASSERT_TRUE(bw1.store.holds(FieldGroup::OutOfPlane));
+  for (std::size_t i = 0; i < bw1.store.size(); ++i)
+    EXPECT_EQ(bw1.store.b_field[i], Vec3(0.75, bw1.store.pos[i][0] < 1 ? 1.0 : -1.0, 0.0));
+  // 2.5D: the Alfven wave's v_z and B_z out of the plane, the exact wave's.
+  ASSERT_EQ(run("alfven-wave --dim 2 --n 256 -o " + path("aw2.h5"), out), 0) << out;
+  const auto aw2 = io::read_particles<2>(path("aw2.h5"));
+  ASSERT_TRUE(aw2.store.holds(FieldGroup::OutOfPlane));
+  ASSERT_EQ(aw2.store.size(), 256u);  // 32 spacings x 8
+  for (std::size_t i = 0; i < aw2.store.size(); ++i) {
+    const auto w = ics::alfven_wave_exact(ics::AlfvenWaveOptions{}, aw2.store.pos[i][0], 0);
+    EXPECT_NEAR((aw2.store.b_field[i] - w.b).norm(), 0, 1e-15) << i;
+    EXPECT_NEAR(aw2.store.vel_out[i][2] - w.v[2], 0, 1e-15) << i;
+    EXPECT_NEAR(aw2.store.vel[i][1] - w.v[1], 0, 1e-15) << i;
+  }
+
   ASSERT_EQ(run("orszag-tang --n 4096 -o " + path("ot.h5"), out), 0) << out;
   EXPECT_EQ(io::inspect(path("ot.h5")).dimension, 2);
   const auto ot = io::read_particles<2>(path("ot.h5"));
@@ -121,8 +141,8 @@ TEST_F(MhdIcCli, BadInputNamesTheOption) {
     std::string args, must_name;
   };
   std::string out;
-  for (const Case& c : {Case{"brio-wu --dim 1", "--dim 1 is not supported (allowed: 3)"},
-                        Case{"brio-wu --dim 2", "--dim 2 is not supported"},
+  for (const Case& c : {Case{"brio-wu --dim 2", "--dim 2 is not supported (allowed: 1, 3)"},
+                        Case{"alfven-wave --dim 4", "--dim 4 is not allowed (allowed: 1, 2, 3)"},
                         Case{"orszag-tang --n 16", "--n must be at least 25"},
                         Case{"field-loop --glass", "--glass does not apply"},
                         Case{"orszag-tang --dim 2", "--dim does not apply"},

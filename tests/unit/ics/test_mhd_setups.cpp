@@ -23,7 +23,7 @@ constexpr double kPi = std::numbers::pi;
 }  // namespace
 
 TEST(BrioWu, StatesOnEachSideOfTheInterfaces) {
-  const auto ic = brio_wu(BrioWuOptions{.n = 5000});
+  const auto ic = brio_wu<3>(BrioWuOptions{.n = 5000});
   const auto& s = ic.store;
   ASSERT_TRUE(s.holds(FieldGroup::Magnetic));
   ASSERT_TRUE(ic.box.periodic);
@@ -49,7 +49,7 @@ TEST(BrioWu, SharesTheSodLayoutAndRefusesBadOptions) {
   b.n = 5000;
   SodOptions so;
   so.n = 5000;
-  const auto bw = brio_wu(b);
+  const auto bw = brio_wu<3>(b);
   const auto sod3 = sod<3>(so);
   ASSERT_EQ(bw.store.size(), sod3.store.size());
   for (std::size_t i = 0; i < bw.store.size(); ++i) {
@@ -58,10 +58,10 @@ TEST(BrioWu, SharesTheSodLayoutAndRefusesBadOptions) {
   }
   EXPECT_EQ(bw.box.size, sod3.box.size);
   b.gamma = 1;
-  EXPECT_THROW(brio_wu(b), InputError);
+  EXPECT_THROW(brio_wu<3>(b), InputError);
   b.gamma = 2;
   b.n = 3;
-  EXPECT_THROW(brio_wu(b), InputError);
+  EXPECT_THROW(brio_wu<3>(b), InputError);
   SodOptions flat;
   EXPECT_THROW(sod<2>(flat), InputError);  // the shared layout keeps sod's 2D refusal
 }
@@ -121,13 +121,13 @@ TEST(FieldLoop, FieldIsTheCurlOfTheLoopPotential) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     const Vec<2> d = s.pos[i] - centre;
     const double r = d.norm();
-    const Vec<2>& b = s.b_field[i];
+    const Vec3& b = s.b_field[i];
     EXPECT_EQ(s.vel[i], Vec<2>(2.0, 1.0));
     EXPECT_DOUBLE_EQ(s.rho[i], 1.0);
     EXPECT_NEAR(s.pressure[i], 1.0, 1e-15);
     e_mag += s.mass[i] / s.rho[i] * 0.5 * b.squaredNorm();
     if (r >= radius) {
-      EXPECT_EQ(b, Vec<2>::Zero()) << "r = " << r;
+      EXPECT_EQ(b, Vec3::Zero()) << "r = " << r;
       continue;
     }
     ++inside;
@@ -139,7 +139,7 @@ TEST(FieldLoop, FieldIsTheCurlOfTheLoopPotential) {
       const Vec<2> ex(h, 0), ey(0, h);
       const Vec<2> curl((a_z(s.pos[i] + ey) - a_z(s.pos[i] - ey)) / (2 * h),
                         -(a_z(s.pos[i] + ex) - a_z(s.pos[i] - ex)) / (2 * h));
-      max_curl_error = std::max(max_curl_error, (curl - b).norm() / a0);
+      max_curl_error = std::max(max_curl_error, (curl - b.head<2>()).norm() / a0);
     }
   }
   // Measured: curl error 5.6e-8 A0 (the differences' truncation near r =

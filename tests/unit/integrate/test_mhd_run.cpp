@@ -22,7 +22,7 @@ constexpr int kSide = 8;
 //! A lattice of gas at rest in the periodic unit box of Dim dimensions,
 //! rho = 1, u = 1, with a uniform field b (none: no field group).
 template <int Dim>
-ParticleStore<Dim> gas_lattice(const Vec<Dim>* b) {
+ParticleStore<Dim> gas_lattice(const Vec3* b) {
   ParticleStore<Dim> s;
   std::size_t n = 1;
   for (int d = 0; d < Dim; ++d) n *= kSide;
@@ -62,10 +62,7 @@ std::string refusal(const SimulationParams& p, const ParticleStore<Dim>& s) {
 }
 
 TEST(MhdRun, RefusesWhatItCannotEvolve) {
-  const Vec<3> b(0.1, 0, 0);
-  // 1D: only B_x, which ideal MHD keeps constant.
-  const Vec<1> b1(0.1);
-  EXPECT_HAS(refusal(mhd_params(), gas_lattice<1>(&b1)), "needs a 2D or 3D run");
+  const Vec3 b(0.1, 0, 0);
   // Comoving coordinates: not in the equations.
   SimulationParams p = mhd_params();
   p.cosmology.enabled = true;
@@ -83,7 +80,7 @@ TEST(MhdRun, RefusesWhatItCannotEvolve) {
   p = mhd_params();
   p.mhd.enabled = false;
   EXPECT_HAS(refusal(p, gas_lattice<3>(&b)), "mhd.enabled = false");
-  const Vec<3> zero = Vec<3>::Zero();
+  const Vec3 zero = Vec3::Zero();
   EXPECT_EQ(refusal(p, gas_lattice<3>(&zero)), "");
   // A bad key is named.
   p = mhd_params();
@@ -116,7 +113,7 @@ TEST(MhdRun, AUniformFieldStaysUniform) {
   Simulation<2> none(mhd_params(), gas_lattice<2>(nullptr), Box<2>::cubic(1.0), 0.0);
   EXPECT_TRUE(none.store().holds(FieldGroup::Magnetic));
   EXPECT_EQ(none.store().b_field.size(), none.store().size());
-  const Vec<2> b(0.5, -0.2);
+  const Vec3 b(0.5, -0.2, 0);
   Simulation<2> sim(mhd_params(), gas_lattice<2>(&b), Box<2>::cubic(1.0), 0.0);
   sim.start();
   for (int k = 0; k < 10; ++k) sim.step(sim.timestep());
@@ -129,12 +126,37 @@ TEST(MhdRun, AUniformFieldStaysUniform) {
   EXPECT_LT(worst_v, 1e-12);
 }
 
+// 1D and 2D runs (1.5D / 2.5D MHD) hold the velocities out of their plane
+// beside the three components of B; a uniform field with components out of
+// the line exerts no force there either (measured 1e-16 after 10 steps;
+// bound 1e-12), and a 3D run holds none.
+TEST(MhdRun, OneAndTwoDimensionsEvolveTheComponentsOutOfThePlane) {
+  const Vec3 b(0.5, -0.2, 0.3);
+  Simulation<1> line(mhd_params(), gas_lattice<1>(&b), Box<1>::cubic(1.0), 0.0);
+  EXPECT_TRUE(line.store().holds(FieldGroup::OutOfPlane));
+  EXPECT_EQ(line.store().vel_out.size(), line.store().size());
+  line.start();
+  for (int k = 0; k < 10; ++k) line.step(line.timestep());
+  double worst_b = 0, worst_v = 0;
+  for (std::size_t i = 0; i < line.store().size(); ++i) {
+    worst_b = std::max(worst_b, (line.store().b_field[i] - b).norm());
+    worst_v = std::max(worst_v, line.store().vel_out[i].norm() + line.store().vel[i].norm());
+  }
+  EXPECT_LT(worst_b, 1e-12);
+  EXPECT_LT(worst_v, 1e-12);
+  Simulation<2> plane(mhd_params(), gas_lattice<2>(&b), Box<2>::cubic(1.0), 0.0);
+  EXPECT_TRUE(plane.store().holds(FieldGroup::OutOfPlane));
+  Simulation<3> space(mhd_params(), gas_lattice<3>(&b), Box<3>::cubic(1.0), 0.0);
+  EXPECT_FALSE(space.store().holds(FieldGroup::OutOfPlane));
+  EXPECT_TRUE(space.store().vel_out.empty());
+}
+
 // The Courant step takes the fast magnetosonic speed for the sound speed:
 // c^2 = gamma (gamma - 1) u = 10/9, v_A^2 = |B|^2 / rho = 0.29, so the step
 // is c / sqrt(c^2 + v_A^2) = 0.8906 of the field-free one: measured 9.4e-7
 // off (v_A from the SPH density, 1 to 2e-6); bound 1e-5.
 TEST(MhdRun, TheCourantStepTakesTheFastSpeed) {
-  const Vec<2> b(0.5, -0.2);
+  const Vec3 b(0.5, -0.2, 0);
   Simulation<2> sim(mhd_params(), gas_lattice<2>(&b), Box<2>::cubic(1.0), 0.0);
   sim.start();
   SimulationParams p = mhd_params();
@@ -162,7 +184,7 @@ TEST(MhdRun, SinksFormInAMagnetisedCollapse) {
   p.mhd.enabled = true;
   ParticleStore<3> ics = test_support::cold_lattice_ball(0);
   ics.hold(FieldGroup::Magnetic);
-  for (auto& b : ics.b_field) b = Vec<3>(0, 0, 0.003);  // P = rho c^2 ~ 2e-4: beta ~ 50
+  for (auto& b : ics.b_field) b = Vec3(0, 0, 0.003);  // P = rho c^2 ~ 2e-4: beta ~ 50
   Simulation<3> sim(p, std::move(ics), Box<3>::open(), 0.0);
   sim.start();
   auto gas_energy = [&] {

@@ -192,7 +192,7 @@ TEST(Checkpoint, MissingOrWrongDimensionIsInputError) {
 
 // Format 4 (before force_cost, the decomposition's measured costs) still
 // restarts, with every cost 0 (never measured: unit weights until the next
-// force evaluation); formats before 4 and after the current 9 are refused.
+// force evaluation); formats before 4 and after the current 11 are refused.
 TEST(Checkpoint, FormatFourRestartsWithoutCosts) {
   TempDir dir;
   const auto s = test::random_store<3>(6, 4, 3);
@@ -220,7 +220,7 @@ TEST(Checkpoint, FormatFourRestartsWithoutCosts) {
   // Only format 4 may lack the costs: a format-5 file without them is damaged.
   set_version(5, false);
   EXPECT_THROW(read_checkpoint(dir.str(), r, b), InputError);
-  for (const std::int64_t v : {3, 11}) {
+  for (const std::int64_t v : {3, 12}) {
     set_version(v, false);
     try {
       read_checkpoint(dir.str(), r, b);

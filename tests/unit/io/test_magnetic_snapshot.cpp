@@ -1,7 +1,7 @@
 // The magnetic field in snapshots (docs/interface.md §5): written as
 // PartType0/MagneticFluxDensities (N x 3) and DivergenceCleaningField when
 // the store holds it, read back bit for bit into a store that then holds the
-// group; absent otherwise; a 2D file with a field out of its plane refused.
+// group; absent otherwise; in 1D and 2D with the components out of the plane.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -60,30 +60,48 @@ TEST(MagneticSnapshot, NoFieldGroupNoDatasets) {
   EXPECT_FALSE(read_particles<3>(dir.file("plain.hdf5")).store.holds(FieldGroup::Magnetic));
 }
 
-// B_z in a 2D file would act on velocities a 2D run does not have.
-TEST(MagneticSnapshot, A2DFileWithAFieldOutOfItsPlaneIsRefused) {
+// 1D and 2D (1.5D / 2.5D MHD): B keeps its three components, and the gas
+// velocities out of the plane are the columns d >= Dim of Velocities; both
+// come back bit for bit into a store that holds OutOfPlane.
+template <int Dim>
+void out_of_plane_round_trip() {
   test::TempDir dir;
-  const std::string path = dir.file("b2.hdf5");
-  write_snapshot(path, magnetised_store<2>(5), Box<2>::cubic(1.0), SnapshotMeta{});
-  EXPECT_NO_THROW(read_particles<2>(path));
+  const std::string path = dir.file("b.hdf5");
+  ParticleStore<Dim> s = magnetised_store<Dim>(5);
+  s.hold(FieldGroup::OutOfPlane);
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (int d = Dim; d < 3; ++d) {
+      s.b_field[i][d] = u(rng);
+      if (s.type[i] == ParticleType::Gas) s.vel_out[i][d] = u(rng);
+    }
+  write_snapshot(path, s, Box<Dim>::cubic(1.0), SnapshotMeta{});
+  std::vector<double> v(s.size() * 3);
   {
-    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    ASSERT_GE(f, 0);
-    const hid_t d = H5Dopen2(f, "/PartType0/MagneticFluxDensities", H5P_DEFAULT);
-    std::vector<double> b(40 * 3, 0.0);
-    b[3 * 7 + 2] = 0.25;  // row 7: B_z
-    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, b.data());
-    H5Dclose(d);
-    H5Fclose(f);
+    h5::QuietErrors q;
+    h5::Handle file = h5::open_readonly(path);
+    h5::read_dataset(file.get(), "/PartType0/Velocities", H5T_NATIVE_DOUBLE, v.data());
   }
-  try {
-    read_particles<2>(path);
-    ADD_FAILURE() << "a 2D field with B_z accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("MagneticFluxDensities row 7"), std::string::npos) << m;
-    EXPECT_NE(m.find("make the ICs 3D"), std::string::npos) << m;
+  const Loaded<Dim> in = read_particles<Dim>(path);
+  ASSERT_TRUE(in.store.holds(FieldGroup::OutOfPlane));
+  std::size_t k = 0;  // gas first in both
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.type[i] != ParticleType::Gas) continue;
+    EXPECT_EQ(in.store.b_field[k], s.b_field[i]) << i;
+    EXPECT_EQ(in.store.vel_out[k], s.vel_out[i]) << i;
+    for (int d = Dim; d < 3; ++d) EXPECT_EQ(v[3 * k + d], s.vel_out[i][d]) << i;
+    ++k;
   }
+  EXPECT_EQ(k, 40u);
+}
+
+TEST(MagneticSnapshot, OneDimensionKeepsTheComponentsOffTheLine) {
+  out_of_plane_round_trip<1>();
+}
+
+TEST(MagneticSnapshot, TwoDimensionsKeepTheComponentsOutOfThePlane) {
+  out_of_plane_round_trip<2>();
 }
 
 }  // namespace
