@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""The Brio & Wu (1988) MHD shock tube in 3D against a high-resolution
-grid solution (docs/validation.md "Brio-Wu shock tube").
+"""The Brio & Wu (1988) MHD shock tube in 1D (1.5D MHD: v_y and B_y off the
+line) and 3D against a high-resolution grid solution (docs/validation.md
+"Brio-Wu shock tube").
 
 The reference is tests/support/mhd_reference.py (second-order HLL finite
 volumes, 4000 cells on [0, 1]), checked first: on Sod's tube against the
@@ -14,9 +15,10 @@ Ryu & Jones (1995, ApJ 442, 228) in SPLASH's exact MHD shock solutions
 compound wave at x = 0.47, the contact at 0.56, the slow shock at 0.647 and
 a fast rarefaction, with the states either side of the contact.
 
-Then `virial ic brio-wu` (N = 25 137 on lattices, tube width 0.123 so
-that the light gas keeps its 110 quintic neighbours within half the box)
-is run with [mhd] and the default hydro (quintic, Cullen-Dehnen,
+Then `virial ic brio-wu --dim 1 --n 4500` (lattices of spacing 1/4000 and
+8/4000) and `virial ic brio-wu` (3D, N = 25 137 on lattices, tube width
+0.123 so that the light gas keeps its 110 quintic neighbours within half
+the box) are run with [mhd] and the default hydro (quintic, Cullen-Dehnen,
 conduction), gamma = 2, gravity off, to t = 0.1. The particles are binned
 in x over the tube's [0.5, 1.5] (the reference's [0, 1] shifted by 0.5:
 the main interface x = 1; the waves of the wrapped interface x = 0 = 2
@@ -98,45 +100,56 @@ check(slow_res < 1e-2 and contact_res < 1e-2,
 print("reference solutions: %.1f s" % (time.time() - start), flush=True)
 
 work = tempfile.mkdtemp(prefix="virial-brio-wu-")
-ics = os.path.join(work, "ics.h5")
-r = subprocess.run([VIRIAL, "ic", "brio-wu", "--n", "25000", "--width", "0.125", "-o", ics],
-                   capture_output=True, text=True, env=ENV)
-check(r.returncode == 0, "virial ic brio-wu: " + r.stderr[-200:])
-params = os.path.join(work, "params.toml")
-with open(params, "w") as fp:
-    fp.write(f'[ic]\nfile = "{ics}"\n[output]\ninterval = {T_END}\n[time]\nt_end = {T_END}\n'
-             "[gravity]\nenabled = false\n[hydro]\ngamma = 2.0\n[mhd]\nenabled = true\n")
-start = time.time()
-r = subprocess.run([VIRIAL, "run", params, "--threads", "1", "--out", os.path.join(work, "out")],
-                   capture_output=True, text=True, env=ENV)
-check(r.returncode == 0 and "capped" not in r.stderr,
-      "virial run with [mhd] to t = 0.1, no smoothing length capped (%.0f s): %s"
-      % (time.time() - start, r.stderr[-300:]))
-
-with h5py.File(os.path.join(work, "out", "snapshot_0001.h5"), "r") as snap:
-    g = snap["PartType0"]
-    x = g["Coordinates"][:, 0] - 0.5
-    v, b = g["Velocities"][:], g["MagneticFluxDensities"][:]
-    weight = g["Masses"][:] / g["Density"][:]
-    sph = {"rho": g["Density"][:], "v_x": v[:, 0], "v_y": v[:, 1], "B_y": b[:, 1],
-           "P": g["Pressure"][:]}
 grid = {"rho": wr[ref.RHO], "v_x": wr[ref.VX], "v_y": wr[ref.VY], "B_y": wr[ref.BY],
         "P": wr[ref.P]}
-
 N_BINS = 40
 edges = np.linspace(0.0, 1.0, N_BINS + 1)
-bin_p = np.digitize(x, edges) - 1
-inside = (bin_p >= 0) & (bin_p < N_BINS)
-bin_r = np.digitize(xr, edges) - 1
-count_r = np.bincount(bin_r, minlength=N_BINS)
-vol_p = np.bincount(bin_p[inside], weight[inside], N_BINS)
-check(vol_p.min() > 0, "every bin holds particles")
-l1 = {}
-for name, q in sph.items():
-    mean_p = np.bincount(bin_p[inside], (weight * q)[inside], N_BINS) / vol_p
-    mean_r = np.bincount(bin_r, grid[name], N_BINS) / count_r
-    l1[name] = float(np.mean(np.abs(mean_p - mean_r)))
-print("L1 at t = 0.1 over x - 0.5 in [0, 1]: " + ", ".join(f"{k} {e:.4f}" for k, e in l1.items()))
+
+
+def run_tube(dim, ic_args):
+    """The tube of `virial ic brio-wu IC_ARGS` run to T_END; returns the L1
+    errors of the bins and the particles' x - 0.5 and fields."""
+    ics = os.path.join(work, f"ics{dim}.h5")
+    r = subprocess.run([VIRIAL, "ic", "brio-wu", *ic_args, "-o", ics],
+                       capture_output=True, text=True, env=ENV)
+    check(r.returncode == 0, f"virial ic brio-wu {' '.join(ic_args)}: " + r.stderr[-200:])
+    params = os.path.join(work, "params.toml")
+    with open(params, "w") as fp:
+        fp.write(f'[ic]\nfile = "{ics}"\n[output]\ninterval = {T_END}\n[time]\nt_end = {T_END}\n'
+                 "[gravity]\nenabled = false\n[hydro]\ngamma = 2.0\n[mhd]\nenabled = true\n")
+    out = os.path.join(work, f"out{dim}")
+    start = time.time()
+    r = subprocess.run([VIRIAL, "run", params, "--threads", "1", "--out", out],
+                       capture_output=True, text=True, env=ENV)
+    check(r.returncode == 0 and "capped" not in r.stderr,
+          "%dD: virial run with [mhd] to t = 0.1, no smoothing length capped (%.0f s): %s"
+          % (dim, time.time() - start, r.stderr[-300:]))
+    with h5py.File(os.path.join(out, "snapshot_0001.h5"), "r") as snap:
+        g = snap["PartType0"]
+        x = g["Coordinates"][:, 0] - 0.5
+        # In 1D v_y is the velocity off the line (the third columns of 1.5D MHD).
+        v, b = g["Velocities"][:], g["MagneticFluxDensities"][:]
+        weight = g["Masses"][:] / g["Density"][:]
+        sph = {"rho": g["Density"][:], "v_x": v[:, 0], "v_y": v[:, 1], "B_y": b[:, 1],
+               "P": g["Pressure"][:]}
+    bin_p = np.digitize(x, edges) - 1
+    inside = (bin_p >= 0) & (bin_p < N_BINS)
+    bin_r = np.digitize(xr, edges) - 1
+    count_r = np.bincount(bin_r, minlength=N_BINS)
+    vol_p = np.bincount(bin_p[inside], weight[inside], N_BINS)
+    check(vol_p.min() > 0, f"{dim}D: every bin holds particles")
+    l1 = {}
+    for name, q in sph.items():
+        mean_p = np.bincount(bin_p[inside], (weight * q)[inside], N_BINS) / vol_p
+        mean_r = np.bincount(bin_r, grid[name], N_BINS) / count_r
+        l1[name] = float(np.mean(np.abs(mean_p - mean_r)))
+    print(f"{dim}D, N = {len(x)}: L1 at t = 0.1 over x - 0.5 in [0, 1]: "
+          + ", ".join(f"{k} {e:.4f}" for k, e in l1.items()), flush=True)
+    return l1, x[inside], {k: q[inside] for k, q in sph.items()}
+
+
+l1_1d, x_1d, sph_1d = run_tube(1, ["--dim", "1", "--n", "4500"])
+l1, x, sph = run_tube(3, ["--n", "25000", "--width", "0.125"])
 
 # Measured at N = 25 137 (docs/validation.md): rho 0.0106, v_x 0.0481,
 # v_y 0.0587, B_y 0.0311, P 0.0218; bounds about 1.28 x these (the run is
@@ -150,7 +163,16 @@ print("L1 at t = 0.1 over x - 0.5 in [0, 1]: " + ", ".join(f"{k} {e:.4f}" for k,
 # equation particles leave the window's bins empty by t = 0.1.
 bounds = {"rho": 0.0135, "v_x": 0.062, "v_y": 0.076, "B_y": 0.040, "P": 0.028}
 for name, bound in bounds.items():
-    check(l1[name] < bound, f"L1({name}) = {l1[name]:.4f} < {bound}")
+    check(l1[name] < bound, f"3D: L1({name}) = {l1[name]:.4f} < {bound}")
+# 1D, N = 4500 (docs/validation.md): rho 0.0032, v_x 0.0223, v_y 0.0293,
+# B_y 0.0140, P 0.0071 (N = 1125: 0.0064 / 0.0399 / 0.0417 / 0.0208 /
+# 0.0124; N = 18 000: 0.0023 / 0.0186 / 0.0268 / 0.0126 / 0.0058); bounds
+# about 1.3 x. Without the velocity off the line (its kick dropped) v_y stays
+# 0 against the reference's -1.58 behind the compound wave: L1 rho / v_x /
+# v_y / B_y / P 0.025 / 0.176 / 0.329 / 0.226 / 0.052, failing every bound.
+bounds_1d = {"rho": 0.0042, "v_x": 0.029, "v_y": 0.038, "B_y": 0.018, "P": 0.0092}
+for name, bound in bounds_1d.items():
+    check(l1_1d[name] < bound, f"1D: L1({name}) = {l1_1d[name]:.4f} < {bound}")
 
 if FIGURE:
     import matplotlib
@@ -158,14 +180,17 @@ if FIGURE:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 5, figsize=(17, 3.4))
-    for ax, name in zip(axes, sph):
-        ax.plot(x[inside], sph[name][inside], ".", ms=1, color="0.6", label="particles")
-        ax.plot(xr, grid[name], "k-", lw=0.8, label="reference (4000 cells)")
-        ax.set_xlabel("x - 0.5")
-        ax.set_title(f"{name}   L1 = {l1[name]:.4f}")
-    axes[0].legend(loc="lower left", fontsize=7, markerscale=6)
-    fig.suptitle(f"Brio-Wu, 3D SPMHD, N = {len(x)}, t = {T_END}")
+    fig, rows = plt.subplots(2, 5, figsize=(17, 6.6))
+    for axes, dim, xs, fields, errors in ((rows[0], 1, x_1d, sph_1d, l1_1d),
+                                          (rows[1], 3, x, sph, l1)):
+        for ax, name in zip(axes, fields):
+            ax.plot(xs, fields[name], ".", ms=1, color="0.6", label=f"particles ({dim}D)")
+            ax.plot(xr, grid[name], "k-", lw=0.8, label="reference (4000 cells)")
+            ax.set_xlabel("x - 0.5")
+            ax.set_title(f"{dim}D {name}   L1 = {errors[name]:.4f}")
+        axes[0].legend(loc="lower left", fontsize=7, markerscale=6)
+    fig.suptitle(f"Brio-Wu, SPMHD at t = {T_END}, particles in the window: 1D (1.5D) "
+                 f"{len(x_1d)}, 3D {len(x)}")
     fig.tight_layout()
     fig.savefig(FIGURE, dpi=110)
 
