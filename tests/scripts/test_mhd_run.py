@@ -2,7 +2,7 @@
 """Runs with [mhd] (docs/physics.md §30) through the command line: the
 input error of a field in the ICs of a run without [mhd], and a 1D run; the
 circularly polarised Alfven wave of `virial ic alfven-wave` run for half a
-period: statistics.txt ends with E_mag and keeps E_tot (which holds it),
+period (and its 2D version, 2.5D MHD, through a restart): statistics.txt ends with E_mag and keeps E_tot (which holds it),
 the snapshots carry MagneticFluxDensities and DivergenceCleaningField (read
 by python/virial), the field is the travelling wave's; a run stopped by
 SIGTERM and continued with `virial restart` ends bit-identical to the
@@ -102,6 +102,27 @@ a, c = gas_of([os.path.join(ref, final)]), gas_of([os.path.join(cut, final)])
 differ = [k for k in a if not np.array_equal(a[k], c[k])]
 check(not differ, f"restart with [mhd]: the final gas bit-identical (differ: {differ})")
 
+# 2.5D: the 2D wave's v_z and B_z (Velocities' and MagneticFluxDensities'
+# third columns) through a checkpoint (format 11: vel_out) bit for bit.
+ics2 = os.path.join(work, "wave2.h5")
+r = virial("ic", "alfven-wave", "--dim", "2", "--n", "256", "-o", ics2)
+check(r.returncode == 0, "virial ic alfven-wave --dim 2: " + r.stderr[-200:])
+write_params(ics2)
+ref2, cut2 = os.path.join(work, "ref2"), os.path.join(work, "cut2")
+r = virial("run", params, "--threads", "1", "--out", ref2)
+check(r.returncode == 0, "the 2D wave runs: " + r.stderr[-300:])
+status, early, r = interrupt_and_restart(VIRIAL, params, cut2, 20, final)
+check(status == 3 and early and r.returncode == 0,
+      f"2D: SIGTERM and virial restart (status {status}): {r.stderr[-300:]}")
+a2, c2 = gas_of([os.path.join(ref2, final)]), gas_of([os.path.join(cut2, final)])
+differ = [k for k in a2 if not np.array_equal(a2[k], c2[k])]
+with h5py.File(os.path.join(ref2, final), "r") as f:
+    v_z = f["PartType0/Velocities"][:, 2]
+# Measured |v_z| up to 0.100 (the wave's amplitude): the column is evolved.
+check(not differ and np.abs(v_z).max() > 0.05,
+      f"2D restart bit-identical (differ: {differ}), v_z up to {np.abs(v_z).max():.3f}")
+
+write_params(ics)  # the 3D wave again
 if shutil.which("mpirun"):
     two = os.path.join(work, "two")
     r = subprocess.run(["mpirun", "-np", "2", VIRIAL, "run", params, "--threads", "1", "--out",
