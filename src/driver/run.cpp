@@ -389,6 +389,31 @@ void resolve_ic_units(RunParams& p, const UnitSystem& file) {
   p.resolve_units();
 }
 
+//! hydro.gamma against the adiabatic index the IC file was written with (the
+//! unit exponents of its PartType0/Entropy, docs/interface.md): adopted when
+//! hydro.gamma is not given; a given one that differs is kept (a run may
+//! change the gas's index on purpose), with a warning, as the pressures
+//! then differ from the generator's P = (gamma - 1) rho u. Returns the line
+//! to print (empty: nothing to say).
+std::string resolve_ic_gamma(RunParams& p, const io::SnapshotMeta& file) {
+  if (!p.hydro.enabled || !file.gamma_in_file) return "";
+  const std::string what = "the IC file '" + p.ic.file + "'";
+  if (!p.was_given("hydro.gamma")) {
+    const bool changed = std::abs(file.gamma - p.hydro.gamma) > 1e-9 * p.hydro.gamma;
+    p.hydro.gamma = file.gamma;
+    return changed ? "virial: hydro.gamma = " + format_double(file.gamma) + " from " + what +
+                         " (its Entropy units), as hydro.gamma is not given"
+                   : "";
+  }
+  if (p.hydro.eos != "adiabatic" || std::abs(file.gamma - p.hydro.gamma) <= 1e-6 * p.hydro.gamma)
+    return "";
+  return "virial: warning: hydro.gamma = " + format_double(p.hydro.gamma) + " but " + what +
+         " was written for gamma = " + format_double(file.gamma) +
+         " (its Entropy units): its pressures (gamma - 1) rho u change by the factor " +
+         format_double(std::round(1e4 * (p.hydro.gamma - 1) / (file.gamma - 1)) / 1e4) +
+         "; drop hydro.gamma to run the file's gas";
+}
+
 template <int Dim>
 int run_new_dim(const RunParams& params_in, const std::string& out_dir,
                 const parallel::Communicator& comm, bool overwrite) {
@@ -400,6 +425,10 @@ int run_new_dim(const RunParams& params_in, const std::string& out_dir,
   // that params-used.toml and the checkpoint say what was used.
   RunParams params = params_in;
   resolve_ic_units(params, ic.meta.units);
+  const std::string gamma_line = resolve_ic_gamma(params, ic.meta);
+  if (!gamma_line.empty() && comm.is_root())
+    std::fprintf(gamma_line.starts_with("virial: warning") ? stderr : stdout, "%s\n",
+                 gamma_line.c_str());
   const std::string adopted = adopt_ic_softening(params, ic.meta.softening);
   if (!adopted.empty() && comm.is_root()) std::printf("%s\n", adopted.c_str());
   params.hydro.n_ngb = params.hydro.neighbours(Dim);

@@ -41,6 +41,9 @@ struct SnapshotMeta {
   //! rho^gamma) depend on it. Runs set hydro.gamma, `virial ic` the problem's;
   //! read_particles recovers it from the Entropy units of our own files.
   double gamma = 5.0 / 3.0;
+  //! True when read_particles found gamma in the file (the Entropy units);
+  //! false for files of other codes and files without gas.
+  bool gamma_in_file = false;
   //! Cosmology attributes Omega0, OmegaLambda, HubbleParam (GADGET header;
   //! Omega0 = 0: not a cosmological file).
   double omega0 = 0, omega_lambda = 0, hubble_param = 1;

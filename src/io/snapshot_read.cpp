@@ -372,7 +372,10 @@ OpenFile<Dim> open_checked(const std::string& path, bool allow_pieces) {
                      " particles of type " + std::to_string(t) +
                      " (fix the header or the dataset)");
   }
-  out.meta.gamma = gamma_from_entropy_units(file.get(), Dim).value_or(out.meta.gamma);
+  if (const std::optional<double> g = gamma_from_entropy_units(file.get(), Dim)) {
+    out.meta.gamma = *g;
+    out.meta.gamma_in_file = true;
+  }
   return out;
 }
 

@@ -21,7 +21,9 @@ using P = HydroParams;
 // clang-format off
 const std::array kRows{
   param_row<&P::enabled>("enabled", any_value(), "compute SPH forces on gas"),
-  param_row<&P::gamma>("gamma", open_closed(1, 10), "adiabatic index"),
+  param_row<&P::gamma>("gamma", open_closed(1, 10),
+                       "adiabatic index (not given: the IC file's, from the Entropy units of "
+                       "virial's files; 5/3 for other files)"),
   param_row<&P::kernel>("kernel", any_value(), "SPH kernel (docs/physics.md §2)", kKernelNames),
   param_row<&P::n_ngb>("n_ngb", closed(0, 10000),
       "neighbour number of the h constraint c_D h^D rho = N_ngb m (docs/physics.md §3); 0 = the kernel's "
