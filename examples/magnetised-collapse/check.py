@@ -18,7 +18,13 @@ Checks:
     medium, no more than its particles' support radius (2.4e16 cm), and the
     measured torque is 0.58 and 0.25 of the analytic one: reported, not
     checked;
-  - fragmentation: without a field the cloud forms a binary or more;
+  - fragmentation: every run forms a binary or more (Price & Bate 2007,
+    MNRAS 377, 77: strongly perturbed cores fragment into wide binaries
+    even with quite strong fields), and the separation of the first two
+    sinks when the second forms falls as the field grows (mu = 5 < 10 < 20
+    < no field; Wurster, Price & Bate 2017, arXiv:1612.02016: in
+    super-critical ideal MHD a stronger field gives a smaller initial binary
+    separation; measured 7.08, 7.50, 7.86 and 7.97e15 cm);
   - the divergence error: the mass-weighted mean of h |div B| / |B| (h the
     support radius) over gas above 1e-15 g/cm^3 at 1.40 t_ff is below 0.3
     (measured 0.193-0.232: a bound against regressions; the cleaning itself
@@ -92,6 +98,20 @@ def braking_torque(series_dir, label, t0=0.2, t1=0.5):
     rho_medium = 1.0 / (4.0 / 3.0 * np.pi * RADIUS**3) / CONTRAST
     expected = np.pi * b0 * OMEGA * RADIUS**4 * np.sqrt(rho_medium / MU0)
     return loss[label] - loss["hydro"], expected
+
+
+def first_pair_separation(run):
+    """The distance [cm] between the first two sinks in the row of sinks.txt
+    where the second one appears (inf: fewer than two)."""
+    rows = np.loadtxt(os.path.join(run, "sinks.txt"), comments="#", ndmin=2)
+    ids = list(dict.fromkeys(rows[:, 2].astype(int)))  # IDs in order of appearance
+    if len(ids) < 2:
+        return np.inf
+    second = rows[rows[:, 2] == ids[1]][0]
+    at = rows[(rows[:, 0] == second[0]) & (rows[:, 2] == ids[0])]
+    if not len(at):
+        return np.inf
+    return float(np.linalg.norm(at[0, 4:7] - second[4:7])) * 1e16
 
 
 def divergence_error(snapshot):
@@ -175,7 +195,13 @@ def main(series_dir):
     check("the braking torque falls with the field (mu = 5 > 10 > 20 > 0)",
           torques["mu5"] > torques["mu10"] > torques["mu20"] > 0,
           ", ".join(f"{torques[k]:.3e}" for k in ("mu5", "mu10", "mu20")))
-    check("no field: a binary or more", n_end["hydro"] >= 2, f"{n_end['hydro']} sinks")
+    check("every run: a binary or more", min(n_end.values()) >= 2,
+          ", ".join(f"{n_end[k]}" for k, _ in RUNS))
+    separation = {label: first_pair_separation(os.path.join(series_dir, label))
+                  for label, _ in RUNS}
+    check("the first pair's separation falls with the field (mu = 5 < 10 < 20 < no field)",
+          separation["mu5"] < separation["mu10"] < separation["mu20"] < separation["hydro"]
+          < np.inf, ", ".join(f"{separation[k]:.3e} cm" for k in ("mu5", "mu10", "mu20", "hydro")))
     for label, name in RUNS[1:]:
         snaps, _ = snapshots_to_end(os.path.join(series_dir, label))
         err = divergence_error(snaps[-1])
