@@ -163,40 +163,38 @@ class DensitySolver {
     const double f = out.capped ? 1.0 : grad_h_factor(h, ds.rho, ds.drho_dh, Dim);
     out.clamped = !out.capped && grad_h_clamped(h, ds.rho, ds.drho_dh, Dim);
     s_.grad_h[i] = f;
+    // One loop over the neighbours within h for div v, curl v and the shear
+    // limiter's sums (each sum in the same order as in loops of its own).
     VelocitySums vs;
-    const Vec<Dim> vi = s_.vel[i];
-    const double hinv = 1.0 / h;
-    const double dnorm = K::dw_norm(hinv);
-    for (std::size_t k = 0; k < w.r.size(); ++k) {
-      if (w.r[k] >= h || w.r[k] == 0.0) continue;
-      const std::uint32_t j = w.j[k];
-      add_velocity_pair<K, Dim>(vs, b_.separation(x, s_.pos[j]), Vec<Dim>(vi - s_.vel[j]), w.r[k],
-                                w.m[k], hinv, dnorm);
-    }
-    s_.div_v[i] = -f / ds.rho * vs.div;
-    s_.curl_v[i] = f / ds.rho * vs.curl.norm();
-    s_.visc_limiter[i] = shear_limiter(i, x, vi, h, f, ds.rho, w);
-    if (!neighbours_.empty()) mark_neighbours(h, w);
-    return out;
-  }
-
-  //! CD10's limiter xi_i (sph/cullen_dehnen.hpp) of particle i at h: its
-  //! velocity gradient, grad-h corrected as div v, and R_i from the signs of
-  //! the neighbours' div v at their last viscosity update (div_v_prev, which
-  //! no density pass changes: the result does not depend on the order). In
-  //! comoving runs div v has the Hubble flow (the physical one times a^2, on
-  //! the scale of the shear of p, which the isotropic Hubble flow lacks).
-  double shear_limiter(std::uint32_t i, const Vec<Dim>& x, const Vec<Dim>& vi, double h, double f,
-                       double rho, const Scratch<Dim>& w) const {
     ShearSums<Dim> ss;
+    const Vec<Dim> vi = s_.vel[i];
     const double hinv = 1.0 / h;
     const double dnorm = K::dw_norm(hinv);
     for (std::size_t k = 0; k < w.r.size(); ++k) {
       if (w.r[k] >= h) continue;
       const std::uint32_t j = w.j[k];
-      add_shear_pair<K, Dim>(ss, b_.separation(x, s_.pos[j]), Vec<Dim>(vi - s_.vel[j]), w.r[k],
-                             w.m[k], hinv, dnorm, s_.div_v_prev[j]);
+      const Vec<Dim> dx = b_.separation(x, s_.pos[j]);
+      const Vec<Dim> dv = vi - s_.vel[j];
+      if (w.r[k] != 0.0) add_velocity_pair<K, Dim>(vs, dx, dv, w.r[k], w.m[k], hinv, dnorm);
+      add_shear_pair<K, Dim>(ss, dx, dv, w.r[k], w.m[k], hinv, dnorm, s_.div_v_prev[j]);
     }
+    s_.div_v[i] = -f / ds.rho * vs.div;
+    s_.curl_v[i] = f / ds.rho * vs.curl.norm();
+    s_.visc_limiter[i] = shear_limiter(i, h, f, ds.rho, ss);
+    if (!neighbours_.empty()) mark_neighbours(h, w);
+    return out;
+  }
+
+  //! CD10's limiter xi_i (sph/cullen_dehnen.hpp) of particle i at h from
+  //! its shear sums: its velocity gradient, grad-h corrected as div v, and
+  //! R_i from the signs of the neighbours' div v at their last viscosity
+  //! update (div_v_prev, which no density pass changes: the result does not
+  //! depend on the order). In comoving runs div v has the Hubble flow (the
+  //! physical one times a^2, on the scale of the shear of p, which the
+  //! isotropic Hubble flow lacks).
+  double shear_limiter(std::uint32_t i, double h, double f, double rho,
+                       const ShearSums<Dim>& ss) const {
+    const double hinv = 1.0 / h;
     const Eigen::Matrix<double, Dim, Dim> V = (-f / rho) * ss.grad;
     const double R = K::w_norm(hinv) * ss.sign_w / rho;
     return cd_limiter(comoving_.div_v_with_hubble_flow<Dim>(s_.div_v[i]), R,
