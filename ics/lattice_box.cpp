@@ -20,11 +20,12 @@ void check_lattice_options(const std::string& problem, std::size_t n, std::size_
 }
 
 template <int Dim>
-InitialConditions<Dim> magnetised_lattice_box(
-    const Vec<Dim>& size, const std::array<int, Dim>& counts, double spacing, double rho,
-    double pressure, double gamma, double n_ngb,
-    const std::function<Vec3(const Vec<Dim>&)>& velocity,
-    const std::function<Vec3(const Vec<Dim>&)>& field) {
+InitialConditions<Dim> magnetised_lattice_box(const Vec<Dim>& size,
+                                              const std::array<int, Dim>& counts, double spacing,
+                                              double rho, double pressure, double gamma,
+                                              double n_ngb,
+                                              const std::function<Vec3(const Vec<Dim>&)>& velocity,
+                                              const std::function<Vec3(const Vec<Dim>&)>& field) {
   InitialConditions<Dim> ic;
   ic.box = Box<Dim>{true, size};
   ic.gamma = gamma;

@@ -24,10 +24,11 @@ void check_lattice_options(const std::string& problem, std::size_t n, std::size_
 //! OutOfPlane, which takes v's components out of the plane), h for n_ngb
 //! (0: default_n_ngb(Dim)); IDs 1..N.
 template <int Dim>
-InitialConditions<Dim> magnetised_lattice_box(
-    const Vec<Dim>& size, const std::array<int, Dim>& counts, double spacing, double rho,
-    double pressure, double gamma, double n_ngb,
-    const std::function<Vec3(const Vec<Dim>&)>& velocity,
-    const std::function<Vec3(const Vec<Dim>&)>& field);
+InitialConditions<Dim> magnetised_lattice_box(const Vec<Dim>& size,
+                                              const std::array<int, Dim>& counts, double spacing,
+                                              double rho, double pressure, double gamma,
+                                              double n_ngb,
+                                              const std::function<Vec3(const Vec<Dim>&)>& velocity,
+                                              const std::function<Vec3(const Vec<Dim>&)>& field);
 
 }  // namespace virial::ics

@@ -32,11 +32,10 @@ InitialConditions<2> orszag_tang(const OrszagTangOptions& opt) {
   const int k = nearest_lattice_side(static_cast<double>(opt.n), 2);
   const double rho = 25 / (36 * std::numbers::pi);
   const double pressure = 5 / (12 * std::numbers::pi);
-  InitialConditions<2> ic =
-      magnetised_lattice_box<2>(Vec<2>(1.0, 1.0), {k, k}, 1.0 / k, rho, pressure, opt.gamma,
-                                opt.n_ngb,
-                                [](const Vec<2>& x) { return to_vec3<2>(orszag_tang_velocity(x)); },
-                                [](const Vec<2>& x) { return to_vec3<2>(orszag_tang_field(x)); });
+  InitialConditions<2> ic = magnetised_lattice_box<2>(
+      Vec<2>(1.0, 1.0), {k, k}, 1.0 / k, rho, pressure, opt.gamma, opt.n_ngb,
+      [](const Vec<2>& x) { return to_vec3<2>(orszag_tang_velocity(x)); },
+      [](const Vec<2>& x) { return to_vec3<2>(orszag_tang_field(x)); });
   std::ostringstream d;
   d << "orszag-tang 2D, gamma " << opt.gamma
     << ", code units (mu_0 = 1): periodic unit box, rho = 25/(36 pi), P = 5/(12 pi), "

@@ -509,8 +509,8 @@ class ParticleStore {
     magnetic_field("psi_half", "", "psi / c_h after the opening half-kick", dims_b, s.psi_half);
     magnetic_field("div_b", "MagneticDivergences", "div B of the last force pass",
                    {dims_b.length - 1, dims_b.mass, dims_b.time}, s.div_b);
-    auto out_of_plane = [&](std::string_view member, std::string_view description,
-                            Dimensions dims, auto& v) {
+    auto out_of_plane = [&](std::string_view member, std::string_view description, Dimensions dims,
+                            auto& v) {
       f(FieldInfo{member, "", description, dims, FS::GasOnly, false, {}, FieldGroup::OutOfPlane},
         v);
     };
@@ -518,8 +518,7 @@ class ParticleStore {
                  s.vel_out);
     out_of_plane("acc_out", "Magnetic acceleration out of the run's dimensions", {1, 0, -2},
                  s.acc_out);
-    out_of_plane("vel_out_half", "vel_out after the opening half-kick", {1, 0, -1},
-                 s.vel_out_half);
+    out_of_plane("vel_out_half", "vel_out after the opening half-kick", {1, 0, -1}, s.vel_out_half);
   }
 };
 

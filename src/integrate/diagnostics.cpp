@@ -21,8 +21,8 @@ Conserved measure(const ParticleStore<Dim>& s, std::span<const double> potential
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double m = s.mass[i];
     const Vec3 x = to_vec3<Dim>(s.pos[i]);
-    const Vec3 v = out_of_plane ? Vec3(to_vec3<Dim>(s.vel[i]) + s.vel_out[i])
-                                : to_vec3<Dim>(s.vel[i]);
+    const Vec3 v =
+        out_of_plane ? Vec3(to_vec3<Dim>(s.vel[i]) + s.vel_out[i]) : to_vec3<Dim>(s.vel[i]);
     c.E_kin += 0.5 * m * v.squaredNorm();
     c.mass += m;
     c.n_sinks += s.type[i] == ParticleType::Sink;

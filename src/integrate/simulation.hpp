@@ -233,7 +233,7 @@ class Simulation {
   struct MagneticGhost {
     double b[3];
     double psi;
-    std::array<double, Dim < 3 ? 3 : 0> v_out;  //!< the velocity out of a 1D / 2D run's plane
+    std::array < double, Dim<3 ? 3 : 0> v_out;  //!< the velocity out of a 1D / 2D run's plane
   };
   MagneticGhost magnetic_ghost(std::size_t i) const {
     MagneticGhost m{};

@@ -25,9 +25,9 @@ namespace virial::mhd {
 //! What a pair term needs of one particle.
 struct MagneticState {
   Vec3 b = Vec3::Zero();  //!< B
-  double stress = 0;              //!< f / (mu_0 rho^2): B B's share of S / rho^2
-  double resist = 0;              //!< f / rho^2
-  double clean = 0;               //!< f psi / rho^2 with psi = c_h (psi / c_h)
+  double stress = 0;      //!< f / (mu_0 rho^2): B B's share of S / rho^2
+  double resist = 0;      //!< f / rho^2
+  double clean = 0;       //!< f psi / rho^2 with psi = c_h (psi / c_h)
 };
 
 //! The sums over one target's pairs.
@@ -36,18 +36,18 @@ struct MagneticSums {
   Vec3 induction = Vec3::Zero();    //!< sum m_b g_a [v_ab (B_a . rhat) - B_a w]
   Vec3 resistive = Vec3::Zero();    //!< sum m_b v_sig,B (f g / rho^2)_ab (B_a - B_b)
   Vec3 grad_psi = Vec3::Zero();     //!< sum m_b (clean_a g_a + clean_b g_b) rhat
-  double div_b_symmetric = 0;   //!< sum m_b (stress_a g_a B_a + stress_b g_b B_b) . rhat
-  double div_b_difference = 0;  //!< sum m_b g_a (B_a - B_b) . rhat
-  double heating = 0;           //!< sum m_b v_sig,B (f g / rho^2)_ab |B_a - B_b|^2
+  double div_b_symmetric = 0;       //!< sum m_b (stress_a g_a B_a + stress_b g_b B_b) . rhat
+  double div_b_difference = 0;      //!< sum m_b g_a (B_a - B_b) . rhat
+  double heating = 0;               //!< sum m_b v_sig,B (f g / rho^2)_ab |B_a - B_b|^2
 };
 
 //! The rates of one target after its pairs.
 struct MagneticRates {
   Vec3 acc = Vec3::Zero();    //!< the anisotropic stress and the correction [L/T^2]
   Vec3 db_dt = Vec3::Zero();  //!< dB/dt
-  double div_b = 0;                   //!< div B, difference form
-  double dpsi_dt = 0;                 //!< d(psi / c_h)/dt
-  double du_dt = 0;                   //!< resistive heating [L^2/T^3] (>= 0)
+  double div_b = 0;           //!< div B, difference form
+  double dpsi_dt = 0;         //!< d(psi / c_h)/dt
+  double du_dt = 0;           //!< resistive heating [L^2/T^3] (>= 0)
 };
 
 //! No magnetic field: the force pass compiles no magnetic term.
@@ -108,8 +108,7 @@ struct IdealMhd {
   //! factor, h: its support radius, div_v: its velocity divergence,
   //! psi_over_ch and v_fast as given to state().
   MagneticRates finish(const MagneticSums& s, const MagneticState& a, double rho, double p,
-                       double f, double h, double div_v, double psi_over_ch,
-                       double v_fast) const {
+                       double f, double h, double div_v, double psi_over_ch, double v_fast) const {
     MagneticRates r;
     // Borve, Omang & Trulsen (2001): subtract B_a times the symmetric div B
     // where the field dominates (beta < 2), none above beta = 10, linear

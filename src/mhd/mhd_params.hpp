@@ -29,5 +29,4 @@ struct MhdParams {
   void validate() const;
 };
 
-
 }  // namespace virial::mhd

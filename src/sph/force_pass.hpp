@@ -152,8 +152,8 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
                   // velocities out of the plane, which rhat has none of.
                   Vec3 dv3 = to_vec3<Dim>(dv);
                   if constexpr (Dim < 3) dv3 += s.vel_out[i] - s.vel_out[j];
-                  M::add_pair(field_sums, magnetic[i], magnetic[j], to_vec3<Dim>(dx * rinv), dv3,
-                              w, pt.dw_a, pt.dw_b, mj);
+                  M::add_pair(field_sums, magnetic[i], magnetic[j], to_vec3<Dim>(dx * rinv), dv3, w,
+                              pt.dw_a, pt.dw_b, mj);
                 }
               }
               if (limiter)

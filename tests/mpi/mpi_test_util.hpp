@@ -193,8 +193,7 @@ struct WorstDiff {
 //! `length` (the problem's scale), velocities and accelerations relative to
 //! the reference's largest, densities and entropies relative (gas).
 template <int Dim>
-WorstDiff compare_by_id(const ParticleStore<Dim>& s, const ParticleStore<Dim>& ref,
-                        double length) {
+WorstDiff compare_by_id(const ParticleStore<Dim>& s, const ParticleStore<Dim>& ref, double length) {
   std::unordered_map<std::uint64_t, std::size_t> at;
   for (std::size_t i = 0; i < ref.size(); ++i) at[ref.id[i]] = i;
   double v_max = 0, a_max = 0;

@@ -50,7 +50,8 @@ void alfven_wave_matches_one_process() {
       const std::size_t j = at.at(s.id[i]);
       worst_b = std::max(worst_b, (s.b_field[i] - r.b_field[j]).norm());
       worst_psi = std::max(worst_psi, std::abs(s.psi[i] - r.psi[j]));
-      if constexpr (Dim < 3) worst_v_out = std::max(worst_v_out, (s.vel_out[i] - r.vel_out[j]).norm());
+      if constexpr (Dim < 3)
+        worst_v_out = std::max(worst_v_out, (s.vel_out[i] - r.vel_out[j]).norm());
       b_max = std::max(b_max, r.b_field[j].norm());
     }
     worst.take(compare_by_id(sim.store(), ref.store(), 1.0));
