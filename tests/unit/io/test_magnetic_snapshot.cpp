@@ -31,20 +31,51 @@ ParticleStore<Dim> magnetised_store(unsigned seed) {
   return s;
 }
 
-TEST(MagneticSnapshot, TheFieldRoundTripsBitForBit) {
+// B and psi come back bit for bit into a store that holds the group. In 1D
+// and 2D (1.5D / 2.5D MHD) B keeps its three components, and the gas
+// velocities out of the plane, the columns d >= Dim of Velocities, come back
+// into a store that holds OutOfPlane.
+template <int Dim>
+void round_trip() {
   test::TempDir dir;
-  const ParticleStore<3> s = magnetised_store<3>(3);
-  write_snapshot(dir.file("b.hdf5"), s, Box<3>::cubic(1.0), SnapshotMeta{});
-  const Loaded<3> in = read_particles<3>(dir.file("b.hdf5"));
+  const std::string path = dir.file("b.hdf5");
+  ParticleStore<Dim> s = magnetised_store<Dim>(5);
+  if constexpr (Dim < 3) {
+    s.hold(FieldGroup::OutOfPlane);
+    std::mt19937_64 rng(6);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t i = 0; i < s.size(); ++i)
+      for (int d = Dim; d < 3; ++d) {
+        s.b_field[i][d] = u(rng);
+        if (s.type[i] == ParticleType::Gas) s.vel_out[i][d] = u(rng);
+      }
+  }
+  write_snapshot(path, s, Box<Dim>::cubic(1.0), SnapshotMeta{});
+  std::vector<double> v(s.size() * 3);
+  {
+    h5::QuietErrors q;
+    h5::Handle file = h5::open_readonly(path);
+    h5::read_dataset(file.get(), "/PartType0/Velocities", H5T_NATIVE_DOUBLE, v.data());
+  }
+  const Loaded<Dim> in = read_particles<Dim>(path);
   ASSERT_TRUE(in.store.holds(FieldGroup::Magnetic));
+  EXPECT_EQ(in.store.holds(FieldGroup::OutOfPlane), Dim < 3);
   std::size_t k = 0;  // gas first in both
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.type[i] != ParticleType::Gas) continue;
     EXPECT_EQ(in.store.b_field[k], s.b_field[i]) << i;
     EXPECT_EQ(in.store.psi[k], s.psi[i]) << i;
+    if constexpr (Dim < 3) {
+      EXPECT_EQ(in.store.vel_out[k], s.vel_out[i]) << i;
+      for (int d = Dim; d < 3; ++d) EXPECT_EQ(v[3 * k + d], s.vel_out[i][d]) << i;
+    }
     ++k;
   }
   EXPECT_EQ(k, 40u);
+}
+
+TEST(MagneticSnapshot, TheFieldRoundTripsBitForBit) {
+  round_trip<3>();
 }
 
 TEST(MagneticSnapshot, NoFieldGroupNoDatasets) {
@@ -60,48 +91,12 @@ TEST(MagneticSnapshot, NoFieldGroupNoDatasets) {
   EXPECT_FALSE(read_particles<3>(dir.file("plain.hdf5")).store.holds(FieldGroup::Magnetic));
 }
 
-// 1D and 2D (1.5D / 2.5D MHD): B keeps its three components, and the gas
-// velocities out of the plane are the columns d >= Dim of Velocities; both
-// come back bit for bit into a store that holds OutOfPlane.
-template <int Dim>
-void out_of_plane_round_trip() {
-  test::TempDir dir;
-  const std::string path = dir.file("b.hdf5");
-  ParticleStore<Dim> s = magnetised_store<Dim>(5);
-  s.hold(FieldGroup::OutOfPlane);
-  std::mt19937_64 rng(6);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (std::size_t i = 0; i < s.size(); ++i)
-    for (int d = Dim; d < 3; ++d) {
-      s.b_field[i][d] = u(rng);
-      if (s.type[i] == ParticleType::Gas) s.vel_out[i][d] = u(rng);
-    }
-  write_snapshot(path, s, Box<Dim>::cubic(1.0), SnapshotMeta{});
-  std::vector<double> v(s.size() * 3);
-  {
-    h5::QuietErrors q;
-    h5::Handle file = h5::open_readonly(path);
-    h5::read_dataset(file.get(), "/PartType0/Velocities", H5T_NATIVE_DOUBLE, v.data());
-  }
-  const Loaded<Dim> in = read_particles<Dim>(path);
-  ASSERT_TRUE(in.store.holds(FieldGroup::OutOfPlane));
-  std::size_t k = 0;  // gas first in both
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.type[i] != ParticleType::Gas) continue;
-    EXPECT_EQ(in.store.b_field[k], s.b_field[i]) << i;
-    EXPECT_EQ(in.store.vel_out[k], s.vel_out[i]) << i;
-    for (int d = Dim; d < 3; ++d) EXPECT_EQ(v[3 * k + d], s.vel_out[i][d]) << i;
-    ++k;
-  }
-  EXPECT_EQ(k, 40u);
-}
-
 TEST(MagneticSnapshot, OneDimensionKeepsTheComponentsOffTheLine) {
-  out_of_plane_round_trip<1>();
+  round_trip<1>();
 }
 
 TEST(MagneticSnapshot, TwoDimensionsKeepTheComponentsOutOfThePlane) {
-  out_of_plane_round_trip<2>();
+  round_trip<2>();
 }
 
 }  // namespace
