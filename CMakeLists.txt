@@ -119,6 +119,9 @@ target_compile_options(virial_gravity PRIVATE -fno-math-errno -mprefer-vector-wi
 # Ideal MHD's parameters and pair terms, which the hydro force pass evaluates.
 virial_module(mhd src/mhd virial_core)
 virial_module(sph src/sph virial_tree virial_mhd)
+# sqrt without errno (results unchanged) lets the density pass's distance
+# loops vectorise.
+target_compile_options(virial_sph PRIVATE -fno-math-errno)
 virial_module(io src/io virial_core hdf5::hdf5)
 # cosmology: the Friedmann background and the comoving drift/kick integrals.
 virial_module(cosmology src/cosmology virial_core)

@@ -22,6 +22,7 @@
 //!   finite when only coincident particles lie inside h.
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -189,8 +190,20 @@ void add_velocity_pair(VelocitySums& s, const Vec<Dim>& dx, const Vec<Dim>& dv, 
 //! with s_j the neighbour's div v at its last viscosity update (self included).
 template <int Dim>
 struct ShearSums {
-  Eigen::Matrix<double, Dim, Dim> grad = Eigen::Matrix<double, Dim, Dim>::Zero();
+  //! sum_j m_j dv_j[a] grad W[b] at [a * Dim + b]. Plain doubles, not an
+  //! Eigen matrix: the compiler keeps them in registers over the neighbour
+  //! loop, where the matrix's packet updates were spilled and reloaded with a
+  //! store-forwarding stall on every pair (a sixth of the density pass).
+  std::array<double, Dim * Dim> grad{};
   double sign_w = 0.0;  //!< sum sign(s_j) m_j w(q_j) (times w_norm: rho_i R_i)
+
+  //! The gradient sum as a matrix, (a, b) = grad[a * Dim + b].
+  Eigen::Matrix<double, Dim, Dim> grad_matrix() const {
+    Eigen::Matrix<double, Dim, Dim> g;
+    for (int a = 0; a < Dim; ++a)
+      for (int b = 0; b < Dim; ++b) g(a, b) = grad[a * Dim + b];
+    return g;
+  }
 };
 
 //! Accumulates one particle within h (r = 0: itself, no gradient term).
@@ -199,7 +212,13 @@ void add_shear_pair(ShearSums<Dim>& s, const Vec<Dim>& dx, const Vec<Dim>& dv, d
                     double hinv, double dnorm, double s_j) {
   const double sign = s_j > 0 ? 1.0 : s_j < 0 ? -1.0 : 0.0;
   s.sign_w += sign * m * K::w_q(r * hinv);
-  if (r > 0) s.grad += (m * dnorm * K::dw_q(r * hinv) / r) * dv * dx.transpose();
+  if (r > 0) {
+    const double g = m * dnorm * K::dw_q(r * hinv) / r;
+    for (int a = 0; a < Dim; ++a) {
+      const double g_dv = g * dv[a];
+      for (int b = 0; b < Dim; ++b) s.grad[a * Dim + b] += g_dv * dx[b];
+    }
+  }
 }
 
 //! tr(S S^T) of the traceless symmetric part S of the velocity gradient V [1/T^2].

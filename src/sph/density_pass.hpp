@@ -195,7 +195,7 @@ class DensitySolver {
   double shear_limiter(std::uint32_t i, double h, double f, double rho,
                        const ShearSums<Dim>& ss) const {
     const double hinv = 1.0 / h;
-    const Eigen::Matrix<double, Dim, Dim> V = (-f / rho) * ss.grad;
+    const Eigen::Matrix<double, Dim, Dim> V = (-f / rho) * ss.grad_matrix();
     const double R = K::w_norm(hinv) * ss.sign_w / rho;
     return cd_limiter(comoving_.div_v_with_hubble_flow<Dim>(s_.div_v[i]), R,
                       traceless_shear2<Dim>(V));

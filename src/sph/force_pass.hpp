@@ -112,12 +112,13 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
               [[maybe_unused]] double du_cond = 0.0, lap_u = 0.0;
               [[maybe_unused]] mhd::MagneticSums field_sums;
               // The pairs among the (gas-only) candidates, branch-free: about a
-              // third pass, unpredictably.
+              // third pass, unpredictably. h_j from the store's array (state[j].h
+              // is the same value), 8 bytes a candidate instead of a 56-byte state.
               pair.resize(cand.size());
               std::size_t np = 0;
               for (const std::uint32_t j : cand) {
                 const double r2 = box.separation(xi, s.pos[j]).squaredNorm();
-                const double hij = std::max(a.h, state[j].h);
+                const double hij = std::max(a.h, s.h[j]);
                 pair[np] = j;
                 np += (r2 < hij * hij) & (r2 > 0.0) & (j != i);
               }

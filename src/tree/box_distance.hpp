@@ -19,8 +19,12 @@ inline double box_gap2(const Vec<Dim>& L, const Vec<Dim>& c, const Vec<Dim>& w, 
     if constexpr (Periodic) {
       if (d > 0.5 * L[a]) d = L[a] - d;
     }
-    const double g = d - w[a] - qw[a];
-    if (g > 0.0) g2 += g * g;
+    // max(x, 0) as (x + |x|) / 2, exact in both cases: the candidate filters'
+    // outcome is unpredictable, and the compiler turns `if (x > 0)` and even
+    // std::max here into a branch.
+    const double x = d - w[a] - qw[a];
+    const double g = 0.5 * (x + std::abs(x));
+    g2 += g * g;
   }
   return g2;
 }
