@@ -414,6 +414,30 @@ std::string resolve_ic_gamma(RunParams& p, const io::SnapshotMeta& file) {
          "; drop hydro.gamma to run the file's gas";
 }
 
+//! A 1D / 2D IC file's gas velocities out of the run's dimensions (vel_out)
+//! are evolved only with [mhd], whose magnetic stress is the one force out of
+//! the line or plane; a run without it releases them (Simulation::
+//! hold_field_groups). Returns the warning to print when they are not all 0
+//! (empty: nothing to say). Collective on several processes.
+template <int Dim>
+std::string dropped_out_of_plane_line(const RunParams& p, const ParticleStore<Dim>& s,
+                                      const parallel::Communicator& comm) {
+  if (Dim == 3 || p.mhd.enabled) return "";
+  double v_max = 0.0;
+  if (s.holds(FieldGroup::OutOfPlane))
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.type[i] == ParticleType::Gas)
+        for (int d = Dim; d < 3; ++d) v_max = std::max(v_max, std::abs(s.vel_out[i][d]));
+  v_max = comm.allreduce(v_max, parallel::Op::Max);
+  if (!(v_max > 0.0)) return "";
+  const std::string cols = Dim == 1 ? "columns 2 and 3 (v_y, v_z)" : "column 3 (v_z)";
+  return "virial: warning: the IC file '" + p.ic.file + "' gives the gas velocities out of the " +
+         std::to_string(Dim) + "D run's dimensions (PartType0/Velocities " + cols +
+         ", max |v| = " + format_double(v_max) +
+         "); only [mhd] runs evolve them, so this run ignores them and its snapshots write 0 "
+         "there: enable [mhd] or set them to 0 in the file";
+}
+
 template <int Dim>
 int run_new_dim(const RunParams& params_in, const std::string& out_dir,
                 const parallel::Communicator& comm, bool overwrite) {
@@ -429,6 +453,8 @@ int run_new_dim(const RunParams& params_in, const std::string& out_dir,
   if (!gamma_line.empty() && comm.is_root())
     std::fprintf(gamma_line.starts_with("virial: warning") ? stderr : stdout, "%s\n",
                  gamma_line.c_str());
+  const std::string dropped = dropped_out_of_plane_line(params, ic.store, comm);
+  if (!dropped.empty() && comm.is_root()) std::fprintf(stderr, "%s\n", dropped.c_str());
   const std::string adopted = adopt_ic_softening(params, ic.meta.softening);
   if (!adopted.empty() && comm.is_root()) std::printf("%s\n", adopted.c_str());
   params.hydro.n_ngb = params.hydro.neighbours(Dim);

@@ -160,6 +160,9 @@ struct Loaded {
 //! read_particle_parts of every file's rows). Gas comes first in the store. Validates everything
 //! (shapes, counts, finite values, masses > 0, internal energies >= 0, unique IDs, dimension) and
 //! throws InputError naming the file, the dataset or block, the problem and a fix.
+//! In 1D and 2D the gas velocities' columns d >= Dim go to vel_out
+//! (FieldGroup::OutOfPlane, held for any gas): the run keeps them with
+//! [mhd] and says when it drops nonzero ones without it.
 template <int Dim>
 Loaded<Dim> read_particles(const std::string& path);
 

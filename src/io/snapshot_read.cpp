@@ -460,7 +460,7 @@ Loaded<Dim> read_hdf5(const std::string& path) {
   auto& s = out.store;
   s.resize(total, detail::groups_for_counts(f.h.count)
                       .with(FieldGroup::Magnetic, f.magnetic)
-                      .with(FieldGroup::OutOfPlane, f.magnetic && Dim < 3));
+                      .with(FieldGroup::OutOfPlane, Dim < 3 && f.h.count[0] > 0));
   detail::zero_fields(s);
   read_rows_into(path, f, rows, at, s);
   validate_particles(s, "file " + quoted(path));
@@ -541,7 +541,7 @@ Loaded<Dim> read_particle_parts(const std::vector<FilePart>& parts) {
   auto& s = out.store;
   s.resize(total, detail::groups_for_counts(per_type)
                       .with(FieldGroup::Magnetic, magnetic)
-                      .with(FieldGroup::OutOfPlane, magnetic && Dim < 3));
+                      .with(FieldGroup::OutOfPlane, Dim < 3 && per_type[0] > 0));
   detail::zero_fields(s);
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const FilePart& p = parts[k];

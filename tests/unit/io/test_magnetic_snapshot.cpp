@@ -78,6 +78,28 @@ TEST(MagneticSnapshot, TheFieldRoundTripsBitForBit) {
   round_trip<3>();
 }
 
+// A 2D gas file without a field but with v_z: the reader keeps v_z (in
+// vel_out, OutOfPlane held for any 1D / 2D gas), so that a run with [mhd]
+// evolves it instead of starting from v_z = 0. Failed before the reader held
+// the group only for files with MagneticFluxDensities.
+TEST(MagneticSnapshot, TwoDimensionsKeepVzWithoutAField) {
+  test::TempDir dir;
+  ParticleStore<2> s = test::random_store<2>(40, 10, 8);
+  s.hold(FieldGroup::OutOfPlane);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.type[i] == ParticleType::Gas) s.vel_out[i][2] = 0.25 + 1e-3 * double(i);
+  write_snapshot(dir.file("vz.hdf5"), s, Box<2>::cubic(1.0), SnapshotMeta{});
+  const Loaded<2> in = read_particles<2>(dir.file("vz.hdf5"));
+  EXPECT_FALSE(in.store.holds(FieldGroup::Magnetic));
+  ASSERT_TRUE(in.store.holds(FieldGroup::OutOfPlane));
+  std::size_t k = 0;  // gas first in both
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.type[i] != ParticleType::Gas) continue;
+    EXPECT_EQ(in.store.vel_out[k++][2], s.vel_out[i][2]) << i;
+  }
+  EXPECT_EQ(k, s.count(ParticleType::Gas));
+}
+
 TEST(MagneticSnapshot, NoFieldGroupNoDatasets) {
   test::TempDir dir;
   const ParticleStore<3> s = test::random_store<3>(40, 10, 4);
