@@ -174,12 +174,9 @@ struct VelocitySums {
   Vec3 curl = Vec3::Zero();  //!< sum m dv x gradW [M/(L^Dim T)]
 };
 
-//! Accumulates one neighbour (dx = x_i - x_j, dv = v_i - v_j, r = |dx| > 0);
-//! hinv = 1 / h and dnorm = sigma h^-(Dim+1) of the particle (K::dw_q).
-template <Kernel K, int Dim>
-void add_velocity_pair(VelocitySums& s, const Vec<Dim>& dx, const Vec<Dim>& dv, double r, double m,
-                       double hinv, double dnorm) {
-  const double g = m * dnorm * K::dw_q(r * hinv) / r;
+//! Accumulates one neighbour given g = m_j dW/dr / r_j (r_j > 0).
+template <int Dim>
+void add_velocity_terms(VelocitySums& s, const Vec<Dim>& dx, const Vec<Dim>& dv, double g) {
   s.div += g * dv.dot(dx);
   s.curl += g * to_vec3<Dim>(dv).cross(to_vec3<Dim>(dx));
 }
@@ -206,18 +203,12 @@ struct ShearSums {
   }
 };
 
-//! Accumulates one particle within h (r = 0: itself, no gradient term).
-template <Kernel K, int Dim>
-void add_shear_pair(ShearSums<Dim>& s, const Vec<Dim>& dx, const Vec<Dim>& dv, double r, double m,
-                    double hinv, double dnorm, double s_j) {
-  const double sign = s_j > 0 ? 1.0 : s_j < 0 ? -1.0 : 0.0;
-  s.sign_w += sign * m * K::w_q(r * hinv);
-  if (r > 0) {
-    const double g = m * dnorm * K::dw_q(r * hinv) / r;
-    for (int a = 0; a < Dim; ++a) {
-      const double g_dv = g * dv[a];
-      for (int b = 0; b < Dim; ++b) s.grad[a * Dim + b] += g_dv * dx[b];
-    }
+//! The gradient sum's part of one neighbour given g = m_j dW/dr / r_j (r_j > 0).
+template <int Dim>
+void add_shear_terms(ShearSums<Dim>& s, const Vec<Dim>& dx, const Vec<Dim>& dv, double g) {
+  for (int a = 0; a < Dim; ++a) {
+    const double g_dv = g * dv[a];
+    for (int b = 0; b < Dim; ++b) s.grad[a * Dim + b] += g_dv * dx[b];
   }
 }
 

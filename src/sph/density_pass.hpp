@@ -103,10 +103,21 @@ class DensitySolver {
     const double mi = s_.mass[i];
     const double target = p_.n_ngb * mi;
     constexpr double cD = kVolumeFactor<Dim>;
+    h = std::min(h, h_cap);
+    // The particle's own search radius, within the leaf's (kSearchFactor x the
+    // leaf's largest h): the sums below loop over fewer candidates, and an h
+    // that outgrows it re-collects, so the result does not depend on it.
+    R = std::min(R, std::min(kSearchFactor * h, max_radius(b_)));
     filter(x, w.leaf_cand, R, w);
     HBracket br;
-    h = std::min(h, h_cap);
     DensitySums ds;
+    // The velocity sums go with the density sums from the second evaluation
+    // on, which is usually the accepted one (Newton from the predicted h);
+    // with_velocity says they belong to the h that ds is at.
+    const Vec<Dim> vi = s_.vel[i];
+    VelocitySums vs;
+    ShearSums<Dim> ss;
+    bool with_velocity = false;
     bool converged = false;
     for (int it = 1; it <= p_.h_max_iterations && !converged; ++it) {
       out.iterations = it;
@@ -117,7 +128,8 @@ class DensitySolver {
         filter(x, w.own_cand, R, w);
         ++out.recollected;
       }
-      ds = density_sums<K>(w.r, w.m, h);
+      with_velocity = it >= 2;
+      ds = with_velocity ? all_sums(x, vi, h, w, vs, ss) : density_sums<K>(w.r, w.m, h);
       double hD = h;
       for (int d = 1; d < Dim; ++d) hD *= h;
       const double F = cD * hD * ds.rho - target;
@@ -132,7 +144,8 @@ class DensitySolver {
           if (r > 0) r1 = std::min(r1, r);
         if (std::isfinite(r1) || h >= h_cap) {
           h = std::min(r1, h_cap);
-          ds = density_sums<K>(w.r, w.m, h);
+          ds = all_sums(x, vi, h, w, vs, ss);
+          with_velocity = true;
           out.floored = converged = true;
           break;
         }
@@ -153,6 +166,9 @@ class DensitySolver {
       h = hn;
     }
     out.failed = !converged;
+    // Accepted at the first evaluation: rho from the same loop as the limiter's
+    // sign sum, so that R_i = 1 exactly where every neighbour expands.
+    if (converged && !with_velocity) ds = all_sums(x, vi, h, w, vs, ss);
     s_.h[i] = h;
     s_.rho[i] = ds.rho;
     out.neighbours = ds.n_within;
@@ -163,26 +179,49 @@ class DensitySolver {
     const double f = out.capped ? 1.0 : grad_h_factor(h, ds.rho, ds.drho_dh, Dim);
     out.clamped = !out.capped && grad_h_clamped(h, ds.rho, ds.drho_dh, Dim);
     s_.grad_h[i] = f;
-    // One loop over the neighbours within h for div v, curl v and the shear
-    // limiter's sums (each sum in the same order as in loops of its own).
-    VelocitySums vs;
-    ShearSums<Dim> ss;
-    const Vec<Dim> vi = s_.vel[i];
-    const double hinv = 1.0 / h;
-    const double dnorm = K::dw_norm(hinv);
-    for (std::size_t k = 0; k < w.r.size(); ++k) {
-      if (w.r[k] >= h) continue;
-      const std::uint32_t j = w.j[k];
-      const Vec<Dim> dx = b_.separation(x, s_.pos[j]);
-      const Vec<Dim> dv = vi - s_.vel[j];
-      if (w.r[k] != 0.0) add_velocity_pair<K, Dim>(vs, dx, dv, w.r[k], w.m[k], hinv, dnorm);
-      add_shear_pair<K, Dim>(ss, dx, dv, w.r[k], w.m[k], hinv, dnorm, s_.div_v_prev[j]);
-    }
     s_.div_v[i] = -f / ds.rho * vs.div;
     s_.curl_v[i] = f / ds.rho * vs.curl.norm();
     s_.visc_limiter[i] = shear_limiter(i, h, f, ds.rho, ss);
     if (!neighbours_.empty()) mark_neighbours(h, w);
     return out;
+  }
+
+  //! One loop over the candidates within h: the density sums (density_sums'
+  //! values bit for bit) and the sums of div v, curl v and the shear limiter
+  //! (reset here), each in the order of a loop of its own, the kernel
+  //! evaluated once per pair for all of them.
+  DensitySums all_sums(const Vec<Dim>& x, const Vec<Dim>& vi, double h, const Scratch<Dim>& w,
+                       VelocitySums& vs, ShearSums<Dim>& ss) const {
+    vs = VelocitySums{};
+    ss = ShearSums<Dim>{};
+    DensitySums ds;
+    const double hinv = 1.0 / h;
+    const double dnorm = K::dw_norm(hinv);
+    double sum_w = 0.0, sum_dh = 0.0;  // as density_sums
+    for (std::size_t k = 0; k < w.r.size(); ++k) {
+      const double r = w.r[k];
+      if (r >= h) continue;
+      const double m = w.m[k];
+      const double q = r * hinv;
+      const double wq = K::w_q(q), dwq = K::dw_q(q);
+      sum_w += m * wq;
+      sum_dh += m * (K::dim * wq + q * dwq);
+      ++ds.n_within;
+      ds.n_distinct += r > 0.0;
+      const std::uint32_t j = w.j[k];
+      const Vec<Dim> dx = b_.separation(x, s_.pos[j]);
+      const Vec<Dim> dv = vi - s_.vel[j];
+      const double s_j = s_.div_v_prev[j];
+      ss.sign_w += (s_j > 0 ? 1.0 : s_j < 0 ? -1.0 : 0.0) * m * wq;
+      if (r > 0.0) {
+        const double g = m * dnorm * dwq / r;
+        add_velocity_terms<Dim>(vs, dx, dv, g);
+        add_shear_terms<Dim>(ss, dx, dv, g);
+      }
+    }
+    ds.rho = K::w_norm(hinv) * sum_w;
+    ds.drho_dh = -K::dw_norm(hinv) * sum_dh;
+    return ds;
   }
 
   //! CD10's limiter xi_i (sph/cullen_dehnen.hpp) of particle i at h from

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "cooling/cooling_solver.hpp"
 #include "core/errors.hpp"
@@ -82,43 +83,61 @@ TEST(StarFormationRun, SpringelHernquistWithoutCoolingNamesTheKeys) {
 }
 
 TEST(StarFormationRun, UniformBoxFormsStarsAtTheModelsRateWithItsEffectivePressure) {
-  // After 60 time units (59 Myr, about 200 Courant steps) a gas particle's
-  // rate against SH03 written out here for its SPH density (n_H = 0.9401:
-  // stars hold 6 % of the mass), with the cooling solver's net heating of
-  // the hot phase: x = 0.8389, t_* = 0.782 Gyr. Measured: rate / model - 1 =
-  // 0 (bound 1e-9; the rate without its (1 - beta): 0.11); pressure / P_eff
-  // - 1 = -3.6e-4 at the default SPH (-4.0e-6 with the classic scheme: the
-  // switches' residual viscous and conductive heating of the lattice between
-  // relaxations; the relaxation time is 7 Myr; bound 1e-3; without the
-  // relaxation, cooled gas: -0.94).
+  // After 60 time units (59 Myr, about 200 Courant steps) every gas
+  // particle's rate against SH03 written out here for its SPH density (n_H
+  // 0.94-0.96: stars hold about 6 % of the mass), with the cooling solver's
+  // net heating of the hot phase: x = 0.839, t_* = 0.78 Gyr. Each particle's
+  // pressure against P_eff at its density: the gas keeps P_eff up to the
+  // switches' residual viscous and conductive heating between relaxations
+  // (the relaxation time is 7 Myr), which the stochastic conversions of
+  // neighbours into stars stir. Measured at the default SPH: rate / model - 1
+  // at most 2e-15 (bound 1e-9; the rate without its (1 - beta): 0.11);
+  // |P / P_eff - 1| median 2.2e-4, largest 3.6e-3 (bounds 1e-3 and 1e-2;
+  // round-off changes of the SPH sums move one particle's figure by a
+  // factor 3, the median from 2.0e-4 to 2.2e-4 and the largest from 3.6e-3
+  // to 4.5e-3; without the relaxation, cooled gas: -0.94).
   SimulationParams p = sf_params();
   Simulation<3> sim(p, box_of(1), kBox, 0.0);
   sim.start();
   while (sim.time() < 60) sim.step(std::min(sim.timestep(), 60 - sim.time()));
   const auto& s = sim.store();
-  std::size_t i = 0;
-  while (s.type[i] != ParticleType::Gas) ++i;
   // The model written out, in cgs.
   const auto cool = cooling::make_cooling_solver(p.cooling, kGamma, cooling::CodeUnits(kUnits, 1));
-  const double rho = s.rho[i] * kRhoUnit;
   const double rho_th = sim.star_formation()->threshold_density() * kRhoUnit;
   const double u_sn = kKb * 1e8 / ((kGamma - 1) * (4 / (3 + 5 * kX)) * kMp);
   const double u_c = kKb * 1e3 / ((kGamma - 1) * (4 / (1 + 3 * kX)) * kMp);
-  const double A = 1000 * std::pow(rho / rho_th, -0.8);
-  const double u_h = u_sn / (1 + A) + u_c;
-  const double t_star = 2.1 * kGyr * std::sqrt(rho_th / rho);
-  const double lambda =
-      -cool->net_heating(s.rho[i], u_h / kEnergyUnit, 0.0) * kEnergyUnit / kUnits.time_in_s();
-  const double y = t_star * lambda / (0.1 * u_sn - 0.9 * u_c);
-  const double x = 1 + 1 / (2 * y) - std::sqrt(1 / y + 1 / (4 * y * y));
-  const double rate = 0.9 * x / t_star * s.mass[i] * kUnits.mass_in_g * 3.15576e7 / 1.98841e33;
-  const double P_eff = (kGamma - 1) * rho * ((1 - x) * u_h + x * u_c);
-  const double P =
-      s.pressure[i] * kUnits.mass_in_g / kUnits.length_in_cm / std::pow(kUnits.time_in_s(), 2);
-  std::printf("n_H = %.4f, x = %.4f, t_* = %.3f Gyr, SFR / model - 1 = %.1e, P/P_eff - 1 = %.2e\n",
-              kX * rho / kMp, x, t_star / kGyr, s.sfr[i] / rate - 1, P / P_eff - 1);
-  EXPECT_NEAR(s.sfr[i] / rate, 1.0, 1e-9);
-  EXPECT_NEAR(P / P_eff, 1.0, 1e-3);
+  double worst_rate = 0.0, worst_p = 0.0;
+  std::vector<double> dp;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.type[i] != ParticleType::Gas) continue;
+    const double rho = s.rho[i] * kRhoUnit;
+    const double A = 1000 * std::pow(rho / rho_th, -0.8);
+    const double u_h = u_sn / (1 + A) + u_c;
+    const double t_star = 2.1 * kGyr * std::sqrt(rho_th / rho);
+    const double lambda =
+        -cool->net_heating(s.rho[i], u_h / kEnergyUnit, 0.0) * kEnergyUnit / kUnits.time_in_s();
+    const double y = t_star * lambda / (0.1 * u_sn - 0.9 * u_c);
+    const double x = 1 + 1 / (2 * y) - std::sqrt(1 / y + 1 / (4 * y * y));
+    const double rate = 0.9 * x / t_star * s.mass[i] * kUnits.mass_in_g * 3.15576e7 / 1.98841e33;
+    const double P_eff = (kGamma - 1) * rho * ((1 - x) * u_h + x * u_c);
+    const double P =
+        s.pressure[i] * kUnits.mass_in_g / kUnits.length_in_cm / std::pow(kUnits.time_in_s(), 2);
+    if (dp.empty())
+      std::printf("first gas particle: n_H = %.4f, x = %.4f, t_* = %.3f Gyr\n", kX * rho / kMp, x,
+                  t_star / kGyr);
+    worst_rate = std::max(worst_rate, std::abs(s.sfr[i] / rate - 1));
+    worst_p = std::max(worst_p, std::abs(P / P_eff - 1));
+    dp.push_back(std::abs(P / P_eff - 1));
+  }
+  ASSERT_FALSE(dp.empty());
+  std::nth_element(dp.begin(), dp.begin() + dp.size() / 2, dp.end());
+  const double median_p = dp[dp.size() / 2];
+  std::printf("%zu gas particles: SFR / model - 1 at most %.1e; |P/P_eff - 1| median %.2e, "
+              "largest %.2e\n",
+              dp.size(), worst_rate, median_p, worst_p);
+  EXPECT_LT(worst_rate, 1e-9);
+  EXPECT_LT(median_p, 1e-3);
+  EXPECT_LT(worst_p, 1e-2);
 }
 
 TEST(StarFormationRun, SchmidtBoxFormsStarsAtEfficiencyOverFreeFallTime) {
