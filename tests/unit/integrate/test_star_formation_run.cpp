@@ -132,9 +132,10 @@ TEST(StarFormationRun, UniformBoxFormsStarsAtTheModelsRateWithItsEffectivePressu
   ASSERT_FALSE(dp.empty());
   std::nth_element(dp.begin(), dp.begin() + dp.size() / 2, dp.end());
   const double median_p = dp[dp.size() / 2];
-  std::printf("%zu gas particles: SFR / model - 1 at most %.1e; |P/P_eff - 1| median %.2e, "
-              "largest %.2e\n",
-              dp.size(), worst_rate, median_p, worst_p);
+  std::printf(
+      "%zu gas particles: SFR / model - 1 at most %.1e; |P/P_eff - 1| median %.2e, "
+      "largest %.2e\n",
+      dp.size(), worst_rate, median_p, worst_p);
   EXPECT_LT(worst_rate, 1e-9);
   EXPECT_LT(median_p, 1e-3);
   EXPECT_LT(worst_p, 1e-2);
