@@ -187,9 +187,9 @@ class DensitySolver {
   }
 
   //! One loop over the candidates within h: the density sums (density_sums'
-  //! values bit for bit) and the sums of div v, curl v and the shear limiter
-  //! (reset here), each in the order of a loop of its own, the kernel
-  //! evaluated once per pair for all of them.
+  //! values to round-off: the compiler may fuse other multiplies and adds)
+  //! and the sums of div v, curl v and the shear limiter (reset here), each
+  //! in the order of a loop of its own, the kernel evaluated once per pair.
   DensitySums all_sums(const Vec<Dim>& x, const Vec<Dim>& vi, double h, const Scratch<Dim>& w,
                        VelocitySums& vs, ShearSums<Dim>& ss) const {
     vs = VelocitySums{};
