@@ -110,6 +110,10 @@ struct FieldInfo {
   //! The group of a field of scope All, or of a gas-only field that only
   //! some gas physics allocates (Magnetic); Common: the one its scope implies.
   FieldGroup common_group = FieldGroup::Common;
+  //! A vector whose snapshot columns d >= Dim carry the gas velocities out of
+  //! a 1D / 2D run's dimensions (vel_out, FieldGroup::OutOfPlane) when the
+  //! store holds them, and 0 otherwise: the velocities.
+  bool columns_beyond_dim_from_vel_out = false;
 
   //! The group whose presence allocates the field.
   constexpr FieldGroup group() const {
@@ -328,7 +332,16 @@ class ParticleStore {
     constexpr double D = Dim;
     using FS = FieldScope;
     f(FieldInfo{"pos", "Coordinates", "Particle positions", {1, 0, 0}, FS::All, true}, s.pos);
-    f(FieldInfo{"vel", "Velocities", "Particle velocities", {1, 0, -1}, FS::All, true}, s.vel);
+    f(FieldInfo{"vel",
+                "Velocities",
+                "Particle velocities",
+                {1, 0, -1},
+                FS::All,
+                true,
+                {},
+                FieldGroup::Common,
+                true},
+      s.vel);
     f(FieldInfo{"acc", "Acceleration", "Total acceleration (gravity + hydro)", {1, 0, -2}, FS::All},
       s.acc);
     f(FieldInfo{"acc_grav", "", "Gravitational acceleration", {1, 0, -2}, FS::All}, s.acc_grav);

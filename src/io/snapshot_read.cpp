@@ -441,7 +441,8 @@ void read_rows_into(const std::string& path, const OpenFile<Dim>& f, const RowRa
                               : ")"));
         return;
       }
-      const bool out_of_plane = t == 0 && info.member == "vel" && s.holds(FieldGroup::OutOfPlane);
+      const bool out_of_plane =
+          t == 0 && info.columns_beyond_dim_from_vel_out && s.holds(FieldGroup::OutOfPlane);
       read_field<Dim>(grp.get(), path, t, info, v, offset, first, n, n_file,
                       out_of_plane ? &s.vel_out : nullptr);
     });

@@ -185,7 +185,8 @@ void write_type(hid_t file, int t, const ParticleStore<Dim>& store,
       // of a 1D / 2D run's dimensions are zero, except the gas velocities of
       // MHD runs, which evolve them (ParticleStore::vel_out).
       constexpr int rows_of_t = T::RowsAtCompileTime;
-      const bool out_of_plane = info.member == "vel" && store.holds(FieldGroup::OutOfPlane);
+      const bool out_of_plane =
+          info.columns_beyond_dim_from_vel_out && store.holds(FieldGroup::OutOfPlane);
       dset = h5::write_dataset_rows(
           grp.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, sizeof(double), {n, 3},
           [&](hsize_t first, hsize_t rows, void* out) {
