@@ -105,27 +105,6 @@ struct DensitySums {
   int n_distinct = 0;    //!< of those, with r > 0
 };
 
-//! Density and d rho / d h at h from distances r[j] and masses m[j] (self with r = 0).
-//! The shape sums are normalised once at the end (no division per pair).
-template <Kernel K>
-DensitySums density_sums(std::span<const double> r, std::span<const double> m, double h) {
-  DensitySums s;
-  const double hinv = 1.0 / h;
-  double sum_w = 0.0, sum_dh = 0.0;  // sum m w(q), sum m (D w + q dw/dq)
-  for (std::size_t j = 0; j < r.size(); ++j) {
-    if (r[j] >= h) continue;
-    const double q = r[j] * hinv;
-    const double w = K::w_q(q);
-    sum_w += m[j] * w;
-    sum_dh += m[j] * (K::dim * w + q * K::dw_q(q));
-    ++s.n_within;
-    s.n_distinct += r[j] > 0.0;
-  }
-  s.rho = K::w_norm(hinv) * sum_w;
-  s.drho_dh = -K::dw_norm(hinv) * sum_dh;
-  return s;
-}
-
 //! Grad-h factor f = [1 + h / (D rho) d rho / d h]^(-1), bracket clamped at >= 0.1.
 inline double grad_h_factor(double h, double rho, double drho_dh, int dim) {
   const double bracket = 1.0 + h * drho_dh / (dim * rho);
@@ -174,23 +153,14 @@ struct VelocitySums {
   Vec3 curl = Vec3::Zero();  //!< sum m dv x gradW [M/(L^Dim T)]
 };
 
-//! Accumulates one neighbour given g = m_j dW/dr / r_j (r_j > 0).
-template <int Dim>
-void add_velocity_terms(VelocitySums& s, const Vec<Dim>& dx, const Vec<Dim>& dv, double g) {
-  s.div += g * dv.dot(dx);
-  s.curl += g * to_vec3<Dim>(dv).cross(to_vec3<Dim>(dx));
-}
-
 //! The sums of CD10's shear limiter (sph/cullen_dehnen.hpp) of one particle:
 //! the velocity gradient sum_j m_j dv_j (x) grad W (grad W = dW/dr dx_j / r_j,
 //! the estimate of div v and curl v) and sum_j sign(s_j) m_j w(q_j), q = r / h,
 //! with s_j the neighbour's div v at its last viscosity update (self included).
 template <int Dim>
 struct ShearSums {
-  //! sum_j m_j dv_j[a] grad W[b] at [a * Dim + b]. Plain doubles, not an
-  //! Eigen matrix: the compiler keeps them in registers over the neighbour
-  //! loop, where the matrix's packet updates were spilled and reloaded with a
-  //! store-forwarding stall on every pair (a sixth of the density pass).
+  //! sum_j m_j dv_j[a] grad W[b] at [a * Dim + b] (sph/neighbour_sums.hpp
+  //! sums it in lanes).
   std::array<double, Dim * Dim> grad{};
   double sign_w = 0.0;  //!< sum sign(s_j) m_j w(q_j) (times w_norm: rho_i R_i)
 
@@ -203,13 +173,16 @@ struct ShearSums {
   }
 };
 
-//! The gradient sum's part of one neighbour given g = m_j dW/dr / r_j (r_j > 0).
+//! div v and curl v sums from the gradient sum: sum m dv . grad W is its
+//! trace, sum m dv x grad W (dv x dx, padded to 3D) its antisymmetric part.
 template <int Dim>
-void add_shear_terms(ShearSums<Dim>& s, const Vec<Dim>& dx, const Vec<Dim>& dv, double g) {
-  for (int a = 0; a < Dim; ++a) {
-    const double g_dv = g * dv[a];
-    for (int b = 0; b < Dim; ++b) s.grad[a * Dim + b] += g_dv * dx[b];
-  }
+VelocitySums velocity_sums_from_gradient(const ShearSums<Dim>& s) {
+  auto g = [&](int a, int b) { return s.grad[a * Dim + b]; };
+  VelocitySums v;
+  for (int a = 0; a < Dim; ++a) v.div += g(a, a);
+  if constexpr (Dim == 2) v.curl.z() = g(0, 1) - g(1, 0);
+  if constexpr (Dim == 3) v.curl = Vec3(g(1, 2) - g(2, 1), g(2, 0) - g(0, 2), g(0, 1) - g(1, 0));
+  return v;
 }
 
 //! tr(S S^T) of the traceless symmetric part S of the velocity gradient V [1/T^2].

@@ -17,6 +17,7 @@
 
 #include "core/errors.hpp"
 #include "sph/density.hpp"
+#include "sph/neighbour_sums.hpp"
 #include "tree/neighbours.hpp"
 
 namespace virial::sph {
@@ -24,15 +25,15 @@ namespace detail_density {
 
 // Leaf search radius / largest starting h: a particle whose h grows past it
 // re-collects around itself (rare: h changes by ~1 % a step), so the results
-// do not depend on it; 1.08 filters ~15 % fewer candidates than 1.15.
+// depend on it only in the last bits (a list's length sets which lane of the
+// sums each neighbour falls in); 1.08 filters ~15 % fewer candidates than 1.15.
 inline constexpr double kSearchFactor = 1.08;
 
 //! Per-thread scratch (allocated once per call, reused over leaves).
 template <int Dim>
 struct Scratch {
   std::vector<std::uint32_t> group_cand, run_cand, leaf_cand, own_cand;
-  std::vector<double> r, m;
-  std::vector<std::uint32_t> j;
+  NeighbourList<Dim> list;     // the current particle's candidates within its radius
   std::vector<double> h_cap;   // per particle of the current group
   std::vector<double> leaf_R;  // search radius per leaf of the current group (0: no gas)
 };
@@ -73,27 +74,39 @@ class DensitySolver {
     return s_.type[i] == ParticleType::Gas && (active_.empty() || active_[i]);
   }
 
-  //! Fills the filtered list (r, m, j) of candidates within radius R of x.
+  //! Fills w.list with the candidates within radius R of x.
   void filter(const Vec<Dim>& x, const std::vector<std::uint32_t>& cand, double R,
               Scratch<Dim>& w) const {
-    // Branch-free append (the outcome is unpredictable), then the square roots.
-    const std::size_t nc = cand.size();
-    w.r.resize(nc);
-    w.m.resize(nc);
-    w.j.resize(nc);
+    // Branch-free append (the outcome is unpredictable); finish() takes the
+    // square roots.
+    NeighbourList<Dim>& nl = w.list;
+    nl.reserve(cand.size());
     const double R2 = R * R;
     std::size_t c = 0;
     for (const std::uint32_t j : cand) {
-      const double r2 = b_.separation(x, s_.pos[j]).squaredNorm();
-      w.r[c] = r2;
-      w.m[c] = s_.mass[j];
-      w.j[c] = j;
+      const Vec<Dim> dx = b_.separation(x, s_.pos[j]);
+      const double r2 = dx.squaredNorm();
+      nl.r[c] = r2;
+      nl.m[c] = s_.mass[j];
+      nl.j[c] = j;
+      for (int d = 0; d < Dim; ++d) nl.dx[d][c] = dx[d];
       c += r2 < R2;
     }
-    w.r.resize(c);
-    w.m.resize(c);
-    w.j.resize(c);
-    for (double& r : w.r) r = std::sqrt(r);
+    nl.finish(c);
+  }
+
+  //! The list's velocity differences to v_i and its neighbours' div v signs
+  //! (once per list: the h iteration does not change them).
+  void stage_velocities(const Vec<Dim>& vi, NeighbourList<Dim>& nl) const {
+    if (nl.staged) return;
+    for (std::size_t e = 0; e < nl.padded; ++e) {
+      const bool real = e < nl.n;
+      const std::uint32_t j = nl.j[e];
+      const double s_j = real ? s_.div_v_prev[j] : 0.0;
+      nl.sign[e] = s_j > 0 ? 1.0 : s_j < 0 ? -1.0 : 0.0;
+      for (int d = 0; d < Dim; ++d) nl.dv[d][e] = real ? vi[d] - s_.vel[j][d] : 0.0;
+    }
+    nl.staged = true;
   }
 
   //! Solves for h_i and sets rho, h, grad_h, div_v, curl_v of particle i.
@@ -129,7 +142,7 @@ class DensitySolver {
         ++out.recollected;
       }
       with_velocity = it >= 2;
-      ds = with_velocity ? all_sums(x, vi, h, w, vs, ss) : density_sums<K>(w.r, w.m, h);
+      ds = with_velocity ? all_sums(vi, h, w, vs, ss) : density_sums<K>(w.list, h);
       double hD = h;
       for (int d = 1; d < Dim; ++d) hD *= h;
       const double F = cD * hD * ds.rho - target;
@@ -140,11 +153,11 @@ class DensitySolver {
       if (F > 0 && ds.n_distinct == 0) {  // only coincident particles inside h
         // F is constant up to the nearest distinct particle r1: the floor is h = r1.
         double r1 = std::numeric_limits<double>::infinity();
-        for (double r : w.r)
-          if (r > 0) r1 = std::min(r1, r);
+        for (std::size_t e = 0; e < w.list.n; ++e)
+          if (w.list.r[e] > 0) r1 = std::min(r1, w.list.r[e]);
         if (std::isfinite(r1) || h >= h_cap) {
           h = std::min(r1, h_cap);
-          ds = all_sums(x, vi, h, w, vs, ss);
+          ds = all_sums(vi, h, w, vs, ss);
           with_velocity = true;
           out.floored = converged = true;
           break;
@@ -168,7 +181,7 @@ class DensitySolver {
     out.failed = !converged;
     // Accepted at the first evaluation: rho from the same loop as the limiter's
     // sign sum, so that R_i = 1 exactly where every neighbour expands.
-    if (converged && !with_velocity) ds = all_sums(x, vi, h, w, vs, ss);
+    if (converged && !with_velocity) ds = all_sums(vi, h, w, vs, ss);
     s_.h[i] = h;
     s_.rho[i] = ds.rho;
     out.neighbours = ds.n_within;
@@ -186,42 +199,12 @@ class DensitySolver {
     return out;
   }
 
-  //! One loop over the candidates within h: the density sums (density_sums'
-  //! values to round-off: the compiler may fuse other multiplies and adds)
-  //! and the sums of div v, curl v and the shear limiter (reset here), each
-  //! in the order of a loop of its own, the kernel evaluated once per pair.
-  DensitySums all_sums(const Vec<Dim>& x, const Vec<Dim>& vi, double h, const Scratch<Dim>& w,
-                       VelocitySums& vs, ShearSums<Dim>& ss) const {
-    vs = VelocitySums{};
-    ss = ShearSums<Dim>{};
-    DensitySums ds;
-    const double hinv = 1.0 / h;
-    const double dnorm = K::dw_norm(hinv);
-    double sum_w = 0.0, sum_dh = 0.0;  // as density_sums
-    for (std::size_t k = 0; k < w.r.size(); ++k) {
-      const double r = w.r[k];
-      if (r >= h) continue;
-      const double m = w.m[k];
-      const double q = r * hinv;
-      const double wq = K::w_q(q), dwq = K::dw_q(q);
-      sum_w += m * wq;
-      sum_dh += m * (K::dim * wq + q * dwq);
-      ++ds.n_within;
-      ds.n_distinct += r > 0.0;
-      const std::uint32_t j = w.j[k];
-      const Vec<Dim> dx = b_.separation(x, s_.pos[j]);
-      const Vec<Dim> dv = vi - s_.vel[j];
-      const double s_j = s_.div_v_prev[j];
-      ss.sign_w += (s_j > 0 ? 1.0 : s_j < 0 ? -1.0 : 0.0) * m * wq;
-      if (r > 0.0) {
-        const double g = m * dnorm * dwq / r;
-        add_velocity_terms<Dim>(vs, dx, dv, g);
-        add_shear_terms<Dim>(ss, dx, dv, g);
-      }
-    }
-    ds.rho = K::w_norm(hinv) * sum_w;
-    ds.drho_dh = -K::dw_norm(hinv) * sum_dh;
-    return ds;
+  //! The density sums at h with those of div v, curl v and the shear
+  //! limiter, in one loop (sph/neighbour_sums.hpp).
+  DensitySums all_sums(const Vec<Dim>& vi, double h, Scratch<Dim>& w, VelocitySums& vs,
+                       ShearSums<Dim>& ss) const {
+    stage_velocities(vi, w.list);
+    return density_and_velocity_sums<K>(w.list, h, vs, ss);
   }
 
   //! CD10's limiter xi_i (sph/cullen_dehnen.hpp) of particle i at h from
@@ -243,9 +226,9 @@ class DensitySolver {
   //! neighbours_[j] = 1 for the candidates within h (several threads may mark
   //! one j: relaxed atomics, any order gives the same marks).
   void mark_neighbours(double h, const Scratch<Dim>& w) const {
-    for (std::size_t k = 0; k < w.r.size(); ++k) {
-      if (!(w.r[k] < h)) continue;
-      std::atomic_ref<std::uint8_t> m(neighbours_[w.j[k]]);
+    for (std::size_t k = 0; k < w.list.n; ++k) {
+      if (!(w.list.r[k] < h)) continue;
+      std::atomic_ref<std::uint8_t> m(neighbours_[w.list.j[k]]);
       if (!m.load(std::memory_order_relaxed)) m.store(1, std::memory_order_relaxed);
     }
   }

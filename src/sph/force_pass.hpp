@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sph/forces.hpp"
+#include "sph/pair_sums.hpp"
 #include "tree/neighbours.hpp"
 
 namespace virial::sph {
@@ -85,6 +86,7 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
 #pragma omp parallel
   {
     std::vector<std::uint32_t> group_cand, run_cand, cand, pair;
+    PairList<Dim> pl;
 #pragma omp for schedule(dynamic, 2)
     for (std::ptrdiff_t g = 0; g < ng; ++g) {
       const double hmax_group = h_max_of(groups.begin[g], groups.end[g]);
@@ -105,12 +107,8 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
               const HydroState& a = state[i];
               const Vec<Dim> xi = s.pos[i];
               const Vec<Dim> vi = s.vel[i];
-              Vec<Dim> acc = Vec<Dim>::Zero();
-              double dA = 0.0;
-              double vsig = a.c;
-              // Conduction: du_a/dt and lap u_a (sph/conduction.hpp).
-              [[maybe_unused]] double du_cond = 0.0, lap_u = 0.0;
-              [[maybe_unused]] mhd::MagneticSums field_sums;
+              [[maybe_unused]] const double u_a = C::enabled ? s.u[i] : 0.0;
+              [[maybe_unused]] const double alpha_cond_a = C::enabled ? s.alpha_cond[i] : 0.0;
               // The pairs among the (gas-only) candidates, branch-free: about a
               // third pass, unpredictably. h_j from the store's array (state[j].h
               // is the same value), 8 bytes a candidate instead of a 56-byte state.
@@ -122,39 +120,47 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
                 pair[np] = j;
                 np += (r2 < hij * hij) & (r2 > 0.0) & (j != i);
               }
+              // The pairs' data in arrays for the sums in lanes.
+              pl.reserve(np);
               for (std::size_t k = 0; k < np; ++k) {
                 const std::uint32_t j = pair[k];
                 const Vec<Dim> dx = box.separation(xi, s.pos[j]);
-                const double r2 = dx.squaredNorm();
-                const double rinv = 1.0 / std::sqrt(r2);
-                const double r = r2 * rinv;
                 // Comoving runs: plus the Hubble flow (docs/physics.md §22).
                 const Vec<Dim> dv = hubble_flow == 0 ? Vec<Dim>(vi - s.vel[j])
                                                      : Vec<Dim>(vi - s.vel[j] + hubble_flow * dx);
-                const double w = dv.dot(dx) * rinv;
-                // mu = fac_mu w in v_sig and Pi; dA/dt takes w itself (its a factors
-                // are the entropy kick's, docs/physics.md §22).
-                const PairTerms pt = hydro_pair<K>(a, state[j], r, fac_mu * w, viscosity);
-                const double mj = s.mass[j];
-                acc -= (mj * pt.s * rinv) * dx;
-                dA += mj * pt.visc * w;
-                vsig = std::max(vsig, pt.v_sig);
-                if constexpr (C::enabled) {
-                  // w, not mu: with the comoving u, rho and dW/dr the sum is
-                  // a^2 times the physical du/dt times d A / du, as dA above.
-                  const double du_ab = s.u[i] - s.u[j];
-                  du_cond += mj * du_ab *
-                             C::pair_coefficient(s.alpha_cond[i], s.alpha_cond[j], w, pt.dw_a,
-                                                 pt.dw_b, a.rho, state[j].rho);
-                  lap_u += C::laplacian_term(mj, state[j].rho, du_ab, pt.dw_a, r);
+                for (int d = 0; d < Dim; ++d) {
+                  pl.dx[d][k] = dx[d];
+                  pl.dv[d][k] = dv[d];
                 }
-                if constexpr (M::enabled) {
+                pl.set_state(k, s.mass[j], state[j]);
+                if constexpr (C::enabled) {
+                  pl.u[k] = s.u[j];
+                  pl.alpha_cond[k] = s.alpha_cond[j];
+                }
+              }
+              pl.finish(np, a.h, u_a);
+              // mu = fac_mu w in v_sig and Pi; dA/dt takes w itself (its a
+              // factors are the entropy kick's, docs/physics.md §22).
+              const PairSums<Dim> sums =
+                  hydro_pair_sums<K, V, C, M::enabled>(a, u_a, alpha_cond_a, pl, fac_mu, viscosity);
+              Vec<Dim> acc = sums.acc;
+              const double dA = sums.dA;
+              double vsig = sums.v_sig;
+              [[maybe_unused]] mhd::MagneticSums field_sums;
+              if constexpr (M::enabled) {
+                for (std::size_t k = 0; k < np; ++k) {
+                  const std::uint32_t j = pair[k];
+                  Vec<Dim> dx, dv;
+                  for (int d = 0; d < Dim; ++d) {
+                    dx[d] = pl.dx[d][k];
+                    dv[d] = pl.dv[d][k];
+                  }
                   // Three components: in 1D / 2D v_ab also carries the
                   // velocities out of the plane, which rhat has none of.
                   Vec3 dv3 = to_vec3<Dim>(dv);
                   if constexpr (Dim < 3) dv3 += s.vel_out[i] - s.vel_out[j];
-                  M::add_pair(field_sums, magnetic[i], magnetic[j], to_vec3<Dim>(dx * rinv), dv3, w,
-                              pt.dw_a, pt.dw_b, mj);
+                  M::add_pair(field_sums, magnetic[i], magnetic[j], to_vec3<Dim>(dx * pl.rinv[k]),
+                              dv3, pl.w[k], pl.dw_a[k], pl.dw_b[k], s.mass[j]);
                 }
               }
               if (limiter)
@@ -183,8 +189,9 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
               if constexpr (C::enabled) {
                 // dA = (gamma - 1) / rho^(gamma - 1) du (adiabatic gas only: the factory
                 // refuses conduction for the other equations of state).
-                s.dentropy_dt[i] = gm1 / std::pow(a.rho, gm1) * (0.5 * dA + du_cond + du_field);
-                s.alpha_cond_source[i] = C::source(a.h, lap_u, s.u[i]);
+                s.dentropy_dt[i] =
+                    gm1 / std::pow(a.rho, gm1) * (0.5 * dA + sums.du_cond + du_field);
+                s.alpha_cond_source[i] = C::source(a.h, sums.lap_u, s.u[i]);
               } else if constexpr (M::enabled) {
                 s.dentropy_dt[i] =
                     evolves_entropy ? gm1 / std::pow(a.rho, gm1) * (0.5 * dA + du_field) : 0.0;

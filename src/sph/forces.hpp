@@ -121,8 +121,8 @@ struct PairTerms {
 //! Pair terms of (a, b) (states from make_hydro_state<K>); swapping a and b
 //! gives bitwise the same values.
 template <Kernel K, Viscosity V>
-PairTerms hydro_pair(const HydroState& a, const HydroState& b, double r, double w,
-                     const V& viscosity) {
+[[gnu::always_inline]] inline PairTerms hydro_pair(const HydroState& a, const HydroState& b,
+                                                   double r, double w, const V& viscosity) {
   const double ga = a.dw_norm * K::dw_q(r * a.hinv);
   const double gb = b.dw_norm * K::dw_q(r * b.hinv);
   PairTerms t;

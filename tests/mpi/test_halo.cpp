@@ -81,12 +81,20 @@ double distributed_density_difference(const Box<3>& box, bool from_converged, bo
   auto all = sod_like(24, solver->params().n_ngb);
   // One process: the whole set.
   auto ref = all;
-  const auto tree_ref = tree::build(ref, box, tree::TreeParams{});
+  auto tree_ref = tree::build(ref, box, tree::TreeParams{});
   solver->density(ref, tree_ref, box);
   std::vector<std::size_t> at(all.size());
   for (std::size_t i = 0; i < ref.size(); ++i) at[ref.id[i]] = i;
-  if (from_converged)
+  if (from_converged) {
+    // Both runs start from the converged h, so that each particle's
+    // neighbour list (its candidates within 1.08 h) is the same in both:
+    // the sums in lanes (sph/neighbour_sums.hpp) depend on the list's order.
     for (std::size_t i = 0; i < all.size(); ++i) all.h[i] = ref.h[at[i]];
+    ref = all;
+    tree_ref = tree::build(ref, box, tree::TreeParams{});
+    solver->density(ref, tree_ref, box);
+    for (std::size_t i = 0; i < ref.size(); ++i) at[ref.id[i]] = i;
+  }
   // Distributed: domains, ghosts within 1.5 h, density of the local particles only.
   auto s = test::share_of(all, c);
   const auto dom = decompose<3>(c, s, box);
@@ -147,7 +155,7 @@ TEST(Halo, DensityOfDistributedGasEqualsOneProcess) {
 
 TEST(Halo, DensityInAnOpenBoxEqualsOneProcessToRoundOff) {
   // Open box, local trees in their own root cells: the neighbour order, and
-  // the last bits, differ. Measured 4.1e-15 (2 processes), 3.1e-15 (3).
+  // the last bits, differ. Measured 4.1e-15 (2 and 3 processes).
   const double worst = distributed_density_difference(Box<3>::open(), true, false);
   EXPECT_LE(worst, 1e-12);
   if (world().size() == 1) {
