@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "sph/candidate_arrays.hpp"
 #include "sph/density.hpp"
 #include "sph/neighbour_sums.hpp"
 #include "tree/neighbours.hpp"
@@ -33,9 +34,11 @@ inline constexpr double kSearchFactor = 1.08;
 template <int Dim>
 struct Scratch {
   std::vector<std::uint32_t> group_cand, run_cand, leaf_cand, own_cand;
-  NeighbourList<Dim> list;     // the current particle's candidates within its radius
-  std::vector<double> h_cap;   // per particle of the current group
-  std::vector<double> leaf_R;  // search radius per leaf of the current group (0: no gas)
+  CandidateArrays<Dim> leaf, own;     // leaf_cand's and own_cand's positions and masses
+  NeighbourList<Dim> list;            // the current particle's candidates within its radius
+  std::vector<std::uint32_t> within;  // of those, the ones within h (mark_neighbours)
+  std::vector<double> h_cap;          // per particle of the current group
+  std::vector<double> leaf_R;         // search radius per leaf of the current group (0: no gas)
 };
 
 //! Per-particle result or failure.
@@ -74,25 +77,22 @@ class DensitySolver {
     return s_.type[i] == ParticleType::Gas && (active_.empty() || active_[i]);
   }
 
-  //! Fills w.list with the candidates within radius R of x.
-  void filter(const Vec<Dim>& x, const std::vector<std::uint32_t>& cand, double R,
-              Scratch<Dim>& w) const {
-    // Branch-free append (the outcome is unpredictable); finish() takes the
-    // square roots.
-    NeighbourList<Dim>& nl = w.list;
-    nl.reserve(cand.size());
+  //! Fills w.list with the candidates `c` within radius R of x.
+  void filter(const Vec<Dim>& x, CandidateArrays<Dim>& c, double R, Scratch<Dim>& w) const {
+    c.distances(b_, x);
     const double R2 = R * R;
-    std::size_t c = 0;
-    for (const std::uint32_t j : cand) {
-      const Vec<Dim> dx = b_.separation(x, s_.pos[j]);
-      const double r2 = dx.squaredNorm();
-      nl.r[c] = r2;
-      nl.m[c] = s_.mass[j];
-      nl.j[c] = j;
-      for (int d = 0; d < Dim; ++d) nl.dx[d][c] = dx[d];
-      c += r2 < R2;
+    const double* r2 = c.r2.data();
+    const std::size_t n = c.keep([=](std::size_t k) { return r2[k] < R2; });
+    NeighbourList<Dim>& nl = w.list;
+    nl.reserve(n);
+    for (std::size_t e = 0; e < n; ++e) {
+      const std::uint32_t k = c.kept[e];
+      nl.r[e] = c.r2[k];  // finish() takes the square roots
+      nl.m[e] = c.value[k];
+      nl.j[e] = c.index[k];
+      for (int d = 0; d < Dim; ++d) nl.dx[d][e] = c.dx[d][k];
     }
-    nl.finish(c);
+    nl.finish(n);
   }
 
   //! The list's velocity differences to v_i and its neighbours' div v signs
@@ -121,7 +121,7 @@ class DensitySolver {
     // leaf's largest h): the sums below loop over fewer candidates, and an h
     // that outgrows it re-collects, so the result does not depend on it.
     R = std::min(R, std::min(kSearchFactor * h, max_radius(b_)));
-    filter(x, w.leaf_cand, R, w);
+    filter(x, w.leaf, R, w);
     HBracket br;
     DensitySums ds;
     // The velocity sums go with the density sums from the second evaluation
@@ -138,7 +138,8 @@ class DensitySolver {
         R = std::min(kSearchFactor * h, max_radius(b_));
         w.own_cand.clear();
         tree::collect_candidates(t_, s_, b_, x, x, R, tree::NeighbourMode::Gather, w.own_cand);
-        filter(x, w.own_cand, R, w);
+        w.own.stage(s_.pos, s_.mass, w.own_cand);
+        filter(x, w.own, R, w);
         ++out.recollected;
       }
       with_velocity = it >= 2;
@@ -225,10 +226,17 @@ class DensitySolver {
 
   //! neighbours_[j] = 1 for the candidates within h (several threads may mark
   //! one j: relaxed atomics, any order gives the same marks).
-  void mark_neighbours(double h, const Scratch<Dim>& w) const {
+  void mark_neighbours(double h, Scratch<Dim>& w) const {
+    // Those within h first, branch-free: a fifth of the list lies beyond h,
+    // unpredictably, and the branch cost a sixth of the density solve.
+    if (w.within.size() < w.list.n) w.within.resize(w.list.n);
+    std::size_t c = 0;
     for (std::size_t k = 0; k < w.list.n; ++k) {
-      if (!(w.list.r[k] < h)) continue;
-      std::atomic_ref<std::uint8_t> m(neighbours_[w.list.j[k]]);
+      w.within[c] = w.list.j[k];
+      c += w.list.r[k] < h;
+    }
+    for (std::size_t k = 0; k < c; ++k) {
+      std::atomic_ref<std::uint8_t> m(neighbours_[w.within[k]]);
       if (!m.load(std::memory_order_relaxed)) m.store(1, std::memory_order_relaxed);
     }
   }
@@ -292,6 +300,7 @@ class DensitySolver {
             [&](std::size_t l, const std::vector<std::uint32_t>&) {
               const std::int32_t n = leaves[l];
               const double R = w.leaf_R[l - l0];
+              if (R > 0) w.leaf.stage(s_.pos, s_.mass, w.leaf_cand);
               for (std::uint32_t i = t_.begin[n]; i < t_.end[n]; ++i) {
                 if (!is_target(i)) continue;
                 const Outcome o = solve(i, s_.h[i], R, w.h_cap[i - gb], w);

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "sph/candidate_arrays.hpp"
 #include "sph/forces.hpp"
 #include "sph/pair_sums.hpp"
 #include "tree/neighbours.hpp"
@@ -86,6 +87,7 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
 #pragma omp parallel
   {
     std::vector<std::uint32_t> group_cand, run_cand, cand, pair;
+    CandidateArrays<Dim> cands;
     PairList<Dim> pl;
 #pragma omp for schedule(dynamic, 2)
     for (std::ptrdiff_t g = 0; g < ng; ++g) {
@@ -102,35 +104,41 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
           tree::NeighbourMode::Symmetric, run_cand, cand,
           [&](std::size_t l, const std::vector<std::uint32_t>&) {
             const std::int32_t node = leaves[l];
+            // The leaf's candidates' positions and h (h_j from the store's
+            // array: state[j].h is the same value), gathered once for its targets.
+            cands.stage(s.pos, s.h, cand);
             for (std::uint32_t i = t.begin[node]; i < t.end[node]; ++i) {
               if (!is_target(i)) continue;
               const HydroState& a = state[i];
               const Vec<Dim> xi = s.pos[i];
               const Vec<Dim> vi = s.vel[i];
+              const double hubble = hubble_flow;  // a local: no store to the lists can alias it
               [[maybe_unused]] const double u_a = C::enabled ? s.u[i] : 0.0;
               [[maybe_unused]] const double alpha_cond_a = C::enabled ? s.alpha_cond[i] : 0.0;
               // The pairs among the (gas-only) candidates, branch-free: about a
-              // third pass, unpredictably. h_j from the store's array (state[j].h
-              // is the same value), 8 bytes a candidate instead of a 56-byte state.
-              pair.resize(cand.size());
-              std::size_t np = 0;
-              for (const std::uint32_t j : cand) {
-                const double r2 = box.separation(xi, s.pos[j]).squaredNorm();
-                const double hij = std::max(a.h, s.h[j]);
-                pair[np] = j;
-                np += (r2 < hij * hij) & (r2 > 0.0) & (j != i);
-              }
+              // third pass, unpredictably.
+              cands.distances(box, xi);
+              const double* r2 = cands.r2.data();
+              const double* h_j = cands.value.data();
+              const std::uint32_t* j_of = cands.index.data();
+              const double h_a = a.h;
+              const std::size_t np = cands.keep([=](std::size_t k) {
+                const double hij = std::max(h_a, h_j[k]);
+                return (r2[k] < hij * hij) & (r2[k] > 0.0) & (j_of[k] != i);
+              });
               // The pairs' data in arrays for the sums in lanes.
+              pair.resize(np);
               pl.reserve(np);
               for (std::size_t k = 0; k < np; ++k) {
-                const std::uint32_t j = pair[k];
-                const Vec<Dim> dx = box.separation(xi, s.pos[j]);
-                // Comoving runs: plus the Hubble flow (docs/physics.md §22).
-                const Vec<Dim> dv = hubble_flow == 0 ? Vec<Dim>(vi - s.vel[j])
-                                                     : Vec<Dim>(vi - s.vel[j] + hubble_flow * dx);
+                const std::uint32_t c = cands.kept[k];
+                const std::uint32_t j = cands.index[c];
+                pair[k] = j;
                 for (int d = 0; d < Dim; ++d) {
-                  pl.dx[d][k] = dx[d];
-                  pl.dv[d][k] = dv[d];
+                  const double dx = cands.dx[d][c];
+                  pl.dx[d][k] = dx;
+                  // Comoving runs: plus the Hubble flow (docs/physics.md §22);
+                  // without one, + 0 dx leaves the difference as it is.
+                  pl.dv[d][k] = vi[d] - s.vel[j][d] + hubble * dx;
                 }
                 pl.set_state(k, s.mass[j], state[j]);
                 if constexpr (C::enabled) {
