@@ -23,6 +23,11 @@ namespace virial::sph {
 //! Partial sums per sum: eight doubles are one AVX-512 register (two AVX2 ones).
 inline constexpr std::size_t kLanes = 8;
 
+//! n rounded up to a multiple of kLanes: the length of a padded list.
+constexpr std::size_t padded_length(std::size_t n) {
+  return (n + kLanes - 1) / kLanes * kLanes;
+}
+
 //! The candidates of one particle within its search radius R, as arrays of
 //! kLanes-padded length. A padding entry has r = +inf, m = 0, dx = 0 (and
 //! dv = 0, sign = 0): every kernel sum takes q = min(r / h, 1), at which each
@@ -56,7 +61,7 @@ struct NeighbourList {
   //! After the n entries are written: pads to kLanes, fills r from r^2 and 1/r.
   void finish(std::size_t count) {
     n = count;
-    padded = (count + kLanes - 1) / kLanes * kLanes;
+    padded = padded_length(count);
     for (std::size_t e = n; e < padded; ++e) {
       r[e] = std::numeric_limits<double>::infinity();
       m[e] = 0.0;
@@ -73,10 +78,9 @@ struct NeighbourList {
 
 namespace detail_lanes {
 
-template <class T>
-double add_lanes(const std::array<T, kLanes>& a) {
+inline double add_lanes(const std::array<double, kLanes>& a) {
   double s = 0.0;
-  for (const T x : a) s += x;
+  for (const double x : a) s += x;
   return s;
 }
 

@@ -60,7 +60,7 @@ struct PairList {
   //! After n pairs are written: pads to kLanes around a target of support h_a.
   void finish(std::size_t count, double h_a, double u_a) {
     n = count;
-    padded = (count + kLanes - 1) / kLanes * kLanes;
+    padded = padded_length(count);
     for (std::size_t e = n; e < padded; ++e) {
       for (int d = 0; d < Dim; ++d) dx[d][e] = dv[d][e] = 0.0;
       dx[0][e] = 2.0 * h_a;

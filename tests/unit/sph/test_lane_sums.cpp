@@ -130,7 +130,7 @@ TEST(LaneSums, PairSumsMatchHydroPairOneByOne) {
   pl.reserve(n);
   std::vector<HydroState> b(n);
   for (std::size_t k = 0; k < n; ++k) {
-    b[k] = make_hydro_state<K>(0.5 + 0.2 * u(rng) + 0.2, 2.0 + u(rng), 0.3 + 0.1 * u(rng),
+    b[k] = make_hydro_state<K>(0.7 + 0.2 * u(rng), 2.0 + u(rng), 0.3 + 0.1 * u(rng),
                                1.0 + 0.2 * u(rng), 0.5 + 0.4 * u(rng));
     Vec3 dx;
     do {
