@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "core/dims.hpp"
 #include "core/errors.hpp"
@@ -96,7 +98,7 @@ ParticleStore<Dim> fixed_h_store(std::span<const Vec<Dim>> pos, const Box<Dim>& 
 }
 
 //! Calls visit(i, cand) once for every particle i of s, where cand (store
-//! indices, ascending) holds every particle within h of i, i included, and
+//! indices, ascending, a span) holds every particle within h of i, i included, and
 //! possibly more: the interaction list of i's leaf from the tree's search
 //! (tree::collect_candidates per walk group, cut to the leaf by
 //! tree::for_each_leaf_candidates, as in the SPH density pass). Builds the
@@ -112,16 +114,17 @@ void for_each_particle_candidates(ParticleStore<Dim>& s, const Box<Dim>& box, do
   constexpr auto kGather = tree::NeighbourMode::Gather;
 #pragma omp parallel
   {
-    std::vector<std::uint32_t> group_cand, run_cand, leaf_cand;
+    tree::CandidateSet<Dim> group_cand, run_cand, leaf_cand;
 #pragma omp for schedule(dynamic, 2)
     for (std::ptrdiff_t g = 0; g < ng; ++g) {
       group_cand.clear();
       tree::collect_candidates(t, s, box, groups.lo[g], groups.hi[g], h, kGather, group_cand);
       tree::for_each_leaf_candidates(
-          t, s, box, group_cand, groups.first_leaf[g], groups.first_leaf[g + 1],
+          t, box, group_cand, groups.first_leaf[g], groups.first_leaf[g + 1],
           [h](std::size_t) { return h; }, kGather, run_cand, leaf_cand,
-          [&](std::size_t l, const std::vector<std::uint32_t>& cand) {
+          [&](std::size_t l, const tree::CandidateSet<Dim>& c) {
             const std::int32_t leaf = t.leaves[l];
+            const std::span<const std::uint32_t> cand(c.index.data(), c.size());
             for (std::uint32_t i = t.begin[leaf]; i < t.end[leaf]; ++i) visit(i, cand);
           });
     }
@@ -140,7 +143,7 @@ struct NeighbourSums {
 //! NeighbourSums of particle i over the candidates within H (in their order).
 template <int Dim>
 NeighbourSums<Dim> neighbour_sums(const ParticleStore<Dim>& s, const Box<Dim>& box, std::uint32_t i,
-                                  const std::vector<std::uint32_t>& cand, double H) {
+                                  std::span<const std::uint32_t> cand, double H) {
   using K = sph::CubicSpline<Dim>;
   const double Hinv = 1.0 / H;
   const double H2 = H * H;

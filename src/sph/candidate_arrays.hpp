@@ -1,49 +1,39 @@
 #pragma once
-//! A leaf's neighbour candidates as arrays (docs/notes/sph.md "Sums in
-//! lanes"): their positions and one more per-candidate value (the mass for
-//! the density pass, h for the force pass) gathered from the store once per
-//! leaf, so that each of the leaf's particles tests the candidates with
-//! contiguous loads in SIMD lanes and keeps the ones that pass branch-free.
+//! The per-particle tests on a leaf's neighbour candidates (docs/notes/sph.md
+//! "Sums in lanes"): the candidates' positions, h and masses come as arrays
+//! from the tree's cut (tree/candidate_set.hpp), so that each of the leaf's
+//! particles tests them with contiguous loads in SIMD lanes and keeps the
+//! ones that pass branch-free.
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "core/box.hpp"
 #include "core/vec.hpp"
+#include "tree/candidate_set.hpp"
 
 namespace virial::sph {
 
 template <int Dim>
 struct CandidateArrays {
-  std::array<std::vector<double>, Dim> x;   //!< positions [L]
-  std::vector<double> value;                //!< the caller's per-candidate value
-  std::vector<std::uint32_t> index;         //!< store index
+  tree::CandidateSet<Dim> set;              //!< the leaf's candidates (filled by the tree's cut)
   std::vector<double> r2;                   //!< squared distance to the current particle [L^2]
   std::array<std::vector<double>, Dim> dx;  //!< its separation x_i - x_j, wrapped [L]
-  std::vector<std::uint32_t> kept;          //!< positions (in these arrays) that passed
+  std::vector<std::uint32_t> kept;          //!< positions (in set) that passed
   std::vector<std::uint8_t> flags;          //!< keep()'s test results
 
-  //! Gathers pos[j] and value[j] of the candidates `cand`.
-  void stage(std::span<const Vec<Dim>> pos, std::span<const double> values,
-             std::span<const std::uint32_t> cand) {
-    const std::size_t n = cand.size();
-    for (auto& v : x) v.resize(n);
+  std::size_t size() const { return set.size(); }
+
+  //! Room in the per-particle arrays for the current set (call once it is filled).
+  void prepare() {
+    const std::size_t n = size();
+    if (r2.size() >= n) return;
     for (auto& v : dx) v.resize(n);
-    value.resize(n);
     r2.resize(n);
     kept.resize(n);
     flags.resize(n);
-    index.assign(cand.begin(), cand.end());
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t j = cand[k];
-      for (int d = 0; d < Dim; ++d) x[d][k] = pos[j][d];
-      value[k] = values[j];
-    }
   }
-
-  std::size_t size() const { return index.size(); }
 
   //! r2 and dx of every candidate to xi, wrapped as Box::separation does
   //! (the same values: one image within half a side).
@@ -55,7 +45,7 @@ struct CandidateArrays {
       const bool periodic = box.periodic;
       const double xd = xi[d];
       double* __restrict out = dx[d].data();
-      const double* __restrict in = x[d].data();
+      const double* __restrict in = set.x[d].data();
       double* __restrict sq = r2.data();
       for (std::size_t k = 0; k < n; ++k) {
         double s = xd - in[k];

@@ -33,8 +33,8 @@ inline constexpr double kSearchFactor = 1.08;
 //! Per-thread scratch (allocated once per call, reused over leaves).
 template <int Dim>
 struct Scratch {
-  std::vector<std::uint32_t> group_cand, run_cand, leaf_cand, own_cand;
-  CandidateArrays<Dim> leaf, own;     // leaf_cand's and own_cand's positions and masses
+  tree::CandidateSet<Dim> group_cand, run_cand;
+  CandidateArrays<Dim> leaf, own;     // a leaf's candidates, and a particle's own re-collected ones
   NeighbourList<Dim> list;            // the current particle's candidates within its radius
   std::vector<std::uint32_t> within;  // of those, the ones within h (mark_neighbours)
   std::vector<double> h_cap;          // per particle of the current group
@@ -88,8 +88,8 @@ class DensitySolver {
     for (std::size_t e = 0; e < n; ++e) {
       const std::uint32_t k = c.kept[e];
       nl.r[e] = c.r2[k];  // finish() takes the square roots
-      nl.m[e] = c.value[k];
-      nl.j[e] = c.index[k];
+      nl.m[e] = c.set.m[k];
+      nl.j[e] = c.set.index[k];
       for (int d = 0; d < Dim; ++d) nl.dx[d][e] = c.dx[d][k];
     }
     nl.finish(n);
@@ -136,9 +136,9 @@ class DensitySolver {
       out.iterations = it;
       if (h >= R) {  // outgrew the search radius: re-collect around the particle
         R = std::min(kSearchFactor * h, max_radius(b_));
-        w.own_cand.clear();
-        tree::collect_candidates(t_, s_, b_, x, x, R, tree::NeighbourMode::Gather, w.own_cand);
-        w.own.stage(s_.pos, s_.mass, w.own_cand);
+        w.own.set.clear();
+        tree::collect_candidates(t_, s_, b_, x, x, R, tree::NeighbourMode::Gather, w.own.set);
+        w.own.prepare();
         filter(x, w.own, R, w);
         ++out.recollected;
       }
@@ -293,14 +293,14 @@ class DensitySolver {
         w.group_cand.clear();
         tree::collect_candidates(t_, s_, b_, lo, hi, R_group, tree::NeighbourMode::Gather,
                                  w.group_cand);
-        // Each leaf's candidates (in w.leaf_cand, where solve() reads them).
+        // Each leaf's candidates (in w.leaf, where solve() reads them).
         tree::for_each_leaf_candidates(
-            t_, s_, b_, w.group_cand, l0, l1, [&](std::size_t l) { return w.leaf_R[l - l0]; },
-            tree::NeighbourMode::Gather, w.run_cand, w.leaf_cand,
-            [&](std::size_t l, const std::vector<std::uint32_t>&) {
+            t_, b_, w.group_cand, l0, l1, [&](std::size_t l) { return w.leaf_R[l - l0]; },
+            tree::NeighbourMode::Gather, w.run_cand, w.leaf.set,
+            [&](std::size_t l, const tree::CandidateSet<Dim>&) {
               const std::int32_t n = leaves[l];
               const double R = w.leaf_R[l - l0];
-              if (R > 0) w.leaf.stage(s_.pos, s_.mass, w.leaf_cand);
+              w.leaf.prepare();
               for (std::uint32_t i = t_.begin[n]; i < t_.end[n]; ++i) {
                 if (!is_target(i)) continue;
                 const Outcome o = solve(i, s_.h[i], R, w.h_cap[i - gb], w);

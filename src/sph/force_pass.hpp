@@ -86,7 +86,8 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
   };
 #pragma omp parallel
   {
-    std::vector<std::uint32_t> group_cand, run_cand, cand, pair;
+    tree::CandidateSet<Dim> group_cand, run_cand;
+    std::vector<std::uint32_t> pair;
     CandidateArrays<Dim> cands;
     PairList<Dim> pl;
 #pragma omp for schedule(dynamic, 2)
@@ -99,14 +100,14 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
       tree::collect_candidates(t, s, box, lo, hi, hmax_group, tree::NeighbourMode::Symmetric,
                                group_cand);
       tree::for_each_leaf_candidates(
-          t, s, box, group_cand, groups.first_leaf[g], groups.first_leaf[g + 1],
+          t, box, group_cand, groups.first_leaf[g], groups.first_leaf[g + 1],
           [&](std::size_t l) { return h_max_of(t.begin[leaves[l]], t.end[leaves[l]]); },
-          tree::NeighbourMode::Symmetric, run_cand, cand,
-          [&](std::size_t l, const std::vector<std::uint32_t>&) {
+          tree::NeighbourMode::Symmetric, run_cand, cands.set,
+          [&](std::size_t l, const tree::CandidateSet<Dim>&) {
             const std::int32_t node = leaves[l];
-            // The leaf's candidates' positions and h (h_j from the store's
-            // array: state[j].h is the same value), gathered once for its targets.
-            cands.stage(s.pos, s.h, cand);
+            // The leaf's candidates' positions and h (the store's h: state[j].h
+            // is the same value), gathered once by the tree for its targets.
+            cands.prepare();
             for (std::uint32_t i = t.begin[node]; i < t.end[node]; ++i) {
               if (!is_target(i)) continue;
               const HydroState& a = state[i];
@@ -119,8 +120,8 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
               // third pass, unpredictably.
               cands.distances(box, xi);
               const double* r2 = cands.r2.data();
-              const double* h_j = cands.value.data();
-              const std::uint32_t* j_of = cands.index.data();
+              const double* h_j = cands.set.h.data();
+              const std::uint32_t* j_of = cands.set.index.data();
               const double h_a = a.h;
               const std::size_t np = cands.keep([=](std::size_t k) {
                 const double hij = std::max(h_a, h_j[k]);
@@ -131,7 +132,7 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
               pl.reserve(np);
               for (std::size_t k = 0; k < np; ++k) {
                 const std::uint32_t c = cands.kept[k];
-                const std::uint32_t j = cands.index[c];
+                const std::uint32_t j = cands.set.index[c];
                 pair[k] = j;
                 for (int d = 0; d < Dim; ++d) {
                   const double dx = cands.dx[d][c];

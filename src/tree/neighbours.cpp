@@ -23,11 +23,58 @@ inline double margin(double radius, double scale) {
   return 1e-12 * radius + 1e-13 * scale;
 }
 
+template <int Dim>
+void check_radius(const Box<Dim>& box, double radius, const char* who) {
+  if (box.periodic && !(2.0 * radius < box.size.minCoeff())) {
+    throw InputError(std::string(who) + ": search radius " + std::to_string(radius) +
+                     " is not below half the smallest periodic box side " +
+                     std::to_string(box.size.minCoeff()) +
+                     "; use a larger box or fewer neighbours");
+  }
+}
+
+//! Appends a leaf's passing particles as store indices.
+struct IndexSink {
+  std::vector<std::uint32_t>& out;
+  template <class Pass>
+  void leaf(std::uint32_t b, std::uint32_t e, Pass&& pass) {
+    const std::size_t base = out.size();
+    out.resize(base + (e - b));
+    std::uint32_t* o = out.data() + base;
+    std::size_t c = 0;
+    for (std::uint32_t j = b; j < e; ++j) {  // branch-free append
+      o[c] = j;
+      c += pass(j);
+    }
+    out.resize(base + c);
+  }
+};
+
+//! Appends a leaf's passing particles with their positions, h and masses.
+template <int Dim>
+struct SetSink {
+  const ParticleStore<Dim>& store;
+  CandidateSet<Dim>& out;
+  template <class Pass>
+  void leaf(std::uint32_t b, std::uint32_t e, Pass&& pass) {
+    const std::size_t base = out.size();
+    out.reserve(base + (e - b));
+    std::size_t c = base;
+    for (std::uint32_t j = b; j < e; ++j) {  // branch-free append
+      for (int d = 0; d < Dim; ++d) out.x[d][c] = store.pos[j][d];
+      out.h[c] = store.h[j];
+      out.m[c] = store.mass[j];
+      out.index[c] = j;
+      c += pass(j);
+    }
+    out.set_size(c);
+  }
+};
+
 //! The tree walk of collect_candidates, specialised on boundary and mode.
-template <int Dim, bool Periodic, bool Sym>
+template <int Dim, bool Periodic, bool Sym, class Sink>
 void collect_impl(const Octree<Dim>& tree, const ParticleStore<Dim>& store, const Vec<Dim>& L,
-                  const Vec<Dim>& qc, const Vec<Dim>& qw, double r2, double scale,
-                  std::vector<std::uint32_t>& out) {
+                  const Vec<Dim>& qc, const Vec<Dim>& qw, double r2, double scale, Sink&& sink) {
   using V = Vec<Dim>;
   const auto& pos = store.pos;
   const auto& type = store.type;
@@ -47,22 +94,44 @@ void collect_impl(const Octree<Dim>& tree, const ParticleStore<Dim>& store, cons
         return false;
       },
       [&](std::int32_t n) {
-        const std::size_t base = out.size();
-        out.resize(base + tree.count(n));
-        std::uint32_t* o = out.data() + base;
-        std::size_t c = 0;
-        for (std::uint32_t j = tree.begin[n]; j < tree.end[n]; ++j) {  // branch-free append
+        sink.leaf(tree.begin[n], tree.end[n], [&](std::uint32_t j) {
           const double g2 = box_gap2<Dim, Periodic>(L, pos[j], zero, qc, qw);
           bool take = g2 <= r2;
           if constexpr (Sym) {
             const double rh = h[j] + margin(h[j], scale);
             take = take | (g2 <= rh * rh);
           }
-          o[c] = j;
-          c += take & (type[j] == ParticleType::Gas);
-        }
-        out.resize(base + c);
+          return take & (type[j] == ParticleType::Gas);
+        });
       });
+}
+
+//! collect_impl for the box [lo, hi] and radius, specialised on boundary and mode.
+template <int Dim, class Sink>
+void collect_into(const Octree<Dim>& tree, const ParticleStore<Dim>& store, const Box<Dim>& box,
+                  const Vec<Dim>& lo, const Vec<Dim>& hi, double radius, NeighbourMode mode,
+                  Sink&& sink) {
+  check_radius(box, radius, "tree::collect_candidates");
+  if (!store.has_gas_fields() || tree.size() == 0 || tree.count(0) == 0) return;
+  const Vec<Dim> qc = 0.5 * (lo + hi), qw = 0.5 * (hi - lo);
+  const double scale =
+      std::max({tree.bbox_lo[0].cwiseAbs().maxCoeff(), tree.bbox_hi[0].cwiseAbs().maxCoeff(),
+                lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
+  const double r = radius + margin(radius, scale);
+  const double r2 = r * r;
+  const bool sym = mode == NeighbourMode::Symmetric;
+  const Vec<Dim>& L = box.size;
+  if (box.periodic) {
+    if (sym)
+      collect_impl<Dim, true, true>(tree, store, L, qc, qw, r2, scale, sink);
+    else
+      collect_impl<Dim, true, false>(tree, store, L, qc, qw, r2, scale, sink);
+  } else {
+    if (sym)
+      collect_impl<Dim, false, true>(tree, store, L, qc, qw, r2, scale, sink);
+    else
+      collect_impl<Dim, false, false>(tree, store, L, qc, qw, r2, scale, sink);
+  }
 }
 
 //! Bounding box and max h of the gas particles in [b, e); false if there are none.
@@ -106,6 +175,58 @@ void filter_impl(const ParticleStore<Dim>& s, const Vec<Dim>& L,
   out.resize(base + c);
 }
 
+//! The cut of filter_candidates on arrays: the tests in lanes over blocks of
+//! candidates, then a branch-free compaction and the copy of those kept.
+template <int Dim, bool Periodic, bool Sym>
+void filter_set_impl(const Vec<Dim>& L, const CandidateSet<Dim>& in, const Vec<Dim>& qc,
+                     const Vec<Dim>& qw, double r2, double scale, CandidateSet<Dim>& out) {
+  constexpr std::size_t kBlock = 256;
+  std::uint8_t pass[kBlock];
+  std::uint32_t kept[kBlock];
+  const std::size_t n = in.size();
+  std::size_t c = out.size();
+  out.reserve(c + n);
+  std::array<const double*, Dim> xs;
+  std::array<double*, Dim> xo;
+  for (int d = 0; d < Dim; ++d) {
+    xs[d] = in.x[d].data();
+    xo[d] = out.x[d].data();
+  }
+  const double* __restrict hs = in.h.data();
+  for (std::size_t b = 0; b < n; b += kBlock) {
+    const std::size_t len = std::min(kBlock, n - b);
+    for (std::size_t k = 0; k < len; ++k) {  // box_gap2 of a point, in lanes
+      double g2 = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        double a = std::abs(xs[d][b + k] - qc[d]);
+        if constexpr (Periodic) a = a > 0.5 * L[d] ? L[d] - a : a;
+        const double x = a - qw[d];
+        const double g = 0.5 * (x + std::abs(x));
+        g2 += g * g;
+      }
+      bool take = g2 <= r2;
+      if constexpr (Sym) {
+        const double rh = hs[b + k] + margin(hs[b + k], scale);
+        take = take | (g2 <= rh * rh);
+      }
+      pass[k] = take;
+    }
+    std::size_t kc = 0;
+    for (std::size_t k = 0; k < len; ++k) {
+      kept[kc] = static_cast<std::uint32_t>(b + k);
+      kc += pass[k];
+    }
+    for (std::size_t e = 0; e < kc; ++e, ++c) {
+      const std::uint32_t k = kept[e];
+      for (int d = 0; d < Dim; ++d) xo[d][c] = xs[d][k];
+      out.h[c] = hs[k];
+      out.m[c] = in.m[k];
+      out.index[c] = in.index[k];
+    }
+  }
+  out.set_size(c);
+}
+
 //! Keeps the candidates of `in` that collect_candidates would return for the
 //! box [lo, hi] and radius (same tests, on a list instead of the tree).
 template <int Dim>
@@ -131,55 +252,45 @@ void filter_to_box(const ParticleStore<Dim>& s, const Box<Dim>& box,
   }
 }
 
-template <int Dim>
-void check_radius(const Box<Dim>& box, double radius, const char* who) {
-  if (box.periodic && !(2.0 * radius < box.size.minCoeff())) {
-    throw InputError(std::string(who) + ": search radius " + std::to_string(radius) +
-                     " is not below half the smallest periodic box side " +
-                     std::to_string(box.size.minCoeff()) +
-                     "; use a larger box or fewer neighbours");
-  }
-}
-
 }  // namespace
 
 template <int Dim>
-void filter_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
-                       const Box<Dim>& box, const std::vector<std::uint32_t>& in,
+void filter_candidates(const Octree<Dim>& tree, const Box<Dim>& box, const CandidateSet<Dim>& in,
                        const Vec<Dim>& lo, const Vec<Dim>& hi, double radius, NeighbourMode mode,
-                       std::vector<std::uint32_t>& out) {
+                       CandidateSet<Dim>& out) {
   if (tree.size() == 0) return;
-  const double scale =
-      std::max(tree.bbox_lo[0].cwiseAbs().maxCoeff(), tree.bbox_hi[0].cwiseAbs().maxCoeff());
-  filter_to_box(store, box, in, lo, hi, radius, mode, scale, out);
-}
-
-template <int Dim>
-void collect_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
-                        const Box<Dim>& box, const Vec<Dim>& lo, const Vec<Dim>& hi, double radius,
-                        NeighbourMode mode, std::vector<std::uint32_t>& out) {
-  using V = Vec<Dim>;
-  check_radius(box, radius, "tree::collect_candidates");
-  if (!store.has_gas_fields() || tree.size() == 0 || tree.count(0) == 0) return;
-  const V qc = 0.5 * (lo + hi), qw = 0.5 * (hi - lo);
+  const Vec<Dim> qc = 0.5 * (lo + hi), qw = 0.5 * (hi - lo);
   const double scale =
       std::max({tree.bbox_lo[0].cwiseAbs().maxCoeff(), tree.bbox_hi[0].cwiseAbs().maxCoeff(),
                 lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
   const double r = radius + margin(radius, scale);
   const double r2 = r * r;
   const bool sym = mode == NeighbourMode::Symmetric;
-  const Vec<Dim>& L = box.size;
   if (box.periodic) {
     if (sym)
-      collect_impl<Dim, true, true>(tree, store, L, qc, qw, r2, scale, out);
+      filter_set_impl<Dim, true, true>(box.size, in, qc, qw, r2, scale, out);
     else
-      collect_impl<Dim, true, false>(tree, store, L, qc, qw, r2, scale, out);
+      filter_set_impl<Dim, true, false>(box.size, in, qc, qw, r2, scale, out);
   } else {
     if (sym)
-      collect_impl<Dim, false, true>(tree, store, L, qc, qw, r2, scale, out);
+      filter_set_impl<Dim, false, true>(box.size, in, qc, qw, r2, scale, out);
     else
-      collect_impl<Dim, false, false>(tree, store, L, qc, qw, r2, scale, out);
+      filter_set_impl<Dim, false, false>(box.size, in, qc, qw, r2, scale, out);
   }
+}
+
+template <int Dim>
+void collect_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
+                        const Box<Dim>& box, const Vec<Dim>& lo, const Vec<Dim>& hi, double radius,
+                        NeighbourMode mode, std::vector<std::uint32_t>& out) {
+  collect_into(tree, store, box, lo, hi, radius, mode, IndexSink{out});
+}
+
+template <int Dim>
+void collect_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
+                        const Box<Dim>& box, const Vec<Dim>& lo, const Vec<Dim>& hi, double radius,
+                        NeighbourMode mode, CandidateSet<Dim>& out) {
+  collect_into(tree, store, box, lo, hi, radius, mode, SetSink<Dim>{store, out});
 }
 
 template <int Dim>
@@ -329,9 +440,12 @@ void update_h_max(Octree<Dim>& tree, const ParticleStore<Dim>& store) {
   template NeighbourLists brute_force_neighbours<D>(const ParticleStore<D>&, const Box<D>&,        \
                                                     NeighbourMode);                                \
   template void update_h_max<D>(Octree<D>&, const ParticleStore<D>&);                              \
-  template void filter_candidates<D>(                                                              \
-      const Octree<D>&, const ParticleStore<D>&, const Box<D>&, const std::vector<std::uint32_t>&, \
-      const Vec<D>&, const Vec<D>&, double, NeighbourMode, std::vector<std::uint32_t>&);
+  template void collect_candidates<D>(const Octree<D>&, const ParticleStore<D>&, const Box<D>&,    \
+                                      const Vec<D>&, const Vec<D>&, double, NeighbourMode,         \
+                                      CandidateSet<D>&);                                           \
+  template void filter_candidates<D>(const Octree<D>&, const Box<D>&, const CandidateSet<D>&,      \
+                                     const Vec<D>&, const Vec<D>&, double, NeighbourMode,          \
+                                     CandidateSet<D>&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

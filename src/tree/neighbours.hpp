@@ -10,6 +10,7 @@
 
 #include "core/box.hpp"
 #include "core/particle_store.hpp"
+#include "tree/candidate_set.hpp"
 #include "tree/octree.hpp"
 #include "tree/walk_groups.hpp"
 
@@ -32,30 +33,34 @@ void collect_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store
                         const Box<Dim>& box, const Vec<Dim>& lo, const Vec<Dim>& hi, double radius,
                         NeighbourMode mode, std::vector<std::uint32_t>& out);
 
+//! collect_candidates into arrays: appends the same candidates, in the same
+//! order, with their positions, h and masses (tree/candidate_set.hpp).
+template <int Dim>
+void collect_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
+                        const Box<Dim>& box, const Vec<Dim>& lo, const Vec<Dim>& hi, double radius,
+                        NeighbourMode mode, CandidateSet<Dim>& out);
+
 //! Keeps, in order, the candidates of `in` that collect_candidates(tree, ...,
 //! lo, hi, radius, mode) would return, appending them to `out`: the same
-//! per-particle tests on a list instead of the tree. `in` must be a superset,
-//! e.g. the candidates of an enclosing box with a radius >= `radius`; then the
-//! result equals collect_candidates' exactly.
+//! per-particle tests on arrays instead of the tree, in SIMD lanes. `in` must
+//! be a superset, e.g. the candidates of an enclosing box with a radius >=
+//! `radius`; then the result equals collect_candidates' exactly.
 template <int Dim>
-void filter_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
-                       const Box<Dim>& box, const std::vector<std::uint32_t>& in,
+void filter_candidates(const Octree<Dim>& tree, const Box<Dim>& box, const CandidateSet<Dim>& in,
                        const Vec<Dim>& lo, const Vec<Dim>& hi, double radius, NeighbourMode mode,
-                       std::vector<std::uint32_t>& out);
+                       CandidateSet<Dim>& out);
 
 //! Calls f(l, candidates) for the leaves tree.leaves[l], l in [l0, l1) (those
 //! of one walk group), that have radius(l) > 0, with exactly the candidates
 //! collect_candidates(tree, store, box, leaf bbox, radius(l), mode) would
-//! give, cut from `group_cand` (the group's candidates for a box and radius
-//! that cover every leaf's) in two stages: runs of adjacent leaves holding at
-//! most 16 particles, then the leaf. `run_cand` and `leaf_cand` are scratch;
-//! f receives leaf_cand.
+//! give, cut from `group` (the group's candidates for a box and radius that
+//! cover every leaf's) in two stages: runs of adjacent leaves holding at most
+//! 16 particles, then the leaf. `run` and `leaf` are scratch; f receives leaf.
 template <int Dim, class Radius, class F>
-void for_each_leaf_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>& store,
-                              const Box<Dim>& box, const std::vector<std::uint32_t>& group_cand,
-                              std::size_t l0, std::size_t l1, Radius&& radius, NeighbourMode mode,
-                              std::vector<std::uint32_t>& run_cand,
-                              std::vector<std::uint32_t>& leaf_cand, F&& f) {
+void for_each_leaf_candidates(const Octree<Dim>& tree, const Box<Dim>& box,
+                              const CandidateSet<Dim>& group, std::size_t l0, std::size_t l1,
+                              Radius&& radius, NeighbourMode mode, CandidateSet<Dim>& run,
+                              CandidateSet<Dim>& leaf, F&& f) {
   constexpr std::uint32_t kRunParticles = 16;
   std::size_t a = l0;
   while (a < l1) {
@@ -65,27 +70,26 @@ void for_each_leaf_candidates(const Octree<Dim>& tree, const ParticleStore<Dim>&
     Vec<Dim> lo = tree.bbox_lo[tree.leaves[a]], hi = tree.bbox_hi[tree.leaves[a]];
     double r_run = 0.0;
     while (b < l1 && (b == a || count + tree.count(tree.leaves[b]) <= kRunParticles)) {
-      const std::int32_t leaf = tree.leaves[b];
-      count += tree.count(leaf);
-      lo = lo.cwiseMin(tree.bbox_lo[leaf]);
-      hi = hi.cwiseMax(tree.bbox_hi[leaf]);
+      const std::int32_t n = tree.leaves[b];
+      count += tree.count(n);
+      lo = lo.cwiseMin(tree.bbox_lo[n]);
+      hi = hi.cwiseMax(tree.bbox_hi[n]);
       r_run = std::max(r_run, static_cast<double>(radius(b)));
       ++b;
     }
-    const std::vector<std::uint32_t>* cand = &group_cand;
+    const CandidateSet<Dim>* cand = &group;
     if (r_run > 0.0 && b - a > 1) {
-      run_cand.clear();
-      filter_candidates(tree, store, box, group_cand, lo, hi, r_run, mode, run_cand);
-      cand = &run_cand;
+      run.clear();
+      filter_candidates(tree, box, group, lo, hi, r_run, mode, run);
+      cand = &run;
     }
     for (std::size_t l = a; l < b && r_run > 0.0; ++l) {
       const double r = radius(l);
       if (!(r > 0.0)) continue;
-      const std::int32_t leaf = tree.leaves[l];
-      leaf_cand.clear();
-      filter_candidates(tree, store, box, *cand, tree.bbox_lo[leaf], tree.bbox_hi[leaf], r, mode,
-                        leaf_cand);
-      f(l, leaf_cand);
+      const std::int32_t n = tree.leaves[l];
+      leaf.clear();
+      filter_candidates(tree, box, *cand, tree.bbox_lo[n], tree.bbox_hi[n], r, mode, leaf);
+      f(l, leaf);
     }
     a = b;
   }

@@ -193,6 +193,12 @@ void run_candidates(bool periodic, NeighbourMode mode) {
   }
 }
 
+// The store indices of a candidate set, in its order.
+template <int Dim>
+std::vector<std::uint32_t> indices(const CandidateSet<Dim>& c) {
+  return {c.index.begin(), c.index.begin() + static_cast<std::ptrdiff_t>(c.size())};
+}
+
 // The SPH passes walk once per group and cut per leaf: filter_candidates of
 // the group's candidates must equal collect_candidates for each leaf exactly.
 template <int Dim>
@@ -216,8 +222,17 @@ void run_group_cut(bool periodic, NeighbourMode mode) {
       ASSERT_LE(t.end[leaf], g.end[k]);
       for (std::uint32_t i = t.begin[leaf]; i < t.end[leaf]; ++i) rmax = std::max(rmax, s.h[i]);
     }
-    std::vector<std::uint32_t> group_cand;
+    std::vector<std::uint32_t> group_index;
+    collect_candidates<Dim>(t, s, box, g.lo[k], g.hi[k], rmax, mode, group_index);
+    CandidateSet<Dim> group_cand;  // the same candidates as arrays
     collect_candidates<Dim>(t, s, box, g.lo[k], g.hi[k], rmax, mode, group_cand);
+    ASSERT_EQ(indices(group_cand), group_index);
+    for (std::size_t e = 0; e < group_cand.size(); ++e) {
+      const std::uint32_t j = group_cand.index[e];
+      for (int d = 0; d < Dim; ++d) ASSERT_EQ(group_cand.x[d][e], s.pos[j][d]);
+      ASSERT_EQ(group_cand.h[e], s.h[j]);
+      ASSERT_EQ(group_cand.m[e], s.mass[j]);
+    }
     // Leaf radii: their max h, but none for every fifth leaf (skipped).
     auto radius = [&](std::size_t l) {
       const std::int32_t leaf = t.leaves[l];
@@ -228,18 +243,25 @@ void run_group_cut(bool periodic, NeighbourMode mode) {
     std::size_t leaves_seen = 0, leaves_expected = 0;
     for (std::size_t l = g.first_leaf[k]; l < g.first_leaf[k + 1]; ++l)
       leaves_expected += radius(l) > 0.0;
-    std::vector<std::uint32_t> run_scratch, leaf_scratch;
+    CandidateSet<Dim> run_scratch, leaf_scratch;
     for_each_leaf_candidates(
-        t, s, box, group_cand, g.first_leaf[k], g.first_leaf[k + 1], radius, mode, run_scratch,
-        leaf_scratch, [&](std::size_t l, const std::vector<std::uint32_t>& cut) {
+        t, box, group_cand, g.first_leaf[k], g.first_leaf[k + 1], radius, mode, run_scratch,
+        leaf_scratch, [&](std::size_t l, const CandidateSet<Dim>& cut) {
           const std::int32_t leaf = t.leaves[l];
           const double r = radius(l);
-          std::vector<std::uint32_t> direct, one_stage;
+          std::vector<std::uint32_t> direct;
+          CandidateSet<Dim> one_stage;
           collect_candidates<Dim>(t, s, box, t.bbox_lo[leaf], t.bbox_hi[leaf], r, mode, direct);
-          filter_candidates<Dim>(t, s, box, group_cand, t.bbox_lo[leaf], t.bbox_hi[leaf], r, mode,
+          filter_candidates<Dim>(t, box, group_cand, t.bbox_lo[leaf], t.bbox_hi[leaf], r, mode,
                                  one_stage);
-          ASSERT_EQ(cut, direct) << "group " << k << " leaf " << leaf;
-          ASSERT_EQ(one_stage, direct) << "group " << k << " leaf " << leaf;
+          ASSERT_EQ(indices(cut), direct) << "group " << k << " leaf " << leaf;
+          ASSERT_EQ(indices(one_stage), direct) << "group " << k << " leaf " << leaf;
+          for (std::size_t e = 0; e < cut.size(); ++e) {  // each entry's data moved with it
+            const std::uint32_t j = cut.index[e];
+            for (int d = 0; d < Dim; ++d) ASSERT_EQ(cut.x[d][e], s.pos[j][d]);
+            ASSERT_EQ(cut.h[e], s.h[j]);
+            ASSERT_EQ(cut.m[e], s.mass[j]);
+          }
           compared += direct.size();
           ++leaves_seen;
         });
