@@ -1,6 +1,7 @@
 #pragma once
 //! The one box-to-box distance of the tree walks (neighbour search, gravity
 //! groups): boxes given by centre and half-width.
+#include <algorithm>
 #include <cmath>
 
 #include "core/vec.hpp"
@@ -10,15 +11,18 @@ namespace virial::tree {
 //! Squared distance between the box c +- w and the box qc +- qw (0 when they
 //! overlap or touch); minimum image per dimension when Periodic, as
 //! Box::separation: |d| > L/2 -> L - |d|.
+//! Always inlined and branch-free: the walks call it for every node and
+//! candidate, and GCC kept the periodic version out of line.
 template <int Dim, bool Periodic = false>
-inline double box_gap2(const Vec<Dim>& L, const Vec<Dim>& c, const Vec<Dim>& w, const Vec<Dim>& qc,
-                       const Vec<Dim>& qw) {
+[[gnu::always_inline]] inline double box_gap2(const Vec<Dim>& L, const Vec<Dim>& c,
+                                              const Vec<Dim>& w, const Vec<Dim>& qc,
+                                              const Vec<Dim>& qw) {
   double g2 = 0.0;
   for (int a = 0; a < Dim; ++a) {
     double d = std::abs(c[a] - qc[a]);
-    if constexpr (Periodic) {
-      if (d > 0.5 * L[a]) d = L[a] - d;
-    }
+    // The minimum image, L - d where d > L / 2, as a min: the same value
+    // (L - d > d below L / 2, equal at it).
+    if constexpr (Periodic) d = std::min(d, L[a] - d);
     // max(x, 0) as (x + |x|) / 2, exact in both cases: the candidate filters'
     // outcome is unpredictable, and the compiler turns `if (x > 0)` and even
     // std::max here into a branch.

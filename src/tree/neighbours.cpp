@@ -199,7 +199,7 @@ void filter_set_impl(const Vec<Dim>& L, const CandidateSet<Dim>& in, const Vec<D
       double g2 = 0.0;
       for (int d = 0; d < Dim; ++d) {
         double a = std::abs(xs[d][b + k] - qc[d]);
-        if constexpr (Periodic) a = a > 0.5 * L[d] ? L[d] - a : a;
+        if constexpr (Periodic) a = std::min(a, L[d] - a);
         const double x = a - qw[d];
         const double g = 0.5 * (x + std::abs(x));
         g2 += g * g;
