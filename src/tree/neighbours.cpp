@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 #include "core/dims.hpp"
 #include "core/errors.hpp"
@@ -30,6 +31,42 @@ void check_radius(const Box<Dim>& box, double radius, const char* who) {
                      " is not below half the smallest periodic box side " +
                      std::to_string(box.size.minCoeff()) +
                      "; use a larger box or fewer neighbours");
+  }
+}
+
+//! A box query: the box's centre and half-width, the squared search radius
+//! with its round-off margin, and the coordinate scale of that margin.
+template <int Dim>
+struct BoxQuery {
+  Vec<Dim> qc, qw;
+  double r2, scale;
+};
+
+template <int Dim>
+BoxQuery<Dim> box_query(const Octree<Dim>& tree, const Vec<Dim>& lo, const Vec<Dim>& hi,
+                        double radius) {
+  BoxQuery<Dim> q{0.5 * (lo + hi), 0.5 * (hi - lo), 0.0, 0.0};
+  q.scale = std::max({tree.bbox_lo[0].cwiseAbs().maxCoeff(), tree.bbox_hi[0].cwiseAbs().maxCoeff(),
+                      lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
+  const double r = radius + margin(radius, q.scale);
+  q.r2 = r * r;
+  return q;
+}
+
+//! Calls f(periodic, symmetric) with both as compile-time constants.
+template <class F>
+void with_modes(bool periodic, NeighbourMode mode, F&& f) {
+  const bool sym = mode == NeighbourMode::Symmetric;
+  if (periodic) {
+    if (sym)
+      f(std::true_type{}, std::true_type{});
+    else
+      f(std::true_type{}, std::false_type{});
+  } else {
+    if (sym)
+      f(std::false_type{}, std::true_type{});
+    else
+      f(std::false_type{}, std::false_type{});
   }
 }
 
@@ -113,25 +150,11 @@ void collect_into(const Octree<Dim>& tree, const ParticleStore<Dim>& store, cons
                   Sink&& sink) {
   check_radius(box, radius, "tree::collect_candidates");
   if (!store.has_gas_fields() || tree.size() == 0 || tree.count(0) == 0) return;
-  const Vec<Dim> qc = 0.5 * (lo + hi), qw = 0.5 * (hi - lo);
-  const double scale =
-      std::max({tree.bbox_lo[0].cwiseAbs().maxCoeff(), tree.bbox_hi[0].cwiseAbs().maxCoeff(),
-                lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
-  const double r = radius + margin(radius, scale);
-  const double r2 = r * r;
-  const bool sym = mode == NeighbourMode::Symmetric;
-  const Vec<Dim>& L = box.size;
-  if (box.periodic) {
-    if (sym)
-      collect_impl<Dim, true, true>(tree, store, L, qc, qw, r2, scale, sink);
-    else
-      collect_impl<Dim, true, false>(tree, store, L, qc, qw, r2, scale, sink);
-  } else {
-    if (sym)
-      collect_impl<Dim, false, true>(tree, store, L, qc, qw, r2, scale, sink);
-    else
-      collect_impl<Dim, false, false>(tree, store, L, qc, qw, r2, scale, sink);
-  }
+  const BoxQuery<Dim> q = box_query(tree, lo, hi, radius);
+  with_modes(box.periodic, mode, [&](auto periodic, auto sym) {
+    collect_impl<Dim, decltype(periodic)::value, decltype(sym)::value>(
+        tree, store, box.size, q.qc, q.qw, q.r2, q.scale, sink);
+  });
 }
 
 //! Bounding box and max h of the gas particles in [b, e); false if there are none.
@@ -238,18 +261,10 @@ void filter_to_box(const ParticleStore<Dim>& s, const Box<Dim>& box,
   scale = std::max({scale, lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
   const double r = radius + margin(radius, scale);
   const double r2 = r * r;
-  const bool sym = mode == NeighbourMode::Symmetric;
-  if (box.periodic) {
-    if (sym)
-      filter_impl<Dim, true, true>(s, box.size, in, qc, qw, r2, scale, out);
-    else
-      filter_impl<Dim, true, false>(s, box.size, in, qc, qw, r2, scale, out);
-  } else {
-    if (sym)
-      filter_impl<Dim, false, true>(s, box.size, in, qc, qw, r2, scale, out);
-    else
-      filter_impl<Dim, false, false>(s, box.size, in, qc, qw, r2, scale, out);
-  }
+  with_modes(box.periodic, mode, [&](auto periodic, auto sym) {
+    filter_impl<Dim, decltype(periodic)::value, decltype(sym)::value>(s, box.size, in, qc, qw, r2,
+                                                                      scale, out);
+  });
 }
 
 }  // namespace
@@ -259,24 +274,11 @@ void filter_candidates(const Octree<Dim>& tree, const Box<Dim>& box, const Candi
                        const Vec<Dim>& lo, const Vec<Dim>& hi, double radius, NeighbourMode mode,
                        CandidateSet<Dim>& out) {
   if (tree.size() == 0) return;
-  const Vec<Dim> qc = 0.5 * (lo + hi), qw = 0.5 * (hi - lo);
-  const double scale =
-      std::max({tree.bbox_lo[0].cwiseAbs().maxCoeff(), tree.bbox_hi[0].cwiseAbs().maxCoeff(),
-                lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
-  const double r = radius + margin(radius, scale);
-  const double r2 = r * r;
-  const bool sym = mode == NeighbourMode::Symmetric;
-  if (box.periodic) {
-    if (sym)
-      filter_set_impl<Dim, true, true>(box.size, in, qc, qw, r2, scale, out);
-    else
-      filter_set_impl<Dim, true, false>(box.size, in, qc, qw, r2, scale, out);
-  } else {
-    if (sym)
-      filter_set_impl<Dim, false, true>(box.size, in, qc, qw, r2, scale, out);
-    else
-      filter_set_impl<Dim, false, false>(box.size, in, qc, qw, r2, scale, out);
-  }
+  const BoxQuery<Dim> q = box_query(tree, lo, hi, radius);
+  with_modes(box.periodic, mode, [&](auto periodic, auto sym) {
+    filter_set_impl<Dim, decltype(periodic)::value, decltype(sym)::value>(box.size, in, q.qc, q.qw,
+                                                                          q.r2, q.scale, out);
+  });
 }
 
 template <int Dim>
