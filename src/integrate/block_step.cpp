@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/dims.hpp"
@@ -231,12 +232,21 @@ void Simulation<Dim>::advance_switches(std::span<const Tick> steps) {
   // physical ones) int dt / a^((3 gamma_c - 1) / 2) over the step (the drift
   // factor for gamma_c = 5/3).
   const double tau = line_.time(ti_now_);
+  // One integral per step length, not one per particle: the particles that
+  // start a step now share a few lengths (one per bin). Per particle it was
+  // 3 % of the cluster example's samples, all on one thread.
+  std::vector<std::pair<Tick, double>> factor_of;
+  auto factor = [&](Tick len) {
+    for (const auto& [l, f] : factor_of)
+      if (l == len) return f;
+    const double span = line_.span(len);
+    const double f = coord_.comoving() ? coord_.switch_factor(tau, tau + span) : span;
+    factor_of.emplace_back(len, f);
+    return f;
+  };
   std::vector<double> dt(store_.size(), 0.0);
-  for (std::size_t i = 0; i < store_.size(); ++i) {
-    if (store_.ti_end[i] != ti_now_) continue;
-    const double span = line_.span(steps[i]);
-    dt[i] = coord_.comoving() ? coord_.switch_factor(tau, tau + span) : span;
-  }
+  for (std::size_t i = 0; i < store_.size(); ++i)
+    if (store_.ti_end[i] == ti_now_) dt[i] = factor(steps[i]);
   hydro_->advance_switches(store_, dt);
 }
 
