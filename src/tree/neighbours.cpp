@@ -152,8 +152,8 @@ void collect_into(const Octree<Dim>& tree, const ParticleStore<Dim>& store, cons
   if (!store.has_gas_fields() || tree.size() == 0 || tree.count(0) == 0) return;
   const BoxQuery<Dim> q = box_query(tree, lo, hi, radius);
   with_modes(box.periodic, mode, [&](auto periodic, auto sym) {
-    collect_impl<Dim, decltype(periodic)::value, decltype(sym)::value>(
-        tree, store, box.size, q.qc, q.qw, q.r2, q.scale, sink);
+    collect_impl<Dim, decltype(periodic)::value, decltype(sym)::value>(tree, store, box.size, q.qc,
+                                                                       q.qw, q.r2, q.scale, sink);
   });
 }
 
@@ -433,20 +433,20 @@ void update_h_max(Octree<Dim>& tree, const ParticleStore<Dim>& store) {
   }
 }
 
-#define VIRIAL_INSTANTIATE(D)                                                                      \
-  template void collect_candidates<D>(const Octree<D>&, const ParticleStore<D>&, const Box<D>&,    \
-                                      const Vec<D>&, const Vec<D>&, double, NeighbourMode,         \
-                                      std::vector<std::uint32_t>&);                                \
-  template NeighbourLists find_neighbours<D>(const Octree<D>&, const ParticleStore<D>&,            \
-                                             const Box<D>&, NeighbourMode);                        \
-  template NeighbourLists brute_force_neighbours<D>(const ParticleStore<D>&, const Box<D>&,        \
-                                                    NeighbourMode);                                \
-  template void update_h_max<D>(Octree<D>&, const ParticleStore<D>&);                              \
-  template void collect_candidates<D>(const Octree<D>&, const ParticleStore<D>&, const Box<D>&,    \
-                                      const Vec<D>&, const Vec<D>&, double, NeighbourMode,         \
-                                      CandidateSet<D>&);                                           \
-  template void filter_candidates<D>(const Octree<D>&, const Box<D>&, const CandidateSet<D>&,      \
-                                     const Vec<D>&, const Vec<D>&, double, NeighbourMode,          \
+#define VIRIAL_INSTANTIATE(D)                                                                   \
+  template void collect_candidates<D>(const Octree<D>&, const ParticleStore<D>&, const Box<D>&, \
+                                      const Vec<D>&, const Vec<D>&, double, NeighbourMode,      \
+                                      std::vector<std::uint32_t>&);                             \
+  template NeighbourLists find_neighbours<D>(const Octree<D>&, const ParticleStore<D>&,         \
+                                             const Box<D>&, NeighbourMode);                     \
+  template NeighbourLists brute_force_neighbours<D>(const ParticleStore<D>&, const Box<D>&,     \
+                                                    NeighbourMode);                             \
+  template void update_h_max<D>(Octree<D>&, const ParticleStore<D>&);                           \
+  template void collect_candidates<D>(const Octree<D>&, const ParticleStore<D>&, const Box<D>&, \
+                                      const Vec<D>&, const Vec<D>&, double, NeighbourMode,      \
+                                      CandidateSet<D>&);                                        \
+  template void filter_candidates<D>(const Octree<D>&, const Box<D>&, const CandidateSet<D>&,   \
+                                     const Vec<D>&, const Vec<D>&, double, NeighbourMode,       \
                                      CandidateSet<D>&);
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
