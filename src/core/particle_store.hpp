@@ -301,14 +301,7 @@ class ParticleStore {
   void hold(FieldGroup g, bool on = true) { set_groups(groups_.with(g, on)); }
 
   //! Reorders every field so that new index k holds old index order[k].
-  void permute(std::span<const std::uint32_t> order) {
-    if (order.size() != size()) throw std::invalid_argument("ParticleStore::permute: wrong size");
-    for_each_field([&](const FieldInfo&, auto& v) {
-      if (v.empty()) return;
-      auto old = v;
-      for (std::size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
-    });
-  }
+  void permute(std::span<const std::uint32_t> order);
 
   //! Number of bytes held by the fields (for memory reports).
   std::size_t bytes() const {

@@ -20,6 +20,7 @@
 #include "core/dims.hpp"
 #include "core/errors.hpp"
 #include "gravity/timestep.hpp"
+#include "integrate/mid_step_factors.hpp"
 #include "integrate/simulation.hpp"
 #include "sph/wake_up.hpp"
 
@@ -105,7 +106,9 @@ double Simulation<Dim>::assign_steps() {
   if constexpr (Dim == 3) {
     if (gravity_on() && !coord_.comoving()) {
       const auto& g = gravity_->params();
-      for (std::size_t i = 0; i < n; ++i) {
+      const auto ns = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+      for (std::int64_t i = 0; i < ns; ++i) {
         const double a =
             pm_split_ ? (store_.acc[i] + store_.acc_long[i]).norm() : store_.acc[i].norm();
         crit[i] = std::min(crit[i], gravity::gravity_dt(a, g.eta, g.softening));
@@ -290,7 +293,9 @@ void Simulation<Dim>::wake_up(std::span<Tick> steps) {
   std::vector<std::uint8_t> wakers(n, 0);
   std::vector<double> cap(n, inf);
   std::uint64_t count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto ns = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (std::int64_t i = 0; i < ns; ++i) {
     if (store_.ti_end[i] != ti_now_ || store_.type[i] != ParticleType::Gas) continue;
     cap[i] = factor * line_.span(steps[i]);
     wakers[i] = steps[i] < store_.ti_end[i] - store_.ti_begin[i] || cap[i] < store_.dt_wake[i];
@@ -321,7 +326,8 @@ void Simulation<Dim>::wake_up(std::span<Tick> steps) {
       sph::wake_neighbours(store_, tree_, box_, wakers, cap, store_.dt_wake);
     }
     count = 0;
-    for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static) reduction(+ : count)
+    for (std::int64_t i = 0; i < ns; ++i) {
       wakers[i] = 0;
       if (!std::isfinite(store_.dt_wake[i])) continue;
       if (store_.ti_end[i] != ti_now_) {
@@ -348,8 +354,6 @@ void Simulation<Dim>::drift_bins(Tick ti_next) {
   // the middle of its step to ti_next for the prediction.
   const double dt = comoving ? coord_.factors(line_.time(ti_now_), line_.time(ti_next)).drift
                              : line_.span(ti_next - ti_now_);
-  const std::vector<StepFactors> pf =
-      comoving ? mid_step_factors(ti_next) : std::vector<StepFactors>{};
   const double long_kick = pm_split_ ? long_range_kick(ti_next) : 0.0;
   const double half_tick = 0.5 * line_.tick();
   const auto n = static_cast<std::int64_t>(store_.size());
@@ -357,30 +361,35 @@ void Simulation<Dim>::drift_bins(Tick ti_next) {
   const double h_cap = box_.periodic ? 0.5 * box_.size.minCoeff() * (1.0 - 1e-6)
                                      : std::numeric_limits<double>::infinity();
   bool wrapped = false;
-#pragma omp parallel for schedule(static) reduction(|| : wrapped)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Vec<Dim> x = store_.pos[i] + store_.vel_half[i] * dt;
-    store_.pos[i] = box_.wrap(x);
-    wrapped = wrapped || (store_.pos[i] != x);
-    // t_next - t_mid of the particle's step: the prediction from the half-step values.
-    const auto tb = static_cast<std::int64_t>(store_.ti_begin[i]);
-    const auto te = static_cast<std::int64_t>(store_.ti_end[i]);
-    const double dtp =
-        static_cast<double>(2 * static_cast<std::int64_t>(ti_next) - tb - te) * half_tick;
-    store_.vel[i] = comoving ? kicked(i, store_.vel_half[i], pf[i])
-                             : Vec<Dim>(store_.vel_half[i] + store_.acc[i] * dtp);
-    if (pm_split_) {
-      store_.vel[i] += store_.acc_long[i] * long_kick;
-      store_.drift_since_pm[i] += store_.vel_half[i] * dt;
-    }
-    if (!gas || store_.type[i] != ParticleType::Gas) continue;
-    store_.entropy[i] =
-        store_.entropy_half[i] + store_.dentropy_dt[i] * (comoving ? pf[i].kick_entropy : dtp);
-    if (magnetic()) close_field_kick(i, dtp);  // no comoving field (setup_mhd)
-    if (store_.ti_end[i] != ti_next) {         // stays inactive: h and rho follow div v (GADGET-2)
-      const double dv = store_.div_v[i] * dt;
-      store_.h[i] = std::min(h_cap, store_.h[i] * std::exp(dv / Dim));
-      store_.rho[i] *= std::exp(-dv);
+#pragma omp parallel reduction(|| : wrapped)
+  {
+    MidStepFactors mid_step(coord_, line_, ti_next);  // comoving runs' predictions
+#pragma omp for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      const StepFactors* pf = comoving ? &mid_step(store_.ti_begin[i], store_.ti_end[i]) : nullptr;
+      const Vec<Dim> x = store_.pos[i] + store_.vel_half[i] * dt;
+      store_.pos[i] = box_.wrap(x);
+      wrapped = wrapped || (store_.pos[i] != x);
+      // t_next - t_mid of the particle's step: the prediction from the half-step values.
+      const auto tb = static_cast<std::int64_t>(store_.ti_begin[i]);
+      const auto te = static_cast<std::int64_t>(store_.ti_end[i]);
+      const double dtp =
+          static_cast<double>(2 * static_cast<std::int64_t>(ti_next) - tb - te) * half_tick;
+      store_.vel[i] = comoving ? kicked(i, store_.vel_half[i], *pf)
+                               : Vec<Dim>(store_.vel_half[i] + store_.acc[i] * dtp);
+      if (pm_split_) {
+        store_.vel[i] += store_.acc_long[i] * long_kick;
+        store_.drift_since_pm[i] += store_.vel_half[i] * dt;
+      }
+      if (!gas || store_.type[i] != ParticleType::Gas) continue;
+      store_.entropy[i] =
+          store_.entropy_half[i] + store_.dentropy_dt[i] * (comoving ? pf->kick_entropy : dtp);
+      if (magnetic()) close_field_kick(i, dtp);  // no comoving field (setup_mhd)
+      if (store_.ti_end[i] != ti_next) {  // stays inactive: h and rho follow div v (GADGET-2)
+        const double dv = store_.div_v[i] * dt;
+        store_.h[i] = std::min(h_cap, store_.h[i] * std::exp(dv / Dim));
+        store_.rho[i] *= std::exp(-dv);
+      }
     }
   }
   wrapped_since_build_ = wrapped_since_build_ || wrapped;
@@ -395,14 +404,18 @@ void Simulation<Dim>::close_kicks() {
   const bool gas = hydro_on();
   const double long_kick = pm_split_ ? long_range_kick(ti_now_) : 0.0;
   if (coord_.comoving()) {
-    const std::vector<StepFactors> f = mid_step_factors(ti_now_);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
-      if (!active_[i]) continue;
-      store_.vel[i] = kicked(i, store_.vel_half[i], f[i]);
-      if (pm_split_) store_.vel[i] += store_.acc_long[i] * long_kick;
-      if (gas && store_.type[i] == ParticleType::Gas)
-        store_.entropy[i] = store_.entropy_half[i] + store_.dentropy_dt[i] * f[i].kick_entropy;
+#pragma omp parallel
+    {
+      MidStepFactors mid_step(coord_, line_, ti_now_);
+#pragma omp for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) {
+        if (!active_[i]) continue;
+        const StepFactors& f = mid_step(store_.ti_begin[i], store_.ti_end[i]);
+        store_.vel[i] = kicked(i, store_.vel_half[i], f);
+        if (pm_split_) store_.vel[i] += store_.acc_long[i] * long_kick;
+        if (gas && store_.type[i] == ParticleType::Gas)
+          store_.entropy[i] = store_.entropy_half[i] + store_.dentropy_dt[i] * f.kick_entropy;
+      }
     }
     return;
   }

@@ -4,8 +4,8 @@
 //! softening before each force computation, the time-step criteria in ln a,
 //! and the energies of statistics.txt in physical peculiar terms.
 #include <cmath>
+#include <cstdint>
 #include <limits>
-#include <unordered_map>
 
 #include "core/dims.hpp"
 #include "core/errors.hpp"
@@ -87,7 +87,9 @@ void Simulation<Dim>::comoving_criteria(std::span<double> crit) const {
     // acceleration g / a^2 + f_sph a^(2 - 3 gamma_c).
     const auto& g = gravity_->params();
     const double hfac = std::pow(a, 2 - 3 * gamma);
-    for (std::size_t i = 0; i < n; ++i) {
+    const auto ns = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < ns; ++i) {
       // TreePM on its PM step: acc_grav is the short range, acc_long the rest.
       const Vec<Dim> grav =
           pm_split_ ? Vec<Dim>(store_.acc_grav[i] + store_.acc_long[i]) : store_.acc_grav[i];
@@ -108,31 +110,11 @@ void Simulation<Dim>::comoving_scale(Conserved& c) const {
   for (double& p : c.p) p /= a;
 }
 
-template <int Dim>
-std::vector<StepFactors> Simulation<Dim>::mid_step_factors(Tick to) const {
-  const std::size_t n = store_.size();
-  std::vector<StepFactors> out(n);
-  std::unordered_map<Tick, StepFactors> seen;
-  const double half_tick = 0.5 * line_.tick();
-  const double t_to = line_.time(to);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Tick key = store_.ti_begin[i] + store_.ti_end[i];  // twice the middle tick
-    auto it = seen.find(key);
-    if (it == seen.end()) {
-      const double mid = line_.t_begin + static_cast<double>(key) * half_tick;
-      it = seen.emplace(key, coord_.factors(mid, t_to)).first;
-    }
-    out[i] = it->second;
-  }
-  return out;
-}
-
 #define VIRIAL_INSTANTIATE(Dim)                                              \
   template void Simulation<Dim>::setup_comoving();                           \
   template void Simulation<Dim>::prepare_comoving_forces();                  \
   template void Simulation<Dim>::comoving_criteria(std::span<double>) const; \
-  template void Simulation<Dim>::comoving_scale(Conserved&) const;           \
-  template std::vector<StepFactors> Simulation<Dim>::mid_step_factors(Tick) const;
+  template void Simulation<Dim>::comoving_scale(Conserved&) const;
 VIRIAL_FOR_EACH_DIM(VIRIAL_INSTANTIATE)
 #undef VIRIAL_INSTANTIATE
 

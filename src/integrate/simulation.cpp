@@ -534,7 +534,9 @@ void Simulation<Dim>::update_internal_energy() {
   hydro_->update_eos(store_);
   if (coord_.comoving()) {  // the EOS gives a^(3 (gamma - 1)) u from the comoving density
     const double s = std::pow(coord_.scale_factor(time_), -3 * (coord_.gamma() - 1));
-    for (std::size_t i = 0; i < store_.size(); ++i)
+    const auto n = static_cast<std::int64_t>(store_.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
       if (store_.type[i] == ParticleType::Gas) store_.u[i] *= s;
   }
 }

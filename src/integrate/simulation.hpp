@@ -268,8 +268,6 @@ class Simulation {
     return v0 + store_.acc_grav[i] * f.kick_grav +
            (store_.acc[i] - store_.acc_grav[i]) * f.kick_hydro;
   }
-  //! Per particle: the factors from the middle of its step to tick `to`.
-  std::vector<StepFactors> mid_step_factors(Tick to) const;
   //! Sink creation and accretion for the active particles (all when empty),
   //! after the closing kicks (integrate/sink_hooks.cpp).
   void sink_pass(std::span<const std::uint8_t> active);

@@ -418,17 +418,25 @@ void update_h_max(Octree<Dim>& tree, const ParticleStore<Dim>& store) {
   const std::size_t nn = tree.size();
   tree.h_max.assign(nn, 0.0);
   if (!store.has_gas_fields() || nn == 0) return;
-  // Children have larger indices than their parent (depth-first numbering).
+  // The leaves (every particle) on all threads; a max is exact, so the
+  // result does not depend on the thread count.
+  const auto nl = static_cast<std::ptrdiff_t>(tree.leaves.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t l = 0; l < nl; ++l) {
+    const std::int32_t nd = tree.leaves[l];
+    double hm = 0.0;
+    for (std::uint32_t i = tree.begin[nd]; i < tree.end[nd]; ++i)
+      if (store.type[i] == ParticleType::Gas) hm = std::max(hm, store.h[i]);
+    tree.h_max[nd] = hm;
+  }
+  // Then the inner nodes, bottom-up: children have larger indices than
+  // their parent (depth-first numbering).
   for (std::size_t k = nn; k-- > 0;) {
     const auto nd = static_cast<std::int32_t>(k);
+    if (tree.is_leaf(nd)) continue;
     double hm = 0.0;
-    if (tree.is_leaf(nd)) {
-      for (std::uint32_t i = tree.begin[nd]; i < tree.end[nd]; ++i)
-        if (store.type[i] == ParticleType::Gas) hm = std::max(hm, store.h[i]);
-    } else {
-      for (int c = 0; c < Octree<Dim>::kChildren; ++c)
-        hm = std::max(hm, tree.h_max[tree.first_child[nd] + c]);
-    }
+    for (int c = 0; c < Octree<Dim>::kChildren; ++c)
+      hm = std::max(hm, tree.h_max[tree.first_child[nd] + c]);
     tree.h_max[nd] = hm;
   }
 }

@@ -4,7 +4,9 @@
 #include "gravity/periodic/pm_mesh.hpp"
 
 #include <fftw3.h>
+#include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -16,6 +18,7 @@ namespace {
 
 using pm_detail::stencil;
 using pm_detail::width;
+using pm_detail::wrap_coordinate;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -77,28 +80,39 @@ bool PmSolver::owns(int lx) const {
 }
 
 void PmSolver::assign(const std::vector<Vec<3>>& pos, const std::vector<double>& mass) {
-  std::fill(mesh_.begin(), mesh_.end(), 0.0);
   const int wd = width(opt_.assignment);
   const int* wrap = wrap_.data() + kGhost;  // wrap[k] = k mod n
   const double inv = 1.0 / cell_;
-  // In store order: the sum in every mesh point has a fixed order.
-  for (std::size_t i = 0; i < pos.size(); ++i) {
-    double w[3][3];
-    int i0[3];
-    for (int d = 0; d < 3; ++d) {
-      double x = pos[i][d] - box_ * std::floor(pos[i][d] / box_);
-      if (x >= box_) x = 0.0;
-      i0[d] = stencil(opt_.assignment, x * inv + shift_, w[d]);
-    }
-    const int lx0 = local_first(i0[0], wd);
-    if (lx0 == kOutside) continue;  // another slab's particle (interlacing: the other mesh's)
-    for (int a = 0; a < wd; ++a) {
-      const double wa = mass[i] * w[0][a];
-      for (int b = 0; b < wd; ++b) {
-        const int y = wrap[i0[1] + b];
-        const double wab = wa * w[1][b];
-        double* rowp = &mesh_[at(lx0 + a, y, 0)];
-        for (int c = 0; c < wd; ++c) rowp[wrap[i0[2] + c]] += wab * w[2][c];
+  const int planes = slab_.planes() + 2 * kGhost;
+  const std::size_t plane = static_cast<std::size_t>(n_) * n_;
+  // Each thread owns a range of planes and goes through every particle in
+  // store order, adding the shares that fall on its planes: every mesh
+  // point sums its particles in store order, as one thread would, so the
+  // mesh is the same bit for bit for any thread count.
+#pragma omp parallel
+  {
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+    const int p0 = planes * t / nt, p1 = planes * (t + 1) / nt;
+    std::fill(mesh_.begin() + static_cast<std::ptrdiff_t>(p0 * plane),
+              mesh_.begin() + static_cast<std::ptrdiff_t>(p1 * plane), 0.0);
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+      double w[3][3];
+      int i0[3];
+      i0[0] = stencil(opt_.assignment, wrap_coordinate(pos[i][0], box_) * inv + shift_, w[0]);
+      const int lx0 = local_first(i0[0], wd);
+      if (lx0 == kOutside) continue;  // another slab's particle (interlacing: the other mesh's)
+      const int a0 = std::max(0, p0 - lx0), a1 = std::min(wd, p1 - lx0);
+      if (a0 >= a1) continue;  // none of its planes is this thread's
+      for (int d = 1; d < 3; ++d)
+        i0[d] = stencil(opt_.assignment, wrap_coordinate(pos[i][d], box_) * inv + shift_, w[d]);
+      for (int a = a0; a < a1; ++a) {
+        const double wa = mass[i] * w[0][a];
+        for (int b = 0; b < wd; ++b) {
+          const int y = wrap[i0[1] + b];
+          const double wab = wa * w[1][b];
+          double* rowp = &mesh_[at(lx0 + a, y, 0)];
+          for (int c = 0; c < wd; ++c) rowp[wrap[i0[2] + c]] += wab * w[2][c];
+        }
       }
     }
   }
