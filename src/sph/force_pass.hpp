@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "core/uninitialized_array.hpp"
 #include "sph/candidate_arrays.hpp"
 #include "sph/forces.hpp"
 #include "sph/pair_sums.hpp"
@@ -49,7 +50,8 @@ void compute_hydro_forces(ParticleStore<K::dim>& s, const tree::Octree<K::dim>& 
   if (s.count(ParticleType::Gas) == 0) return;
   const std::size_t n = s.size();
   s.force_cost.resize(n, 0.0);
-  std::vector<HydroState> state(n);
+  // Written below for every gas particle, the only ones the pair loop reads.
+  UninitializedArray<HydroState> state(n);
   // MHD: each particle's field state and fast speed (empty without a field).
   std::vector<mhd::MagneticState> magnetic(M::enabled ? n : 0);
   std::vector<double> v_fast(M::enabled ? n : 0);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "core/errors.hpp"
@@ -303,7 +304,9 @@ void PmSolver::meshes(const std::vector<Vec<3>>& pos, const std::vector<double>&
     std::vector<Vec<3>> a2;
     std::vector<double> p2;
     one_mesh(pos, mass, G, 0.5, a2, p2);
-    for (std::size_t i = 0; i < pos.size(); ++i) {
+    const auto np = static_cast<std::int64_t>(pos.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < np; ++i) {
       acc[i] = 0.5 * (acc[i] + a2[i]);
       pot[i] = 0.5 * (pot[i] + p2[i]);
     }
@@ -323,7 +326,13 @@ void PmSolver::one_mesh(const std::vector<Vec<3>>& pos, const std::vector<double
   const bool spectral = opt_.gradient == MeshGradient::Spectral;
   const SlabLayout& l = fft_->layout();
   const std::size_t ncplx = static_cast<std::size_t>(l.k1 - l.k0) * n_ * (n_ / 2 + 1);
-  if (spectral) phik_.assign(fft_->data(), fft_->data() + 2 * ncplx);
+  if (spectral) {  // a copy of 2 ncplx doubles: on every thread
+    phik_.resize(2 * ncplx);
+    const double* src = fft_->data();
+    const auto nc = static_cast<std::int64_t>(2 * ncplx);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < nc; ++k) phik_[k] = src[k];
+  }
   fft_->backward();
   copy_from_fft();
   fill_ghosts();
