@@ -234,11 +234,8 @@ void PmSolver::interpolate(const std::vector<Vec<3>>& pos, std::vector<Vec<3>>& 
     const auto i = static_cast<std::size_t>(ii);
     double w[3][3];
     int i0[3];
-    for (int d = 0; d < 3; ++d) {
-      double x = pos[i][d] - box_ * std::floor(pos[i][d] / box_);
-      if (x >= box_) x = 0.0;
-      i0[d] = stencil(opt_.assignment, x * inv + shift_, w[d]);
-    }
+    for (int d = 0; d < 3; ++d)
+      i0[d] = stencil(opt_.assignment, wrap_coordinate(pos[i][d], box_) * inv + shift_, w[d]);
     const int lx0 = local_first(i0[0], wd);
     if (lx0 == kOutside) continue;  // no plane of this slab (its field is zero here)
     double phi = 0.0, gx = 0.0, gy = 0.0, gz = 0.0;
